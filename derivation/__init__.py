@@ -1,0 +1,1 @@
+"""SymPy derivation of the averaged model and the backstepping law (build time only)."""

@@ -1,0 +1,1 @@
+"""CasADi code generation from the SymPy derivation."""

@@ -1,0 +1,1 @@
+"""Generated code. Placeholder until make generate runs."""

@@ -1,0 +1,1 @@
+"""Runtime: plants, trajectories, sampled-data loop, experiments (imports robofish.generated only)."""
