@@ -45,3 +45,8 @@ TAIL = [alpha0, alpha_a]
 # Instantaneous tail angle jet for the tail-beat-resolved model: [alpha, alpha', alpha''].
 alpha, alpha_d, alpha_dd = _real("alpha alpha_dot alpha_ddot")
 ALPHA_JET = [alpha, alpha_d, alpha_dd]
+
+# Error coordinates (eq. 16 with psi_bar_e = psi - psi_bar_r): the law is derived in these, and the
+# generated code computes them from x and ref by eq. 16.
+Xe, Ye, psie = _real("X_e Y_e psibar_e")
+ERROR = [Xe, Ye, psie]

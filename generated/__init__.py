@@ -1,1 +1,78 @@
-"""Generated code. Placeholder until make generate runs."""
+# GENERATED FILE -- DO NOT EDIT BY HAND. Regenerate with `make generate`.
+# Rendered from templates/python/init.py.jinja by derivation/codegen/generate.py (CasADi 3.8.2, SymPy 1.14.0).
+
+"""Generated code of robofish: callables, defaults and parameter handling (no SymPy at run time).
+
+>>> from robofish.generated import backstepping_law, DEFAULT_PARAMS, DEFAULT_GAINS
+>>> r = backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS); r.v, r.eta
+
+Functions (docs/interfaces.md has the vector orders):
+- ``backstepping_law(x, lam, ref, p, k)`` -> v, Xe, Ye, psie, Ze, mu, tau, eta, delta, Z1, Z2, V2, ref_slow, eta_singular
+- ``aux_rhs(x, lam, ref, u, v, p, k)`` -> lam_dot
+- ``tail_map(tail)`` -> u
+- ``tail_map_jacobian(tail)`` -> J
+- ``tail_inverse(v, cfg)`` -> tail, u, saturated
+- ``controller_step(x, lam, ref, p, k, cfg)`` -> tail, u, v, lam_next, flags
+- ``averaged_dynamics(x, u, p)`` -> xdot
+- ``averaged_dynamics_jacobian(x, u, p)`` -> A, B
+- ``averaged_rk4(x, u, p, h)`` -> x_next
+- ``path_speed_jet(ref)`` -> ur
+- ``resolved_dynamics(x, alpha_jet, p)`` -> xdot
+- ``resolved_rk4(x, t, h, tail, p)`` -> x_next
+- ``resolved_beat(x, t0, tail, p)`` -> x_end, x_sub, x_mean
+"""
+
+from ._backend import BackendError, GeneratedFunction, Result, casadi_function, library, load
+from ._spec import FUNCTIONS
+from .parameters import (
+    CFG_NAMES,
+    DEFAULT_CFG,
+    DEFAULT_GAINS,
+    DEFAULT_PARAMS,
+    GAIN_CONDITIONS,
+    GAIN_NAMES,
+    PARAM_NAMES,
+    GainConditionWarning,
+    check_gains,
+    make_cfg,
+    make_gains,
+    make_params,
+    validate_gains,
+    validate_params,
+)
+
+backstepping_law = load("backstepping_law")
+aux_rhs = load("aux_rhs")
+tail_map = load("tail_map")
+tail_map_jacobian = load("tail_map_jacobian")
+tail_inverse = load("tail_inverse")
+controller_step = load("controller_step")
+averaged_dynamics = load("averaged_dynamics")
+averaged_dynamics_jacobian = load("averaged_dynamics_jacobian")
+averaged_rk4 = load("averaged_rk4")
+path_speed_jet = load("path_speed_jet")
+resolved_dynamics = load("resolved_dynamics")
+resolved_rk4 = load("resolved_rk4")
+resolved_beat = load("resolved_beat")
+
+GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 8, 'AUX_RK4_SUBSTEPS': 4, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64}
+
+__all__ = [
+    "BackendError", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",
+    "CFG_NAMES", "DEFAULT_CFG", "DEFAULT_GAINS", "DEFAULT_PARAMS", "GAIN_CONDITIONS", "GAIN_NAMES", "PARAM_NAMES",
+    "GainConditionWarning", "check_gains", "make_cfg", "make_gains", "make_params", "validate_gains", "validate_params",
+    "GUARDS",
+    "backstepping_law",
+    "aux_rhs",
+    "tail_map",
+    "tail_map_jacobian",
+    "tail_inverse",
+    "controller_step",
+    "averaged_dynamics",
+    "averaged_dynamics_jacobian",
+    "averaged_rk4",
+    "path_speed_jet",
+    "resolved_dynamics",
+    "resolved_rk4",
+    "resolved_beat",
+]

@@ -1,0 +1,241 @@
+"""Render the stable embedded C API (``templates/c/*.jinja``) into ``generated/c``.
+
+``render_c_api(env, ctx, out_dir)`` is called by the generator after the CasADi C files are written.
+It renders, deterministically (no timestamps, no absolute paths):
+
+- ``robofish.h`` / ``robofish.c``: the allocation-free, name-prefixed C99 API wrapping the CasADi
+  function ``controller_step`` (double, or float32 with ``-DROBOFISH_FLOAT32``);
+- ``robofish_test_harness.c``: host golden-vector harness (reads a text file, may use stdio);
+- ``robofish_fw_main.c``, ``robofish_startup.c``, ``robofish_mps2_an386.ld``: the Cortex-M4F test firmware
+  (mps2-an386 under QEMU, semihosting) that checks golden vectors compiled in as a C array;
+- ``robofish.mk``: a Makefile fragment listing sources and flags for firmware projects.
+
+Context keys read (others are ignored): ``prefix``, ``casadi_version``,
+``functions.controller_step.{c_name, c_name_f32, header, header_f32, inputs, outputs, sz_arg, sz_res,
+sz_iw, sz_w, n_instructions}``, ``params``/``gains``/``cfg`` entries ``{name, default, unit?, doc?, rule?}``.
+Validity rules missing from the context are taken from ``derivation.params`` (by name); the
+parameter combination rules (``m_b - m_ax > 0`` ...) from ``ctx["param_rules"]`` if present, else from
+``derivation.params.PARAM_COMBINATION_RULES``.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import re
+from typing import Any
+
+import jinja2
+
+TEMPLATE_DIR = "c"
+# (template, output file) in render order.
+TEMPLATES: tuple[tuple[str, str], ...] = (
+    ("robofish.h.jinja", "{prefix}.h"),
+    ("robofish.c.jinja", "{prefix}.c"),
+    ("robofish_test_harness.c.jinja", "{prefix}_test_harness.c"),
+    ("robofish_fw_main.c.jinja", "{prefix}_fw_main.c"),
+    ("robofish_startup.c.jinja", "{prefix}_startup.c"),
+    ("robofish_mps2_an386.ld.jinja", "{prefix}_mps2_an386.ld"),
+    ("robofish.mk.jinja", "{prefix}.mk"),
+)
+
+# Expected order of the controller_step arguments/results (docs/interfaces.md); checked against ctx.
+STEP_INPUTS = ("x", "lam", "ref", "p", "k", "cfg")
+STEP_OUTPUTS = ("tail", "u", "v", "lam_next", "flags")
+# Per-element names for the vectors whose names are not in ctx (docs/interfaces.md).
+ELEMENT_NAMES = {
+    "x": ("X", "Y", "psi", "V_cx", "V_cy", "omega_z"),
+    "lam": ("lambda_1", "lambda_2", "lambda_3", "lambda_4"),
+    "ref": ("X_r", "X_r1", "X_r2", "X_r3", "Y_r", "Y_r1", "Y_r2", "Y_r3", "u_r", "u_r1", "u_r2"),
+    "tail": ("alpha_0", "alpha_a"),
+    "u": ("u_1", "u_2"),
+    "v": ("v_1", "v_2"),
+    "lam_next": ("lambda_1", "lambda_2", "lambda_3", "lambda_4"),
+    "flags": ("saturated", "ref_slow", "eta_singular"),
+}
+ELEMENT_UNITS = {
+    "x": "m, m, rad, m/s, m/s, rad/s",
+    "lam": "m, m/s, rad, rad/s",
+    "ref": "m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3",
+    "tail": "rad, rad",
+    "u": "1 (rad^2, rad^3)",
+    "v": "1 (rad^2, rad^3)",
+    "lam_next": "m, m/s, rad, rad/s",
+    "flags": "0.0/1.0",
+}
+_RULE_C = {
+    "positive": "{v} > 0",
+    "nonnegative": "{v} >= 0",
+    "negative_or_zero": "{v} <= 0",
+    "negative": "{v} < 0",
+    "any": None,
+}
+
+
+def _c_literal(value: float) -> str:
+    """Exact C99 literal of a double (hex float), valid for both precisions via ROBOFISH_R()."""
+    if not math.isfinite(value):
+        raise ValueError(f"non-finite default {value!r}")
+    return float(value).hex()
+
+
+def _fallback_rules(kind: str) -> dict[str, str]:
+    try:
+        from robofish.derivation import params as dp  # type: ignore
+    except Exception:  # pragma: no cover - package not importable
+        try:
+            from derivation import params as dp  # type: ignore
+        except Exception:
+            return {}
+    entries = dp.PARAMS if kind == "params" else dp.GAINS
+    return {e.name: e.rule for e in entries}
+
+
+def _fallback_combination_rules() -> list[tuple[str, str]]:
+    try:
+        from robofish.derivation import params as dp  # type: ignore
+    except Exception:  # pragma: no cover
+        try:
+            from derivation import params as dp  # type: ignore
+        except Exception:
+            return []
+    return list(getattr(dp, "PARAM_COMBINATION_RULES", ()))
+
+
+def _macro(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9]", "_", name).upper()
+
+
+def _entries(kind: str, raw: list[dict[str, Any]], prefix: str, vec: str) -> list[dict[str, Any]]:
+    fallback = _fallback_rules(kind) if kind in ("params", "gains") else {}
+    out = []
+    seen = set()
+    for i, e in enumerate(raw):
+        name = str(e["name"])
+        macro = f"{prefix.upper()}_{vec.upper()}_{_macro(name)}"
+        if macro in seen:
+            raise ValueError(f"duplicate {kind} macro {macro}")
+        seen.add(macro)
+        rule = e.get("rule", fallback.get(name, "positive" if kind == "gains" else "any"))
+        if rule not in _RULE_C:
+            raise ValueError(f"unknown rule {rule!r} for {kind} entry {name}")
+        out.append(
+            {
+                "index": i,
+                "name": name,
+                "macro": macro,
+                "default": float(e["default"]),
+                "literal": _c_literal(float(e["default"])),
+                "unit": str(e.get("unit", "")),
+                "doc": " ".join(str(e.get("doc", "")).split()).replace("*/", "* /"),
+                "rule": rule,
+                "c_check": (_RULE_C[rule] or "1").format(v=f"{vec}[{macro}]"),
+            }
+        )
+    return out
+
+
+def _combination_rules(ctx: dict[str, Any], params: list[dict[str, Any]]) -> list[dict[str, str]]:
+    rules = ctx.get("param_rules")
+    if rules is None:
+        rules = _fallback_combination_rules()
+    by_name = {p["name"]: p["macro"] for p in params}
+    out = []
+    for rule in rules:
+        expr, msg = (rule["expr"], rule.get("doc", "")) if isinstance(rule, dict) else (rule[0], rule[1])
+        if not re.fullmatch(r"[A-Za-z0-9_ .+\-*/()<>=]+", expr):
+            raise ValueError(f"cannot translate parameter rule {expr!r} to C")
+
+        def sub(m: re.Match[str]) -> str:
+            tok = m.group(0)
+            if tok not in by_name:
+                raise ValueError(f"unknown parameter {tok!r} in rule {expr!r}")
+            return f"p[{by_name[tok]}]"
+
+        c_expr = re.sub(r"(?<![0-9.])\b[A-Za-z_][A-Za-z0-9_]*\b", sub, expr)
+        out.append({"expr": expr, "c_expr": c_expr, "doc": " ".join(str(msg).split())})
+    return out
+
+
+def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
+    """Normalise the generator's ctx into the template context (pure function of ctx)."""
+    prefix = str(ctx.get("prefix", "robofish"))
+    fn = ctx["functions"]["controller_step"]
+    ins = [dict(i) for i in fn["inputs"]]
+    outs = [dict(o) for o in fn["outputs"]]
+    if tuple(i["name"] for i in ins) != STEP_INPUTS:
+        raise ValueError(f"controller_step inputs {[i['name'] for i in ins]} != {list(STEP_INPUTS)}")
+    if tuple(o["name"] for o in outs) != STEP_OUTPUTS:
+        raise ValueError(f"controller_step outputs {[o['name'] for o in outs]} != {list(STEP_OUTPUTS)}")
+    for v in ins + outs:
+        v["size"] = int(v["size"])
+        v["doc"] = " ".join(str(v.get("doc", "")).split()).replace("*/", "* /")
+        v["elements"] = list(ELEMENT_NAMES.get(v["name"], ()))
+        v["units"] = ELEMENT_UNITS.get(v["name"], "")
+        v["macro"] = _macro(v["name"])
+    sizes = {v["name"]: v["size"] for v in ins + outs}
+    params = _entries("params", ctx["params"], prefix, "p")
+    gains = _entries("gains", ctx["gains"], prefix, "k")
+    cfg = _entries("cfg", ctx["cfg"], prefix, "cfg")
+    for name, n in (("p", len(params)), ("k", len(gains)), ("cfg", len(cfg))):
+        if sizes[name] != n:
+            raise ValueError(f"input {name} has size {sizes[name]} but ctx lists {n} entries")
+    cfg_names = [c["name"] for c in cfg]
+    if cfg_names[:4] != ["dt", "alpha0_min", "alpha0_max", "alpha_a_max"]:
+        raise ValueError(f"cfg order {cfg_names} != dt, alpha0_min, alpha0_max, alpha_a_max")
+    if sizes["tail"] != 2 or sizes["flags"] != 3 or sizes["lam"] != sizes["lam_next"]:
+        raise ValueError("unexpected controller_step output sizes")
+    return {
+        "prefix": prefix,
+        "PREFIX": prefix.upper(),
+        "casadi_version": str(ctx.get("casadi_version", "unknown")),
+        "fn": {
+            "c_name": fn["c_name"],
+            "c_name_f32": fn["c_name_f32"],
+            "header": fn.get("header", fn["c_name"] + ".h"),
+            "header_f32": fn.get("header_f32", fn["c_name_f32"] + ".h"),
+            "source": fn.get("source", fn["c_name"] + ".c"),
+            "source_f32": fn.get("source_f32", fn["c_name_f32"] + ".c"),
+            "sz_arg": int(fn["sz_arg"]),
+            "sz_res": int(fn["sz_res"]),
+            "sz_iw": int(fn["sz_iw"]),
+            "sz_w": int(fn["sz_w"]),
+            "n_instructions": int(fn.get("n_instructions", -1)),
+        },
+        "inputs": ins,
+        "outputs": outs,
+        "sizes": sizes,
+        "params": params,
+        "gains": gains,
+        "cfg": cfg,
+        "param_rules": _combination_rules(ctx, params),
+    }
+
+
+def render_c_api(env: jinja2.Environment, ctx: dict[str, Any], out_dir: pathlib.Path) -> list[pathlib.Path]:
+    """Render every template of ``templates/c`` into ``out_dir``; return the written paths (sorted by render order)."""
+    tctx = build_context(ctx)
+    # Our templates are written for trim_blocks/lstrip_blocks; overlay so the caller's choice does not matter.
+    env = env.overlay(trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, undefined=jinja2.StrictUndefined)
+    out_dir = pathlib.Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for tname, oname in TEMPLATES:
+        template = env.get_template(f"{TEMPLATE_DIR}/{tname}")
+        text = template.render(**tctx, template_name=f"templates/{TEMPLATE_DIR}/{tname}")
+        if not text.endswith("\n"):
+            text += "\n"
+        path = out_dir / oname.format(prefix=tctx["prefix"])
+        path.write_text(text, encoding="utf-8", newline="\n")
+        written.append(path)
+    return written
+
+
+def default_environment(templates_root: pathlib.Path | None = None) -> jinja2.Environment:
+    """The environment the generator uses (loader rooted at ``templates/``); for scripts and tests."""
+    root = templates_root or pathlib.Path(__file__).resolve().parents[2] / "templates"
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(root)),
+        keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+    )

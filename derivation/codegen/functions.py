@@ -1,0 +1,422 @@
+"""The generated functions, built as CasADi SX Functions from the SymPy derivation.
+
+Each entry of ``build_functions()`` is a ``GenSpec``: a CasADi Function with named inputs/outputs plus
+docs. Numerical guards (documented in docs/guards.md and in the generated docstrings) live here, in
+one place, applied on top of the exact derivation:
+
+- reference speed: if V_r < V_MIN the reference velocity is lifted to V_MIN in its own direction
+  (+X if at rest) before the path quantities are formed; flag ``ref_slow``.
+- eta: if |eta| < ETA_FLOOR_REL * omega_a^2 |K_m c9| the law divides by that floor with eta's sign
+  (sign(0) := +1); flag ``eta_singular``. The auxiliary system keeps the true eta.
+- tail inversion (eqs. 22-23): monotone Newton iteration, see ``_tail_inverse``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import casadi as ca
+import sympy as sp
+
+from .. import symbols as S
+from ..model import averaged_model
+from ..params import GAINS, PARAMS, derived_constants
+from ..reference import path_quantities, path_speed_jet
+from ..tracking import BacksteppingDesign, aux_rhs_expressions, derive, error_definitions
+from .translate import Translator
+
+V_MIN = 1e-4  # m/s, slowest reference speed the law uses as is
+ETA_FLOOR_REL = 1e-3  # eta floor relative to omega_a^2 |K_m c9| (i.e. mu-equivalent 1e-3)
+NEWTON_ITERATIONS = 8
+AUX_RK4_SUBSTEPS = 4
+SAT_TOL = 1e-5  # |u - v| above this (per component) reports "saturated"
+N_SUB_BEAT = 64
+_OMEGA_INDEX = [e.name for e in PARAMS].index("omega_a")
+
+CFG = (
+    ("dt", 0.66, "s", "hold period over which lambda is advanced"),
+    ("alpha0_min", -50.0 * 3.141592653589793 / 180.0, "rad", "lower tail-bias limit"),
+    ("alpha0_max", 50.0 * 3.141592653589793 / 180.0, "rad", "upper tail-bias limit"),
+    ("alpha_a_max", 30.0 * 3.141592653589793 / 180.0, "rad", "tail-amplitude limit (minimum is 0)"),
+)
+
+
+@dataclass(frozen=True)
+class Port:
+    """A named input or output: name, shape (rows, cols), doc with order and units."""
+
+    name: str
+    rows: int
+    cols: int
+    doc: str
+
+
+@dataclass(frozen=True)
+class GenSpec:
+    """One generated function."""
+
+    name: str
+    function: ca.Function
+    inputs: tuple[Port, ...]
+    outputs: tuple[Port, ...]
+    doc: str
+    sympy_size: int  # count_ops of the un-shared SymPy expressions it was built from (0 if not SymPy-built)
+
+
+def _vec_doc(names: list[str], unit: str = "") -> str:
+    return "[" + ", ".join(names) + "]" + (f" ({unit})" if unit else "")
+
+
+IN_DOCS = {
+    "x": _vec_doc(["X", "Y", "psi", "V_cx", "V_cy", "omega_z"], "m, m, rad, m/s, m/s, rad/s"),
+    "lam": _vec_doc(["lambda_1", "lambda_2", "lambda_3", "lambda_4"], "auxiliary system, eqs. 48-51"),
+    "ref": _vec_doc(["X_r", "X_r'", "X_r''", "X_r'''", "Y_r", "Y_r'", "Y_r''", "Y_r'''", "u_r", "u_r'", "u_r''"], "m, m/s, ..."),
+    "p": _vec_doc([e.name for e in PARAMS], "Table I; omega_a in rad/s"),
+    "k": _vec_doc([e.name for e in GAINS], "Sec. IV"),
+    "cfg": _vec_doc([c[0] for c in CFG], "s, rad, rad, rad"),
+    "u": "[u1, u2] implementable inputs of eqs. 22-23",
+    "v": "[v1, v2] nominal inputs of eqs. 58-59",
+    "tail": "[alpha_0, alpha_a] tail bias and amplitude (rad)",
+    "alpha_jet": "[alpha, alpha', alpha''] instantaneous tail angle (rad, rad/s, rad/s^2)",
+    "t": "time (s); tail angle alpha(t) = alpha_0 + alpha_a sin(omega_a t)",
+    "t0": "start time of the beat (s)",
+    "h": "step (s)",
+}
+
+
+class _Inputs:
+    """CasADi symbols for every input vector and the translator over them."""
+
+    def __init__(self) -> None:
+        self.sx = {
+            "x": ca.SX.sym("x", 6),
+            "lam": ca.SX.sym("lam", 4),
+            "ref": ca.SX.sym("ref", 11),
+            "p": ca.SX.sym("p", len(PARAMS)),
+            "k": ca.SX.sym("k", len(GAINS)),
+            "cfg": ca.SX.sym("cfg", len(CFG)),
+            "u": ca.SX.sym("u", 2),
+            "v": ca.SX.sym("v", 2),
+            "tail": ca.SX.sym("tail", 2),
+            "alpha_jet": ca.SX.sym("alpha_jet", 3),
+            "t": ca.SX.sym("t"),
+            "t0": ca.SX.sym("t0"),
+            "h": ca.SX.sym("h"),
+        }
+
+    def base_map(self) -> dict[sp.Symbol, ca.SX]:
+        s = self.sx
+        m: dict[sp.Symbol, ca.SX] = {}
+        m.update({sym: s["x"][i] for i, sym in enumerate(S.STATE)})
+        m.update({sym: s["lam"][i] for i, sym in enumerate(S.LAM)})
+        m.update({sym: s["ref"][i] for i, sym in enumerate(S.REF)})
+        m.update({sym: s["p"][i] for i, sym in enumerate(S.P_VECTOR)})
+        m.update({sym: s["k"][i] for i, sym in enumerate(S.K_VECTOR)})
+        m.update({sym: s["u"][i] for i, sym in enumerate(S.U)})
+        m.update({sym: s["v"][i] for i, sym in enumerate(S.V)})
+        m.update({sym: s["tail"][i] for i, sym in enumerate(S.TAIL)})
+        m.update({sym: s["alpha_jet"][i] for i, sym in enumerate(S.ALPHA_JET)})
+        return m
+
+
+def _guarded_jet(ref: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """The jet with the reference velocity lifted to V_MIN if slower; returns (jet, ref_slow flag)."""
+    xd, yd = ref[1], ref[5]
+    speed = ca.sqrt(xd * xd + yd * yd)
+    slow = speed < V_MIN
+    heading = ca.atan2(yd, xd)
+    jet = ca.SX(ref)
+    jet[1] = ca.if_else(slow, V_MIN * ca.cos(heading), xd, True)
+    jet[5] = ca.if_else(slow, V_MIN * ca.sin(heading), yd, True)
+    return jet, slow
+
+
+class _LawGraph:
+    """SX graph of the law and its diagnostics for given input symbols (shared by several functions)."""
+
+    def __init__(self, inp: _Inputs, design: BacksteppingDesign) -> None:
+        s = inp.sx
+        jet, self.ref_slow = _guarded_jet(s["ref"])
+        jet_map = inp.base_map()
+        jet_map.update({sym: jet[i] for i, sym in enumerate(S.REF)})
+        tr_jet = Translator(jet_map)
+        pq = path_quantities()
+        path_vals = {sym: tr_jet(pq[sym]) for sym in S.PATH}
+        err_vals = dict(zip(S.ERROR, (tr_jet(e.subs(S.psir, pq[S.psir])) for e in error_definitions())))
+        law_map = inp.base_map()
+        law_map.update(path_vals)
+        law_map.update(err_vals)
+        tr = Translator(law_map)
+        self.tr = tr
+        self.errors = [err_vals[S.Xe], err_vals[S.Ye], err_vals[S.psie]]
+        self.Ze = tr(design.Ze)
+        self.mu = tr(design.mu)
+        self.tau = tr(design.tau)
+        self.delta = tr(design.delta)
+        self.Z1 = tr(design.Z1)
+        self.Z2 = tr(design.Z2)
+        self.V2 = tr(design.V2)
+        self.B = [[tr(design.B[i, j]) for j in range(2)] for i in range(2)]
+        self.eta = self.B[1][1]
+        gamma = [tr(design.Gamma[0]), tr(design.Gamma[1])]
+        k = derived_constants()
+        floor_expr = ETA_FLOOR_REL * S.P["omega_a"] ** 2 * sp.Abs(S.P["K_m"] * k.c9)
+        floor = tr(floor_expr)
+        self.eta_singular = ca.fabs(self.eta) < floor
+        eta_sign = ca.if_else(self.eta >= 0, 1.0, -1.0, True)
+        eta_used = ca.if_else(self.eta_singular, eta_sign * floor, self.eta, True)
+        v2 = gamma[1] / eta_used
+        v1 = (gamma[0] - self.B[0][1] * v2) / self.B[0][0]
+        self.v = ca.vertcat(v1, v2)
+        self.aux = Translator(law_map).many(aux_rhs_expressions(design))
+        self.aux_map = law_map
+
+
+def _u_of_tail(alpha0: ca.SX, alpha_a: ca.SX) -> ca.SX:
+    m = averaged_model("consistent")
+    tr = Translator({S.alpha0: alpha0, S.alpha_a: alpha_a})
+    return ca.vertcat(tr(m.u1_of_tail), tr(m.u2_of_tail))
+
+
+def _tail_inverse(v: ca.SX, cfg: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
+    """Invert eqs. 22-23 (consistent variant), saturate, and map back.
+
+    With A = alpha_a^2 and alpha_0 = v2/A, eq. 22 becomes g(A) = 0.375 A^3 - 3 A^2 + v1 A + 1.5 v2^2 = 0.
+    The thrust h(A) = 3A - 0.375A^2 - 1.5 v2^2/A reached at amplitude A is increasing on (0, A_max], so
+    the root in (0, A_max] is unique when v1 < h(A_max); otherwise A = A_max. g is concave there and
+    decreasing at its root, so Newton from any A0 >= root converges monotonically from above; A0 is the
+    root of the quadratic upper bound -a A^2 + v1 A + 1.5 v2^2 (a = 3 - 0.375 A_max), which is >= root.
+    Then alpha_0 = v2/A is clipped to [alpha0_min, alpha0_max] (alpha_0 = 0 if A = 0) and
+    alpha_a = sqrt(A) (<= alpha_a_max). u is recomputed from the clipped tail parameters.
+    """
+    v1, v2 = v[0], v[1]
+    a0_min, a0_max, aa_max = cfg[1], cfg[2], cfg[3]
+    a_max = aa_max * aa_max
+    v2sq = v2 * v2
+    h_max = 3 * a_max - 0.375 * a_max * a_max - 1.5 * v2sq / ca.fmax(a_max, 1e-30)
+    a_coef = 3 - 0.375 * a_max
+    disc = ca.sqrt(v1 * v1 + 6 * a_coef * v2sq)
+    a_q = ca.if_else(v1 >= 0, (v1 + disc) / (2 * a_coef), 3 * v2sq / ca.fmax(disc - v1, 1e-30), True)
+    A = ca.fmin(a_q, a_max)
+    for _ in range(NEWTON_ITERATIONS):
+        g = ((0.375 * A - 3) * A + v1) * A + 1.5 * v2sq
+        gp = (1.125 * A - 6) * A + v1
+        step = ca.if_else(gp < 0, g / gp, 0, True)
+        A = ca.fmin(ca.fmax(A - step, 0), a_max)
+    A = ca.if_else(v1 >= h_max, a_max, A, True)
+    alpha0_raw = ca.if_else(A > 0, v2 / ca.fmax(A, 1e-30), 0, True)
+    alpha0 = ca.fmin(ca.fmax(alpha0_raw, a0_min), a0_max)
+    alpha_a = ca.fmin(ca.sqrt(A), aa_max)
+    u = _u_of_tail(alpha0, alpha_a)
+    saturated = ca.logic_or(ca.fabs(u[0] - v1) > SAT_TOL, ca.fabs(u[1] - v2) > SAT_TOL)
+    return ca.vertcat(alpha0, alpha_a), u, saturated
+
+
+def _aux_rk4(aux_fn: ca.Function, lam: ca.SX, dt: ca.SX, extra: list[ca.SX]) -> ca.SX:
+    """Advance lambda over dt with AUX_RK4_SUBSTEPS classical RK4 steps, (u - v) and x held (ZOH)."""
+    h = dt / AUX_RK4_SUBSTEPS
+    for _ in range(AUX_RK4_SUBSTEPS):
+        k1 = aux_fn(lam, *extra)
+        k2 = aux_fn(lam + h / 2 * k1, *extra)
+        k3 = aux_fn(lam + h / 2 * k2, *extra)
+        k4 = aux_fn(lam + h * k3, *extra)
+        lam = lam + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return lam
+
+
+def _ports(inp: _Inputs, names: list[str]) -> tuple[list[ca.SX], tuple[Port, ...]]:
+    sx = [inp.sx[n] for n in names]
+    return sx, tuple(Port(n, inp.sx[n].shape[0], inp.sx[n].shape[1], IN_DOCS[n]) for n in names)
+
+
+def _fn(name: str, inp: _Inputs, in_names: list[str], outs: list[tuple[str, ca.SX, str]], doc: str, size: int) -> GenSpec:
+    sx_in, in_ports = _ports(inp, in_names)
+    out_ports = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
+    f = ca.Function(f"robofish_{name}", sx_in, [o[1] for o in outs], in_names, [o[0] for o in outs], {"cse": True})
+    return GenSpec(name, f, in_ports, out_ports, doc, size)
+
+
+def _size(exprs: list[sp.Expr]) -> int:
+    return int(sum(sp.count_ops(e, visual=False) for e in exprs))
+
+
+def _rk4(f, x: ca.SX, h: ca.SX, *args: ca.SX) -> ca.SX:  # type: ignore[no-untyped-def]
+    k1 = f(x, *args)
+    k2 = f(x + h / 2 * k1, *args)
+    k3 = f(x + h / 2 * k2, *args)
+    k4 = f(x + h * k3, *args)
+    return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+@lru_cache(maxsize=1)
+def build_functions() -> tuple[GenSpec, ...]:
+    """All generated functions, in generation order."""
+    design = derive("consistent")
+    model = design.model
+    specs: list[GenSpec] = []
+
+    # --- backstepping_law ---------------------------------------------------------------------------
+    inp = _Inputs()
+    law = _LawGraph(inp, design)
+    diag = [
+        ("Xe", law.errors[0], "X_e (m), eq. 16"),
+        ("Ye", law.errors[1], "Y_e (m), eq. 16"),
+        ("psie", law.errors[2], "psi_bar_e (rad) wrapped to (-pi, pi]"),
+        ("Ze", law.Ze, "Z_e (rad), eq. 24"),
+        ("mu", law.mu, "mu, eq. 31"),
+        ("tau", law.tau, "tau (1/s), eq. 30"),
+        ("eta", law.eta, "eta, eq. 43 incl. omega_a^2 (true value, before the floor)"),
+        ("delta", law.delta, "delta (1/s^2), eq. 40 (corrected G)"),
+        ("Z1", law.Z1, "Zbar_1 (m/s), eq. 50"),
+        ("Z2", law.Z2, "Zbar_2 (rad/s), eq. 51"),
+        ("V2", law.V2, "Vbar_2, eq. 56"),
+    ]
+    flags = [("ref_slow", law.ref_slow, "1 if V_r < V_MIN (reference lifted)"), ("eta_singular", law.eta_singular, "1 if |eta| below its floor")]
+    law_size = _size([*design.Gamma, *design.B, *design.v_solution])
+    specs.append(
+        _fn(
+            "backstepping_law",
+            inp,
+            ["x", "lam", "ref", "p", "k"],
+            [("v", law.v, "[v1, v2] nominal inputs, eqs. 58-59 (eq. 46 at lam = 0)"), *diag, *flags],
+            "Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of eq. 46.",
+            law_size,
+        )
+    )
+
+    # --- aux_rhs ------------------------------------------------------------------------------------
+    specs.append(
+        _fn(
+            "aux_rhs",
+            inp,
+            ["x", "lam", "ref", "u", "v", "p", "k"],
+            [("lam_dot", law.aux, "[lambda_1' .. lambda_4'] (derived input terms; see errata)")],
+            "Auxiliary system right-hand side (second eq. 38, corrected).",
+            _size(aux_rhs_expressions(design)),
+        )
+    )
+
+    # --- tail map / inverse --------------------------------------------------------------------------
+    inp_t = _Inputs()
+    u_tail = _u_of_tail(inp_t.sx["tail"][0], inp_t.sx["tail"][1])
+    specs.append(_fn("tail_map", inp_t, ["tail"], [("u", u_tail, "[u1, u2], eqs. 22-23 (alpha_a^2 form)")], "Tail-beat map (alpha_0, alpha_a) -> (u1, u2).", _size([model.u1_of_tail, model.u2_of_tail])))
+    specs.append(_fn("tail_map_jacobian", inp_t, ["tail"], [("J", ca.jacobian(u_tail, inp_t.sx["tail"]), "d(u1, u2)/d(alpha_0, alpha_a)")], "Jacobian of the tail-beat map.", 0))
+    tail, u_sat, sat = _tail_inverse(inp_t.sx["v"], inp_t.sx["cfg"])
+    specs.append(
+        _fn(
+            "tail_inverse",
+            inp_t,
+            ["v", "cfg"],
+            [("tail", tail, "[alpha_0, alpha_a] feasible tail parameters (rad)"), ("u", u_sat, "[u1, u2] implementable inputs"), ("saturated", sat, "1 if u != v")],
+            _tail_inverse.__doc__ or "",
+            0,
+        )
+    )
+
+    # --- controller_step -----------------------------------------------------------------------------
+    s = inp.sx
+    tail_c, u_c, sat_c = _tail_inverse(law.v, s["cfg"])
+    lam_sym = ca.SX.sym("lam_rk", 4)
+    aux_at = ca.substitute(law.aux, s["lam"], lam_sym)
+    aux_at = ca.substitute(aux_at, ca.vertcat(s["u"], s["v"]), ca.vertcat(u_c, law.v))
+    aux_fn = ca.Function("aux_frozen", [lam_sym, s["x"], s["ref"], s["p"], s["k"], s["cfg"], s["lam"]], [aux_at])
+    lam_next = _aux_rk4(aux_fn, s["lam"], s["cfg"][0], [s["x"], s["ref"], s["p"], s["k"], s["cfg"], s["lam"]])
+    specs.append(
+        _fn(
+            "controller_step",
+            inp,
+            ["x", "lam", "ref", "p", "k", "cfg"],
+            [
+                ("tail", tail_c, "[alpha_0, alpha_a] to apply over the next period (rad)"),
+                ("u", u_c, "[u1, u2] implementable inputs"),
+                ("v", law.v, "[v1, v2] nominal inputs"),
+                ("lam_next", lam_next, f"lambda after dt ({AUX_RK4_SUBSTEPS} RK4 substeps, x and u - v held)"),
+                ("flags", ca.vertcat(sat_c, law.ref_slow, law.eta_singular), "[saturated, ref_slow, eta_singular] (0/1)"),
+            ],
+            "One controller period: law (eqs. 48-59) -> inversion of eqs. 22-23 -> saturation -> auxiliary update.",
+            law_size,
+        )
+    )
+
+    # --- averaged dynamics ---------------------------------------------------------------------------
+    inp_m = _Inputs()
+    trm = Translator(inp_m.base_map())
+    kin = model.kinematics()
+    vel = model.velocity_rates
+    xdot_exprs = [*kin, vel[S.Vcx], vel[S.Vcy], vel[S.wz]]
+    xdot = trm.many(xdot_exprs)
+    specs.append(_fn("averaged_dynamics", inp_m, ["x", "u", "p"], [("xdot", xdot, "state derivative, eqs. 2-4, 11-13")], "Averaged model (consistent variant).", _size(xdot_exprs)))
+    specs.append(
+        _fn(
+            "averaged_dynamics_jacobian",
+            inp_m,
+            ["x", "u", "p"],
+            [("A", ca.jacobian(xdot, inp_m.sx["x"]), "d xdot / d x (6x6)"), ("B", ca.jacobian(xdot, inp_m.sx["u"]), "d xdot / d u (6x2)")],
+            "Jacobians of the averaged model.",
+            0,
+        )
+    )
+    f_avg = ca.Function("f_avg", [inp_m.sx["x"], inp_m.sx["u"], inp_m.sx["p"]], [xdot])
+    x_next = _rk4(f_avg, inp_m.sx["x"], inp_m.sx["h"], inp_m.sx["u"], inp_m.sx["p"])
+    specs.append(_fn("averaged_rk4", inp_m, ["x", "u", "p", "h"], [("x_next", x_next, "state after one RK4 step")], "One classical RK4 step of the averaged model, u held.", 0))
+
+    # --- path speed jet ------------------------------------------------------------------------------
+    inp_r = _Inputs()
+    jet, slow = _guarded_jet(inp_r.sx["ref"])
+    jm = inp_r.base_map()
+    jm.update({sym: jet[i] for i, sym in enumerate(S.REF)})
+    psj = path_speed_jet()
+    specs.append(_fn("path_speed_jet", inp_r, ["ref"], [("ur", Translator(jm).many(psj), "[V_r, V_r', V_r''] (m/s, m/s^2, m/s^3)")], "Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).", _size(psj)))
+
+    specs.extend(_resolved_functions())
+    return tuple(specs)
+
+
+def _resolved_functions() -> list[GenSpec]:
+    """Tail-beat-resolved model (derivation/resolved_model.py), if present."""
+    try:
+        from ..resolved_model import resolved_dynamics
+    except ImportError:
+        return []
+    inp = _Inputs()
+    tr = Translator(inp.base_map())
+    exprs = list(resolved_dynamics("added_mass"))
+    xdot = tr.many(exprs)
+    out = [_fn("resolved_dynamics", inp, ["x", "alpha_jet", "p"], [("xdot", xdot, "state derivative")], "Tail-beat-resolved model (Lighthill tip force + tail added mass).", _size(exprs))]
+    f_res = ca.Function("f_res", [inp.sx["x"], inp.sx["alpha_jet"], inp.sx["p"]], [xdot])
+    w = inp.sx["p"][_OMEGA_INDEX]
+
+    def rhs(x: ca.SX, t: ca.SX, a0: ca.SX, aa: ca.SX, p: ca.SX) -> ca.SX:
+        ph = w * t
+        return f_res(x, ca.vertcat(a0 + aa * ca.sin(ph), aa * w * ca.cos(ph), -aa * w * w * ca.sin(ph)), p)
+
+    def rk4_t(x: ca.SX, t: ca.SX, h: ca.SX) -> ca.SX:
+        a0, aa, p = inp.sx["tail"][0], inp.sx["tail"][1], inp.sx["p"]
+        k1 = rhs(x, t, a0, aa, p)
+        k2 = rhs(x + h / 2 * k1, t + h / 2, a0, aa, p)
+        k3 = rhs(x + h / 2 * k2, t + h / 2, a0, aa, p)
+        k4 = rhs(x + h * k3, t + h, a0, aa, p)
+        return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+    x, t, h = inp.sx["x"], inp.sx["t"], inp.sx["h"]
+    out.append(_fn("resolved_rk4", inp, ["x", "t", "h", "tail", "p"], [("x_next", rk4_t(x, t, h), "state after one RK4 step")], "One RK4 step of the resolved model with alpha(t) = alpha_0 + alpha_a sin(omega_a t).", 0))
+    step = ca.Function("res_step", [x, t, h, inp.sx["tail"], inp.sx["p"]], [rk4_t(x, t, h)])
+    # One beat as a loop in the generated C (mapaccum over an MX graph), not unrolled.
+    xs, ts = ca.SX.sym("xs", 6), ca.SX.sym("ts")
+    tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
+    hb = 2 * ca.pi / p_s[_OMEGA_INDEX] / N_SUB_BEAT
+    body = ca.Function("robofish_beat_body", [xs, ts, tail_s, p_s], [step(xs, ts, hb, tail_s, p_s), ts + hb])
+    acc = body.mapaccum("robofish_beat_loop", N_SUB_BEAT, [0, 1], [0, 1])
+    xm, t0m, tailm, pm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS))
+    x_sub, _ = acc(xm, t0m, tailm, pm)
+    x_end = x_sub[:, N_SUB_BEAT - 1]
+    # beat mean by the trapezoidal rule over the N_SUB_BEAT + 1 samples x(t0), x_sub[:, 0..N-1]
+    x_mean = (ca.sum2(x_sub) - x_end / 2 + xm / 2) / N_SUB_BEAT
+    names_in = ["x", "t0", "tail", "p"]
+    outs = [("x_end", x_end, "state after one beat"), ("x_sub", x_sub, f"states after each of the {N_SUB_BEAT} RK4 steps (6 x N)"), ("x_mean", x_mean, "beat mean of the state (trapezoid)")]
+    fb = ca.Function("robofish_resolved_beat", [xm, t0m, tailm, pm], [o[1] for o in outs], names_in, [o[0] for o in outs])
+    ports_in = tuple(Port(n, *inp.sx[n].shape, IN_DOCS[n]) for n in names_in)
+    ports_out = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
+    out.append(GenSpec("resolved_beat", fb, ports_in, ports_out, f"One tail-beat period 2 pi/omega_a of the resolved model from t0, {N_SUB_BEAT} RK4 steps.", 0))
+    return out

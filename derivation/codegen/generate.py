@@ -1,0 +1,224 @@
+"""`make generate` / `make check-generated`: emit generated/ from the derivation, or check it is current.
+
+Usage: python -m robofish.derivation.codegen.generate --out generated
+       python -m robofish.derivation.codegen.generate --check generated
+
+Output is deterministic: no timestamps, no machine paths; CasADi, SymPy and Jinja2 versions are pinned
+(pyproject.toml) and checked here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import difflib
+import hashlib
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import casadi as ca
+import jinja2
+import sympy as sp
+
+from ..lyapunov import gain_conditions
+from ..params import GAINS, PARAM_COMBINATION_RULES, PARAMS
+from .emit_c import emit
+from .functions import CFG, ETA_FLOOR_REL, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, AUX_RK4_SUBSTEPS, build_functions
+
+PINNED = {"casadi": "3.8.2", "sympy": "1.14.0", "jinja2": "3.1.6"}
+REPO = Path(__file__).resolve().parents[2]
+TEMPLATES = REPO / "templates"
+NO_F32 = {"resolved_beat"}  # MX loop for host simulation only
+
+
+def _check_versions() -> None:
+    found = {"casadi": ca.__version__, "sympy": sp.__version__, "jinja2": jinja2.__version__}
+    bad = {k: v for k, v in found.items() if v != PINNED[k]}
+    if bad:
+        raise SystemExit(f"generator versions differ from the pins {PINNED}: {bad}; output would not be reproducible")
+
+
+def environment() -> jinja2.Environment:
+    """The Jinja2 environment of all templates (rooted at templates/)."""
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        keep_trailing_newline=True,
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=False,
+        lstrip_blocks=False,
+    )
+    env.filters["pyrepr"] = repr
+    return env
+
+
+def _elements(doc: str, n: int) -> list[str]:
+    if doc.startswith("[") and "]" in doc:
+        names = [s.strip() for s in doc[1 : doc.index("]")].split(",")]
+        if len(names) == n:
+            return names
+    return [str(i) for i in range(n)]
+
+
+def _write(path: Path, text: str) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    return path
+
+
+def generate(out: Path) -> list[Path]:
+    """Write the complete generated tree into ``out`` (which is emptied first)."""
+    _check_versions()
+    if out.exists():
+        for child in out.iterdir():
+            if child.name == "_build":
+                continue
+            shutil.rmtree(child) if child.is_dir() else child.unlink()
+    env = environment()
+    banner = env.get_template("codegen/c_banner.jinja")
+    written: list[Path] = []
+    fn_ctx = []
+    c_sources, c_sources_f32 = [], []
+    for spec in build_functions():
+        precisions = ["double"] if spec.name in NO_F32 else ["double", "float32"]
+        for prec in precisions:
+            e = emit(spec, prec, banner)
+            written.append(_write(out / "c" / f"{e.c_name}.c", e.source))
+            written.append(_write(out / "c" / f"{e.c_name}.h", e.header))
+            (c_sources if prec == "double" else c_sources_f32).append(f"{e.c_name}.c")
+        written.append(_write(out / "casadi" / f"{spec.name}.casadi", spec.function.serialize() + "\n"))
+        f = spec.function
+        fn_ctx.append(
+            {
+                "name": spec.name,
+                "c_name": f.name(),
+                "c_name_f32": f.name() + "_f32",
+                "header": f"{f.name()}.h",
+                "header_f32": f"{f.name()}_f32.h",
+                "doc": spec.doc,
+                "inputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc, "elements": _elements(p.doc, p.rows * p.cols)} for p in spec.inputs],
+                "outputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc} for p in spec.outputs],
+                "sz_arg": f.sz_arg(),
+                "sz_res": f.sz_res(),
+                "sz_iw": f.sz_iw(),
+                "sz_w": f.sz_w(),
+                "n_instructions": f.n_instructions(),
+                "sympy_size": spec.sympy_size,
+                "has_f32": spec.name not in NO_F32,
+            }
+        )
+
+    def digest(names: list[str]) -> str:
+        h = hashlib.sha256()
+        for n in names:
+            h.update(n.encode() + b"\0" + (out / "c" / n).read_bytes())
+        return h.hexdigest()
+
+    conds = []
+    from ..params import GAIN_NAMES
+
+    for c in gain_conditions():
+        code = str(c.expr.subs({sp.Symbol(n, real=True): sp.Symbol(f"k[{i}]") for i, n in enumerate(GAIN_NAMES)}))
+        conds.append({"text": str(c.expr), "why": c.why, "code": code})
+    common = {"casadi_version": ca.__version__, "sympy_version": sp.__version__}
+    ctx = {
+        **common,
+        "functions": fn_ctx,
+        "c_sources": c_sources,
+        "c_sources_f32": c_sources_f32,
+        "source_sha256": digest(c_sources),
+        "source_sha256_f32": digest(c_sources_f32),
+        "params": PARAMS,
+        "gains": GAINS,
+        "cfg": CFG,
+        "param_combinations": PARAM_COMBINATION_RULES,
+        "gain_conditions": conds,
+        "guards": {
+            "V_MIN": V_MIN,
+            "ETA_FLOOR_REL": ETA_FLOOR_REL,
+            "NEWTON_ITERATIONS": NEWTON_ITERATIONS,
+            "AUX_RK4_SUBSTEPS": AUX_RK4_SUBSTEPS,
+            "SAT_TOL": SAT_TOL,
+            "N_SUB_BEAT": N_SUB_BEAT,
+        },
+    }
+    for template, target in (
+        ("python/init.py.jinja", "__init__.py"),
+        ("python/spec.py.jinja", "_spec.py"),
+        ("python/backend.py.jinja", "_backend.py"),
+        ("python/parameters.py.jinja", "parameters.py"),
+    ):
+        text = env.get_template(template).render(**ctx, template=template.split("/", 1)[1])
+        written.append(_write(out / target, text))
+    written += _render_c_api(env, ctx, fn_ctx, out)
+    return written
+
+
+def _render_c_api(env: jinja2.Environment, ctx: dict, fn_ctx: list[dict], out: Path) -> list[Path]:
+    """The embedded C API (templates/c/, derivation/codegen/c_api.py), when present."""
+    try:
+        from .c_api import render_c_api
+    except ImportError:
+        return []
+    api_ctx = {
+        "prefix": "robofish",
+        "casadi_version": ctx["casadi_version"],
+        "functions": {f["name"]: f for f in fn_ctx},
+        "params": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in PARAMS],
+        "gains": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in GAINS],
+        "cfg": [{"name": c[0], "default": c[1], "unit": c[2], "doc": c[3]} for c in CFG],
+        "guards": ctx["guards"],
+        "gain_conditions": ctx["gain_conditions"],
+    }
+    return list(render_c_api(env, api_ctx, out / "c"))
+
+
+def _tree(root: Path) -> dict[str, bytes]:
+    return {
+        str(p.relative_to(root)): p.read_bytes()
+        for p in sorted(root.rglob("*"))
+        if p.is_file() and "_build" not in p.parts and "__pycache__" not in p.parts
+    }
+
+
+def check(committed: Path) -> int:
+    """Regenerate into a temporary folder and diff against ``committed``; 0 if identical."""
+    with tempfile.TemporaryDirectory() as tmp:
+        fresh = Path(tmp) / "generated"
+        generate(fresh)
+        a, b = _tree(committed), _tree(fresh)
+    problems = []
+    for name in sorted(set(a) | set(b)):
+        if name not in a:
+            problems.append(f"missing from {committed}: {name}")
+        elif name not in b:
+            problems.append(f"stale extra file in {committed}: {name}")
+        elif a[name] != b[name]:
+            diff = difflib.unified_diff(
+                a[name].decode(errors="replace").splitlines(), b[name].decode(errors="replace").splitlines(), f"committed/{name}", f"fresh/{name}", lineterm="", n=1
+            )
+            problems.append("\n".join(list(diff)[:40]))
+    if problems:
+        print("generated/ is stale; run `make generate` and commit:\n" + "\n".join(problems), file=sys.stderr)
+        return 1
+    print(f"generated/ is up to date ({len(a)} files)")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    g = ap.add_mutually_exclusive_group(required=True)
+    g.add_argument("--out", type=Path, help="write the generated tree here")
+    g.add_argument("--check", type=Path, help="fail with a diff if this tree differs from a fresh generation")
+    args = ap.parse_args(argv)
+    if args.check:
+        return check(args.check)
+    t0 = time.perf_counter()
+    files = generate(args.out)
+    print(f"wrote {len(files)} files into {args.out} in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,334 @@
+"""Golden vectors for the C API: closed-loop runs on the averaged model plus edge and error cases.
+
+Expected outputs come from the Python runtime's generated callable ``robofish.generated.controller_step``
+(the same CasADi function the C code is generated from), the plant from ``averaged_rk4``. For
+development before the generator lands, ``--standin DIR`` (or ``ROBOFISH_STANDIN``) loads
+``controller_step.casadi`` / ``averaged_rk4.casadi`` from DIR instead.
+
+Writes (deterministic, exact: every number as a C99/Python hex float):
+- ``golden.txt``: one case per line, read by the host harness (``robofish_test_harness.c``);
+- ``golden_vectors.c``: the same cases as a C array for the firmware (``robofish_fw_main.c``).
+
+Line format (whitespace separated): ``name status dt x[6] lam[4] ref[11] p[16] k[10] cfg[4] tail[2] u[2] v[2]
+lam_next[4] flags[3]``. ``status`` is the expected status bitmask (robofish.h): for valid inputs
+saturated|ref_slow<<1|eta_singular<<2 from the Python flags; for rejected inputs the error bit, and the
+expected outputs are the documented safe output (tail = (clip(0), 0), u = v = 0, lam_next = lam, flags 0).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import pathlib
+import sys
+
+import numpy as np
+
+N_IN = (6, 4, 11, 16, 10, 4)
+N_OUT = (2, 2, 2, 4, 3)
+ST_SAT, ST_SLOW, ST_ETA = 0x1, 0x2, 0x4
+ERR_X, ERR_REF, ERR_DT, ERR_LAM = 0x20, 0x40, 0x80, 0x100
+FORMAT_VERSION = 1
+
+
+class Backend:
+    """controller_step(x, lam, ref, p, k, cfg) -> dict; rk4(x, u, p, h) -> x_next; defaults."""
+
+    def __init__(self, standin: str | None = None):
+        self.eta = None
+        self.path_speed = None
+        if standin:
+            import casadi as ca
+
+            d = pathlib.Path(standin)
+            f = ca.Function.load(str(d / "controller_step.casadi"))
+            r = ca.Function.load(str(d / "averaged_rk4.casadi"))
+            self.name = f"stand-in ({d})"
+
+            def step(x, lam, ref, p, k, cfg):
+                o = f(x, lam, ref, p, k, cfg)
+                fl = np.asarray(o[4]).ravel()
+                return {
+                    "tail": np.asarray(o[0]).ravel(), "u": np.asarray(o[1]).ravel(),
+                    "v": np.asarray(o[2]).ravel(), "lam_next": np.asarray(o[3]).ravel(),
+                    "flags": fl,
+                }
+
+            self.step = step
+            self.rk4 = lambda x, u, p, h: np.asarray(r(x, u, p, h)).ravel()
+            from robofish.derivation import params as dp
+
+            self.p = np.array(dp.DEFAULT_PARAMS, float)
+            self.k = np.array(dp.DEFAULT_GAINS, float)
+            sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+            from standin_ctx import CFG
+
+            self.cfg = np.array([c["default"] for c in CFG], float)
+            return
+        import robofish.generated as g  # noqa: PLC0415
+
+        self.name = "robofish.generated"
+        cs = g.controller_step
+
+        def step(x, lam, ref, p, k, cfg):
+            o = cs(x, lam, ref, p, k, cfg)
+            get = (lambda n: o[n]) if isinstance(o, dict) else (lambda n: getattr(o, n))
+            return {
+                "tail": np.asarray(get("tail"), float).ravel(), "u": np.asarray(get("u"), float).ravel(),
+                "v": np.asarray(get("v"), float).ravel(), "lam_next": np.asarray(get("lam_next"), float).ravel(),
+                "flags": np.array([float(np.asarray(get(n)).ravel()[0])
+                                   for n in ("saturated", "ref_slow", "eta_singular")]),
+            }
+
+        self.step = step
+
+        def rk4(x, u, p, h):
+            o = g.averaged_rk4(x, u, p, np.float64(h)) if True else None
+            v = o if isinstance(o, np.ndarray) else (o["x_next"] if isinstance(o, dict) else getattr(o, "x_next"))
+            return np.asarray(v, float).ravel()
+
+        self.rk4 = rk4
+        self.p = np.asarray(g.DEFAULT_PARAMS, float)
+        self.k = np.asarray(g.DEFAULT_GAINS, float)
+        self.cfg = np.asarray(g.DEFAULT_CFG, float)
+        if hasattr(g, "backstepping_law"):
+            def eta(x, lam, ref, p, k):
+                o = g.backstepping_law(x, lam, ref, p, k)
+                return float(np.asarray(o["eta"] if isinstance(o, dict) else o.eta).ravel()[0])
+
+            self.eta = eta
+        if hasattr(g, "path_speed_jet"):
+            def ps(ref):
+                o = g.path_speed_jet(ref)
+                v = o if isinstance(o, np.ndarray) else (o["ur"] if isinstance(o, dict) else getattr(o, "ur"))
+                return np.asarray(v, float).ravel()
+
+            self.path_speed = ps
+
+
+def _path_speed(ref: np.ndarray) -> np.ndarray:
+    """[V, V', V''] of the planar path jet (used when the generated path_speed_jet is absent)."""
+    x1, x2, x3, y1, y2, y3 = ref[1], ref[2], ref[3], ref[5], ref[6], ref[7]
+    v = math.hypot(x1, y1)
+    if v < 1e-12:
+        return np.zeros(3)
+    v1 = (x1 * x2 + y1 * y2) / v
+    v2 = (x2 * x2 + x1 * x3 + y2 * y2 + y1 * y3 - v1 * v1) / v
+    return np.array([v, v1, v2])
+
+
+def reference(kind: str, t: float) -> np.ndarray:
+    """Reference jet at time t for a few paths (X, Y jets up to 3rd derivative; u_r filled later)."""
+    if kind == "line":
+        V = 0.05
+        X = [V * t, V, 0.0, 0.0]
+        Y = [0.1, 0.0, 0.0, 0.0]
+    elif kind == "circle":  # paper Sec. V: radius R1, angular rate w
+        R, w = 0.5, 0.1
+        s, c = math.sin(w * t), math.cos(w * t)
+        X = [R * s, R * w * c, -R * w * w * s, -R * w**3 * c]
+        Y = [R * (1 - c), R * w * s, R * w * w * c, -R * w**3 * s]
+    elif kind == "sine":
+        V, A, w = 0.04, 0.2, 0.08
+        s, c = math.sin(w * t), math.cos(w * t)
+        X = [V * t, V, 0.0, 0.0]
+        Y = [A * s, A * w * c, -A * w * w * s, -A * w**3 * c]
+    elif kind == "rest":
+        X = [0.3, 0.0, 0.0, 0.0]
+        Y = [-0.2, 0.0, 0.0, 0.0]
+    else:
+        raise ValueError(kind)
+    return np.array(X + Y + [0.0, 0.0, 0.0])
+
+
+def _with_speed(be: Backend, ref: np.ndarray) -> np.ndarray:
+    ref = ref.copy()
+    ref[8:11] = be.path_speed(ref) if be.path_speed else _path_speed(ref)
+    return ref
+
+
+def _status(flags: np.ndarray) -> int:
+    return (ST_SAT if flags[0] > 0.5 else 0) | (ST_SLOW if flags[1] > 0.5 else 0) | (ST_ETA if flags[2] > 0.5 else 0)
+
+
+def _case(be: Backend, name, x, lam, ref, p, k, cfg, dt=None):
+    cfg = np.asarray(cfg, float).copy()
+    dt = float(cfg[0]) if dt is None else float(dt)
+    cfg_step = cfg.copy()
+    cfg_step[0] = dt
+    o = be.step(np.asarray(x, float), np.asarray(lam, float), np.asarray(ref, float), p, k, cfg_step)
+    outs = [o["tail"], o["u"], o["v"], o["lam_next"], o["flags"]]
+    if not all(np.all(np.isfinite(v)) for v in outs):
+        raise RuntimeError(f"golden case {name}: Python controller_step returned non-finite outputs")
+    return {"name": name, "status": _status(o["flags"]), "dt": dt,
+            "inputs": [np.asarray(v, float) for v in (x, lam, ref, p, k, cfg)], "outputs": outs}
+
+
+def _error_case(name, status, x, lam, ref, p, k, cfg, dt):
+    a0 = min(max(0.0, cfg[1]), cfg[2])
+    lam = np.asarray(lam, float)
+    outs = [np.array([a0, 0.0]), np.zeros(2), np.zeros(2), np.where(np.isfinite(lam), lam, 0.0), np.zeros(3)]
+    return {"name": name, "status": status, "dt": float(dt),
+            "inputs": [np.asarray(v, float) for v in (x, lam, ref, p, k, cfg)], "outputs": outs}
+
+
+def closed_loop(be: Backend, kind: str, x0, n_steps: int, n_sub: int = 4):
+    """Run the controller on the averaged model (ZOH of u over dt, n_sub RK4 steps); one case per step."""
+    p, k, cfg = be.p, be.k, be.cfg
+    dt = float(cfg[0])
+    x = np.asarray(x0, float)
+    lam = np.zeros(4)
+    cases = []
+    for i in range(n_steps):
+        ref = _with_speed(be, reference(kind, i * dt))
+        c = _case(be, f"{kind}_{i:03d}", x, lam, ref, p, k, cfg)
+        cases.append(c)
+        u = c["outputs"][1]
+        for _ in range(n_sub):
+            x = be.rk4(x, u, p, dt / n_sub)
+        if not np.all(np.isfinite(x)):
+            raise RuntimeError(f"closed loop {kind} diverged at step {i}")
+        lam = c["outputs"][3]
+    return cases
+
+
+def edge_cases(be: Backend):
+    p, k, cfg = be.p, be.k, be.cfg
+    cases = []
+    ref_line = _with_speed(be, reference("line", 10.0))
+    ref_circ = _with_speed(be, reference("circle", 7.0))
+    x_near = np.array([0.45, 0.12, 0.05, 0.03, 0.0, 0.01])
+    lam0 = np.zeros(4)
+    cases.append(_case(be, "zeros", np.zeros(6), lam0, np.zeros(11), p, k, cfg))
+    cases.append(_case(be, "ref_at_rest", x_near, lam0, reference("rest", 0.0), p, k, cfg))
+    cases.append(_case(be, "ref_at_rest_moving", np.array([0.3, -0.1, 1.0, 0.05, 0.01, 0.2]), lam0,
+                       reference("rest", 0.0), p, k, cfg))
+    r = ref_line.copy(); r[1] = 1e-9; r[5] = 0.0; r[8:11] = [1e-9, 0, 0]
+    cases.append(_case(be, "ref_speed_1e-9", x_near, lam0, r, p, k, cfg))
+    cases.append(_case(be, "large_error_saturates", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
+    cases.append(_case(be, "behind_reference", np.array([2.0, 0.0, math.pi, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
+    cases.append(_case(be, "psi_wrapped", np.array([0.45, 0.12, 0.05 + 8 * math.pi, 0.03, 0.0, 0.01]), lam0,
+                       ref_line, p, k, cfg))
+    cases.append(_case(be, "large_lambda", x_near, np.array([0.5, -0.2, 0.3, 0.1]), ref_circ, p, k, cfg))
+    cases.append(_case(be, "fast_yaw", np.array([0.4, 0.1, 0.2, 0.08, 0.02, 2.0]), lam0, ref_circ, p, k, cfg))
+    cases.append(_case(be, "far_away_1e3", np.array([1e3, -1e3, 0.3, 0.05, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
+    cases.append(_case(be, "short_dt", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k, cfg, dt=1e-3))
+    cases.append(_case(be, "long_dt", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k, cfg, dt=5.0))
+    # near-singular eta: bisection on V_cx for a sign change of eta (when the law's eta is available)
+    if be.eta is not None:
+        xs = x_near.copy()
+        grid = np.linspace(-1.0, 1.0, 201)
+        vals = []
+        for vx in grid:
+            xs[3] = vx
+            vals.append(be.eta(xs, lam0, ref_line, p, k))
+        for i in range(len(grid) - 1):
+            if np.sign(vals[i]) != np.sign(vals[i + 1]):
+                lo, hi = grid[i], grid[i + 1]
+                for _ in range(80):
+                    mid = 0.5 * (lo + hi)
+                    xs[3] = mid
+                    if np.sign(be.eta(xs, lam0, ref_line, p, k)) == np.sign(vals[i]):
+                        lo = mid
+                    else:
+                        hi = mid
+                xs[3] = lo
+                cases.append(_case(be, "eta_near_zero", xs.copy(), lam0, ref_line, p, k, cfg))
+                xs[3] = lo + 1e-3
+                cases.append(_case(be, "eta_1e-3_off", xs.copy(), lam0, ref_line, p, k, cfg))
+                break
+    # rejected inputs: expected safe output and the error bit
+    nan, inf = float("nan"), float("inf")
+    xb = x_near.copy(); xb[2] = nan
+    cases.append(_error_case("x_nan", ERR_X, xb, lam0, ref_line, p, k, cfg, cfg[0]))
+    xb = x_near.copy(); xb[0] = -inf
+    cases.append(_error_case("x_minus_inf", ERR_X, xb, lam0, ref_line, p, k, cfg, cfg[0]))
+    rb = ref_line.copy(); rb[6] = inf
+    cases.append(_error_case("ref_inf", ERR_REF, x_near, lam0, rb, p, k, cfg, cfg[0]))
+    cases.append(_error_case("dt_zero", ERR_DT, x_near, lam0, ref_line, p, k, cfg, 0.0))
+    cases.append(_error_case("dt_negative", ERR_DT, x_near, lam0, ref_line, p, k, cfg, -0.1))
+    cases.append(_error_case("dt_nan", ERR_DT, x_near, lam0, ref_line, p, k, cfg, nan))
+    xb = x_near.copy(); xb[5] = nan; rb = ref_line.copy(); rb[0] = nan
+    cases.append(_error_case("x_and_ref_nan", ERR_X | ERR_REF, xb, lam0, rb, p, k, cfg, cfg[0]))
+    return cases
+
+
+def all_cases(be: Backend, n_steps: int = 40):
+    cases = []
+    cases += closed_loop(be, "line", [0.0, -0.15, 0.3, 0.0, 0.0, 0.0], n_steps)
+    cases += closed_loop(be, "circle", [0.05, -0.1, -0.2, 0.0, 0.0, 0.0], n_steps)
+    cases += closed_loop(be, "sine", [-0.1, 0.1, 0.0, 0.02, 0.0, 0.0], n_steps)
+    cases += edge_cases(be)
+    return cases
+
+
+def _hex(v: float) -> str:
+    v = float(v)
+    if math.isnan(v):
+        return "nan"
+    if math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    return v.hex()
+
+
+def _c(v: float) -> str:
+    v = float(v)
+    if math.isnan(v):
+        return "GV_NAN"
+    if math.isinf(v):
+        return "GV_INF" if v > 0 else "(-GV_INF)"
+    return f"GV({v.hex()})"
+
+
+def write(cases, out_dir: pathlib.Path, source: str) -> list[pathlib.Path]:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    n_in, n_out = sum(N_IN), sum(N_OUT)
+    txt = [f"# robofish golden vectors v{FORMAT_VERSION} ({len(cases)} cases) from {source}; written by embedded/golden.py",
+           "# name status dt x[6] lam[4] ref[11] p[16] k[10] cfg[4] tail[2] u[2] v[2] lam_next[4] flags[3] (hex floats)"]
+    c = ["/* GENERATED by embedded/golden.py - DO NOT EDIT. Golden vectors for robofish_fw_main.c. */",
+         '#include "golden_vectors.h"', "",
+         f"const gv_case gv_cases[GV_N_CASES] = {{"]
+    for cs in cases:
+        ins = np.concatenate(cs["inputs"])
+        outs = np.concatenate(cs["outputs"])
+        assert ins.size == n_in and outs.size == n_out, cs["name"]
+        txt.append(" ".join([cs["name"], str(cs["status"]), _hex(cs["dt"])] + [_hex(v) for v in ins] + [_hex(v) for v in outs]))
+        c.append(f'  {{"{cs["name"]}", {cs["status"]}, {_c(cs["dt"])},\n'
+                 f'   {{{", ".join(_c(v) for v in ins)}}},\n   {{{", ".join(_c(v) for v in outs)}}}}},')
+    c.append("};")
+    h = [
+        "/* GENERATED by embedded/golden.py - DO NOT EDIT. */",
+        "#ifndef GOLDEN_VECTORS_H", "#define GOLDEN_VECTORS_H", "#include <math.h>",
+        "#ifdef GV_FLOAT32", "typedef float gv_real;", "#define GV(x) ((float)(x))",
+        "#define GV_NAN ((float)NAN)", "#define GV_INF ((float)INFINITY)",
+        "#else", "typedef double gv_real;", "#define GV(x) (x)", "#define GV_NAN ((double)NAN)",
+        "#define GV_INF ((double)INFINITY)", "#endif",
+        f"#define GV_N_CASES {len(cases)}", f"#define GV_N_IN {n_in}", f"#define GV_N_OUT {n_out}",
+        "typedef struct { const char *name; int status; gv_real dt; gv_real in[GV_N_IN]; gv_real out[GV_N_OUT]; } gv_case;",
+        "extern const gv_case gv_cases[GV_N_CASES];", "#endif", "",
+    ]
+    paths = [out_dir / "golden.txt", out_dir / "golden_vectors.c", out_dir / "golden_vectors.h"]
+    paths[0].write_text("\n".join(txt) + "\n")
+    paths[1].write_text("\n".join(c) + "\n")
+    paths[2].write_text("\n".join(h))
+    return paths
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default="build/embedded", help="output directory")
+    ap.add_argument("--standin", default=os.environ.get("ROBOFISH_STANDIN"), help="dir with stand-in .casadi files")
+    ap.add_argument("--steps", type=int, default=40, help="closed-loop steps per scenario")
+    a = ap.parse_args(argv)
+    be = Backend(a.standin)
+    cases = all_cases(be, a.steps)
+    paths = write(cases, pathlib.Path(a.out), "stand-in law" if a.standin else be.name)
+    n_sat = sum(1 for c in cases if c["status"] & ST_SAT)
+    n_err = sum(1 for c in cases if c["status"] & ~0xF)
+    print(f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected) from {be.name} -> {paths[0].parent}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,250 @@
+# GENERATED FILE -- DO NOT EDIT BY HAND. Regenerate with `make generate`.
+# Rendered from templates/python/spec.py.jinja by derivation/codegen/generate.py (CasADi 3.8.2, SymPy 1.14.0).
+
+"""Signatures of the generated functions: inputs, outputs, element names, CasADi work sizes."""
+
+FUNCTIONS = {
+    "backstepping_law": {
+        "c_name": "robofish_backstepping_law",
+        "doc": 'Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of eq. 46.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("lam", 4, 1, '[lambda_1, lambda_2, lambda_3, lambda_4] (auxiliary system, eqs. 48-51)', ['lambda_1', 'lambda_2', 'lambda_3', 'lambda_4']),
+            ("ref", 11, 1, "[X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...)", ['X_r', "X_r'", "X_r''", "X_r'''", 'Y_r', "Y_r'", "Y_r''", "Y_r'''", 'u_r', "u_r'", "u_r''"]),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("k", 10, 1, '[K_Xe, K_Ze, K_1, K_2, zeta_1, zeta_2, zeta_3, zeta_4, k_ze1, k_ze2] (Sec. IV)', ['K_Xe', 'K_Ze', 'K_1', 'K_2', 'zeta_1', 'zeta_2', 'zeta_3', 'zeta_4', 'k_ze1', 'k_ze2']),
+        ),
+        "outputs": (
+            ("v", 2, 1, '[v1, v2] nominal inputs, eqs. 58-59 (eq. 46 at lam = 0)'),
+            ("Xe", 1, 1, 'X_e (m), eq. 16'),
+            ("Ye", 1, 1, 'Y_e (m), eq. 16'),
+            ("psie", 1, 1, 'psi_bar_e (rad) wrapped to (-pi, pi]'),
+            ("Ze", 1, 1, 'Z_e (rad), eq. 24'),
+            ("mu", 1, 1, 'mu, eq. 31'),
+            ("tau", 1, 1, 'tau (1/s), eq. 30'),
+            ("eta", 1, 1, 'eta, eq. 43 incl. omega_a^2 (true value, before the floor)'),
+            ("delta", 1, 1, 'delta (1/s^2), eq. 40 (corrected G)'),
+            ("Z1", 1, 1, 'Zbar_1 (m/s), eq. 50'),
+            ("Z2", 1, 1, 'Zbar_2 (rad/s), eq. 51'),
+            ("V2", 1, 1, 'Vbar_2, eq. 56'),
+            ("ref_slow", 1, 1, '1 if V_r < V_MIN (reference lifted)'),
+            ("eta_singular", 1, 1, '1 if |eta| below its floor'),
+        ),
+        "sz_arg": 5, "sz_res": 14, "sz_iw": 0, "sz_w": 78,
+        "n_instructions": 587, "sympy_size": 2336, "has_f32": True,
+    },
+    "aux_rhs": {
+        "c_name": "robofish_aux_rhs",
+        "doc": 'Auxiliary system right-hand side (second eq. 38, corrected).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("lam", 4, 1, '[lambda_1, lambda_2, lambda_3, lambda_4] (auxiliary system, eqs. 48-51)', ['lambda_1', 'lambda_2', 'lambda_3', 'lambda_4']),
+            ("ref", 11, 1, "[X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...)", ['X_r', "X_r'", "X_r''", "X_r'''", 'Y_r', "Y_r'", "Y_r''", "Y_r'''", 'u_r', "u_r'", "u_r''"]),
+            ("u", 2, 1, '[u1, u2] implementable inputs of eqs. 22-23', ['u1', 'u2']),
+            ("v", 2, 1, '[v1, v2] nominal inputs of eqs. 58-59', ['v1', 'v2']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("k", 10, 1, '[K_Xe, K_Ze, K_1, K_2, zeta_1, zeta_2, zeta_3, zeta_4, k_ze1, k_ze2] (Sec. IV)', ['K_Xe', 'K_Ze', 'K_1', 'K_2', 'zeta_1', 'zeta_2', 'zeta_3', 'zeta_4', 'k_ze1', 'k_ze2']),
+        ),
+        "outputs": (
+            ("lam_dot", 4, 1, "[lambda_1' .. lambda_4'] (derived input terms; see errata)"),
+        ),
+        "sz_arg": 7, "sz_res": 1, "sz_iw": 0, "sz_w": 20,
+        "n_instructions": 121, "sympy_size": 90, "has_f32": True,
+    },
+    "tail_map": {
+        "c_name": "robofish_tail_map",
+        "doc": 'Tail-beat map (alpha_0, alpha_a) -> (u1, u2).',
+        "inputs": (
+            ("tail", 2, 1, '[alpha_0, alpha_a] tail bias and amplitude (rad)', ['alpha_0', 'alpha_a']),
+        ),
+        "outputs": (
+            ("u", 2, 1, '[u1, u2], eqs. 22-23 (alpha_a^2 form)'),
+        ),
+        "sz_arg": 1, "sz_res": 1, "sz_iw": 0, "sz_w": 5,
+        "n_instructions": 15, "sympy_size": 12, "has_f32": True,
+    },
+    "tail_map_jacobian": {
+        "c_name": "robofish_tail_map_jacobian",
+        "doc": 'Jacobian of the tail-beat map.',
+        "inputs": (
+            ("tail", 2, 1, '[alpha_0, alpha_a] tail bias and amplitude (rad)', ['alpha_0', 'alpha_a']),
+        ),
+        "outputs": (
+            ("J", 2, 2, 'd(u1, u2)/d(alpha_0, alpha_a)'),
+        ),
+        "sz_arg": 1, "sz_res": 1, "sz_iw": 0, "sz_w": 6,
+        "n_instructions": 25, "sympy_size": 0, "has_f32": True,
+    },
+    "tail_inverse": {
+        "c_name": "robofish_tail_inverse",
+        "doc": 'Invert eqs. 22-23 (consistent variant), saturate, and map back.\n\n    With A = alpha_a^2 and alpha_0 = v2/A, eq. 22 becomes g(A) = 0.375 A^3 - 3 A^2 + v1 A + 1.5 v2^2 = 0.\n    The thrust h(A) = 3A - 0.375A^2 - 1.5 v2^2/A reached at amplitude A is increasing on (0, A_max], so\n    the root in (0, A_max] is unique when v1 < h(A_max); otherwise A = A_max. g is concave there and\n    decreasing at its root, so Newton from any A0 >= root converges monotonically from above; A0 is the\n    root of the quadratic upper bound -a A^2 + v1 A + 1.5 v2^2 (a = 3 - 0.375 A_max), which is >= root.\n    Then alpha_0 = v2/A is clipped to [alpha0_min, alpha0_max] (alpha_0 = 0 if A = 0) and\n    alpha_a = sqrt(A) (<= alpha_a_max). u is recomputed from the clipped tail parameters.\n    ',
+        "inputs": (
+            ("v", 2, 1, '[v1, v2] nominal inputs of eqs. 58-59', ['v1', 'v2']),
+            ("cfg", 4, 1, '[dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad, rad, rad)', ['dt', 'alpha0_min', 'alpha0_max', 'alpha_a_max']),
+        ),
+        "outputs": (
+            ("tail", 2, 1, '[alpha_0, alpha_a] feasible tail parameters (rad)'),
+            ("u", 2, 1, '[u1, u2] implementable inputs'),
+            ("saturated", 1, 1, '1 if u != v'),
+        ),
+        "sz_arg": 2, "sz_res": 3, "sz_iw": 0, "sz_w": 17,
+        "n_instructions": 205, "sympy_size": 0, "has_f32": True,
+    },
+    "controller_step": {
+        "c_name": "robofish_controller_step",
+        "doc": 'One controller period: law (eqs. 48-59) -> inversion of eqs. 22-23 -> saturation -> auxiliary update.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("lam", 4, 1, '[lambda_1, lambda_2, lambda_3, lambda_4] (auxiliary system, eqs. 48-51)', ['lambda_1', 'lambda_2', 'lambda_3', 'lambda_4']),
+            ("ref", 11, 1, "[X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...)", ['X_r', "X_r'", "X_r''", "X_r'''", 'Y_r', "Y_r'", "Y_r''", "Y_r'''", 'u_r', "u_r'", "u_r''"]),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("k", 10, 1, '[K_Xe, K_Ze, K_1, K_2, zeta_1, zeta_2, zeta_3, zeta_4, k_ze1, k_ze2] (Sec. IV)', ['K_Xe', 'K_Ze', 'K_1', 'K_2', 'zeta_1', 'zeta_2', 'zeta_3', 'zeta_4', 'k_ze1', 'k_ze2']),
+            ("cfg", 4, 1, '[dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad, rad, rad)', ['dt', 'alpha0_min', 'alpha0_max', 'alpha_a_max']),
+        ),
+        "outputs": (
+            ("tail", 2, 1, '[alpha_0, alpha_a] to apply over the next period (rad)'),
+            ("u", 2, 1, '[u1, u2] implementable inputs'),
+            ("v", 2, 1, '[v1, v2] nominal inputs'),
+            ("lam_next", 4, 1, 'lambda after dt (4 RK4 substeps, x and u - v held)'),
+            ("flags", 3, 1, '[saturated, ref_slow, eta_singular] (0/1)'),
+        ),
+        "sz_arg": 6, "sz_res": 5, "sz_iw": 0, "sz_w": 61,
+        "n_instructions": 1080, "sympy_size": 2336, "has_f32": True,
+    },
+    "averaged_dynamics": {
+        "c_name": "robofish_averaged_dynamics",
+        "doc": 'Averaged model (consistent variant).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("u", 2, 1, '[u1, u2] implementable inputs of eqs. 22-23', ['u1', 'u2']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("xdot", 6, 1, 'state derivative, eqs. 2-4, 11-13'),
+        ),
+        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 23,
+        "n_instructions": 142, "sympy_size": 146, "has_f32": True,
+    },
+    "averaged_dynamics_jacobian": {
+        "c_name": "robofish_averaged_dynamics_jacobian",
+        "doc": 'Jacobians of the averaged model.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("u", 2, 1, '[u1, u2] implementable inputs of eqs. 22-23', ['u1', 'u2']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("A", 6, 6, 'd xdot / d x (6x6)'),
+            ("B", 6, 2, 'd xdot / d u (6x2)'),
+        ),
+        "sz_arg": 3, "sz_res": 2, "sz_iw": 0, "sz_w": 30,
+        "n_instructions": 198, "sympy_size": 0, "has_f32": True,
+    },
+    "averaged_rk4": {
+        "c_name": "robofish_averaged_rk4",
+        "doc": 'One classical RK4 step of the averaged model, u held.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("u", 2, 1, '[u1, u2] implementable inputs of eqs. 22-23', ['u1', 'u2']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("h", 1, 1, 'step (s)', ['0']),
+        ),
+        "outputs": (
+            ("x_next", 6, 1, 'state after one RK4 step'),
+        ),
+        "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 50,
+        "n_instructions": 398, "sympy_size": 0, "has_f32": True,
+    },
+    "path_speed_jet": {
+        "c_name": "robofish_path_speed_jet",
+        "doc": 'Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).',
+        "inputs": (
+            ("ref", 11, 1, "[X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...)", ['X_r', "X_r'", "X_r''", "X_r'''", 'Y_r', "Y_r'", "Y_r''", "Y_r'''", 'u_r', "u_r'", "u_r''"]),
+        ),
+        "outputs": (
+            ("ur", 3, 1, "[V_r, V_r', V_r''] (m/s, m/s^2, m/s^3)"),
+        ),
+        "sz_arg": 1, "sz_res": 1, "sz_iw": 0, "sz_w": 9,
+        "n_instructions": 51, "sympy_size": 49, "has_f32": True,
+    },
+    "resolved_dynamics": {
+        "c_name": "robofish_resolved_dynamics",
+        "doc": 'Tail-beat-resolved model (Lighthill tip force + tail added mass).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("alpha_jet", 3, 1, "[alpha, alpha', alpha''] instantaneous tail angle (rad, rad/s, rad/s^2)", ['alpha', "alpha'", "alpha''"]),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("xdot", 6, 1, 'state derivative'),
+        ),
+        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 77,
+        "n_instructions": 550, "sympy_size": 7732, "has_f32": True,
+    },
+    "resolved_rk4": {
+        "c_name": "robofish_resolved_rk4",
+        "doc": 'One RK4 step of the resolved model with alpha(t) = alpha_0 + alpha_a sin(omega_a t).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("t", 1, 1, 'time (s); tail angle alpha(t) = alpha_0 + alpha_a sin(omega_a t)', ['0']),
+            ("h", 1, 1, 'step (s)', ['0']),
+            ("tail", 2, 1, '[alpha_0, alpha_a] tail bias and amplitude (rad)', ['alpha_0', 'alpha_a']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("x_next", 6, 1, 'state after one RK4 step'),
+        ),
+        "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 137,
+        "n_instructions": 1918, "sympy_size": 0, "has_f32": True,
+    },
+    "resolved_beat": {
+        "c_name": "robofish_resolved_beat",
+        "doc": 'One tail-beat period 2 pi/omega_a of the resolved model from t0, 64 RK4 steps.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("t0", 1, 1, 'start time of the beat (s)', ['0']),
+            ("tail", 2, 1, '[alpha_0, alpha_a] tail bias and amplitude (rad)', ['alpha_0', 'alpha_a']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("x_end", 6, 1, 'state after one beat'),
+            ("x_sub", 6, 64, 'states after each of the 64 RK4 steps (6 x N)'),
+            ("x_mean", 6, 1, 'beat mean of the state (trapezoid)'),
+        ),
+        "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2176,
+        "n_instructions": 22, "sympy_size": 0, "has_f32": False,
+    },
+}
+
+C_SOURCES = (
+    "robofish_backstepping_law.c",
+    "robofish_aux_rhs.c",
+    "robofish_tail_map.c",
+    "robofish_tail_map_jacobian.c",
+    "robofish_tail_inverse.c",
+    "robofish_controller_step.c",
+    "robofish_averaged_dynamics.c",
+    "robofish_averaged_dynamics_jacobian.c",
+    "robofish_averaged_rk4.c",
+    "robofish_path_speed_jet.c",
+    "robofish_resolved_dynamics.c",
+    "robofish_resolved_rk4.c",
+    "robofish_resolved_beat.c",
+)
+C_SOURCES_F32 = (
+    "robofish_backstepping_law_f32.c",
+    "robofish_aux_rhs_f32.c",
+    "robofish_tail_map_f32.c",
+    "robofish_tail_map_jacobian_f32.c",
+    "robofish_tail_inverse_f32.c",
+    "robofish_controller_step_f32.c",
+    "robofish_averaged_dynamics_f32.c",
+    "robofish_averaged_dynamics_jacobian_f32.c",
+    "robofish_averaged_rk4_f32.c",
+    "robofish_path_speed_jet_f32.c",
+    "robofish_resolved_dynamics_f32.c",
+    "robofish_resolved_rk4_f32.c",
+)
+# SHA-256 of the C sources above: the key of the compiled-library cache.
+SOURCE_SHA256 = "6af21627569d82dde48ef36073089cd4b33a2ffd5d8012530b994e55bb7582eb"
+SOURCE_SHA256_F32 = "e0cd44af0938f24ed08d883094bc7afdd66b7fa173baea858087f9dfc1b96535"

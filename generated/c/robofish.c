@@ -1,0 +1,366 @@
+/* GENERATED FILE - DO NOT EDIT.
+ * Rendered from templates/c/robofish.c.jinja by derivation/codegen/c_api.py (robofish).
+ *
+ * robofish.c - implementation of robofish.h around the CasADi 3.8.2 function
+ * robofish_controller_step (double) / robofish_controller_step_f32 (float32, -DROBOFISH_FLOAT32).
+ * Link with exactly one of robofish_controller_step.c / robofish_controller_step_f32.c and libm.
+ * No malloc, no stdio, no mutable globals: only const tables and caller-provided memory.
+ */
+#include "robofish.h"
+
+#include <math.h>
+
+#ifdef ROBOFISH_FLOAT32
+#include "robofish_controller_step_f32.h"
+#define ROBOFISH_GEN robofish_controller_step_f32
+#define ROBOFISH_GEN_WORK robofish_controller_step_f32_work
+#define ROBOFISH_GEN_N_IN robofish_controller_step_f32_n_in
+#define ROBOFISH_GEN_N_OUT robofish_controller_step_f32_n_out
+#define ROBOFISH_GEN_SP_IN robofish_controller_step_f32_sparsity_in
+#define ROBOFISH_GEN_SP_OUT robofish_controller_step_f32_sparsity_out
+#define ROBOFISH_GEN_SZ_ARG robofish_controller_step_f32_SZ_ARG
+#define ROBOFISH_GEN_SZ_RES robofish_controller_step_f32_SZ_RES
+#define ROBOFISH_GEN_SZ_IW robofish_controller_step_f32_SZ_IW
+#define ROBOFISH_GEN_SZ_W robofish_controller_step_f32_SZ_W
+#else
+#include "robofish_controller_step.h"
+#define ROBOFISH_GEN robofish_controller_step
+#define ROBOFISH_GEN_WORK robofish_controller_step_work
+#define ROBOFISH_GEN_N_IN robofish_controller_step_n_in
+#define ROBOFISH_GEN_N_OUT robofish_controller_step_n_out
+#define ROBOFISH_GEN_SP_IN robofish_controller_step_sparsity_in
+#define ROBOFISH_GEN_SP_OUT robofish_controller_step_sparsity_out
+#define ROBOFISH_GEN_SZ_ARG robofish_controller_step_SZ_ARG
+#define ROBOFISH_GEN_SZ_RES robofish_controller_step_SZ_RES
+#define ROBOFISH_GEN_SZ_IW robofish_controller_step_SZ_IW
+#define ROBOFISH_GEN_SZ_W robofish_controller_step_SZ_W
+#endif
+
+/* Fixed work buffers, sized at generation time from CasADi's sz_arg/sz_res/sz_iw/sz_w
+ * (6, 5, 0, 61); at least 1 element (C99 has no empty arrays). */
+#define ROBOFISH_BUF_ARG 6
+#define ROBOFISH_BUF_RES 5
+#define ROBOFISH_BUF_IW 1
+#define ROBOFISH_BUF_W 61
+#define ROBOFISH_N_IN 6
+#define ROBOFISH_N_OUT 5
+
+/* C99 static assertion: a negative array size is a compile error. */
+#define ROBOFISH_STATIC_ASSERT(cond, tag) typedef char robofish_static_assert_##tag[(cond) ? 1 : -1]
+ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_ARG >= ROBOFISH_GEN_SZ_ARG, sz_arg_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_RES >= ROBOFISH_GEN_SZ_RES, sz_res_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_IW >= ROBOFISH_GEN_SZ_IW, sz_iw_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_W >= ROBOFISH_GEN_SZ_W, sz_w_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_ARG >= ROBOFISH_N_IN, n_in_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_RES >= ROBOFISH_N_OUT, n_out_fits);
+ROBOFISH_STATIC_ASSERT(sizeof(casadi_real) == sizeof(robofish_real), casadi_real_matches_precision);
+ROBOFISH_STATIC_ASSERT(sizeof(casadi_int) == sizeof(int), casadi_int_is_int);
+
+#define ROBOFISH_ISFINITE(v) isfinite(v)
+
+static const robofish_real robofish_p_default[ROBOFISH_NP] = {
+    ROBOFISH_R(0x1.7333333333333p-1), /* m_b = 0.725 */
+    ROBOFISH_R(-0x1.bc6a7ef9db22dp-3), /* m_ax = -0.217 */
+    ROBOFISH_R(-0x1.93dd97f62b6aep-1), /* m_ay = -0.7888 */
+    ROBOFISH_R(0x1.5ca6ca03c4b0ap-9), /* J_bz = 0.00266 */
+    ROBOFISH_R(-0x1.9fc2a8869c66dp-11), /* J_az = -0.000793 */
+    ROBOFISH_R(0x1.f400000000000p+9), /* rho = 1000.0 */
+    ROBOFISH_R(0x1.eb851eb851eb8p-6), /* S = 0.03 */
+    ROBOFISH_R(0x1.f0a3d70a3d70ap-1), /* C_D = 0.97 */
+    ROBOFISH_R(0x1.f3cd35a858794p+1), /* C_L = 3.9047 */
+    ROBOFISH_R(0x1.26e978d4fdf3bp-8), /* K_D = 0.0045 */
+    ROBOFISH_R(0x1.22d0e56041893p-4), /* L = 0.071 */
+    ROBOFISH_R(0x1.47ae147ae147bp-5), /* d = 0.04 */
+    ROBOFISH_R(0x1.ae147ae147ae1p-4), /* c = 0.105 */
+    ROBOFISH_R(0x1.6666666666666p-1), /* K_f = 0.7 */
+    ROBOFISH_R(0x1.ccccccccccccdp-2), /* K_m = 0.45 */
+    ROBOFISH_R(0x1.2d97c7f3321d2p+3) /* omega_a = 9.42477796076938 */
+};
+static const robofish_real robofish_k_default[ROBOFISH_NK] = {
+    ROBOFISH_R(0x1.3333333333333p-1), /* K_Xe = 0.6 */
+    ROBOFISH_R(0x1.6666666666666p-1), /* K_Ze = 0.7 */
+    ROBOFISH_R(0x1.d70a3d70a3d71p-2), /* K_1 = 0.46 */
+    ROBOFISH_R(0x1.999999999999ap-3), /* K_2 = 0.2 */
+    ROBOFISH_R(0x1.999999999999ap-2), /* zeta_1 = 0.4 */
+    ROBOFISH_R(0x1.999999999999ap-1), /* zeta_2 = 0.8 */
+    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_3 = 0.9 */
+    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_4 = 0.9 */
+    ROBOFISH_R(0x1.4000000000000p+2), /* k_ze1 = 5.0 */
+    ROBOFISH_R(0x1.fa66666666666p+5) /* k_ze2 = 63.3 */
+};
+static const robofish_real robofish_cfg_default[ROBOFISH_NCFG] = {
+    ROBOFISH_R(0x1.51eb851eb851fp-1), /* dt = 0.66 */
+    ROBOFISH_R(-0x1.becde5da115a9p-1), /* alpha0_min = -0.8726646259971648 */
+    ROBOFISH_R(0x1.becde5da115a9p-1), /* alpha0_max = 0.8726646259971648 */
+    ROBOFISH_R(0x1.0c152382d7365p-1) /* alpha_a_max = 0.5235987755982988 */
+};
+static const int robofish_in_size[ROBOFISH_N_IN] = { 6, 4, 11, 16, 10, 4 };
+static const int robofish_out_size[ROBOFISH_N_OUT] = { 2, 2, 2, 4, 3 };
+
+static void robofish_copy(robofish_real *dst, const robofish_real *src, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) dst[i] = src[i];
+}
+
+static int robofish_all_finite(const robofish_real *v, int n)
+{
+    int i, ok = 1;
+    for (i = 0; i < n; ++i) ok &= ROBOFISH_ISFINITE(v[i]) ? 1 : 0;
+    return ok;
+}
+
+static robofish_real robofish_clamp(robofish_real v, robofish_real lo, robofish_real hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+void robofish_default_params(robofish_real p[ROBOFISH_NP])
+{
+    if (p) robofish_copy(p, robofish_p_default, ROBOFISH_NP);
+}
+
+void robofish_default_gains(robofish_real k[ROBOFISH_NK])
+{
+    if (k) robofish_copy(k, robofish_k_default, ROBOFISH_NK);
+}
+
+void robofish_default_cfg(robofish_real cfg[ROBOFISH_NCFG])
+{
+    if (cfg) robofish_copy(cfg, robofish_cfg_default, ROBOFISH_NCFG);
+}
+
+int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad)
+{
+    int i, where = -1;
+    if (bad) *bad = -1;
+    if (!p) return ROBOFISH_ERR_NULL;
+    for (i = 0; i < ROBOFISH_NP && where < 0; ++i) {
+        if (!ROBOFISH_ISFINITE(p[i])) where = i;
+    }
+    if (where < 0 && !(p[ROBOFISH_P_M_B] > 0)) where = ROBOFISH_P_M_B; /* m_b positive */
+    if (where < 0 && !(p[ROBOFISH_P_J_BZ] > 0)) where = ROBOFISH_P_J_BZ; /* J_bz positive */
+    if (where < 0 && !(p[ROBOFISH_P_RHO] > 0)) where = ROBOFISH_P_RHO; /* rho positive */
+    if (where < 0 && !(p[ROBOFISH_P_S] > 0)) where = ROBOFISH_P_S; /* S positive */
+    if (where < 0 && !(p[ROBOFISH_P_C_D] >= 0)) where = ROBOFISH_P_C_D; /* C_D nonnegative */
+    if (where < 0 && !(p[ROBOFISH_P_C_L] >= 0)) where = ROBOFISH_P_C_L; /* C_L nonnegative */
+    if (where < 0 && !(p[ROBOFISH_P_K_D] >= 0)) where = ROBOFISH_P_K_D; /* K_D nonnegative */
+    if (where < 0 && !(p[ROBOFISH_P_L] > 0)) where = ROBOFISH_P_L; /* L positive */
+    if (where < 0 && !(p[ROBOFISH_P_D] > 0)) where = ROBOFISH_P_D; /* d positive */
+    if (where < 0 && !(p[ROBOFISH_P_C] > 0)) where = ROBOFISH_P_C; /* c positive */
+    if (where < 0 && !(p[ROBOFISH_P_K_F] > 0)) where = ROBOFISH_P_K_F; /* K_f positive */
+    if (where < 0 && !(p[ROBOFISH_P_K_M] > 0)) where = ROBOFISH_P_K_M; /* K_m positive */
+    if (where < 0 && !(p[ROBOFISH_P_OMEGA_A] > 0)) where = ROBOFISH_P_OMEGA_A; /* omega_a positive */
+    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AX] > 0)) where = ROBOFISH_NP + 0; /* m_b - m_ax > 0: m1 = m_b - m_ax must be positive */
+    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AY] > 0)) where = ROBOFISH_NP + 1; /* m_b - m_ay > 0: m2 = m_b - m_ay must be positive */
+    if (where < 0 && !(p[ROBOFISH_P_J_BZ] - p[ROBOFISH_P_J_AZ] > 0)) where = ROBOFISH_NP + 2; /* J_bz - J_az > 0: J3 = J_bz - J_az must be positive */
+    if (bad) *bad = where;
+    return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_PARAM;
+}
+
+int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad)
+{
+    int i, where = -1;
+    if (bad) *bad = -1;
+    if (!k) return ROBOFISH_ERR_NULL;
+    for (i = 0; i < ROBOFISH_NK && where < 0; ++i) {
+        if (!ROBOFISH_ISFINITE(k[i])) where = i;
+    }
+    if (where < 0 && !(k[ROBOFISH_K_K_XE] > 0)) where = ROBOFISH_K_K_XE; /* K_Xe positive */
+    if (where < 0 && !(k[ROBOFISH_K_K_ZE] > 0)) where = ROBOFISH_K_K_ZE; /* K_Ze positive */
+    if (where < 0 && !(k[ROBOFISH_K_K_1] > 0)) where = ROBOFISH_K_K_1; /* K_1 positive */
+    if (where < 0 && !(k[ROBOFISH_K_K_2] > 0)) where = ROBOFISH_K_K_2; /* K_2 positive */
+    if (where < 0 && !(k[ROBOFISH_K_ZETA_1] > 0)) where = ROBOFISH_K_ZETA_1; /* zeta_1 positive */
+    if (where < 0 && !(k[ROBOFISH_K_ZETA_2] > 0)) where = ROBOFISH_K_ZETA_2; /* zeta_2 positive */
+    if (where < 0 && !(k[ROBOFISH_K_ZETA_3] > 0)) where = ROBOFISH_K_ZETA_3; /* zeta_3 positive */
+    if (where < 0 && !(k[ROBOFISH_K_ZETA_4] > 0)) where = ROBOFISH_K_ZETA_4; /* zeta_4 positive */
+    if (where < 0 && !(k[ROBOFISH_K_K_ZE1] > 0)) where = ROBOFISH_K_K_ZE1; /* k_ze1 positive */
+    if (where < 0 && !(k[ROBOFISH_K_K_ZE2] > 0)) where = ROBOFISH_K_K_ZE2; /* k_ze2 positive */
+    if (bad) *bad = where;
+    return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_GAIN;
+}
+
+int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad)
+{
+    int i, where = -1;
+    if (bad) *bad = -1;
+    if (!cfg) return ROBOFISH_ERR_NULL;
+    for (i = 0; i < ROBOFISH_NCFG && where < 0; ++i) {
+        if (!ROBOFISH_ISFINITE(cfg[i])) where = i;
+    }
+    if (where < 0 && !(cfg[ROBOFISH_CFG_DT] > 0)) where = ROBOFISH_CFG_DT;
+    if (where < 0 && !(cfg[ROBOFISH_CFG_ALPHA0_MIN] <= cfg[ROBOFISH_CFG_ALPHA0_MAX])) where = ROBOFISH_CFG_ALPHA0_MAX;
+    if (where < 0 && !(cfg[ROBOFISH_CFG_ALPHA_A_MAX] > 0)) where = ROBOFISH_CFG_ALPHA_A_MAX;
+    if (bad) *bad = where;
+    return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
+}
+
+/* Runtime check of the linked generated code against the fixed buffers and the documented layout. */
+static int robofish_check_generated(void)
+{
+    casadi_int n_arg = 0, n_res = 0, n_iw = 0, n_w = 0;
+    casadi_int i;
+    if (ROBOFISH_GEN_WORK(&n_arg, &n_res, &n_iw, &n_w) != 0) return ROBOFISH_ERR_WORK;
+    if (n_arg > ROBOFISH_BUF_ARG || n_res > ROBOFISH_BUF_RES || n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W)
+        return ROBOFISH_ERR_WORK;
+    if (ROBOFISH_GEN_N_IN() != ROBOFISH_N_IN || ROBOFISH_GEN_N_OUT() != ROBOFISH_N_OUT) return ROBOFISH_ERR_WORK;
+    for (i = 0; i < ROBOFISH_N_IN + ROBOFISH_N_OUT; ++i) {
+        const casadi_int *sp = i < ROBOFISH_N_IN ? ROBOFISH_GEN_SP_IN(i) : ROBOFISH_GEN_SP_OUT(i - ROBOFISH_N_IN);
+        int n = i < ROBOFISH_N_IN ? robofish_in_size[i] : robofish_out_size[i - ROBOFISH_N_IN];
+        /* dense column vector: compact form {n, 1, 1} or full form {n, 1, 0, n, rows...} */
+        if (!sp || sp[0] != n || sp[1] != 1 || !(sp[2] == 1 || sp[3] == n)) return ROBOFISH_ERR_WORK;
+    }
+    return ROBOFISH_OK;
+}
+
+int robofish_init(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const robofish_real k[ROBOFISH_NK],
+                  const robofish_real cfg[ROBOFISH_NCFG])
+{
+    int st = ROBOFISH_OK, i;
+    if (!c) return ROBOFISH_ERR_NULL;
+    c->init_key = 0u;
+    if (!p || !k || !cfg) return ROBOFISH_ERR_NULL;
+    st |= robofish_check_params(p, 0);
+    st |= robofish_check_gains(k, 0);
+    st |= robofish_check_cfg(cfg, 0);
+    st |= robofish_check_generated();
+    if (st != ROBOFISH_OK) return st;
+    robofish_copy(c->p, p, ROBOFISH_NP);
+    robofish_copy(c->k, k, ROBOFISH_NK);
+    robofish_copy(c->cfg, cfg, ROBOFISH_NCFG);
+    for (i = 0; i < ROBOFISH_NLAM; ++i) c->lam[i] = ROBOFISH_R(0);
+    c->init_key = ROBOFISH_INIT_KEY;
+    return ROBOFISH_OK;
+}
+
+int robofish_reset(robofish_ctrl *c, const robofish_real lam0[ROBOFISH_NLAM])
+{
+    int i;
+    if (!c) return ROBOFISH_ERR_NULL;
+    if (c->init_key != ROBOFISH_INIT_KEY) return ROBOFISH_ERR_NOT_INIT;
+    if (lam0 && !robofish_all_finite(lam0, ROBOFISH_NLAM)) return ROBOFISH_ERR_LAM;
+    for (i = 0; i < ROBOFISH_NLAM; ++i) c->lam[i] = lam0 ? lam0[i] : ROBOFISH_R(0);
+    return ROBOFISH_OK;
+}
+
+/* The defined output for rejected steps (documented in robofish.h). */
+static void robofish_safe_output(const robofish_ctrl *c, int initialised, robofish_output *out, int status)
+{
+    int i;
+    robofish_real a0 = ROBOFISH_R(0);
+    if (initialised)
+        a0 = robofish_clamp(a0, c->cfg[ROBOFISH_CFG_ALPHA0_MIN], c->cfg[ROBOFISH_CFG_ALPHA0_MAX]);
+    out->tail[0] = a0;
+    out->tail[1] = ROBOFISH_R(0);
+    for (i = 0; i < ROBOFISH_NU; ++i) {
+        out->u[i] = ROBOFISH_R(0);
+        out->v[i] = ROBOFISH_R(0);
+    }
+    for (i = 0; i < ROBOFISH_NLAM; ++i)
+        out->lam_next[i] = (initialised && ROBOFISH_ISFINITE(c->lam[i])) ? c->lam[i] : ROBOFISH_R(0);
+    out->status = status;
+}
+
+int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const robofish_real ref[ROBOFISH_NREF],
+                       robofish_real dt, robofish_output *out)
+{
+    const robofish_real *arg[ROBOFISH_BUF_ARG];
+    robofish_real *res[ROBOFISH_BUF_RES];
+    casadi_int iw[ROBOFISH_BUF_IW];
+    robofish_real w[ROBOFISH_BUF_W];
+    robofish_real cfg[ROBOFISH_NCFG];
+    robofish_real flags[3];
+    robofish_real lo0, hi0, hia, a;
+    int st = ROBOFISH_OK, initialised, i;
+
+    if (!out) return ROBOFISH_ERR_NULL;
+    initialised = (c != 0) && c->init_key == ROBOFISH_INIT_KEY;
+    if (!c || !x || !ref) st |= ROBOFISH_ERR_NULL;
+    else if (!initialised) st |= ROBOFISH_ERR_NOT_INIT;
+    if (st) {
+        robofish_safe_output(c, initialised, out, st);
+        return st;
+    }
+    if (!robofish_all_finite(x, ROBOFISH_NX)) st |= ROBOFISH_ERR_X;
+    if (!robofish_all_finite(ref, ROBOFISH_NREF)) st |= ROBOFISH_ERR_REF;
+    if (!(ROBOFISH_ISFINITE(dt) && dt > ROBOFISH_R(0))) st |= ROBOFISH_ERR_DT;
+    if (!robofish_all_finite(c->lam, ROBOFISH_NLAM)) st |= ROBOFISH_ERR_LAM;
+    if (!robofish_all_finite(c->cfg, ROBOFISH_NCFG)) st |= ROBOFISH_ERR_NOT_INIT;
+    if (st) {
+        robofish_safe_output(c, initialised && !(st & ROBOFISH_ERR_NOT_INIT), out, st);
+        return st;
+    }
+
+    robofish_copy(cfg, c->cfg, ROBOFISH_NCFG);
+    cfg[ROBOFISH_CFG_DT] = dt;
+    for (i = 0; i < ROBOFISH_BUF_ARG; ++i) arg[i] = 0;
+    for (i = 0; i < ROBOFISH_BUF_RES; ++i) res[i] = 0;
+    for (i = 0; i < ROBOFISH_BUF_IW; ++i) iw[i] = 0;
+    arg[0] = x;
+    arg[1] = c->lam;
+    arg[2] = ref;
+    arg[3] = c->p;
+    arg[4] = c->k;
+    arg[5] = cfg;
+    res[0] = out->tail;
+    res[1] = out->u;
+    res[2] = out->v;
+    res[3] = out->lam_next;
+    res[4] = flags;
+    if (ROBOFISH_GEN(arg, res, iw, w, 0) != 0) st |= ROBOFISH_ERR_WORK;
+    if (!st && !(robofish_all_finite(out->tail, ROBOFISH_NTAIL) && robofish_all_finite(out->u, ROBOFISH_NU) &&
+                 robofish_all_finite(out->v, ROBOFISH_NU) && robofish_all_finite(out->lam_next, ROBOFISH_NLAM) &&
+                 robofish_all_finite(flags, 3)))
+        st |= ROBOFISH_ERR_NUMERIC;
+    if (st) {
+        robofish_safe_output(c, 1, out, st);
+        return st;
+    }
+    if (flags[0] > ROBOFISH_R(0.5)) st |= ROBOFISH_SATURATED;
+    if (flags[1] > ROBOFISH_R(0.5)) st |= ROBOFISH_REF_SLOW;
+    if (flags[2] > ROBOFISH_R(0.5)) st |= ROBOFISH_ETA_SINGULAR;
+    /* Defence in depth: the generated code already saturates; clip again so the limits hold by construction. */
+    lo0 = c->cfg[ROBOFISH_CFG_ALPHA0_MIN];
+    hi0 = c->cfg[ROBOFISH_CFG_ALPHA0_MAX];
+    hia = c->cfg[ROBOFISH_CFG_ALPHA_A_MAX];
+    a = robofish_clamp(out->tail[0], lo0, hi0);
+    if (a != out->tail[0]) st |= ROBOFISH_SATURATED;
+    out->tail[0] = a;
+    a = robofish_clamp(out->tail[1], ROBOFISH_R(0), hia);
+    if (a != out->tail[1]) st |= ROBOFISH_SATURATED;
+    out->tail[1] = a;
+    robofish_copy(c->lam, out->lam_next, ROBOFISH_NLAM);
+    out->status = st;
+    return st;
+}
+
+int robofish_step(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const robofish_real ref[ROBOFISH_NREF],
+                  robofish_real dt, robofish_real tail[ROBOFISH_NTAIL])
+{
+    robofish_output out;
+    int st;
+    if (!tail) return ROBOFISH_ERR_NULL;
+    st = robofish_step_full(c, x, ref, dt, &out);
+    tail[0] = out.tail[0];
+    tail[1] = out.tail[1];
+    return st;
+}
+
+const char *robofish_status_str(int status)
+{
+    if (status & ROBOFISH_ERR_WORK) return "generated code does not fit the fixed buffers";
+    if (status & ROBOFISH_ERR_NULL) return "null pointer argument";
+    if (status & ROBOFISH_ERR_NOT_INIT) return "controller not initialised";
+    if (status & ROBOFISH_ERR_PARAM) return "invalid parameter";
+    if (status & ROBOFISH_ERR_GAIN) return "invalid gain";
+    if (status & ROBOFISH_ERR_CFG) return "invalid configuration";
+    if (status & ROBOFISH_ERR_X) return "non-finite state x";
+    if (status & ROBOFISH_ERR_REF) return "non-finite reference";
+    if (status & ROBOFISH_ERR_DT) return "dt non-finite or not positive";
+    if (status & ROBOFISH_ERR_LAM) return "non-finite lambda";
+    if (status & ROBOFISH_ERR_NUMERIC) return "numerical overflow";
+    if (status & ROBOFISH_ETA_SINGULAR) return "eta singular (guarded)";
+    if (status & ROBOFISH_REF_SLOW) return "reference speed ~ 0 (guarded)";
+    if (status & ROBOFISH_SATURATED) return "saturated";
+    return "ok";
+}

@@ -1,0 +1,254 @@
+/* GENERATED FILE - DO NOT EDIT.
+ * Rendered from templates/c/robofish.h.jinja by derivation/codegen/c_api.py (robofish).
+ * Wraps the CasADi 3.8.2 function robofish_controller_step / robofish_controller_step_f32
+ * (1080 SX instructions).
+ *
+ * robofish.h - stable, allocation-free C99 API of the Castano & Tan backstepping controller.
+ *
+ * One call per control period:
+ *
+ *     robofish_ctrl c;
+ *     robofish_real p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
+ *     robofish_default_params(p); robofish_default_gains(k); robofish_default_cfg(cfg);
+ *     if (robofish_init(&c, p, k, cfg) != ROBOFISH_OK) { ... }   // validates, sets lambda = 0
+ *     for (;;) {
+ *         int st = robofish_step(&c, x, ref, dt, tail);  // tail = {alpha_0, alpha_a} in rad
+ *         if (st & ROBOFISH_ERR_MASK) { ... }            // tail holds the safe output
+ *     }
+ *
+ * Guarantees: no malloc, no stdio, no mutable global state, no threads, no recursion. All state
+ * (parameters, gains, configuration, the auxiliary system state lambda) lives in the caller-owned
+ * robofish_ctrl; distinct structs may be used concurrently. For every input, the outputs written by
+ * robofish_step are finite and tail is inside [alpha0_min, alpha0_max] x [0, alpha_a_max].
+ * Do not compile with -ffast-math / -ffinite-math-only (the non-finite input checks rely on IEEE 754).
+ *
+ * Precision: double by default; define ROBOFISH_FLOAT32 (for every file that includes this header,
+ * e.g. -DROBOFISH_FLOAT32) to use the float32 generated function (robofish_controller_step_f32) and
+ * robofish_real = float. The float32 build renames the API symbols (robofish_f32_*) so that
+ * objects of mixed precision fail to link instead of silently misbehaving.
+ */
+#ifndef ROBOFISH_H
+#define ROBOFISH_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef ROBOFISH_FLOAT32
+typedef float robofish_real;
+#define ROBOFISH_R(x) ((float)(x))
+#define ROBOFISH_PRECISION "float32"
+#else
+typedef double robofish_real;
+#define ROBOFISH_R(x) ((double)(x))
+#define ROBOFISH_PRECISION "double"
+#endif
+
+/* ---- Dimensions (vector orders are part of the API: docs/interfaces.md; append, never reorder) ---- */
+#define ROBOFISH_N_X 6  /* x [m, m, rad, m/s, m/s, rad/s] */
+#define ROBOFISH_N_LAM 4  /* lam [m, m/s, rad, rad/s] */
+#define ROBOFISH_N_REF 11  /* ref [m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3] */
+#define ROBOFISH_N_P 16  /* p */
+#define ROBOFISH_N_K 10  /* k */
+#define ROBOFISH_N_CFG 4  /* cfg */
+#define ROBOFISH_N_TAIL 2  /* tail [rad, rad] */
+#define ROBOFISH_N_U 2  /* u [1 (rad^2, rad^3)] */
+#define ROBOFISH_N_V 2  /* v [1 (rad^2, rad^3)] */
+#define ROBOFISH_N_LAM_NEXT 4  /* lam_next [m, m/s, rad, rad/s] */
+#define ROBOFISH_N_FLAGS 3  /* flags [0.0/1.0] */
+#define ROBOFISH_NX 6      /* measured state x */
+#define ROBOFISH_NLAM 4    /* auxiliary state lambda */
+#define ROBOFISH_NREF 11   /* reference jet */
+#define ROBOFISH_NP 16     /* model parameters */
+#define ROBOFISH_NK 10     /* controller gains */
+#define ROBOFISH_NCFG 4    /* configuration */
+#define ROBOFISH_NTAIL 2   /* tail-beat parameters */
+#define ROBOFISH_NU 2      /* implementable inputs u (and nominal v) */
+
+/* ---- Array layouts (element index macros) ---- */
+/* x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s) Units: m, m, rad, m/s, m/s, rad/s. */
+#define ROBOFISH_X_X 0
+#define ROBOFISH_X_Y 1
+#define ROBOFISH_X_PSI 2
+#define ROBOFISH_X_V_CX 3
+#define ROBOFISH_X_V_CY 4
+#define ROBOFISH_X_OMEGA_Z 5
+/* lam[4]: [lambda_1, lambda_2, lambda_3, lambda_4] (auxiliary system, eqs. 48-51) Units: m, m/s, rad, rad/s. */
+#define ROBOFISH_LAM_LAMBDA_1 0
+#define ROBOFISH_LAM_LAMBDA_2 1
+#define ROBOFISH_LAM_LAMBDA_3 2
+#define ROBOFISH_LAM_LAMBDA_4 3
+/* ref[11]: [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...) Units: m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3. */
+#define ROBOFISH_REF_X_R 0
+#define ROBOFISH_REF_X_R1 1
+#define ROBOFISH_REF_X_R2 2
+#define ROBOFISH_REF_X_R3 3
+#define ROBOFISH_REF_Y_R 4
+#define ROBOFISH_REF_Y_R1 5
+#define ROBOFISH_REF_Y_R2 6
+#define ROBOFISH_REF_Y_R3 7
+#define ROBOFISH_REF_U_R 8
+#define ROBOFISH_REF_U_R1 9
+#define ROBOFISH_REF_U_R2 10
+/* tail[2]: [alpha_0, alpha_a] to apply over the next period (rad) Units: rad, rad. */
+#define ROBOFISH_TAIL_ALPHA_0 0
+#define ROBOFISH_TAIL_ALPHA_A 1
+/* u[2]: [u1, u2] implementable inputs Units: 1 (rad^2, rad^3). */
+#define ROBOFISH_U_U_1 0
+#define ROBOFISH_U_U_2 1
+/* v[2]: [v1, v2] nominal inputs Units: 1 (rad^2, rad^3). */
+#define ROBOFISH_V_V_1 0
+#define ROBOFISH_V_V_2 1
+/* lam_next[4]: lambda after dt (4 RK4 substeps, x and u - v held) Units: m, m/s, rad, rad/s. */
+#define ROBOFISH_LAM_NEXT_LAMBDA_1 0
+#define ROBOFISH_LAM_NEXT_LAMBDA_2 1
+#define ROBOFISH_LAM_NEXT_LAMBDA_3 2
+#define ROBOFISH_LAM_NEXT_LAMBDA_4 3
+/* flags[3]: [saturated, ref_slow, eta_singular] (0/1) Units: 0.0/1.0. */
+#define ROBOFISH_FLAGS_SATURATED 0
+#define ROBOFISH_FLAGS_REF_SLOW 1
+#define ROBOFISH_FLAGS_ETA_SINGULAR 2
+
+/* p[16]: model parameters (Table I of the paper). */
+#define ROBOFISH_P_M_B 0  /* m_b [kg] body mass; default 0.725; must be positive */
+#define ROBOFISH_P_M_AX 1  /* m_ax [kg] added mass along x (negative by convention); default -0.217 */
+#define ROBOFISH_P_M_AY 2  /* m_ay [kg] added mass along y (negative by convention); default -0.7888 */
+#define ROBOFISH_P_J_BZ 3  /* J_bz [kg m^2] body yaw inertia; default 0.00266; must be positive */
+#define ROBOFISH_P_J_AZ 4  /* J_az [kg m^2] added yaw inertia (negative by convention); default -0.000793 */
+#define ROBOFISH_P_RHO 5  /* rho [kg/m^3] water density; default 1000.0; must be positive */
+#define ROBOFISH_P_S 6  /* S [m^2] body reference area; default 0.03; must be positive */
+#define ROBOFISH_P_C_D 7  /* C_D [1] drag coefficient; default 0.97; must be nonnegative */
+#define ROBOFISH_P_C_L 8  /* C_L [1] lift coefficient; default 3.9047; must be nonnegative */
+#define ROBOFISH_P_K_D 9  /* K_D [kg m^2] drag moment coefficient; default 0.0045; must be nonnegative */
+#define ROBOFISH_P_L 10  /* L [m] tail length; default 0.071; must be positive */
+#define ROBOFISH_P_D 11  /* d [m] tail depth; default 0.04; must be positive */
+#define ROBOFISH_P_C 12  /* c [m] distance body centre -> tail pivot; default 0.105; must be positive */
+#define ROBOFISH_P_K_F 13  /* K_f [1] force scaling constant; default 0.7; must be positive */
+#define ROBOFISH_P_K_M 14  /* K_m [1] moment scaling (averaged over alpha_0); default 0.45; must be positive */
+#define ROBOFISH_P_OMEGA_A 15  /* omega_a [rad/s] tail-beat frequency (1.5 Hz); default 9.42477796076938; must be positive */
+
+/* k[10]: controller gains (Section IV); every gain must be > 0 unless stated. */
+#define ROBOFISH_K_K_XE 0  /* K_Xe [1/s] X_e gain (eqs. 33, 53); default 0.6; must be positive */
+#define ROBOFISH_K_K_ZE 1  /* K_Ze [1/s] Z_e gain (eqs. 34, 54); default 0.7; must be positive */
+#define ROBOFISH_K_K_1 2  /* K_1 [1/s] Z_1 decay rate (eq. 38, printed K_Z1); default 0.46; must be positive */
+#define ROBOFISH_K_K_2 3  /* K_2 [1/s] Z_2 decay rate (eq. 39, printed K_Z2); default 0.2; must be positive */
+#define ROBOFISH_K_ZETA_1 4  /* zeta_1 [1/s] auxiliary pole of lambda_1; default 0.4; must be positive */
+#define ROBOFISH_K_ZETA_2 5  /* zeta_2 [1/s] auxiliary pole of lambda_2; default 0.8; must be positive */
+#define ROBOFISH_K_ZETA_3 6  /* zeta_3 [1/s] auxiliary pole of lambda_3; default 0.9; must be positive */
+#define ROBOFISH_K_ZETA_4 7  /* zeta_4 [1/s] auxiliary pole of lambda_4; default 0.9; must be positive */
+#define ROBOFISH_K_K_ZE1 8  /* k_ze1 [1] correction-angle weight (eq. 25); default 5.0; must be positive */
+#define ROBOFISH_K_K_ZE2 9  /* k_ze2 [s/m^2] correction-angle slope (eq. 25); default 63.3; must be positive */
+
+/* cfg[4]: configuration. cfg[dt] is the default period; robofish_step's dt overrides it per call.
+ * Rules: dt > 0, alpha0_min <= alpha0_max, alpha_a_max > 0, all finite. */
+#define ROBOFISH_CFG_DT 0  /* dt [s] hold period over which lambda is advanced; default 0.66 */
+#define ROBOFISH_CFG_ALPHA0_MIN 1  /* alpha0_min [rad] lower tail-bias limit; default -0.8726646259971648 */
+#define ROBOFISH_CFG_ALPHA0_MAX 2  /* alpha0_max [rad] upper tail-bias limit; default 0.8726646259971648 */
+#define ROBOFISH_CFG_ALPHA_A_MAX 3  /* alpha_a_max [rad] tail-amplitude limit (minimum is 0); default 0.5235987755982988 */
+
+/* ---- Status: an int bitmask. Bits 0..2 are informational (the output is valid), bits 4..14 are errors
+ * (the input was rejected or the result was unusable; the safe output was written). ---- */
+#define ROBOFISH_OK              0x0000 /* valid output, no flag */
+#define ROBOFISH_SATURATED       0x0001 /* tail-beat parameters were clipped to the actuator limits */
+#define ROBOFISH_REF_SLOW        0x0002 /* reference speed V_r ~ 0: heading reference held (guarded) */
+#define ROBOFISH_ETA_SINGULAR    0x0004 /* eta ~ 0 in the law: guarded division (sign-preserving eps) */
+#define ROBOFISH_ERR_NULL        0x0010 /* a required pointer argument is NULL */
+#define ROBOFISH_ERR_X           0x0020 /* measured state x has a NaN/inf element */
+#define ROBOFISH_ERR_REF         0x0040 /* reference jet has a NaN/inf element */
+#define ROBOFISH_ERR_DT          0x0080 /* dt is NaN/inf or <= 0 */
+#define ROBOFISH_ERR_LAM         0x0100 /* lambda in the struct (or passed to reset) is NaN/inf */
+#define ROBOFISH_ERR_NOT_INIT    0x0200 /* struct not initialised by a successful robofish_init */
+#define ROBOFISH_ERR_PARAM       0x0400 /* init: a parameter is non-finite or violates a physical rule */
+#define ROBOFISH_ERR_GAIN        0x0800 /* init: a gain is non-finite or violates its rule */
+#define ROBOFISH_ERR_CFG         0x1000 /* init: configuration invalid (see cfg rules above) */
+#define ROBOFISH_ERR_WORK        0x2000 /* generated code's sizes do not fit the fixed buffers */
+#define ROBOFISH_ERR_NUMERIC     0x4000 /* finite inputs, but a result overflowed to NaN/inf */
+#define ROBOFISH_FLAG_MASK       0x000F
+#define ROBOFISH_ERR_MASK        0x7FF0
+#define ROBOFISH_ERR_NONFINITE   (ROBOFISH_ERR_X | ROBOFISH_ERR_REF | ROBOFISH_ERR_DT | ROBOFISH_ERR_LAM)
+
+/* Safe output, written on any error: alpha_0 = 0 clipped into [alpha0_min, alpha0_max] (0 if the struct
+ * is not initialised), alpha_a = 0 (no thrust), u = v = 0, lam_next = lambda unchanged (0 if lambda itself
+ * is non-finite), flags = 0. lambda in the struct is NOT modified by a rejected step. */
+
+#ifdef ROBOFISH_FLOAT32
+#define robofish_init robofish_f32_init
+#define robofish_reset robofish_f32_reset
+#define robofish_step robofish_f32_step
+#define robofish_step_full robofish_f32_step_full
+#define robofish_check_params robofish_f32_check_params
+#define robofish_check_gains robofish_f32_check_gains
+#define robofish_check_cfg robofish_f32_check_cfg
+#define robofish_default_params robofish_f32_default_params
+#define robofish_default_gains robofish_f32_default_gains
+#define robofish_default_cfg robofish_f32_default_cfg
+#define robofish_status_str robofish_f32_status_str
+#endif
+
+/* Controller instance: caller-owned, plain data (may be static, on the stack, or in a struct).
+ * Fields are readable; write them only through the functions below. */
+typedef struct robofish_ctrl {
+    robofish_real p[ROBOFISH_NP];     /* validated parameters */
+    robofish_real k[ROBOFISH_NK];     /* validated gains */
+    robofish_real cfg[ROBOFISH_NCFG]; /* validated configuration */
+    robofish_real lam[ROBOFISH_NLAM]; /* auxiliary system state lambda (eqs. 48-51) [m, m/s, rad, rad/s] */
+    unsigned int init_key;             /* ROBOFISH_INIT_KEY once initialised */
+} robofish_ctrl;
+
+#define ROBOFISH_INIT_KEY 0x52C0F15Eu
+
+/* All outputs of one step (see robofish_step_full). */
+typedef struct robofish_output {
+    robofish_real tail[ROBOFISH_NTAIL];      /* alpha_0, alpha_a [rad]: apply these */
+    robofish_real u[ROBOFISH_NU];            /* implementable u1, u2 (eqs. 22-23 of the saturated tail) */
+    robofish_real v[ROBOFISH_NU];            /* nominal backstepping inputs v1, v2 */
+    robofish_real lam_next[ROBOFISH_NLAM];   /* lambda after the ZOH update over dt (also stored in the struct) */
+    int status;                           /* same value as returned */
+} robofish_output;
+
+/* Fill the defaults (Table I, Section IV, configuration). Arrays must hold NP / NK / NCFG elements. */
+void robofish_default_params(robofish_real p[ROBOFISH_NP]);
+void robofish_default_gains(robofish_real k[ROBOFISH_NK]);
+void robofish_default_cfg(robofish_real cfg[ROBOFISH_NCFG]);
+
+/* Validate without initialising. Return ROBOFISH_OK or the error bit; *bad (if not NULL) receives the
+ * index of the first offending element (or, for parameter combination rules, ROBOFISH_NP + rule index),
+ * -1 when valid. Parameter rules: every element finite; m_b positive, J_bz positive, rho positive, S positive, C_D nonnegative, C_L nonnegative, K_D nonnegative, L positive, d positive, c positive, K_f positive, K_m positive, omega_a positive;
+ * m_b - m_ax > 0 (m1 = m_b - m_ax must be positive);
+ * m_b - m_ay > 0 (m2 = m_b - m_ay must be positive);
+ * J_bz - J_az > 0 (J3 = J_bz - J_az must be positive).
+ */
+int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad);
+int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad);
+int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad);
+
+/* Validate p, k, cfg, check the generated code's work sizes, copy them into *c and set lambda = 0.
+ * Returns ROBOFISH_OK, or an OR of ERR_NULL / ERR_PARAM / ERR_GAIN / ERR_CFG / ERR_WORK; on error *c is
+ * marked uninitialised (every later step returns ERR_NOT_INIT with the safe output). */
+int robofish_init(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const robofish_real k[ROBOFISH_NK],
+                  const robofish_real cfg[ROBOFISH_NCFG]);
+
+/* Set lambda (NULL: zeros). Returns ROBOFISH_OK, ERR_NULL (c), ERR_NOT_INIT, or ERR_LAM (non-finite: unchanged). */
+int robofish_reset(robofish_ctrl *c, const robofish_real lam0[ROBOFISH_NLAM]);
+
+/* One control period: law -> inversion of eqs. 22-23 -> saturation -> exact ZOH update of lambda over dt.
+ *   x[NX]     measured state X, Y, psi, V_cx, V_cy, omega_z [m, m, rad, m/s, m/s, rad/s]
+ *   ref[NREF] reference jet X_r..X_r''', Y_r..Y_r''', u_r, u_r', u_r'' [m, m/s, m/s^2, m/s^3, ...]
+ *   dt        hold period until the next call [s], > 0 (overrides cfg[dt])
+ *   tail[2]   out: alpha_0, alpha_a [rad] to apply (always written unless tail == NULL)
+ * Returns the status bitmask; on success lambda in *c is advanced. x, ref and tail must not alias *c. */
+int robofish_step(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const robofish_real ref[ROBOFISH_NREF],
+                  robofish_real dt, robofish_real tail[ROBOFISH_NTAIL]);
+
+/* Same as robofish_step, with every output (out must not be NULL: ERR_NULL otherwise). */
+int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const robofish_real ref[ROBOFISH_NREF],
+                       robofish_real dt, robofish_output *out);
+
+/* Name of the most significant bit set in status (a string constant; "ok" for 0). */
+const char *robofish_status_str(int status);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* ROBOFISH_H */

@@ -1,0 +1,370 @@
+/* GENERATED FILE - DO NOT EDIT.
+ * Rendered from templates/c/robofish_test_harness.c.jinja by derivation/codegen/c_api.py (robofish).
+ *
+ * Host test harness of robofish.h (test code: stdio allowed here, not in the API).
+ *   robofish_test_harness GOLDEN.txt [--bench N]
+ * 1. API unit checks (NULL pointers, uninitialised struct, invalid parameters/gains/cfg, reset).
+ * 2. Golden vectors written by embedded/golden.py (Python runtime, double): for every case
+ *    init(p, k, cfg) -> reset(lam) -> step_full(x, ref, dt) and compare.
+ *    Metric per element: err = |c - e| / max(|e|, 1) (relative above 1, absolute below).
+ *    double:  err <= ROBOFISH_TOL (1e-12) on every output, status identical.
+ *    float32: err <= ROBOFISH_TOL_TAIL (1e-4) on tail, <= ROBOFISH_TOL (1e-3) on u, v, lam_next; error bits
+ *             identical; a saturated/ref_slow/eta_singular flag may differ only if the outputs still pass.
+ *    Always: outputs finite, tail inside the limits, status == out.status.
+ * 3. --bench N: N passes over the valid golden cases; prints ns per step.
+ * Exit code 0 iff every check passed.
+ */
+#define _POSIX_C_SOURCE 199309L
+#include "robofish.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifdef ROBOFISH_FLOAT32
+#ifndef ROBOFISH_TOL
+#define ROBOFISH_TOL 1e-3
+#endif
+#ifndef ROBOFISH_TOL_TAIL
+#define ROBOFISH_TOL_TAIL 1e-4
+#endif
+#else
+#ifndef ROBOFISH_TOL
+#define ROBOFISH_TOL 1e-12
+#endif
+#ifndef ROBOFISH_TOL_TAIL
+#define ROBOFISH_TOL_TAIL 1e-12
+#endif
+#endif
+
+#define N_IN (ROBOFISH_NX + ROBOFISH_NLAM + ROBOFISH_NREF + ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)
+#define N_OUT (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM + 3)
+#define MAX_CASES 100000
+
+typedef struct {
+    char name[64];
+    int status;
+    double dt;
+    double in[N_IN];
+    double out[N_OUT];
+} gcase;
+
+static int n_fail = 0;
+
+static void fail(const char *what, const char *name)
+{
+    ++n_fail;
+    if (n_fail <= 50) fprintf(stderr, "FAIL %s: %s\n", name, what);
+}
+
+static void to_real(robofish_real *dst, const double *src, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) dst[i] = (robofish_real)src[i];
+}
+
+static double rel_err(double c, double e)
+{
+    double s = fabs(e) > 1.0 ? fabs(e) : 1.0;
+    if (isnan(c) || isnan(e)) return (isnan(c) && isnan(e)) ? 0.0 : HUGE_VAL;
+    return fabs(c - e) / s;
+}
+
+static int load(const char *path, gcase *cases, int max)
+{
+    FILE *f = fopen(path, "r");
+    char line[16384];
+    int n = 0;
+    if (!f) {
+        perror(path);
+        return -1;
+    }
+    while (fgets(line, sizeof line, f)) {
+        char *s = line, *end;
+        int i, used = 0;
+        if (line[0] == '#' || line[0] == '\n') continue;
+        if (n >= max) break;
+        if (sscanf(s, "%63s %d%n", cases[n].name, &cases[n].status, &used) != 2) {
+            fprintf(stderr, "%s: bad line %d\n", path, n + 1);
+            fclose(f);
+            return -1;
+        }
+        s += used;
+        cases[n].dt = strtod(s, &end);
+        if (end == s) goto bad;
+        s = end;
+        for (i = 0; i < N_IN + N_OUT; ++i) {
+            double v = strtod(s, &end);
+            if (end == s) goto bad;
+            s = end;
+            if (i < N_IN) cases[n].in[i] = v; else cases[n].out[i - N_IN] = v;
+        }
+        ++n;
+        continue;
+    bad:
+        fprintf(stderr, "%s: case %s: too few numbers\n", path, cases[n].name);
+        fclose(f);
+        return -1;
+    }
+    fclose(f);
+    return n;
+}
+
+/* Split a case's inputs into the API's arrays. */
+typedef struct {
+    robofish_real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
+    robofish_real dt;
+} inputs;
+
+static void split(const gcase *g, inputs *in)
+{
+    const double *v = g->in;
+    to_real(in->x, v, ROBOFISH_NX); v += ROBOFISH_NX;
+    to_real(in->lam, v, ROBOFISH_NLAM); v += ROBOFISH_NLAM;
+    to_real(in->ref, v, ROBOFISH_NREF); v += ROBOFISH_NREF;
+    to_real(in->p, v, ROBOFISH_NP); v += ROBOFISH_NP;
+    to_real(in->k, v, ROBOFISH_NK); v += ROBOFISH_NK;
+    to_real(in->cfg, v, ROBOFISH_NCFG);
+    in->dt = (robofish_real)g->dt;
+}
+
+static void check_invariants(const robofish_ctrl *c, const robofish_output *o, int st, const char *name)
+{
+    int i;
+    const robofish_real *all[4];
+    int n[4];
+    all[0] = o->tail; n[0] = ROBOFISH_NTAIL;
+    all[1] = o->u; n[1] = ROBOFISH_NU;
+    all[2] = o->v; n[2] = ROBOFISH_NU;
+    all[3] = o->lam_next; n[3] = ROBOFISH_NLAM;
+    for (i = 0; i < 4; ++i) {
+        int j;
+        for (j = 0; j < n[i]; ++j)
+            if (!isfinite(all[i][j])) fail("non-finite output", name);
+    }
+    if (st != o->status) fail("return value != out.status", name);
+    if (c->init_key == ROBOFISH_INIT_KEY) {
+        if (!(o->tail[0] >= c->cfg[ROBOFISH_CFG_ALPHA0_MIN] && o->tail[0] <= c->cfg[ROBOFISH_CFG_ALPHA0_MAX]))
+            fail("alpha_0 outside limits", name);
+        if (!(o->tail[1] >= 0 && o->tail[1] <= c->cfg[ROBOFISH_CFG_ALPHA_A_MAX])) fail("alpha_a outside limits", name);
+    }
+}
+
+static int run_golden(const gcase *cases, int n, double *max_err_tail, double *max_err_other, int *n_flag_diff)
+{
+    int ic;
+    *max_err_tail = 0;
+    *max_err_other = 0;
+    *n_flag_diff = 0;
+    for (ic = 0; ic < n; ++ic) {
+        const gcase *g = &cases[ic];
+        inputs in;
+        robofish_ctrl c;
+        robofish_output o;
+        const robofish_real *outs[4];
+        int sizes[4], i, j, st, k = 0;
+        double worst_tail = 0, worst_other = 0;
+        split(g, &in);
+        st = robofish_init(&c, in.p, in.k, in.cfg);
+        if (st != ROBOFISH_OK) {
+            fail("init rejected the golden parameters", g->name);
+            continue;
+        }
+        st = robofish_reset(&c, in.lam);
+        if (st != ROBOFISH_OK && !(g->status & ROBOFISH_ERR_LAM)) {
+            fail("reset rejected lambda", g->name);
+            continue;
+        }
+        memset(&o, 0, sizeof o);
+        st = robofish_step_full(&c, in.x, in.ref, in.dt, &o);
+        check_invariants(&c, &o, st, g->name);
+        if ((st & ROBOFISH_ERR_MASK) != (g->status & ROBOFISH_ERR_MASK)) {
+            char msg[128];
+            sprintf(msg, "status 0x%x, expected 0x%x", (unsigned)st, (unsigned)g->status);
+            fail(msg, g->name);
+        }
+        outs[0] = o.tail; sizes[0] = ROBOFISH_NTAIL;
+        outs[1] = o.u; sizes[1] = ROBOFISH_NU;
+        outs[2] = o.v; sizes[2] = ROBOFISH_NU;
+        outs[3] = o.lam_next; sizes[3] = ROBOFISH_NLAM;
+        for (i = 0; i < 4; ++i)
+            for (j = 0; j < sizes[i]; ++j, ++k) {
+                double e = rel_err((double)outs[i][j], g->out[k]);
+                if (i == 0) { if (e > worst_tail) worst_tail = e; }
+                else if (e > worst_other) worst_other = e;
+            }
+        if (worst_tail > *max_err_tail) *max_err_tail = worst_tail;
+        if (worst_other > *max_err_other) *max_err_other = worst_other;
+        if (worst_tail > ROBOFISH_TOL_TAIL || worst_other > ROBOFISH_TOL) {
+            char msg[160];
+            sprintf(msg, "err tail %.3g (tol %.1g), other %.3g (tol %.1g), status 0x%x", worst_tail,
+                    (double)ROBOFISH_TOL_TAIL, worst_other, (double)ROBOFISH_TOL, (unsigned)st);
+            fail(msg, g->name);
+        }
+        if ((st & ROBOFISH_FLAG_MASK) != (g->status & ROBOFISH_FLAG_MASK)) {
+#ifdef ROBOFISH_FLOAT32
+            ++*n_flag_diff;
+#else
+            char msg[128];
+            sprintf(msg, "flags 0x%x, expected 0x%x", (unsigned)(st & ROBOFISH_FLAG_MASK), (unsigned)(g->status & ROBOFISH_FLAG_MASK));
+            fail(msg, g->name);
+#endif
+        }
+    }
+    return n_fail;
+}
+
+#define EXPECT(cond, what) do { if (!(cond)) fail(what, "api"); } while (0)
+
+static void api_checks(void)
+{
+    robofish_real p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG], x[ROBOFISH_NX], ref[ROBOFISH_NREF], tail[2], lam[ROBOFISH_NLAM];
+    robofish_ctrl c;
+    robofish_output o;
+    int i, bad, st;
+    robofish_default_params(p);
+    robofish_default_gains(k);
+    robofish_default_cfg(cfg);
+    memset(x, 0, sizeof x);
+    memset(ref, 0, sizeof ref);
+    memset(lam, 0, sizeof lam);
+    memset(&c, 0, sizeof c);
+    EXPECT(robofish_check_params(p, &bad) == ROBOFISH_OK && bad == -1, "default params valid");
+    EXPECT(robofish_check_gains(k, &bad) == ROBOFISH_OK && bad == -1, "default gains valid");
+    EXPECT(robofish_check_cfg(cfg, &bad) == ROBOFISH_OK && bad == -1, "default cfg valid");
+    /* uninitialised struct */
+    st = robofish_step(&c, x, ref, cfg[0], tail);
+    EXPECT(st == ROBOFISH_ERR_NOT_INIT && tail[0] == 0 && tail[1] == 0, "step before init");
+    EXPECT(robofish_reset(&c, 0) == ROBOFISH_ERR_NOT_INIT, "reset before init");
+    /* NULL pointers */
+    EXPECT(robofish_init(0, p, k, cfg) == ROBOFISH_ERR_NULL, "init NULL ctrl");
+    EXPECT(robofish_init(&c, 0, k, cfg) == ROBOFISH_ERR_NULL, "init NULL p");
+    EXPECT(robofish_init(&c, p, k, 0) == ROBOFISH_ERR_NULL, "init NULL cfg");
+    EXPECT(robofish_init(&c, p, k, cfg) == ROBOFISH_OK, "init defaults");
+    EXPECT(robofish_step(0, x, ref, cfg[0], tail) == ROBOFISH_ERR_NULL, "step NULL ctrl");
+    EXPECT(robofish_step(&c, 0, ref, cfg[0], tail) == ROBOFISH_ERR_NULL, "step NULL x");
+    EXPECT(robofish_step(&c, x, 0, cfg[0], tail) == ROBOFISH_ERR_NULL, "step NULL ref");
+    EXPECT(robofish_step(&c, x, ref, cfg[0], 0) == ROBOFISH_ERR_NULL, "step NULL tail");
+    EXPECT(robofish_step_full(&c, x, ref, cfg[0], 0) == ROBOFISH_ERR_NULL, "step_full NULL out");
+    /* every parameter rule: non-finite always rejected, with the index */
+    for (i = 0; i < ROBOFISH_NP; ++i) {
+        robofish_real q[ROBOFISH_NP];
+        memcpy(q, p, sizeof q);
+        q[i] = (robofish_real)NAN;
+        EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == i, "NaN parameter rejected with index");
+        EXPECT(robofish_init(&c, q, k, cfg) == ROBOFISH_ERR_PARAM && c.init_key != ROBOFISH_INIT_KEY, "init with NaN parameter");
+    }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_M_B] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_M_B, "m_b must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_J_BZ] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_J_BZ, "J_bz must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_RHO] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_RHO, "rho must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_S] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_S, "S must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_C_D] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_C_D, "C_D must be nonnegative"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_C_L] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_C_L, "C_L must be nonnegative"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_K_D] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_K_D, "K_D must be nonnegative"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_L] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_L, "L must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_D] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_D, "d must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_C] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_C, "c must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_K_F] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_K_F, "K_f must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_K_M] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_K_M, "K_m must be positive"); }
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_OMEGA_A] = -1;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad == ROBOFISH_P_OMEGA_A, "omega_a must be positive"); }
+#if defined(ROBOFISH_P_M_AX) && defined(ROBOFISH_P_M_B)
+    { robofish_real q[ROBOFISH_NP]; memcpy(q, p, sizeof q); q[ROBOFISH_P_M_AX] = q[ROBOFISH_P_M_B] * 2;
+      EXPECT(robofish_check_params(q, &bad) == ROBOFISH_ERR_PARAM && bad >= ROBOFISH_NP, "m_b - m_ax > 0 enforced"); }
+#endif
+    for (i = 0; i < ROBOFISH_NK; ++i) {
+        robofish_real q[ROBOFISH_NK];
+        memcpy(q, k, sizeof q);
+        q[i] = 0;
+        EXPECT(robofish_check_gains(q, &bad) == ROBOFISH_ERR_GAIN && bad == i, "zero gain rejected");
+        q[i] = (robofish_real)INFINITY;
+        EXPECT(robofish_init(&c, p, q, cfg) == ROBOFISH_ERR_GAIN, "init with inf gain");
+    }
+    { robofish_real q[ROBOFISH_NCFG]; memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_DT] = 0;
+      EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_ERR_CFG && bad == ROBOFISH_CFG_DT, "cfg dt = 0 rejected");
+      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA0_MIN] = q[ROBOFISH_CFG_ALPHA0_MAX] + 1;
+      EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_ERR_CFG, "cfg alpha0_min > alpha0_max rejected");
+      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA_A_MAX] = 0;
+      EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_ERR_CFG && bad == ROBOFISH_CFG_ALPHA_A_MAX, "cfg alpha_a_max = 0 rejected");
+      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA0_MIN] = 0.1f; q[ROBOFISH_CFG_ALPHA0_MAX] = 0.2f;
+      EXPECT(robofish_init(&c, p, k, q) == ROBOFISH_OK, "cfg with positive alpha0 range accepted");
+      x[0] = (robofish_real)NAN;
+      st = robofish_step_full(&c, x, ref, cfg[0], &o);
+      EXPECT(st == ROBOFISH_ERR_X && o.tail[0] == q[ROBOFISH_CFG_ALPHA0_MIN] && o.tail[1] == 0, "safe alpha_0 clipped into limits");
+      x[0] = 0; }
+    /* reset */
+    EXPECT(robofish_init(&c, p, k, cfg) == ROBOFISH_OK, "init defaults again");
+    lam[2] = (robofish_real)0.25;
+    EXPECT(robofish_reset(&c, lam) == ROBOFISH_OK && c.lam[2] == lam[2], "reset sets lambda");
+    lam[1] = (robofish_real)NAN;
+    EXPECT(robofish_reset(&c, lam) == ROBOFISH_ERR_LAM && c.lam[2] == (robofish_real)0.25, "reset rejects NaN, keeps lambda");
+    EXPECT(robofish_reset(&c, 0) == ROBOFISH_OK && c.lam[2] == 0, "reset NULL -> zeros");
+    /* corrupted lambda in the struct: rejected, lambda untouched, safe output */
+    c.lam[0] = (robofish_real)INFINITY;
+    st = robofish_step_full(&c, x, ref, cfg[0], &o);
+    EXPECT(st == ROBOFISH_ERR_LAM && o.lam_next[0] == 0 && o.tail[1] == 0, "non-finite lambda rejected");
+    EXPECT(strcmp(robofish_status_str(0), "ok") == 0 && strcmp(robofish_status_str(st), "ok") != 0, "status_str");
+}
+
+int main(int argc, char **argv)
+{
+    static gcase cases[2048];
+    int n, bench = 0, n_flag_diff, i;
+    double et, eo;
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s GOLDEN.txt [--bench N]\n", argv[0]);
+        return 2;
+    }
+    if (argc >= 4 && strcmp(argv[2], "--bench") == 0) bench = atoi(argv[3]);
+    api_checks();
+    printf("api checks: %s\n", n_fail ? "FAIL" : "ok");
+    n = load(argv[1], cases, (int)(sizeof cases / sizeof cases[0]));
+    if (n <= 0) {
+        fprintf(stderr, "no golden cases loaded\n");
+        return 1;
+    }
+    run_golden(cases, n, &et, &eo, &n_flag_diff);
+    printf("golden [%s]: %d cases, max err tail %.3g (tol %.1g), u/v/lam_next %.3g (tol %.1g), flag differences %d, failures %d\n",
+           ROBOFISH_PRECISION, n, et, (double)ROBOFISH_TOL_TAIL, eo, (double)ROBOFISH_TOL, n_flag_diff, n_fail);
+    if (bench > 0) {
+        robofish_ctrl c;
+        inputs *in = (inputs *)malloc(sizeof(inputs) * (size_t)n);
+        struct timespec t0, t1;
+        long n_steps = 0;
+        volatile double sink = 0;
+        int m = 0, r;
+        for (i = 0; i < n; ++i)
+            if (!(cases[i].status & ROBOFISH_ERR_MASK)) split(&cases[i], &in[m++]);
+        robofish_init(&c, in[0].p, in[0].k, in[0].cfg);
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        for (r = 0; r < bench; ++r)
+            for (i = 0; i < m; ++i) {
+                robofish_real tail[2];
+                robofish_reset(&c, in[i].lam);
+                robofish_step(&c, in[i].x, in[i].ref, in[i].dt, tail);
+                sink += (double)tail[0];
+                ++n_steps;
+            }
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        printf("bench [%s]: %ld steps, %.1f ns/step (incl. reset)\n", ROBOFISH_PRECISION, n_steps,
+               ((double)(t1.tv_sec - t0.tv_sec) * 1e9 + (double)(t1.tv_nsec - t0.tv_nsec)) / (double)n_steps);
+        free(in);
+        (void)sink;
+    }
+    printf("%s\n", n_fail ? "FAILED" : "PASSED");
+    return n_fail ? 1 : 0;
+}

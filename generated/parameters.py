@@ -1,0 +1,156 @@
+# GENERATED FILE -- DO NOT EDIT BY HAND. Regenerate with `make generate`.
+# Rendered from templates/python/parameters.py.jinja by derivation/codegen/generate.py (CasADi 3.8.2, SymPy 1.14.0).
+
+"""Model parameters p, gains k and controller configuration cfg: order, defaults, units, validation.
+
+Defaults: Table I and Sec. IV of Castano & Tan. The gain conditions below were derived from the Lyapunov
+analysis (derivation/lyapunov.py); the paper's own K_2 = 0.2 violates K_2 K_Ze > 1/4 (docs/errata.md).
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+PARAM_NAMES = ("m_b", "m_ax", "m_ay", "J_bz", "J_az", "rho", "S", "C_D", "C_L", "K_D", "L", "d", "c", "K_f", "K_m", "omega_a", )
+PARAM_UNITS = ("kg", "kg", "kg", "kg m^2", "kg m^2", "kg/m^3", "m^2", "1", "1", "kg m^2", "m", "m", "m", "1", "1", "rad/s", )
+DEFAULT_PARAMS = np.array([0.725, -0.217, -0.7888, 0.00266, -0.000793, 1000.0, 0.03, 0.97, 3.9047, 0.0045, 0.071, 0.04, 0.105, 0.7, 0.45, 9.42477796076938, ])
+GAIN_NAMES = ("K_Xe", "K_Ze", "K_1", "K_2", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "k_ze1", "k_ze2", )
+GAIN_UNITS = ("1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1", "s/m^2", )
+DEFAULT_GAINS = np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ])
+CFG_NAMES = ("dt", "alpha0_min", "alpha0_max", "alpha_a_max", )
+CFG_UNITS = ("s", "rad", "rad", "rad", )
+DEFAULT_CFG = np.array([0.66, -0.8726646259971648, 0.8726646259971648, 0.5235987755982988, ])
+for _a in (DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_CFG):
+    _a.flags.writeable = False
+
+_PARAM_RULES = {
+    "m_b": "positive",
+    "m_ax": "any",
+    "m_ay": "any",
+    "J_bz": "positive",
+    "J_az": "any",
+    "rho": "positive",
+    "S": "positive",
+    "C_D": "nonnegative",
+    "C_L": "nonnegative",
+    "K_D": "nonnegative",
+    "L": "positive",
+    "d": "positive",
+    "c": "positive",
+    "K_f": "positive",
+    "K_m": "positive",
+    "omega_a": "positive",
+}
+# (condition on the dict `p` of parameter values, message)
+_PARAM_COMBINATIONS = (
+    (lambda p: p['m_b'] - p['m_ax'] > 0, "m1 = m_b - m_ax must be positive"),
+    (lambda p: p['m_b'] - p['m_ay'] > 0, "m2 = m_b - m_ay must be positive"),
+    (lambda p: p['J_bz'] - p['J_az'] > 0, "J3 = J_bz - J_az must be positive"),
+)
+# Each expression of k must be > 0 (derived: derivation/lyapunov.py).
+GAIN_CONDITIONS = (
+    ("K_Xe > 0", "V2' < 0 needs the X_e/Z_1 block of Q positive (eq. 45/60)", lambda k: k[0]),
+    ("K_1*K_Xe - 1/4 > 0", "V2' < 0 needs det of the X_e/Z_1 block of Q positive (eq. 45/60)", lambda k: k[0]*k[2] - 1/4),
+    ("K_Ze > 0", "V2' < 0 needs the Z_e/Z_2 block of Q positive (eq. 45/60)", lambda k: k[1]),
+    ("K_2*K_Ze - 1/4 > 0", "V2' < 0 needs det of the Z_e/Z_2 block of Q positive (eq. 45/60)", lambda k: k[1]*k[3] - 1/4),
+    ("zeta_1 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[4]),
+    ("zeta_2 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[5]),
+    ("zeta_3 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[6]),
+    ("zeta_4 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[7]),
+    ("k_ze1 > 0", 'eq. 25 takes k_ze1 > 0', lambda k: k[8]),
+    ("k_ze2 > 0", 'eq. 25 takes k_ze2 > 0', lambda k: k[9]),
+)
+
+
+def _vector(names: tuple[str, ...], defaults: np.ndarray, overrides: dict[str, float], what: str) -> np.ndarray:
+    unknown = sorted(set(overrides) - set(names))
+    if unknown:
+        raise ValueError(f"unknown {what} {unknown}; expected names from {list(names)}")
+    out = defaults.copy()
+    for i, n in enumerate(names):
+        if n in overrides:
+            try:
+                out[i] = float(overrides[n])
+            except (TypeError, ValueError):
+                raise ValueError(f"{what} '{n}' must be a number, got {overrides[n]!r}") from None
+    bad = [n for n, x in zip(names, out) if not np.isfinite(x)]
+    if bad:
+        raise ValueError(f"{what} {bad} must be finite")
+    return out
+
+
+def validate_params(p: np.ndarray) -> np.ndarray:
+    """Check a parameter vector (order PARAM_NAMES); raise ValueError for non-physical values."""
+    p = np.asarray(p, dtype=np.float64)
+    if p.shape != (len(PARAM_NAMES),):
+        raise ValueError(f"parameter vector must have shape ({len(PARAM_NAMES)},) in order {PARAM_NAMES}, got {p.shape}")
+    if not np.all(np.isfinite(p)):
+        raise ValueError(f"parameters {[n for n, x in zip(PARAM_NAMES, p) if not np.isfinite(x)]} must be finite")
+    values = dict(zip(PARAM_NAMES, p))
+    for n, rule in _PARAM_RULES.items():
+        if rule == "positive" and not values[n] > 0:
+            raise ValueError(f"parameter '{n}' must be > 0, got {values[n]}")
+        if rule == "nonnegative" and not values[n] >= 0:
+            raise ValueError(f"parameter '{n}' must be >= 0, got {values[n]}")
+    for cond, msg in _PARAM_COMBINATIONS:
+        if not cond(values):
+            raise ValueError(f"non-physical parameters: {msg}")
+    return p
+
+
+def make_params(**overrides: float) -> np.ndarray:
+    """Parameter vector p: Table I defaults with named overrides, validated."""
+    return validate_params(_vector(PARAM_NAMES, DEFAULT_PARAMS, overrides, "parameter"))
+
+
+def check_gains(k: np.ndarray) -> list[str]:
+    """Violated gain conditions of the Lyapunov analysis and auxiliary system (empty list: all hold)."""
+    k = np.asarray(k, dtype=np.float64)
+    if k.shape != (len(GAIN_NAMES),):
+        raise ValueError(f"gain vector must have shape ({len(GAIN_NAMES)},) in order {GAIN_NAMES}, got {k.shape}")
+    out = []
+    for text, why, fn in GAIN_CONDITIONS:
+        value = float(fn(k))
+        if not value > 0:
+            out.append(f"{text} violated (value {value:.6g}): {why}")
+    return out
+
+
+def validate_gains(k: np.ndarray, warn: bool = True) -> np.ndarray:
+    """Check a gain vector: non-finite or non-positive gains raise; Lyapunov violations warn."""
+    k = np.asarray(k, dtype=np.float64)
+    if k.shape != (len(GAIN_NAMES),):
+        raise ValueError(f"gain vector must have shape ({len(GAIN_NAMES)},) in order {GAIN_NAMES}, got {k.shape}")
+    if not np.all(np.isfinite(k)):
+        raise ValueError(f"gains {[n for n, x in zip(GAIN_NAMES, k) if not np.isfinite(x)]} must be finite")
+    nonpos = [n for n, x in zip(GAIN_NAMES, k) if not x > 0]
+    if nonpos:
+        raise ValueError(f"gains {nonpos} must be > 0")
+    if warn:
+        for msg in check_gains(k):
+            warnings.warn(f"gain condition: {msg}", GainConditionWarning, stacklevel=3)
+    return k
+
+
+def make_gains(warn: bool = True, **overrides: float) -> np.ndarray:
+    """Gain vector k: the paper's gains with named overrides; warns for violated stability conditions."""
+    return validate_gains(_vector(GAIN_NAMES, DEFAULT_GAINS, overrides, "gain"), warn=warn)
+
+
+def make_cfg(**overrides: float) -> np.ndarray:
+    """Controller configuration cfg = [dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad), validated."""
+    c = _vector(CFG_NAMES, DEFAULT_CFG, overrides, "cfg entry")
+    dt, lo, hi, amax = c
+    if not dt > 0:
+        raise ValueError(f"cfg 'dt' must be > 0 s, got {dt}")
+    if not lo <= 0 <= hi:
+        raise ValueError(f"cfg needs alpha0_min <= 0 <= alpha0_max, got [{lo}, {hi}]")
+    if not 0 < amax <= 1.0:
+        raise ValueError(f"cfg 'alpha_a_max' must be in (0, 1] rad, got {amax}")
+    return c
+
+
+class GainConditionWarning(UserWarning):
+    """A gain set violates a condition of the Lyapunov analysis (the guarantee is lost, the law still runs)."""

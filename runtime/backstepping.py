@@ -1,0 +1,52 @@
+"""Backstepping controller with input constraints (paper Sec. III-A.3, eqs. 38 (aux.), 48-59).
+
+One update is the generated ``controller_step(x, lam, ref, p, k, cfg)``: law (eqs. 53-59) -> inversion of
+eqs. 22-23 -> saturation -> exact zero-order-hold update of the auxiliary system lambda_1..4 over cfg[0] = dt.
+The Python runtime and the embedded C run this same generated function; this class only carries lambda.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import backend
+from .actuation import TailLimits
+from .control import ControlOutput
+
+
+class BacksteppingController:
+    """Constrained backstepping law; internal state lambda (4) of the auxiliary system, starts at 0."""
+
+    name = "backstepping"
+
+    def __init__(self, p: np.ndarray, k: np.ndarray, limits: TailLimits = TailLimits()) -> None:
+        self.p = np.ascontiguousarray(p, dtype=float)
+        self.k = np.ascontiguousarray(k, dtype=float)
+        self.limits = limits
+        self._step = backend.fast("controller_step")
+        self._cfg_dt = None
+        self._cfg = None
+        self.lam = np.zeros(4)
+
+    def reset(self) -> None:
+        self.lam = np.zeros(4)
+
+    def internal_state(self) -> np.ndarray:
+        return self.lam.copy()
+
+    def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
+        """Generated controller_step at t_k; lambda advances to t_k + dt."""
+        if dt != self._cfg_dt:
+            self._cfg, self._cfg_dt = self.limits.cfg(dt), dt
+        res = self._step(np.ascontiguousarray(x_hat, float), self.lam, np.ascontiguousarray(ref, float),
+                         self.p, self.k, self._cfg)
+        tail, u, v, lam_next, sat, ref_slow, eta_sing = backend.unpack("controller_step", res)
+        self.lam = np.asarray(lam_next, float).ravel().copy()
+        return ControlOutput(
+            tail=np.asarray(tail, float).ravel(),
+            u=np.asarray(u, float).ravel(),
+            v=np.asarray(v, float).ravel(),
+            saturated=bool(np.any(np.asarray(sat) > 0.5)),
+            info={"ref_slow": float(np.asarray(ref_slow).ravel()[0]),
+                  "eta_singular": float(np.asarray(eta_sing).ravel()[0])},
+        )

@@ -1,0 +1,157 @@
+"""The sampled-data closed loop (paper Sec. IV: controller every t_s = 0.66 s, zero-order hold).
+
+At each update time t_k = k * T_hold:
+
+1. the estimator gives x_hat (``estimator.py``: beat-mean velocities, latest pose on the resolved plant);
+2. the controller computes the tail parameters from x_hat and ref(t_k) (backstepping: the generated
+   ``controller_step``, carrying lambda; PI: ``pi_controller.py``);
+3. the plant advances one hold period with those parameters held (``plants.py``); on the resolved plant
+   T_hold = t_s rounded to whole tail beats, so new parameters take effect at a beat boundary.
+
+A trial stops and is reported failed (time and cause) when the state or the command is non-finite, the
+generated code rejects its input, or it diverges: |C - P_r| > ``max_position_error`` (5 m), |V| > ``max_speed``
+(2 m/s) or |omega_z| > ``max_yaw_rate`` (30 rad/s). The time series up to the failure are kept.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .control import Controller
+from .estimator import StateEstimator
+from .result import Result
+from .trajectories import Trajectory
+
+
+@dataclass(frozen=True)
+class DivergenceLimits:
+    """Bounds beyond which a trial counts as diverged."""
+
+    max_position_error: float = 5.0  # m
+    max_speed: float = 2.0  # m/s
+    max_yaw_rate: float = 30.0  # rad/s
+
+
+def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits) -> str | None:
+    if not np.all(np.isfinite(x_sub)):
+        return "non-finite state"
+    if np.any(pos_err > lim.max_position_error):
+        return f"diverged: position error > {lim.max_position_error} m"
+    if np.any(np.hypot(x_sub[3], x_sub[4]) > lim.max_speed):
+        return f"diverged: speed > {lim.max_speed} m/s"
+    if np.any(np.abs(x_sub[5]) > lim.max_yaw_rate):
+        return f"diverged: |omega_z| > {lim.max_yaw_rate} rad/s"
+    return None
+
+
+def simulate(
+    plant,
+    controller: Controller,
+    trajectory: Trajectory,
+    x0: np.ndarray,
+    duration: float,
+    t_s: float = 0.66,
+    estimator: StateEstimator | None = None,
+    limits: DivergenceLimits = DivergenceLimits(),
+    fine_per_hold: int = 8,
+    progress: bool = False,
+    config: dict | None = None,
+) -> Result:
+    """Run the closed loop from ``x0`` (6) for ``duration`` s; never raises for a failing trial."""
+    x0 = np.asarray(x0, dtype=float)
+    if x0.shape != (6,) or not np.all(np.isfinite(x0)):
+        raise ValueError(f"initial condition x0 must be 6 finite numbers (X, Y, psi, V_cx, V_cy, omega_z), got {x0}")
+    if not (math.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be positive (s), got {duration!r}")
+    if not (math.isfinite(t_s) and t_s > 0):
+        raise ValueError(f"sampling interval t_s must be positive (s), got {t_s!r}")
+    wall0 = time.perf_counter()
+    hold = plant.hold_period(t_s)
+    n = max(1, int(math.ceil(duration / hold - 1e-9)))
+    t_grid = hold * np.arange(n + 1)
+    refs = trajectory.jets(t_grid)
+    estimator = estimator or StateEstimator("latest")
+    estimator.reset(x0)
+    controller.reset()
+
+    X = np.full((6, n + 1), np.nan)
+    XH = np.full((6, n), np.nan)
+    TAIL = np.full((2, n), np.nan)
+    U = np.full((2, n), np.nan)
+    V = np.full((2, n), np.nan)
+    SAT = np.zeros(n, dtype=bool)
+    CS = [controller.internal_state()]
+    t_fine, x_fine = [np.array([0.0])], [x0[:, None]]
+    X[:, 0] = x0
+    x = x0.copy()
+    status, fail_time, cause = "ok", None, None
+    it = range(n)
+    if progress:
+        from tqdm import tqdm
+
+        it = tqdm(it, desc="simulate", unit="hold", leave=False)
+    k_done = 0
+    for k in it:
+        t = t_grid[k]
+        x_hat = estimator.estimate()
+        try:
+            out = controller.step(t, x_hat, refs[:, k], hold)
+        except (ValueError, FloatingPointError, ArithmeticError) as exc:
+            status, fail_time, cause = "failed", float(t), f"controller error: {exc}"
+            break
+        if not (np.all(np.isfinite(out.tail)) and np.all(np.isfinite(out.u))):
+            status, fail_time, cause = "failed", float(t), "non-finite control command"
+            break
+        try:
+            seg = plant.advance(x, t, out.tail, out.u, hold)
+        except (ValueError, FloatingPointError, ArithmeticError) as exc:
+            status, fail_time, cause = "failed", float(t), f"plant error: {exc}"
+            break
+        XH[:, k], TAIL[:, k], U[:, k], V[:, k], SAT[k] = x_hat, out.tail, out.u, out.v, out.saturated
+        step = max(1, seg.x_sub.shape[1] // fine_per_hold)
+        idx = np.arange(step - 1, seg.x_sub.shape[1], step)
+        pr = trajectory.positions(seg.t_sub[idx])
+        err = np.hypot(seg.x_sub[0, idx] - pr[0], seg.x_sub[1, idx] - pr[1])
+        bad = _check(seg.x_sub, err, limits)
+        t_fine.append(seg.t_sub[idx])
+        x_fine.append(seg.x_sub[:, idx])
+        if bad is not None:
+            # time of the first offending sub-sample
+            finite = np.all(np.isfinite(seg.x_sub), axis=0)
+            first = int(np.argmin(finite)) if not finite.all() else seg.x_sub.shape[1] - 1
+            status, fail_time, cause = "failed", float(seg.t_sub[first] if not finite.all() else t + hold), bad
+            CS.append(controller.internal_state())
+            k_done = k + 1
+            break
+        x = seg.x_end
+        X[:, k + 1] = x
+        estimator.update(seg)
+        CS.append(controller.internal_state())
+        k_done = k + 1
+    tf = np.concatenate(t_fine)
+    xf = np.concatenate(x_fine, axis=1)
+    keep = k_done + 1
+    res = Result(
+        t=t_grid[:keep],
+        x=X[:, :keep],
+        x_hat=XH[:, :k_done],
+        ref=refs[:, :keep],
+        tail=TAIL[:, :k_done],
+        u=U[:, :k_done],
+        v=V[:, :k_done],
+        saturated=SAT[:k_done],
+        ctrl_state=np.array(CS).T,
+        t_fine=tf,
+        x_fine=xf,
+        ref_fine=trajectory.positions(tf),
+        status=status,
+        fail_time=fail_time,
+        fail_cause=cause,
+        config=dict(config or {}),
+        wall_time=time.perf_counter() - wall0,
+    )
+    return res

@@ -1,0 +1,141 @@
+"""The tail-beat-resolved model (derivation/resolved_model.py) against the averaged model (eqs. 2-10).
+
+SymPy is allowed here (tests only); runtime/ never imports it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from robofish.derivation.params import DEFAULT_PARAMS, P, P_VECTOR, derived_constants
+from robofish.derivation.resolved_model import (
+    VARIANTS,
+    generalized_system,
+    resolved_dynamics,
+    tail_tip_kinematics,
+)
+from robofish.derivation.symbols import ALPHA_JET, STATE
+
+PV = np.array(DEFAULT_PARAMS, dtype=float)
+WA = PV[list(P).index("omega_a")]
+T_BEAT = 2 * np.pi / WA
+_SUBS = dict(zip(P_VECTOR, DEFAULT_PARAMS))
+K = {name: float(getattr(derived_constants(), name).subs(_SUBS)) for name in ("m1", "m2", "J3", "c1", "c2", "c4", "c7", "c8", "c9")}
+
+
+def _u(a0, aa):
+    """u1, u2 of eqs. 22-23 with the alpha_a^2 fix (model-notes Sec. 2.3(b))."""
+    return aa**2 * (3 - 1.5 * a0**2 - 0.375 * aa**2), aa**2 * a0
+
+
+def _jet(a0, aa, t):
+    th = WA * t
+    return [a0 + aa * np.sin(th), aa * WA * np.cos(th), -aa * WA**2 * np.sin(th)]
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_beat_average_at_rest_reproduces_averaged_input_terms(variant):
+    """<F_x>/m1, <F_y>/m2, <M>/J3 at zero body velocity and acceleration vs c7 wa^2 u1, c8 wa^2 u2, c9 wa^2 u2."""
+    M, b = generalized_system(variant)
+    fb = sp.lambdify([STATE, ALPHA_JET, P_VECTOR], list(b), "numpy")
+    th = np.linspace(0, 2 * np.pi, 2001)[:-1]
+    x0 = np.zeros(6)  # zero body velocity (numerically: SymPy's atan2(0, 0) is nan)
+    for a0d, aad in [(0, 5), (5, 5), (10, 20), (20, 30), (30, 20), (-25, 30), (40, 30)]:
+        a0, aa = np.deg2rad(a0d), np.deg2rad(aad)
+        jet = _jet(a0, aa, th / WA)
+        f = [np.broadcast_to(np.asarray(v, float), th.shape).mean() for v in fb(x0, jet, PV)]
+        u1, u2 = _u(a0, aa)
+        model = np.array([K["c7"] * WA**2 * u1, K["c8"] * WA**2 * u2, K["c9"] * WA**2 * u2])
+        got = np.array([f[0] / K["m1"], f[1] / K["m2"], f[2] / K["J3"]])
+        # Next term of the polynomial approximation is O(alpha^2) relative to the leading one.
+        tol = 0.25 * (a0**2 + aa**2) ** 1 + 1e-3
+        scale = np.abs(np.array([K["c7"] * WA**2 * aa**2 * 3, K["c8"] * WA**2 * aa**2, abs(K["c9"]) * WA**2 * aa**2]))
+        np.testing.assert_array_less(np.abs(got - model), tol * scale + 1e-12, err_msg=f"{variant} at {(a0d, aad)}")
+        if max(abs(a0d), aad) <= 5:
+            np.testing.assert_allclose(got, model, rtol=5e-3, atol=1e-12 * scale.max())
+
+
+def test_tip_kinematics_zero_velocity():
+    kin = tail_tip_kinematics()
+    rest = {s: 0 for s in STATE[3:]}
+    assert sp.simplify(kin["u"].subs(rest)) == 0
+    assert sp.simplify(kin["w"].subs(rest) + P["L"] * ALPHA_JET[1]) == 0
+
+
+def test_mass_matrix_symmetric_positive():
+    M, _ = generalized_system("added_mass")
+    assert sp.simplify(M - M.T) == sp.zeros(3, 3)
+    Mf = sp.lambdify([ALPHA_JET, P_VECTOR], M, "numpy")
+    for a in np.deg2rad([-80, -30, 0, 25, 60]):
+        assert np.all(np.linalg.eigvalsh(np.array(Mf([a, 0, 0], PV), float)) > 0)
+
+
+def test_bad_variant():
+    with pytest.raises(ValueError, match="variant"):
+        resolved_dynamics("nope")
+
+
+def _averaged_rhs(x, u1, u2, K_f=0.7, K_m=0.45):
+    """Averaged model of model-notes Sec. 2.1 (eqs. 2-7 with the /J3 fix), vectorised over columns."""
+    vx, vy, wz = x
+    sp_ = np.hypot(vx, vy)
+    beta = np.arctan2(vy, vx)
+    f1 = (K["m2"] * vy * wz - K["c1"] * vx * sp_ + K["c2"] * vy * sp_ * beta) / K["m1"]
+    f2 = (-K["m1"] * vx * wz - K["c1"] * vy * sp_ - K["c2"] * vx * sp_ * beta) / K["m2"]
+    f3 = (K["m1"] - K["m2"]) / K["J3"] * vx * vy - K["c4"] * wz * np.abs(wz)
+    return np.array([f1 + K_f * K["c7"] * WA**2 * u1, f2 + K_f * K["c8"] * WA**2 * u2, f3 + K_m * K["c9"] * WA**2 * u2])
+
+
+CASES = np.deg2rad(np.array([[0, 30], [0, 20], [10, 30], [20, 30], [30, 30], [40, 30]], float))
+
+
+def _steady_resolved(variant, beats=40, last=10, n=64):
+    f = sp.lambdify([STATE, ALPHA_JET, P_VECTOR], list(resolved_dynamics(variant)), "numpy", cse=True)
+    a0, aa = CASES[:, 0], CASES[:, 1]
+
+    def rhs(x, t):
+        return np.array([np.broadcast_to(np.asarray(r, float), a0.shape) for r in f(x, _jet(a0, aa, t), PV)])
+
+    x = np.zeros((6, len(CASES)))
+    h = T_BEAT / n
+    acc = []
+    for b in range(beats):
+        for i in range(n):
+            t = (b * n + i) * h
+            k1 = rhs(x, t)
+            k2 = rhs(x + h / 2 * k1, t + h / 2)
+            k3 = rhs(x + h / 2 * k2, t + h / 2)
+            k4 = rhs(x + h * k3, t + h)
+            x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+            if b >= beats - last:
+                acc.append(x)
+    return np.mean(acc, axis=0)
+
+
+def _steady_averaged(t_end=40.0, h=0.01):
+    u1, u2 = _u(CASES[:, 0], CASES[:, 1])
+    x = np.zeros((3, len(CASES)))
+    for _ in range(int(t_end / h)):
+        k1 = _averaged_rhs(x, u1, u2)
+        k2 = _averaged_rhs(x + h / 2 * k1, u1, u2)
+        k3 = _averaged_rhs(x + h / 2 * k2, u1, u2)
+        k4 = _averaged_rhs(x + h * k3, u1, u2)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x
+
+
+def test_mean_steady_speeds_close_to_averaged_model():
+    """Default variant: beat-mean steady surge within 10 % of the averaged model (K_f = 0.7); yaw rate of
+    the same sign, within 40 % for |alpha_0| >= 20 deg (K_m is affine in alpha_0, model-notes Sec. 2.4);
+    the tip-only variant is > 15 % too fast (why it is not the default)."""
+    avg = _steady_averaged()
+    res = _steady_resolved("added_mass")
+    np.testing.assert_allclose(res[3], avg[0], rtol=0.10)
+    turning = CASES[:, 0] != 0
+    assert np.all(np.sign(res[5][turning]) == np.sign(avg[2][turning]))
+    big = np.abs(CASES[:, 0]) >= np.deg2rad(20)
+    np.testing.assert_allclose(res[5][big], avg[2][big], rtol=0.40)
+    tip = _steady_resolved("tip", beats=30)
+    assert np.all(tip[3] > 1.15 * avg[0])
