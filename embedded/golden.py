@@ -11,7 +11,8 @@ Writes (deterministic, exact: every number as a C99/Python hex float):
 
 Line format (whitespace separated): ``name status dt x[6] lam[4] ref[11] p[16] k[10] cfg[4] tail[2] u[2] v[2]
 lam_next[4] flags[3]``. ``status`` is the expected status bitmask (robofish.h): for valid inputs
-saturated|ref_slow<<1|eta_singular<<2 from the Python flags; for rejected inputs the error bit, and the
+saturated|ref_slow<<1|eta_singular<<2 from the Python flags, plus GV_ILL_CONDITIONED_F32 (0x10000) when the
+outputs are not determined to float32 precision (float32 checks then test only the invariants); for rejected inputs the error bit, and the
 expected outputs are the documented safe output (tail = (clip(0), 0), u = v = 0, lam_next = lam, flags 0).
 """
 
@@ -29,7 +30,26 @@ N_IN = (6, 4, 11, 16, 10, 4)
 N_OUT = (2, 2, 2, 4, 3)
 ST_SAT, ST_SLOW, ST_ETA = 0x1, 0x2, 0x4
 ERR_X, ERR_REF, ERR_DT, ERR_LAM = 0x20, 0x40, 0x80, 0x100
+# Not a robofish status bit: marks a case whose outputs are not determined to float32 precision (the double
+# result at float32-rounded inputs differs from the double result by more than COND_TAIL / COND_OTHER, e.g. at
+# the sign decision of the eta guard). float32 checks skip the numeric comparison for it (invariants only).
+GV_ILL_CONDITIONED_F32 = 0x10000
+COND_TAIL, COND_OTHER = 1e-5, 1e-4
+
+
+def _metric(a, b) -> float:
+    """err = |a - b| / max(|b|, 1): relative above 1, absolute below (the harness metric)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return float(np.max(np.abs(a - b) / np.maximum(np.abs(b), 1.0))) if a.size else 0.0
 FORMAT_VERSION = 1
+
+
+def _flags(o, get) -> np.ndarray:
+    """flags[3] = saturated, ref_slow, eta_singular, from a 'flags' field or three named fields."""
+    try:
+        return np.asarray(get("flags"), float).ravel()
+    except (AttributeError, KeyError):
+        return np.array([float(np.asarray(get(n)).ravel()[0]) for n in ("saturated", "ref_slow", "eta_singular")])
 
 
 class Backend:
@@ -77,8 +97,7 @@ class Backend:
             return {
                 "tail": np.asarray(get("tail"), float).ravel(), "u": np.asarray(get("u"), float).ravel(),
                 "v": np.asarray(get("v"), float).ravel(), "lam_next": np.asarray(get("lam_next"), float).ravel(),
-                "flags": np.array([float(np.asarray(get(n)).ravel()[0])
-                                   for n in ("saturated", "ref_slow", "eta_singular")]),
+                "flags": _flags(o, get),
             }
 
         self.step = step
@@ -119,21 +138,28 @@ def _path_speed(ref: np.ndarray) -> np.ndarray:
 
 
 def reference(kind: str, t: float) -> np.ndarray:
-    """Reference jet at time t for a few paths (X, Y jets up to 3rd derivative; u_r filled later)."""
+    """Reference jet at time t (X, Y jets up to the 3rd derivative; u_r filled by _with_speed).
+
+    line and circle are the paper's eq. 61 (u_r = 0.02 m/s; R1 = 0.2 m, omega_r = 0.09 rad/s); sine and fast are
+    extra paths (a weave, and a 0.05 m/s line that keeps the controller saturated); rest is a parked reference."""
     if kind == "line":
-        V = 0.05
+        V = 0.02
         X = [V * t, V, 0.0, 0.0]
-        Y = [0.1, 0.0, 0.0, 0.0]
-    elif kind == "circle":  # paper Sec. V: radius R1, angular rate w
-        R, w = 0.5, 0.1
+        Y = [0.0, 0.0, 0.0, 0.0]
+    elif kind == "circle":
+        R, w = 0.2, 0.09
         s, c = math.sin(w * t), math.cos(w * t)
         X = [R * s, R * w * c, -R * w * w * s, -R * w**3 * c]
-        Y = [R * (1 - c), R * w * s, R * w * w * c, -R * w**3 * s]
+        Y = [R * c, -R * w * s, -R * w * w * c, R * w**3 * s]
     elif kind == "sine":
-        V, A, w = 0.04, 0.2, 0.08
+        V, A, w = 0.02, 0.05, 0.05
         s, c = math.sin(w * t), math.cos(w * t)
         X = [V * t, V, 0.0, 0.0]
         Y = [A * s, A * w * c, -A * w * w * s, -A * w**3 * c]
+    elif kind == "fast":
+        V = 0.05
+        X = [V * t, V, 0.0, 0.0]
+        Y = [0.1, 0.0, 0.0, 0.0]
     elif kind == "rest":
         X = [0.3, 0.0, 0.0, 0.0]
         Y = [-0.2, 0.0, 0.0, 0.0]
@@ -161,7 +187,14 @@ def _case(be: Backend, name, x, lam, ref, p, k, cfg, dt=None):
     outs = [o["tail"], o["u"], o["v"], o["lam_next"], o["flags"]]
     if not all(np.all(np.isfinite(v)) for v in outs):
         raise RuntimeError(f"golden case {name}: Python controller_step returned non-finite outputs")
-    return {"name": name, "status": _status(o["flags"]), "dt": dt,
+    status = _status(o["flags"])
+    r32 = lambda v: np.asarray(v, float).astype(np.float32).astype(float)  # noqa: E731
+    cfg32 = r32(cfg_step)
+    o32 = be.step(r32(x), r32(lam), r32(ref), r32(p), r32(k), cfg32)
+    if (_metric(o32["tail"], o["tail"]) > COND_TAIL
+            or max(_metric(o32[n], o[n]) for n in ("u", "v", "lam_next")) > COND_OTHER):
+        status |= GV_ILL_CONDITIONED_F32
+    return {"name": name, "status": status, "dt": dt,
             "inputs": [np.asarray(v, float) for v in (x, lam, ref, p, k, cfg)], "outputs": outs}
 
 
@@ -207,7 +240,7 @@ def edge_cases(be: Backend):
     r = ref_line.copy(); r[1] = 1e-9; r[5] = 0.0; r[8:11] = [1e-9, 0, 0]
     cases.append(_case(be, "ref_speed_1e-9", x_near, lam0, r, p, k, cfg))
     cases.append(_case(be, "large_error_saturates", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
-    cases.append(_case(be, "behind_reference", np.array([2.0, 0.0, math.pi, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
+    cases.append(_case(be, "behind_reference", np.array([2.0, 0.0, 3.0, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
     cases.append(_case(be, "psi_wrapped", np.array([0.45, 0.12, 0.05 + 8 * math.pi, 0.03, 0.0, 0.01]), lam0,
                        ref_line, p, k, cfg))
     cases.append(_case(be, "large_lambda", x_near, np.array([0.5, -0.2, 0.3, 0.1]), ref_circ, p, k, cfg))
@@ -215,29 +248,34 @@ def edge_cases(be: Backend):
     cases.append(_case(be, "far_away_1e3", np.array([1e3, -1e3, 0.3, 0.05, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
     cases.append(_case(be, "short_dt", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k, cfg, dt=1e-3))
     cases.append(_case(be, "long_dt", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k, cfg, dt=5.0))
-    # near-singular eta: bisection on V_cx for a sign change of eta (when the law's eta is available)
+    # near-singular eta: bisection along a few state directions for a sign change of the law's eta
     if be.eta is not None:
-        xs = x_near.copy()
-        grid = np.linspace(-1.0, 1.0, 201)
-        vals = []
-        for vx in grid:
-            xs[3] = vx
-            vals.append(be.eta(xs, lam0, ref_line, p, k))
-        for i in range(len(grid) - 1):
-            if np.sign(vals[i]) != np.sign(vals[i + 1]):
-                lo, hi = grid[i], grid[i + 1]
-                for _ in range(80):
-                    mid = 0.5 * (lo + hi)
-                    xs[3] = mid
-                    if np.sign(be.eta(xs, lam0, ref_line, p, k)) == np.sign(vals[i]):
-                        lo = mid
-                    else:
-                        hi = mid
-                xs[3] = lo
-                cases.append(_case(be, "eta_near_zero", xs.copy(), lam0, ref_line, p, k, cfg))
-                xs[3] = lo + 1e-3
-                cases.append(_case(be, "eta_1e-3_off", xs.copy(), lam0, ref_line, p, k, cfg))
+        found = False
+        for axis, lo_, hi_ in ((0, -0.2, 0.2), (1, -0.2, 0.2), (3, -1.0, 1.0), (2, -3.0, 3.0)):
+            if found:
                 break
+            xs = x_near.copy()
+            grid = np.linspace(lo_, hi_, 401) + xs[axis]
+            vals = []
+            for g_ in grid:
+                xs[axis] = g_
+                vals.append(be.eta(xs, lam0, ref_line, p, k))
+            for i in range(len(grid) - 1):
+                if np.sign(vals[i]) != np.sign(vals[i + 1]) and np.isfinite(vals[i]) and np.isfinite(vals[i + 1]):
+                    lo, hi = grid[i], grid[i + 1]
+                    for _ in range(80):
+                        mid = 0.5 * (lo + hi)
+                        xs[axis] = mid
+                        if np.sign(be.eta(xs, lam0, ref_line, p, k)) == np.sign(vals[i]):
+                            lo = mid
+                        else:
+                            hi = mid
+                    for tag, off in (("eta_near_zero", 0.0), ("eta_near_zero_1e-9", 1e-9), ("eta_near_zero_1e-6", 1e-6),
+                                     ("eta_near_zero_1e-3", 1e-3)):
+                        xs[axis] = lo + off
+                        cases.append(_case(be, tag, xs.copy(), lam0, ref_line, p, k, cfg))
+                    found = True
+                    break
     # rejected inputs: expected safe output and the error bit
     nan, inf = float("nan"), float("inf")
     xb = x_near.copy(); xb[2] = nan
@@ -256,9 +294,10 @@ def edge_cases(be: Backend):
 
 def all_cases(be: Backend, n_steps: int = 40):
     cases = []
-    cases += closed_loop(be, "line", [0.0, -0.15, 0.3, 0.0, 0.0, 0.0], n_steps)
-    cases += closed_loop(be, "circle", [0.05, -0.1, -0.2, 0.0, 0.0, 0.0], n_steps)
-    cases += closed_loop(be, "sine", [-0.1, 0.1, 0.0, 0.02, 0.0, 0.0], n_steps)
+    cases += closed_loop(be, "line", [0.0, -0.1, 0.2, 0.0, 0.0, 0.0], n_steps)
+    cases += closed_loop(be, "circle", [0.0, 0.15, 0.0, 0.0, 0.0, 0.0], n_steps)
+    cases += closed_loop(be, "sine", [-0.05, 0.05, 0.1, 0.01, 0.0, 0.0], n_steps)
+    cases += closed_loop(be, "fast", [0.0, -0.15, 0.3, 0.0, 0.0, 0.0], n_steps // 2)
     cases += edge_cases(be)
     return cases
 
@@ -300,11 +339,11 @@ def write(cases, out_dir: pathlib.Path, source: str) -> list[pathlib.Path]:
     h = [
         "/* GENERATED by embedded/golden.py - DO NOT EDIT. */",
         "#ifndef GOLDEN_VECTORS_H", "#define GOLDEN_VECTORS_H", "#include <math.h>",
-        "#ifdef GV_FLOAT32", "typedef float gv_real;", "#define GV(x) ((float)(x))",
+        "#if defined(GV_FLOAT32) || defined(ROBOFISH_FLOAT32)", "typedef float gv_real;", "#define GV(x) ((float)(x))",
         "#define GV_NAN ((float)NAN)", "#define GV_INF ((float)INFINITY)",
         "#else", "typedef double gv_real;", "#define GV(x) (x)", "#define GV_NAN ((double)NAN)",
         "#define GV_INF ((double)INFINITY)", "#endif",
-        f"#define GV_N_CASES {len(cases)}", f"#define GV_N_IN {n_in}", f"#define GV_N_OUT {n_out}",
+        f"#define GV_N_CASES {len(cases)}", f"#define GV_ILL_CONDITIONED_F32 {GV_ILL_CONDITIONED_F32:#x}", f"#define GV_N_IN {n_in}", f"#define GV_N_OUT {n_out}",
         "typedef struct { const char *name; int status; gv_real dt; gv_real in[GV_N_IN]; gv_real out[GV_N_OUT]; } gv_case;",
         "extern const gv_case gv_cases[GV_N_CASES];", "#endif", "",
     ]
@@ -325,8 +364,10 @@ def main(argv=None) -> int:
     cases = all_cases(be, a.steps)
     paths = write(cases, pathlib.Path(a.out), "stand-in law" if a.standin else be.name)
     n_sat = sum(1 for c in cases if c["status"] & ST_SAT)
-    n_err = sum(1 for c in cases if c["status"] & ~0xF)
-    print(f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected) from {be.name} -> {paths[0].parent}")
+    n_err = sum(1 for c in cases if c["status"] & 0xFFF0)
+    n_ill = sum(1 for c in cases if c["status"] & GV_ILL_CONDITIONED_F32)
+    print(f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected, {n_ill} ill-conditioned in float32)"
+          f" from {be.name} -> {paths[0].parent}")
     return 0
 
 

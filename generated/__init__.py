@@ -9,12 +9,14 @@
 Functions (docs/interfaces.md has the vector orders):
 - ``backstepping_law(x, lam, ref, p, k)`` -> v, Xe, Ye, psie, Ze, mu, tau, eta, delta, Z1, Z2, V2, ref_slow, eta_singular
 - ``aux_rhs(x, lam, ref, u, v, p, k)`` -> lam_dot
+- ``law_rates(x, lam, ref, u, v, p, k)`` -> rates
 - ``tail_map(tail)`` -> u
 - ``tail_map_jacobian(tail)`` -> J
 - ``tail_inverse(v, cfg)`` -> tail, u, saturated
 - ``controller_step(x, lam, ref, p, k, cfg)`` -> tail, u, v, lam_next, flags
 - ``averaged_dynamics(x, u, p)`` -> xdot
 - ``averaged_dynamics_jacobian(x, u, p)`` -> A, B
+- ``averaged_dynamics_printed(x, u, p)`` -> xdot
 - ``averaged_rk4(x, u, p, h)`` -> x_next
 - ``path_speed_jet(ref)`` -> ur
 - ``resolved_dynamics(x, alpha_jet, p)`` -> xdot
@@ -43,12 +45,14 @@ from .parameters import (
 
 backstepping_law = load("backstepping_law")
 aux_rhs = load("aux_rhs")
+law_rates = load("law_rates")
 tail_map = load("tail_map")
 tail_map_jacobian = load("tail_map_jacobian")
 tail_inverse = load("tail_inverse")
 controller_step = load("controller_step")
 averaged_dynamics = load("averaged_dynamics")
 averaged_dynamics_jacobian = load("averaged_dynamics_jacobian")
+averaged_dynamics_printed = load("averaged_dynamics_printed")
 averaged_rk4 = load("averaged_rk4")
 path_speed_jet = load("path_speed_jet")
 resolved_dynamics = load("resolved_dynamics")
@@ -64,12 +68,14 @@ __all__ = [
     "GUARDS",
     "backstepping_law",
     "aux_rhs",
+    "law_rates",
     "tail_map",
     "tail_map_jacobian",
     "tail_inverse",
     "controller_step",
     "averaged_dynamics",
     "averaged_dynamics_jacobian",
+    "averaged_dynamics_printed",
     "averaged_rk4",
     "path_speed_jet",
     "resolved_dynamics",

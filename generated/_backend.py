@@ -157,7 +157,10 @@ class GeneratedFunction:
         fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
         fn.restype = ctypes.c_int
         self._dtype = dtype
-        self._in = [np.zeros(n, dtype=dtype) for n in self._sizes_in]
+        # all inputs are views into one flat buffer: one finiteness check covers every argument
+        self._flat_in = np.zeros(sum(self._sizes_in), dtype=dtype)
+        offsets = np.cumsum([0, *self._sizes_in])
+        self._in = [self._flat_in[a:b] for a, b in zip(offsets[:-1], offsets[1:])]
         self._out = [np.zeros((p[1], p[2]), dtype=dtype, order="F") for p in self._outputs]
         sz_arg, sz_res = self.spec["sz_arg"], self.spec["sz_res"]
         self._arg = (ctypes.c_void_p * sz_arg)(*[b.ctypes.data for b in self._in], *([None] * (sz_arg - len(self._in))))
@@ -165,10 +168,8 @@ class GeneratedFunction:
         self._iw = (ctypes.c_int * max(1, self.spec["sz_iw"]))()
         self._w = (ctype * max(1, self.spec["sz_w"]))()
         self._cfn = fn
-        self._argp = ctypes.cast(self._arg, ctypes.c_void_p)
-        self._resp = ctypes.cast(self._res, ctypes.c_void_p)
-        self._iwp = ctypes.cast(self._iw, ctypes.c_void_p)
-        self._wp = ctypes.cast(self._w, ctypes.c_void_p)
+        # raw addresses as Python ints: the cheapest way through ctypes' c_void_p conversion
+        self._ptrs = tuple(ctypes.addressof(b) for b in (self._arg, self._res, self._iw, self._w))
         self._out_views = tuple(o[:, 0] if o.shape[1] == 1 else o for o in self._out)
         self.fast = self._fast_c  # type: ignore[method-assign]
 
@@ -182,7 +183,11 @@ class GeneratedFunction:
     def _fast_c(self, *args: np.ndarray) -> tuple[np.ndarray, ...]:
         for buf, a in zip(self._in, args):
             buf[:] = a
-        if self._cfn(self._argp, self._resp, self._iwp, self._wp, 0):
+        return self._run_c()
+
+    def _run_c(self) -> tuple[np.ndarray, ...]:
+        a, r, iw, w = self._ptrs
+        if self._cfn(a, r, iw, w, 0):
             raise RuntimeError(f"{self.name}: generated C returned an error")
         return self._out_views
 
@@ -216,27 +221,40 @@ class GeneratedFunction:
         if missing:
             raise TypeError(f"{self.name}() missing arguments {missing}")
         out = []
-        for (name, rows, cols, doc, elements), n in zip(self._inputs, self._sizes_in):
+        for (name, rows, cols, doc, _elements), n in zip(self._inputs, self._sizes_in):
             try:
                 a = np.asarray(named[name], dtype=np.float64)
             except (TypeError, ValueError):
                 raise ValueError(f"{self.name}: argument '{name}' must be numeric: {doc}") from None
-            ok = a.size == n and (a.ndim <= 1 or a.shape in ((rows, cols), (n, 1)) or (a.ndim == 2 and cols == 1 and a.shape == (1, n)))
-            if not ok or (n != 1 and a.ndim == 0):
-                want = f"({n},)" if cols == 1 else f"({rows}, {cols})"
-                raise ValueError(f"{self.name}: argument '{name}' must have shape {want}: {doc}; got shape {a.shape}")
-            flat = a.reshape(-1, order="F")
+            if a.shape != (n,):
+                ok = a.size == n and (a.shape in ((rows, cols), (n, 1)) or (a.ndim == 0 and n == 1) or (cols == 1 and a.shape == (1, n)))
+                if not ok:
+                    want = f"({n},)" if cols == 1 else f"({rows}, {cols})"
+                    raise ValueError(f"{self.name}: argument '{name}' must have shape {want}: {doc}; got shape {a.shape}")
+                a = a.reshape(-1, order="F")
+            out.append(a)
+        return out
+
+    def _nonfinite(self, arrays: list[np.ndarray]) -> None:
+        for (name, _r, _c, _doc, elements), flat in zip(self._inputs, arrays):
             bad = ~np.isfinite(flat)
             if bad.any():
                 i = int(np.argmax(bad))
                 label = elements[i] if i < len(elements) else str(i)
                 raise ValueError(f"{self.name}: argument '{name}' element {i} ({label}) is {flat[i]}; all inputs must be finite")
-            out.append(flat)
-        return out
 
     def __call__(self, *args: Any, **kwargs: Any) -> Result:
         arrays = self._check(args, kwargs)
-        raw = self.fast(*arrays)
+        if self.backend == "c":
+            for buf, a in zip(self._in, arrays):
+                buf[:] = a
+            if not np.isfinite(self._flat_in).all():
+                self._nonfinite(arrays)
+            raw = self._run_c()
+        else:
+            if not all(np.isfinite(a).all() for a in arrays):
+                self._nonfinite(arrays)
+            raw = self.fast(*arrays)
         values = []
         for (name, rows, cols, _doc), r in zip(self._outputs, raw):
             if rows * cols == 1:

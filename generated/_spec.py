@@ -51,6 +51,24 @@ FUNCTIONS = {
         "sz_arg": 7, "sz_res": 1, "sz_iw": 0, "sz_w": 20,
         "n_instructions": 121, "sympy_size": 90, "has_f32": True,
     },
+    "law_rates": {
+        "c_name": "robofish_law_rates",
+        "doc": 'Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("lam", 4, 1, '[lambda_1, lambda_2, lambda_3, lambda_4] (auxiliary system, eqs. 48-51)', ['lambda_1', 'lambda_2', 'lambda_3', 'lambda_4']),
+            ("ref", 11, 1, "[X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...)", ['X_r', "X_r'", "X_r''", "X_r'''", 'Y_r', "Y_r'", "Y_r''", "Y_r'''", 'u_r', "u_r'", "u_r''"]),
+            ("u", 2, 1, '[u1, u2] implementable inputs of eqs. 22-23', ['u1', 'u2']),
+            ("v", 2, 1, '[v1, v2] nominal inputs of eqs. 58-59', ['v1', 'v2']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("k", 10, 1, '[K_Xe, K_Ze, K_1, K_2, zeta_1, zeta_2, zeta_3, zeta_4, k_ze1, k_ze2] (Sec. IV)', ['K_Xe', 'K_Ze', 'K_1', 'K_2', 'zeta_1', 'zeta_2', 'zeta_3', 'zeta_4', 'k_ze1', 'k_ze2']),
+        ),
+        "outputs": (
+            ("rates", 9, 1, "[X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] along the averaged model with inputs u, nominal v"),
+        ),
+        "sz_arg": 7, "sz_res": 1, "sz_iw": 0, "sz_w": 91,
+        "n_instructions": 709, "sympy_size": 2995, "has_f32": True,
+    },
     "tail_map": {
         "c_name": "robofish_tail_map",
         "doc": 'Tail-beat map (alpha_0, alpha_a) -> (u1, u2).',
@@ -137,8 +155,22 @@ FUNCTIONS = {
             ("A", 6, 6, 'd xdot / d x (6x6)'),
             ("B", 6, 2, 'd xdot / d u (6x2)'),
         ),
-        "sz_arg": 3, "sz_res": 2, "sz_iw": 0, "sz_w": 30,
-        "n_instructions": 198, "sympy_size": 0, "has_f32": True,
+        "sz_arg": 3, "sz_res": 2, "sz_iw": 0, "sz_w": 31,
+        "n_instructions": 228, "sympy_size": 0, "has_f32": True,
+    },
+    "averaged_dynamics_printed": {
+        "c_name": "robofish_averaged_dynamics_printed",
+        "doc": 'Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("u", 2, 1, '[u1, u2] implementable inputs of eqs. 22-23', ['u1', 'u2']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("xdot", 6, 1, 'state derivative, eqs. 2-4, 11-13 exactly as printed'),
+        ),
+        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 23,
+        "n_instructions": 141, "sympy_size": 144, "has_f32": True,
     },
     "averaged_rk4": {
         "c_name": "robofish_averaged_rk4",
@@ -219,12 +251,14 @@ FUNCTIONS = {
 C_SOURCES = (
     "robofish_backstepping_law.c",
     "robofish_aux_rhs.c",
+    "robofish_law_rates.c",
     "robofish_tail_map.c",
     "robofish_tail_map_jacobian.c",
     "robofish_tail_inverse.c",
     "robofish_controller_step.c",
     "robofish_averaged_dynamics.c",
     "robofish_averaged_dynamics_jacobian.c",
+    "robofish_averaged_dynamics_printed.c",
     "robofish_averaged_rk4.c",
     "robofish_path_speed_jet.c",
     "robofish_resolved_dynamics.c",
@@ -234,17 +268,19 @@ C_SOURCES = (
 C_SOURCES_F32 = (
     "robofish_backstepping_law_f32.c",
     "robofish_aux_rhs_f32.c",
+    "robofish_law_rates_f32.c",
     "robofish_tail_map_f32.c",
     "robofish_tail_map_jacobian_f32.c",
     "robofish_tail_inverse_f32.c",
     "robofish_controller_step_f32.c",
     "robofish_averaged_dynamics_f32.c",
     "robofish_averaged_dynamics_jacobian_f32.c",
+    "robofish_averaged_dynamics_printed_f32.c",
     "robofish_averaged_rk4_f32.c",
     "robofish_path_speed_jet_f32.c",
     "robofish_resolved_dynamics_f32.c",
     "robofish_resolved_rk4_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "6af21627569d82dde48ef36073089cd4b33a2ffd5d8012530b994e55bb7582eb"
-SOURCE_SHA256_F32 = "e0cd44af0938f24ed08d883094bc7afdd66b7fa173baea858087f9dfc1b96535"
+SOURCE_SHA256 = "04f5024e0ddeff7a41482ca1a9a8866873e1a9e3152e96caf2ef7fba5427da29"
+SOURCE_SHA256_F32 = "beedca8a78f4e1786305d63bb66e43c77320a12c01f1e60cdc3c01d747e19671"

@@ -58,7 +58,8 @@ class TailCommand:
 def tail_inverse(v: np.ndarray, cfg: np.ndarray) -> TailCommand:
     """Map nominal v = (v1, v2) to feasible tail parameters via the generated ``tail_inverse``."""
     tail, u, sat = backend.unpack("tail_inverse", backend.fast("tail_inverse")(np.asarray(v, float), cfg))
-    return TailCommand(np.asarray(tail, float).ravel(), np.asarray(u, float).ravel(), bool(np.any(np.asarray(sat) > 0.5)))
+    return TailCommand(np.array(tail, dtype=float).ravel(), np.array(u, dtype=float).ravel(),
+                       bool(np.any(np.asarray(sat) > 0.5)))
 
 
 def tail_angle(tail: np.ndarray, omega_a: float, t) -> np.ndarray:

@@ -2,6 +2,8 @@
 
 ``fast(name)`` returns the no-validation hot-path callable ``generated.<name>.fast``; ``unpack`` turns its
 result into a tuple in the output order of docs/interfaces.md, whether it returns a named object or a tuple.
+``.fast`` returns the generated function's internal output buffers, valid only until its next call: callers
+copy what they keep.
 A missing function raises ``GeneratedCodeMissing`` (run ``make generate``).
 """
 
@@ -12,7 +14,7 @@ from typing import Callable
 import numpy as np
 
 OUTPUTS: dict[str, tuple[str, ...]] = {
-    "controller_step": ("tail", "u", "v", "lam_next", "saturated", "ref_slow", "eta_singular"),
+    "controller_step": ("tail", "u", "v", "lam_next", "flags"),  # flags = [saturated, ref_slow, eta_singular]
     "backstepping_law": ("v",),
     "tail_inverse": ("tail", "u", "saturated"),
     "tail_map": ("u",),

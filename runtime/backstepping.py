@@ -40,13 +40,13 @@ class BacksteppingController:
             self._cfg, self._cfg_dt = self.limits.cfg(dt), dt
         res = self._step(np.ascontiguousarray(x_hat, float), self.lam, np.ascontiguousarray(ref, float),
                          self.p, self.k, self._cfg)
-        tail, u, v, lam_next, sat, ref_slow, eta_sing = backend.unpack("controller_step", res)
-        self.lam = np.asarray(lam_next, float).ravel().copy()
+        tail, u, v, lam_next, flags = backend.unpack("controller_step", res)
+        self.lam = np.array(lam_next, dtype=float).ravel()  # copies: .fast returns its buffers
+        flags = np.asarray(flags, float).ravel()
         return ControlOutput(
-            tail=np.asarray(tail, float).ravel(),
-            u=np.asarray(u, float).ravel(),
-            v=np.asarray(v, float).ravel(),
-            saturated=bool(np.any(np.asarray(sat) > 0.5)),
-            info={"ref_slow": float(np.asarray(ref_slow).ravel()[0]),
-                  "eta_singular": float(np.asarray(eta_sing).ravel()[0])},
+            tail=np.array(tail, dtype=float).ravel(),
+            u=np.array(u, dtype=float).ravel(),
+            v=np.array(v, dtype=float).ravel(),
+            saturated=bool(flags[0] > 0.5),
+            info={"ref_slow": float(flags[1]), "eta_singular": float(flags[2])},
         )

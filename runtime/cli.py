@@ -96,8 +96,9 @@ def scenario_dict(args: argparse.Namespace) -> tuple[dict, dict]:
             d[key] = val
     if args.x0 is not None:
         d["x0"] = list(args.x0)
-    for flag, key in (("--gain", "gains"), ("--param", "params"), ("--traj-opt", "trajectory_options")):
-        items = getattr(args, key if key != "trajectory_options" else "traj_opt") if key != "gains" and key != "params" else getattr(args, key[:-1])
+    for flag, attr, key in (("--gain", "gain", "gains"), ("--param", "param", "params"),
+                            ("--traj-opt", "traj_opt", "trajectory_options")):
+        items = getattr(args, attr)
         if items:
             table = dict(d.get(key, {}))
             table.update(_kv(t, flag) for t in items)

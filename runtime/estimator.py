@@ -3,12 +3,16 @@
 On the resolved model the body velocities, above all the yaw rate, oscillate at the tail-beat frequency.
 The controller samples once per beat, always at the same beat phase, so a raw sample turns that
 oscillation into a steady bias (aliasing) that the law, designed on the averaged model, reads as a real
-velocity. The estimator therefore reports (mode ``beat_mean``):
+velocity. The estimator therefore reports (mode ``beat_mean``) the mean over the last tail beat of the whole
+state (trapezoid rule over the beat, from the generated ``resolved_beat``):
 
-* velocities V_cx, V_cy, omega_z: the mean over the last tail beat (what the averaged model describes);
-* pose X, Y, psi: the latest sample, at the beat boundary (no lag; its phase-locked offset from the beat
-  mean is small: the heading oscillation is ~0.01 rad and the lateral sway ~1 mm at the paper's speeds,
-  against an up to half-beat (0.33 s) lag of a beat-mean pose).
+* velocities V_cx, V_cy, omega_z: the beat mean is what the averaged (design) model describes; raw samples
+  made the law diverge (model-notes Sec. 5; ``latest`` below: 52 cm final error on the line);
+* pose X, Y, psi: also the beat mean, not the latest sample. Measured (docs/runtime.md): with the latest
+  pose the intra-beat sway, which depends on the alpha_0 just applied, feeds back into the next update and
+  the line run settles into a period-2 oscillation of alpha_0 (|delta alpha_0| ~ 20-30 deg per beat); the
+  beat mean removes it. Its cost is a lag of half a beat (0.33 s, ~7 mm at 0.02 m/s); a half-beat
+  kinematic extrapolation brought the oscillation back, so none is applied.
 
 Mode ``latest`` passes the raw sample (exact on the averaged plant; aliased on the resolved one).
 Mode ``auto`` picks ``beat_mean`` for the resolved plant and ``latest`` for the averaged one.
@@ -47,10 +51,8 @@ class StateEstimator:
 
     def update(self, seg: Segment) -> None:
         """Take in the plant output of the last hold period."""
-        x_hat = np.array(seg.x_end, dtype=float)
-        if self.mode == "beat_mean":
-            x_hat[3:6] = seg.x_mean_last_beat[3:6]
-        self._x_hat = x_hat
+        src = seg.x_mean_last_beat if self.mode == "beat_mean" else seg.x_end
+        self._x_hat = np.array(src, dtype=float)
 
     def estimate(self) -> np.ndarray:
         if self._x_hat is None:

@@ -30,6 +30,14 @@ from . import atomic
 from .result import Result
 from .scenario import InitialConditionSpec, Scenario
 
+# Study case label -> (Scenario.controller, gain overrides). "pi_tail" is a sensitivity check of the PI
+# structure (channels drive the tail parameters directly, LOS path guidance), not part of the paper's study.
+CONTROLLER_PRESETS: dict[str, tuple[str, dict]] = {
+    "backstepping": ("backstepping", {}),
+    "pi": ("pi", {}),
+    "pi_tail": ("pi", {"outputs": "tail", "guidance": "path", "lookahead": 0.2}),
+}
+
 FIG_NAMES = {"line": ("fig2_line_trajectories.png", "fig4_line_error.png"),
              "circle": ("fig3_circle_trajectories.png", "fig5_circle_error.png")}
 
@@ -39,7 +47,7 @@ class StudyConfig:
     """Configuration of the reproduction study (all of it is written to config.json)."""
 
     trajectories: tuple[str, ...] = ("line", "circle")
-    controllers: tuple[str, ...] = ("backstepping", "pi")
+    controllers: tuple[str, ...] = ("backstepping", "pi", "pi_tail")  # labels of CONTROLLER_PRESETS
     n_trials: int = 10
     seed: int = 2019
     duration: float = 150.0
@@ -55,17 +63,22 @@ class StudyConfig:
             raise ValueError(f"n_trials must be a positive integer, got {self.n_trials!r}")
         if not (math.isfinite(self.band) and self.band > 0):
             raise ValueError(f"band must be a positive distance in m, got {self.band!r}")
+        unknown = sorted(set(self.controllers) - set(CONTROLLER_PRESETS))
+        if unknown:
+            raise ValueError(f"unknown study controller(s) {unknown}; expected some of {sorted(CONTROLLER_PRESETS)}")
         unknown = sorted(set(self.gains) - set(self.controllers))
         if unknown:
-            raise ValueError(f"gains given for unknown controller(s) {unknown}")
+            raise ValueError(f"gains given for controller(s) not in the study: {unknown}")
 
     def scenarios(self):
         """(trajectory, controller, trial, Scenario) for every trial."""
         for tr in self.trajectories:
             for ctrl in self.controllers:
+                kind, preset = CONTROLLER_PRESETS[ctrl]
                 for i in range(self.n_trials):
                     yield tr, ctrl, i, Scenario(
-                        trajectory=tr, controller=ctrl, plant=self.plant, gains=dict(self.gains.get(ctrl, {})),
+                        trajectory=tr, controller=kind, plant=self.plant,
+                        gains={**preset, **self.gains.get(ctrl, {})},
                         params=dict(self.params), seed=self.seed + i, duration=self.duration, t_s=self.t_s,
                         initial=dict(self.initial), title=f"{ctrl} / {tr} / trial {i}",
                     )
@@ -181,7 +194,7 @@ def _figures(study: StudyResult, out: Path) -> list[Path]:
     import matplotlib.pyplot as plt
 
     written = []
-    colors = {"backstepping": "tab:blue", "pi": "tab:red"}
+    colors = {"backstepping": "tab:blue", "pi": "tab:red", "pi_tail": "tab:orange"}
     for tr in study.config.trajectories:
         names = FIG_NAMES.get(tr, (f"fig_{tr}_trajectories.png", f"fig_{tr}_error.png"))
         ctrls = [c for c in study.config.controllers if (tr, c) in study.results]

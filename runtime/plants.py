@@ -92,7 +92,8 @@ class ResolvedPlant:
         """States after each RK4 step (6, n_sub) and the beat mean (trapezoid over x(t0), x_sub)."""
         if self.n_sub == N_SUB_BEAT:
             _, x_sub, x_mean = backend.unpack("resolved_beat", self._beat(x, np.float64(t0), tail, self.p))
-            return np.asarray(x_sub, float).reshape(6, N_SUB_BEAT), np.asarray(x_mean, float).ravel()
+            # copies: .fast returns its internal buffers
+            return np.array(x_sub, dtype=float).reshape(6, N_SUB_BEAT), np.array(x_mean, dtype=float).ravel()
         h = self.t_beat / self.n_sub
         xs = np.empty((6, self.n_sub))
         xk = x

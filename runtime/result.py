@@ -50,8 +50,9 @@ class Result:
     def metrics(self, band: float = 0.05, t_final_window: float = 10.0) -> dict[str, float]:
         """final error (mean over the last ``t_final_window`` s), RMS error, time to converge within ``band``.
 
-        Convergence time: first time after which the error stays below ``band`` m until the end (inf if never;
-        nan for a failed run).
+        Convergence time: first time after which the error stays below ``band`` m until the end, counted only
+        if that leaves at least ``t_final_window`` s of settled run (else inf: not converged); nan for a
+        failed run.
         """
         e = self.position_error()
         t = self.t_fine
@@ -67,6 +68,8 @@ class Result:
             tc = float("inf")
         else:
             tc = float(t[above[-1] + 1])
+            if tc > t[-1] - t_final_window:
+                tc = float("inf")
         return {"final_error": final, "rms_error": rms, "t_converge": tc, "max_error": float(e.max())}
 
     def arrays(self, prefix: str = "") -> dict[str, np.ndarray]:
@@ -97,8 +100,8 @@ class Result:
         axes[1].plot(self.t_fine, self.position_error())
         axes[1].set_xlabel("t (s)")
         axes[1].set_ylabel("|position error| (m)")
-        axes[2].step(self.t, np.degrees(self.tail[0]), where="post", label="alpha_0")
-        axes[2].step(self.t, np.degrees(self.tail[1]), where="post", label="alpha_a")
+        axes[2].step(self.t[: self.tail.shape[1]], np.degrees(self.tail[0]), where="post", label="alpha_0")
+        axes[2].step(self.t[: self.tail.shape[1]], np.degrees(self.tail[1]), where="post", label="alpha_a")
         axes[2].set_xlabel("t (s)")
         axes[2].set_ylabel("deg")
         axes[2].legend(fontsize=8)

@@ -72,6 +72,9 @@ _RULE_C = {
 }
 
 
+_RULE_CODE = {"any": 0, "positive": 1, "nonnegative": 2, "negative_or_zero": 3, "negative": 4}
+
+
 def _c_literal(value: float) -> str:
     """Exact C99 literal of a double (hex float), valid for both precisions via ROBOFISH_R()."""
     if not math.isfinite(value):
@@ -130,6 +133,7 @@ def _entries(kind: str, raw: list[dict[str, Any]], prefix: str, vec: str) -> lis
                 "doc": " ".join(str(e.get("doc", "")).split()).replace("*/", "* /"),
                 "rule": rule,
                 "c_check": (_RULE_C[rule] or "1").format(v=f"{vec}[{macro}]"),
+                "rule_code": _RULE_CODE[rule],
             }
         )
     return out

@@ -233,7 +233,8 @@ def _ports(inp: _Inputs, names: list[str]) -> tuple[list[ca.SX], tuple[Port, ...
 def _fn(name: str, inp: _Inputs, in_names: list[str], outs: list[tuple[str, ca.SX, str]], doc: str, size: int) -> GenSpec:
     sx_in, in_ports = _ports(inp, in_names)
     out_ports = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
-    f = ca.Function(f"robofish_{name}", sx_in, [o[1] for o in outs], in_names, [o[0] for o in outs], {"cse": True})
+    # outputs are densified: the C buffers then hold every entry, column-major
+    f = ca.Function(f"robofish_{name}", sx_in, [ca.densify(o[1]) for o in outs], in_names, [o[0] for o in outs], {"cse": True})
     return GenSpec(name, f, in_ports, out_ports, doc, size)
 
 
@@ -297,6 +298,29 @@ def build_functions() -> tuple[GenSpec, ...]:
         )
     )
 
+    # --- law_rates: the time derivatives the law relies on (for finite-difference verification) -----
+    rate_exprs = [
+        design.error_rates[S.Xe],
+        design.error_rates[S.Ye],
+        design.error_rates[S.psie],
+        design.Ze_rate,
+        design.dt(design.mu),
+        design.dt(design.tau),
+        design.dt(design.Z1),
+        design.dt(design.Z2),
+        design.dt(design.V2),
+    ]
+    specs.append(
+        _fn(
+            "law_rates",
+            inp,
+            ["x", "lam", "ref", "u", "v", "p", "k"],
+            [("rates", law.tr.many(rate_exprs), "[X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] along the averaged model with inputs u, nominal v")],
+            "Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).",
+            _size(rate_exprs),
+        )
+    )
+
     # --- tail map / inverse --------------------------------------------------------------------------
     inp_t = _Inputs()
     u_tail = _u_of_tail(inp_t.sx["tail"][0], inp_t.sx["tail"][1])
@@ -357,6 +381,10 @@ def build_functions() -> tuple[GenSpec, ...]:
             0,
         )
     )
+    printed = averaged_model("printed")
+    pvel = printed.velocity_rates
+    p_exprs = [*printed.kinematics(), pvel[S.Vcx], pvel[S.Vcy], pvel[S.wz]]
+    specs.append(_fn("averaged_dynamics_printed", inp_m, ["x", "u", "p"], [("xdot", trm.many(p_exprs), "state derivative, eqs. 2-4, 11-13 exactly as printed")], "Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.", _size(p_exprs)))
     f_avg = ca.Function("f_avg", [inp_m.sx["x"], inp_m.sx["u"], inp_m.sx["p"]], [xdot])
     x_next = _rk4(f_avg, inp_m.sx["x"], inp_m.sx["h"], inp_m.sx["u"], inp_m.sx["p"])
     specs.append(_fn("averaged_rk4", inp_m, ["x", "u", "p", "h"], [("x_next", x_next, "state after one RK4 step")], "One classical RK4 step of the averaged model, u held.", 0))
@@ -415,7 +443,7 @@ def _resolved_functions() -> list[GenSpec]:
     x_mean = (ca.sum2(x_sub) - x_end / 2 + xm / 2) / N_SUB_BEAT
     names_in = ["x", "t0", "tail", "p"]
     outs = [("x_end", x_end, "state after one beat"), ("x_sub", x_sub, f"states after each of the {N_SUB_BEAT} RK4 steps (6 x N)"), ("x_mean", x_mean, "beat mean of the state (trapezoid)")]
-    fb = ca.Function("robofish_resolved_beat", [xm, t0m, tailm, pm], [o[1] for o in outs], names_in, [o[0] for o in outs])
+    fb = ca.Function("robofish_resolved_beat", [xm, t0m, tailm, pm], [ca.densify(o[1]) for o in outs], names_in, [o[0] for o in outs])
     ports_in = tuple(Port(n, *inp.sx[n].shape, IN_DOCS[n]) for n in names_in)
     ports_out = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
     out.append(GenSpec("resolved_beat", fb, ports_in, ports_out, f"One tail-beat period 2 pi/omega_a of the resolved model from t0, {N_SUB_BEAT} RK4 steps.", 0))

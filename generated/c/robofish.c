@@ -130,27 +130,34 @@ void robofish_default_cfg(robofish_real cfg[ROBOFISH_NCFG])
     if (cfg) robofish_copy(cfg, robofish_cfg_default, ROBOFISH_NCFG);
 }
 
+/* Element rules, table-driven (small code): 0 any, 1 > 0, 2 >= 0, 3 <= 0, 4 < 0; every element must be finite. */
+static const unsigned char robofish_p_rule[ROBOFISH_NP] = { 1, 0, 0, 1, 0, 1, 1, 2, 2, 2, 1, 1, 1, 1, 1, 1 };
+static const unsigned char robofish_k_rule[ROBOFISH_NK] = { 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 };
+
+static int robofish_first_bad(const robofish_real *v, const unsigned char *rule, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        robofish_real a = v[i];
+        int ok = ROBOFISH_ISFINITE(a);
+        switch (rule[i]) {
+        case 1: ok = ok && a > 0; break;
+        case 2: ok = ok && a >= 0; break;
+        case 3: ok = ok && a <= 0; break;
+        case 4: ok = ok && a < 0; break;
+        default: break;
+        }
+        if (!ok) return i;
+    }
+    return -1;
+}
+
 int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad)
 {
-    int i, where = -1;
+    int where;
     if (bad) *bad = -1;
     if (!p) return ROBOFISH_ERR_NULL;
-    for (i = 0; i < ROBOFISH_NP && where < 0; ++i) {
-        if (!ROBOFISH_ISFINITE(p[i])) where = i;
-    }
-    if (where < 0 && !(p[ROBOFISH_P_M_B] > 0)) where = ROBOFISH_P_M_B; /* m_b positive */
-    if (where < 0 && !(p[ROBOFISH_P_J_BZ] > 0)) where = ROBOFISH_P_J_BZ; /* J_bz positive */
-    if (where < 0 && !(p[ROBOFISH_P_RHO] > 0)) where = ROBOFISH_P_RHO; /* rho positive */
-    if (where < 0 && !(p[ROBOFISH_P_S] > 0)) where = ROBOFISH_P_S; /* S positive */
-    if (where < 0 && !(p[ROBOFISH_P_C_D] >= 0)) where = ROBOFISH_P_C_D; /* C_D nonnegative */
-    if (where < 0 && !(p[ROBOFISH_P_C_L] >= 0)) where = ROBOFISH_P_C_L; /* C_L nonnegative */
-    if (where < 0 && !(p[ROBOFISH_P_K_D] >= 0)) where = ROBOFISH_P_K_D; /* K_D nonnegative */
-    if (where < 0 && !(p[ROBOFISH_P_L] > 0)) where = ROBOFISH_P_L; /* L positive */
-    if (where < 0 && !(p[ROBOFISH_P_D] > 0)) where = ROBOFISH_P_D; /* d positive */
-    if (where < 0 && !(p[ROBOFISH_P_C] > 0)) where = ROBOFISH_P_C; /* c positive */
-    if (where < 0 && !(p[ROBOFISH_P_K_F] > 0)) where = ROBOFISH_P_K_F; /* K_f positive */
-    if (where < 0 && !(p[ROBOFISH_P_K_M] > 0)) where = ROBOFISH_P_K_M; /* K_m positive */
-    if (where < 0 && !(p[ROBOFISH_P_OMEGA_A] > 0)) where = ROBOFISH_P_OMEGA_A; /* omega_a positive */
+    where = robofish_first_bad(p, robofish_p_rule, ROBOFISH_NP);
     if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AX] > 0)) where = ROBOFISH_NP + 0; /* m_b - m_ax > 0: m1 = m_b - m_ax must be positive */
     if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AY] > 0)) where = ROBOFISH_NP + 1; /* m_b - m_ay > 0: m2 = m_b - m_ay must be positive */
     if (where < 0 && !(p[ROBOFISH_P_J_BZ] - p[ROBOFISH_P_J_AZ] > 0)) where = ROBOFISH_NP + 2; /* J_bz - J_az > 0: J3 = J_bz - J_az must be positive */
@@ -160,22 +167,10 @@ int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad)
 
 int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad)
 {
-    int i, where = -1;
+    int where;
     if (bad) *bad = -1;
     if (!k) return ROBOFISH_ERR_NULL;
-    for (i = 0; i < ROBOFISH_NK && where < 0; ++i) {
-        if (!ROBOFISH_ISFINITE(k[i])) where = i;
-    }
-    if (where < 0 && !(k[ROBOFISH_K_K_XE] > 0)) where = ROBOFISH_K_K_XE; /* K_Xe positive */
-    if (where < 0 && !(k[ROBOFISH_K_K_ZE] > 0)) where = ROBOFISH_K_K_ZE; /* K_Ze positive */
-    if (where < 0 && !(k[ROBOFISH_K_K_1] > 0)) where = ROBOFISH_K_K_1; /* K_1 positive */
-    if (where < 0 && !(k[ROBOFISH_K_K_2] > 0)) where = ROBOFISH_K_K_2; /* K_2 positive */
-    if (where < 0 && !(k[ROBOFISH_K_ZETA_1] > 0)) where = ROBOFISH_K_ZETA_1; /* zeta_1 positive */
-    if (where < 0 && !(k[ROBOFISH_K_ZETA_2] > 0)) where = ROBOFISH_K_ZETA_2; /* zeta_2 positive */
-    if (where < 0 && !(k[ROBOFISH_K_ZETA_3] > 0)) where = ROBOFISH_K_ZETA_3; /* zeta_3 positive */
-    if (where < 0 && !(k[ROBOFISH_K_ZETA_4] > 0)) where = ROBOFISH_K_ZETA_4; /* zeta_4 positive */
-    if (where < 0 && !(k[ROBOFISH_K_K_ZE1] > 0)) where = ROBOFISH_K_K_ZE1; /* k_ze1 positive */
-    if (where < 0 && !(k[ROBOFISH_K_K_ZE2] > 0)) where = ROBOFISH_K_K_ZE2; /* k_ze2 positive */
+    where = robofish_first_bad(k, robofish_k_rule, ROBOFISH_NK);
     if (bad) *bad = where;
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_GAIN;
 }

@@ -1,1 +1,209 @@
+/* GENERATED FILE - DO NOT EDIT.
+ * Rendered from templates/c/robofish_fw_main.c.jinja by derivation/codegen/c_api.py (robofish).
+ *
+ * Test firmware for Cortex-M4F (mps2-an386 under QEMU, semihosting; test code: printf allowed here).
+ * Checks the golden vectors compiled in (golden_vectors.c from embedded/golden.py) with the same metric
+ * and tolerances as the host harness, measures instructions per step with SysTick (run QEMU with
+ * -icount shift=0; calibrated against a loop of known length) and the stack high-water mark of a step
+ * (stack painting). Prints FW_* lines parsed by embedded/run_embedded.py; exits non-zero on failure.
+ */
+#include "robofish.h"
 
+#ifdef ROBOFISH_FLOAT32
+#define GV_FLOAT32 1
+#endif
+#include "golden_vectors.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#ifdef ROBOFISH_FLOAT32
+#define FABS(v) fabsf(v)
+#ifndef ROBOFISH_TOL
+#define ROBOFISH_TOL 1e-3f
+#endif
+#ifndef ROBOFISH_TOL_TAIL
+#define ROBOFISH_TOL_TAIL 1e-4f
+#endif
+#else
+#define FABS(v) fabs(v)
+#ifndef ROBOFISH_TOL
+#define ROBOFISH_TOL 1e-12
+#endif
+#ifndef ROBOFISH_TOL_TAIL
+#define ROBOFISH_TOL_TAIL 1e-12
+#endif
+#endif
+
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define PAINT_BYTES 8192u
+#define PAINT_WORD 0xDEADBEEFu
+#define REPEAT 3
+
+typedef robofish_real real;
+
+static real rel_err(real c, real e)
+{
+    real s = FABS(e) > 1 ? FABS(e) : 1;
+    if (c != c) return (real)INFINITY;
+    return FABS(c - e) / s;
+}
+
+static void split(const gv_case *g, real *x, real *lam, real *ref, real *p, real *k, real *cfg)
+{
+    int i = 0, j;
+    for (j = 0; j < ROBOFISH_NX; ++j) x[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NLAM; ++j) lam[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NREF; ++j) ref[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NP; ++j) p[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NK; ++j) k[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NCFG; ++j) cfg[j] = g->in[i++];
+}
+
+static __attribute__((noinline)) void spin(uint32_t n)
+{
+    __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
+}
+
+static uint32_t ticks(void) { return SYST_CVR; }
+static uint32_t elapsed(uint32_t t0, uint32_t t1) { return (t0 - t1) & 0xFFFFFFu; }
+
+/* Stack bytes used below this function's SP by one step_full call (painted region, high-water mark). */
+static __attribute__((noinline)) uint32_t stack_probe(robofish_ctrl *c, const real *x, const real *ref, real dt,
+                                                      robofish_output *o)
+{
+    uint32_t sp;
+    volatile uint32_t *w;
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    for (w = (volatile uint32_t *)(sp - PAINT_BYTES); w < (volatile uint32_t *)sp; ++w) *w = PAINT_WORD;
+    (void)robofish_step_full(c, x, ref, dt, o);
+    for (w = (volatile uint32_t *)(sp - PAINT_BYTES); w < (volatile uint32_t *)sp && *w == PAINT_WORD; ++w) {
+    }
+    return sp - (uint32_t)(uintptr_t)w;
+}
+
+int main(void)
+{
+    static robofish_ctrl c;
+    real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
+    robofish_output o;
+    int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_err_cases = 0;
+    real max_tail = 0, max_other = 0;
+    uint32_t t0, t1, cal1, cal2, overhead = 0xFFFFFFFFu, stack_max = 0, stack_err = 0;
+    uint64_t sum_valid = 0, sum_err = 0;
+    uint32_t min_valid = 0xFFFFFFFFu, max_valid = 0, max_err_path = 0;
+    double ipt;
+
+    SYST_RVR = 0xFFFFFFu;
+    SYST_CVR = 0u;
+    SYST_CSR = 0x5u; /* enable, processor clock, no interrupt */
+
+    /* calibration: a loop of 2 instructions per iteration, two lengths (call overhead cancels) */
+    t0 = ticks(); spin(20000u); t1 = ticks(); cal1 = elapsed(t0, t1);
+    t0 = ticks(); spin(120000u); t1 = ticks(); cal2 = elapsed(t0, t1);
+    ipt = 200000.0 / (double)(cal2 - cal1);
+    for (r = 0; r < 16; ++r) {
+        uint32_t e;
+        t0 = ticks(); t1 = ticks(); e = elapsed(t0, t1);
+        if (e < overhead) overhead = e;
+    }
+
+    for (ic = 0; ic < GV_N_CASES; ++ic) {
+        const gv_case *g = &gv_cases[ic];
+        int st, i, j, kk = 0, bad = 0, is_err = (g->status & ROBOFISH_ERR_MASK) != 0;
+        real et = 0, eo = 0;
+        const real *outs[4];
+        int sizes[4];
+        split(g, x, lam, ref, p, k, cfg);
+        if (robofish_init(&c, p, k, cfg) != ROBOFISH_OK) {
+            printf("FAIL %s: init\n", g->name);
+            ++n_fail;
+            continue;
+        }
+        (void)robofish_reset(&c, lam);
+        for (r = 0; r < REPEAT; ++r) {
+            uint32_t e;
+            (void)robofish_reset(&c, lam);
+            t0 = ticks();
+            st = robofish_step_full(&c, x, ref, g->dt, &o);
+            t1 = ticks();
+            e = elapsed(t0, t1);
+            e = e > overhead ? e - overhead : 0u;
+            if (is_err) {
+                sum_err += e;
+                if (e > max_err_path) max_err_path = e;
+            } else {
+                sum_valid += e;
+                if (e < min_valid) min_valid = e;
+                if (e > max_valid) max_valid = e;
+            }
+        }
+        if (is_err) ++n_err_cases; else ++n_valid;
+        (void)robofish_reset(&c, lam);
+        {
+            uint32_t s = stack_probe(&c, x, ref, g->dt, &o);
+            if (s > stack_max) stack_max = s;
+            if (is_err && s > stack_err) stack_err = s;
+        }
+        st = o.status;
+#ifdef ROBOFISH_FLOAT32
+        if (g->status & GV_ILL_CONDITIONED_F32) { /* invariants only (see golden.py) */
+            ++n_ill;
+            sizes[0] = sizes[1] = sizes[2] = sizes[3] = 0;
+        } else
+#endif
+        {
+        outs[0] = o.tail; sizes[0] = ROBOFISH_NTAIL;
+        outs[1] = o.u; sizes[1] = ROBOFISH_NU;
+        outs[2] = o.v; sizes[2] = ROBOFISH_NU;
+        outs[3] = o.lam_next; sizes[3] = ROBOFISH_NLAM;
+        }
+        for (i = 0; i < 4; ++i)
+            for (j = 0; j < sizes[i]; ++j, ++kk) {
+                real e = rel_err(outs[i][j], g->out[kk]);
+                if (i == 0) { if (e > et) et = e; }
+                else if (e > eo) eo = e;
+            }
+        for (j = 0; j < ROBOFISH_NTAIL; ++j) if (!(o.tail[j] - o.tail[j] == 0)) bad = 1;
+        for (j = 0; j < ROBOFISH_NU; ++j) if (!(o.u[j] - o.u[j] == 0 && o.v[j] - o.v[j] == 0)) bad = 1;
+        for (j = 0; j < ROBOFISH_NLAM; ++j) if (!(o.lam_next[j] - o.lam_next[j] == 0)) bad = 1;
+        if (!(o.tail[0] >= c.cfg[ROBOFISH_CFG_ALPHA0_MIN] && o.tail[0] <= c.cfg[ROBOFISH_CFG_ALPHA0_MAX] &&
+              o.tail[1] >= 0 && o.tail[1] <= c.cfg[ROBOFISH_CFG_ALPHA_A_MAX]))
+            bad = 1;
+        if (et > max_tail) max_tail = et;
+        if (eo > max_other) max_other = eo;
+        if ((st & ROBOFISH_ERR_MASK) != (g->status & ROBOFISH_ERR_MASK)) bad = 1;
+        if ((st & ROBOFISH_FLAG_MASK) != (g->status & ROBOFISH_FLAG_MASK)) {
+#ifdef ROBOFISH_FLOAT32
+            ++n_flag; /* allowed only when the values still pass (checked below) */
+#else
+            bad = 1;
+#endif
+        }
+        if (et > ROBOFISH_TOL_TAIL || eo > ROBOFISH_TOL) bad = 1;
+        if (bad) {
+            ++n_fail;
+            if (n_fail <= 20)
+                printf("FAIL %s: status 0x%x (expected 0x%x) err tail %.3g other %.3g\n", g->name, (unsigned)st,
+                       (unsigned)g->status, (double)et, (double)eo);
+        }
+    }
+    printf("FW_GOLDEN precision=%s cases=%d valid=%d rejected=%d failures=%d max_err_tail=%.3g max_err_other=%.3g "
+           "flag_diff=%d ill_conditioned_skipped=%d tol_tail=%.1g tol=%.1g\n",
+           ROBOFISH_PRECISION, GV_N_CASES, n_valid, n_err_cases, n_fail, (double)max_tail, (double)max_other, n_flag, n_ill,
+           (double)ROBOFISH_TOL_TAIL, (double)ROBOFISH_TOL);
+    printf("FW_CAL ticks_20000=%lu ticks_120000=%lu instr_per_tick=%.4f read_overhead_ticks=%lu\n", (unsigned long)cal1,
+           (unsigned long)cal2, ipt, (unsigned long)overhead);
+    if (n_valid > 0)
+        printf("FW_STEP calls=%d mean_instr=%.0f min_instr=%.0f max_instr=%.0f\n", n_valid * REPEAT,
+               ipt * (double)sum_valid / (double)(n_valid * REPEAT), ipt * (double)min_valid, ipt * (double)max_valid);
+    if (n_err_cases > 0)
+        printf("FW_STEP_REJECT calls=%d mean_instr=%.0f max_instr=%.0f\n", n_err_cases * REPEAT,
+               ipt * (double)sum_err / (double)(n_err_cases * REPEAT), ipt * (double)max_err_path);
+    printf("FW_STACK step_full_max_bytes=%lu reject_path_bytes=%lu\n", (unsigned long)stack_max, (unsigned long)stack_err);
+    printf("FW_RESULT %s\n", n_fail ? "FAIL" : "PASS");
+    return n_fail ? 1 : 0;
+}

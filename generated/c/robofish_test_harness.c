@@ -10,6 +10,8 @@
  *    double:  err <= ROBOFISH_TOL (1e-12) on every output, status identical.
  *    float32: err <= ROBOFISH_TOL_TAIL (1e-4) on tail, <= ROBOFISH_TOL (1e-3) on u, v, lam_next; error bits
  *             identical; a saturated/ref_slow/eta_singular flag may differ only if the outputs still pass.
+ *             Cases marked ill-conditioned by golden.py (0x10000: the double result at float32-rounded inputs
+ *             already differs, e.g. at the sign decision of the eta guard) are checked for the invariants only.
  *    Always: outputs finite, tail inside the limits, status == out.status.
  * 3. --bench N: N passes over the valid golden cases; prints ns per step.
  * Exit code 0 iff every check passed.
@@ -41,7 +43,8 @@
 
 #define N_IN (ROBOFISH_NX + ROBOFISH_NLAM + ROBOFISH_NREF + ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)
 #define N_OUT (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM + 3)
-#define MAX_CASES 100000
+/* golden.py marks cases whose outputs are not determined to float32 precision (not a status bit) */
+#define GV_ILL_CONDITIONED_F32 0x10000
 
 typedef struct {
     char name[64];
@@ -152,6 +155,8 @@ static void check_invariants(const robofish_ctrl *c, const robofish_output *o, i
     }
 }
 
+static int n_ill = 0;
+
 static int run_golden(const gcase *cases, int n, double *max_err_tail, double *max_err_other, int *n_flag_diff)
 {
     int ic;
@@ -185,6 +190,12 @@ static int run_golden(const gcase *cases, int n, double *max_err_tail, double *m
             sprintf(msg, "status 0x%x, expected 0x%x", (unsigned)st, (unsigned)g->status);
             fail(msg, g->name);
         }
+#ifdef ROBOFISH_FLOAT32
+        if (g->status & GV_ILL_CONDITIONED_F32) {
+            ++n_ill; /* invariants and error bits checked above; values not determined to float32 precision */
+            continue;
+        }
+#endif
         outs[0] = o.tail; sizes[0] = ROBOFISH_NTAIL;
         outs[1] = o.u; sizes[1] = ROBOFISH_NU;
         outs[2] = o.v; sizes[2] = ROBOFISH_NU;
@@ -338,8 +349,8 @@ int main(int argc, char **argv)
         return 1;
     }
     run_golden(cases, n, &et, &eo, &n_flag_diff);
-    printf("golden [%s]: %d cases, max err tail %.3g (tol %.1g), u/v/lam_next %.3g (tol %.1g), flag differences %d, failures %d\n",
-           ROBOFISH_PRECISION, n, et, (double)ROBOFISH_TOL_TAIL, eo, (double)ROBOFISH_TOL, n_flag_diff, n_fail);
+    printf("golden [%s]: %d cases, max err tail %.3g (tol %.1g), u/v/lam_next %.3g (tol %.1g), flag differences %d, failures %d, ill-conditioned skipped %d\n",
+           ROBOFISH_PRECISION, n, et, (double)ROBOFISH_TOL_TAIL, eo, (double)ROBOFISH_TOL, n_flag_diff, n_fail, n_ill);
     if (bench > 0) {
         robofish_ctrl c;
         inputs *in = (inputs *)malloc(sizeof(inputs) * (size_t)n);

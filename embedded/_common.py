@@ -1,0 +1,87 @@
+"""Shared helpers of the embedded/C drivers (c_test.py, run_embedded.py, fuzz.py). Build-time only."""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+EMBEDDED = ROOT / "embedded"
+DEFAULT_GEN = ROOT / "generated" / "c"
+DEFAULT_BUILD = ROOT / "build" / "embedded"
+
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+# CasADi's raw functions do not use iw/w/mem: the only warning we relax, and only for the CasADi file.
+CASADI_RELAX = ["-Wno-unused-parameter"]
+SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g"]
+M4F = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
+
+
+class Variant:
+    """One precision of the C API: compile definitions and the CasADi file it links."""
+
+    def __init__(self, name: str):
+        self.name = name
+        self.f32 = name == "float32"
+        self.tag = "f32" if self.f32 else "f64"
+        self.defs = ["-DROBOFISH_FLOAT32", "-Wdouble-promotion"] if self.f32 else []
+        self.casadi = "robofish_controller_step_f32.c" if self.f32 else "robofish_controller_step.c"
+
+
+VARIANTS = (Variant("float32"), Variant("double"))
+
+
+def log(msg: str) -> None:
+    print(msg, flush=True)
+
+
+def run(cmd: list[str], *, cwd=None, timeout: float | None = None, check: bool = True, env=None) -> subprocess.CompletedProcess:
+    """Run a command, capture output; on failure raise with the command line and its output."""
+    cmd = [str(c) for c in cmd]
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+    if check and p.returncode != 0:
+        raise RuntimeError(f"command failed ({p.returncode}): {' '.join(cmd)}\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def need_tool(name: str, package: str) -> str:
+    path = shutil.which(name)
+    if not path:
+        raise SystemExit(f"{name} not found: apt-get install {package} (listed in .ci/apt-packages.txt)")
+    return path
+
+
+def check_generated(gen: pathlib.Path) -> None:
+    needed = ["robofish.h", "robofish.c", "robofish_controller_step.c", "robofish_controller_step_f32.c",
+              "robofish_test_harness.c", "robofish_fw_main.c", "robofish_startup.c", "robofish_mps2_an386.ld"]
+    missing = [n for n in needed if not (gen / n).exists()]
+    if missing:
+        raise SystemExit(f"{gen}: missing {', '.join(missing)}; run `make generate` first")
+
+
+def golden(build: pathlib.Path, standin: str | None = None, steps: int = 40) -> pathlib.Path:
+    """Write the golden vectors into build/ (golden.txt, golden_vectors.c/.h); return the directory."""
+    build.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, str(EMBEDDED / "golden.py"), "--out", str(build), "--steps", str(steps)]
+    if standin:
+        cmd += ["--standin", standin]
+    p = run(cmd)
+    log(p.stdout.strip())
+    return build
+
+
+class Timer:
+    def __enter__(self):
+        self.t0 = time.perf_counter()
+        return self
+
+    def __exit__(self, *exc):
+        self.s = time.perf_counter() - self.t0
+
+
+def env_standin() -> str | None:
+    return os.environ.get("ROBOFISH_STANDIN") or None

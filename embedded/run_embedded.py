@@ -1,0 +1,318 @@
+"""``make embedded``: cross-compile the controller for Cortex-M4F, run the golden vectors under QEMU, report.
+
+Steps (double and float32):
+1. golden vectors from the Python runtime (embedded/golden.py) -> build/embedded/golden_vectors.c;
+2. controller objects (robofish.c + the CasADi file) with arm-none-eabi-gcc, hard float, -O2, strict
+   warnings (-Wdouble-promotion for float32), -fstack-usage and -fcallgraph-info=su;
+3. static checks on the controller objects: no heap/stdio/thread symbols, no mutable globals
+   (data = bss = 0), float32 object references no __aeabi_d* (software double) helper;
+4. test firmware (robofish_fw_main.c + startup + linker script, newlib rdimon semihosting) run under
+   ``qemu-system-arm -M mps2-an386 -icount shift=0``: golden check, SysTick instruction counts, stack
+   high-water mark;
+5. footprint of the minimal firmware (examples/firmware/main.c, nano + nosys, --gc-sections), which is also run;
+6. report (stdout, build/embedded/report.txt, report.json) and targets: float32 step <= 8000 instructions
+   (max over the golden cases), controller text <= 8 KiB, stack <= 1 KiB, zero heap.
+Exit status non-zero when any check or target fails.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import re
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from _common import CASADI_RELAX, DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, need_tool, run  # noqa: E402
+
+CC, NM, SIZE, QEMU = "arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm"
+SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
+OPT_LEVELS = ("-O2", "-Os")
+QEMU_ARGS = ["-M", "mps2-an386", "-nographic", "-monitor", "none", "-serial", "none",
+             "-semihosting-config", "enable=on,target=native", "-icount", "shift=0"]
+FORBIDDEN = re.compile(r"^(malloc|calloc|realloc|free|_sbrk|_sbrk_r|_malloc_r|_free_r|printf|sprintf|snprintf|puts|"
+                       r"fopen|fwrite|fputs|putchar|pthread_\w+|abort|exit|__errno|errno)$")
+TARGETS = {"f32_instr_per_step": 8000, "controller_text_bytes": 8192, "stack_bytes": 1024, "heap_bytes": 0}
+EXAMPLE = ROOT / "examples" / "firmware"
+
+
+def sizes(objs) -> dict:
+    out = run([SIZE, "-B", "-t", *objs]).stdout.strip().splitlines()
+    per = {}
+    for line in out[1:]:
+        f = line.split()
+        per[pathlib.Path(f[5]).name if f[5] != "(TOTALS)" else "total"] = {"text": int(f[0]), "data": int(f[1]), "bss": int(f[2])}
+    return per
+
+
+def undefined_symbols(objs) -> list[str]:
+    p = run([NM, "-u", *objs])
+    return sorted({ln.split()[-1] for ln in p.stdout.splitlines() if ln.strip() and not ln.endswith(":")})
+
+
+def defined_data_symbols(objs) -> list[str]:
+    p = run([NM, *objs])
+    bad = []
+    for ln in p.stdout.splitlines():
+        f = ln.split()
+        if len(f) == 3 and f[1] in "DdBbCGgSs":
+            bad.append(f"{f[2]} ({f[1]})")
+    return bad
+
+
+def map_contribution(map_file: pathlib.Path, objects: set[str]) -> dict:
+    """Bytes the given object files contribute to the linked image (after --gc-sections), from a GNU ld map."""
+    text = map_file.read_text().split("Linker script and memory map", 1)[-1]
+    out = {"text": 0, "data": 0, "bss": 0}
+    pending = None
+    for line in text.splitlines():
+        m = re.match(r"^ (\.\S+)\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)$", line)
+        if not m:
+            m2 = re.match(r"^\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)$", line)
+            if m2 and pending:
+                m = (pending, m2.group(1), m2.group(2))
+            else:
+                pm = re.match(r"^ (\.\S+)$", line)
+                pending = pm.group(1) if pm else None
+                continue
+        else:
+            m = (m.group(1), m.group(2), m.group(3))
+        pending = None
+        name, size, obj = m
+        if pathlib.Path(obj).name not in objects:
+            continue
+        kind = "bss" if name.startswith((".bss", "COMMON")) else "data" if name.startswith(".data") else \
+            "text" if name.startswith((".text", ".rodata")) else None
+        if kind:
+            out[kind] += int(size, 16)
+    return out
+
+
+def parse_ci(files) -> tuple[dict, dict]:
+    """Nodes (name -> bytes or None for external) and edges from GCC -fcallgraph-info=su files."""
+    nodes: dict[str, int | None] = {}
+    edges: dict[str, set[str]] = {}
+    for f in files:
+        text = pathlib.Path(f).read_text()
+        for m in re.finditer(r'node: \{ title: "([^"]+)" label: "([^"]*)"', text):
+            title, label = m.group(1), m.group(2)
+            sm = re.search(r"(\d+) bytes \((static|dynamic[^)]*)\)", label)
+            if sm:
+                nodes[title] = int(sm.group(1))
+            else:
+                nodes.setdefault(title, None)
+        for m in re.finditer(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', text):
+            edges.setdefault(m.group(1), set()).add(m.group(2))
+    return nodes, edges
+
+
+def worst_chain(nodes, edges, root: str) -> tuple[int, list[str], list[str]]:
+    """Worst static stack along call chains from root (our code; external callees reported separately)."""
+    externals: set[str] = set()
+
+    def go(n, seen):
+        if n in seen:
+            raise RuntimeError(f"recursion through {n}")
+        own = nodes.get(n)
+        if own is None:
+            externals.add(n)
+            return 0, [n + " (external)"]
+        best, chain = 0, []
+        for c in sorted(edges.get(n, ())):
+            s, ch = go(c, seen | {n})
+            if s > best or not chain:
+                best, chain = s, ch
+        return own + best, [f"{n.split(':')[-1]} ({own} B)"] + chain
+
+    total, chain = go(root, frozenset())
+    return total, chain, sorted(externals)
+
+
+def compile_controller(gen, out, v, opt) -> list[pathlib.Path]:
+    flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}"]
+    objs = []
+    for src, relax in ((gen / "robofish.c", []), (gen / v.casadi, CASADI_RELAX)):
+        obj = out / f"{src.stem}.o"
+        run([CC, *flags, *relax, "-fstack-usage", "-fcallgraph-info=su", "-c", src, "-o", obj], cwd=out)
+        objs.append(obj)
+    return objs
+
+
+def qemu(elf, timeout) -> tuple[int, str]:
+    p = run([QEMU, *QEMU_ARGS, "-kernel", elf], check=False, timeout=timeout)
+    return p.returncode, p.stdout + p.stderr
+
+
+def parse_fw(text: str) -> dict:
+    out = {}
+    for line in text.splitlines():
+        if line.startswith("FW_"):
+            key, *kv = line.split()
+            out[key] = {k: _num(v) for k, v in (x.split("=", 1) for x in kv if "=" in x)}
+            if key == "FW_RESULT":
+                out[key] = kv[0] if kv else "?"
+    return out
+
+
+def _num(s: str):
+    try:
+        return int(s)
+    except ValueError:
+        try:
+            return float(s)
+        except ValueError:
+            return s
+
+
+def build_variant(gen, build, gv_dir, v, timeout, opt) -> dict:
+    out = build / f"m4f_{v.tag}_{opt.lstrip('-')}"
+    out.mkdir(parents=True, exist_ok=True)
+    res: dict = {"precision": v.name, "opt": opt, "checks": {}}
+    objs = compile_controller(gen, out, v, opt)
+    res["objects"] = sizes(objs)
+    und = undefined_symbols(objs)
+    res["undefined"] = und
+    forbidden = [s for s in und if FORBIDDEN.match(s)]
+    res["checks"]["no heap/stdio/threads/exit in controller objects"] = (not forbidden, ", ".join(forbidden) or "none")
+    gl = defined_data_symbols(objs)
+    tot = res["objects"]["total"]
+    res["checks"]["no mutable globals (data = bss = 0)"] = (tot["data"] == 0 and tot["bss"] == 0 and not gl,
+                                                          f"data {tot['data']} bss {tot['bss']} {' '.join(gl)}")
+    if v.f32:
+        dbl = [s for s in und if s.startswith("__aeabi_d") or s in ("sin", "cos", "atan2", "sqrt", "exp", "tan", "atan")]
+        res["checks"]["float32 object: no __aeabi_d* / double libm"] = (not dbl, ", ".join(dbl) or "none")
+    nodes, edges = parse_ci(sorted(out.glob("*.ci")))
+    root = "robofish_f32_step" if v.f32 else "robofish_step"
+    total, chain, ext = worst_chain(nodes, edges, root)
+    res["stack_static"] = {"bytes": total, "chain": chain, "external": ext}
+    # test firmware
+    fw_flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}"]
+    fobjs = list(objs)
+    for src in (gen / "robofish_fw_main.c", gv_dir / "golden_vectors.c"):
+        o = out / f"{src.stem}.o"
+        run([CC, *fw_flags, "-c", src, "-o", o])
+        fobjs.append(o)
+    st = out / "startup_crt0.o"
+    run([CC, *M4F, "-std=c99", "-Wall", "-Wextra", "-Werror", opt, "-DROBOFISH_FW_NEWLIB_CRT0", "-c",
+         gen / "robofish_startup.c", "-o", st])
+    elf = out / f"robofish_test_{v.tag}.elf"
+    run([CC, *M4F, "-T", gen / "robofish_mps2_an386.ld", "--specs=rdimon.specs", "-Wl,--gc-sections",
+         *fobjs, st, "-lm", "-o", elf])
+    with Timer() as t:
+        rc, text = qemu(elf, timeout)
+    (out / "qemu.log").write_text(text)
+    fw = parse_fw(text)
+    res["qemu"] = {"rc": rc, "seconds": round(t.s, 2), **fw}
+    for line in text.splitlines():
+        if line.startswith("FAIL"):
+            log(f"  [{v.name}] {line}")
+    res["checks"]["QEMU golden vectors"] = (rc == 0 and fw.get("FW_RESULT") == "PASS",
+                                            f"rc {rc}, {fw.get('FW_GOLDEN', {})}")
+    # minimal firmware (the example): real footprint with --gc-sections, nano + nosys, no semihosting stdio
+    ex = out / "example"
+    ex.mkdir(exist_ok=True)
+    ex_objs = list(objs)
+    o = ex / "main.o"
+    run([CC, *fw_flags, "-c", EXAMPLE / "main.c", "-o", o])
+    ex_objs.append(o)
+    o = ex / "startup.o"
+    run([CC, *M4F, "-std=c99", "-Wall", "-Wextra", "-Werror", opt, "-ffunction-sections", "-c",
+         gen / "robofish_startup.c", "-o", o])
+    ex_objs.append(o)
+    ex_elf = ex / f"example_{v.tag}.elf"
+    run([CC, *M4F, "-T", gen / "robofish_mps2_an386.ld", "--specs=nano.specs", "--specs=nosys.specs",
+         "-Wl,--gc-sections", f"-Wl,-Map={ex / 'example.map'}", *ex_objs, "-lm", "-o", ex_elf])
+    fp = sizes([ex_elf])[ex_elf.name]
+    heap = "_sbrk" in run([NM, ex_elf]).stdout or "malloc" in run([NM, ex_elf]).stdout
+    res["footprint"] = {**fp, "heap_linked": heap}
+    res["linked_controller"] = map_contribution(ex / "example.map", {o.name for o in objs})
+    rc2, text2 = qemu(ex_elf, timeout)
+    res["checks"]["example firmware runs (semihosting exit 0)"] = (rc2 == 0, f"rc {rc2} {text2.strip()[:120]}")
+    res["checks"]["zero heap (no malloc/_sbrk linked in the example)"] = (not heap, "malloc/_sbrk present" if heap else "none")
+    return res
+
+
+def check_targets(results) -> dict:
+    """Targets on the float32 build: instructions at both levels, text/stack of the -Os (size) build."""
+    t = {}
+    for opt in OPT_LEVELS:
+        st = results[f"float32 {opt}"]["qemu"].get("FW_STEP", {})
+        mx = st.get("max_instr")
+        t[f"float32 {opt} step <= 8000 instructions (max over golden cases)"] = (
+            mx is not None and mx <= TARGETS["f32_instr_per_step"], f"max {mx}, mean {st.get('mean_instr')}")
+    r = results["float32 -Os"]
+    lk = r["linked_controller"]["text"]
+    t["float32 -Os controller text <= 8 KiB (linked into the minimal firmware, --gc-sections)"] = (
+        lk <= TARGETS["controller_text_bytes"], f"{lk} B linked; object files {r['objects']['total']['text']} B")
+    for opt in OPT_LEVELS:
+        r = results[f"float32 {opt}"]
+        stk = max(r["qemu"].get("FW_STACK", {}).get("step_full_max_bytes", 10**9), r["stack_static"]["bytes"])
+        t[f"float32 {opt} stack <= 1 KiB (max of measured and static)"] = (stk <= TARGETS["stack_bytes"], f"{stk} B")
+    heap = any(r["footprint"]["heap_linked"] for r in results.values())
+    t["zero heap"] = (not heap, "no malloc/_sbrk in the minimal firmware" if not heap else "heap linked")
+    return t
+
+
+def report(results, targets, seconds) -> str:
+    L = ["robofish embedded report (Cortex-M4F, mps2-an386 under QEMU 7.2, arm-none-eabi-gcc, -mfloat-abi=hard)", ""]
+    for key, r in results.items():
+        o = r["objects"]
+        q = r["qemu"]
+        st = q.get("FW_STEP", {})
+        rj = q.get("FW_STEP_REJECT", {})
+        g = q.get("FW_GOLDEN", {})
+        L.append(f"[{key}]")
+        for fn, s in o.items():
+            L.append(f"  object {fn:<36} text {s['text']:6d}  data {s['data']:4d}  bss {s['bss']:4d}")
+        lk = r["linked_controller"]
+        L.append(f"  controller linked into the minimal firmware (--gc-sections): text {lk['text']} data {lk['data']} bss {lk['bss']}")
+        fp = r["footprint"]
+        L.append(f"  minimal firmware total (examples/firmware, nano+nosys, incl. libm + startup): text {fp['text']} "
+                 f"data {fp['data']} bss {fp['bss']}")
+        L.append(f"  instructions/step (SysTick, -icount shift=0, {q.get('FW_CAL', {}).get('instr_per_tick')} instr/tick): "
+                 f"mean {st.get('mean_instr')} min {st.get('min_instr')} max {st.get('max_instr')} over {st.get('calls')} calls;"
+                 f" rejected-input path mean {rj.get('mean_instr')}")
+        L.append(f"  stack: measured high-water {q.get('FW_STACK', {}).get('step_full_max_bytes')} B (painting, incl. libm); "
+                 f"static {r['stack_static']['bytes']} B: {' -> '.join(r['stack_static']['chain'])}")
+        L.append(f"  golden on target: {g.get('cases')} cases, failures {g.get('failures')}, max err tail {g.get('max_err_tail')}, "
+                 f"u/v/lam {g.get('max_err_other')}, flag diffs {g.get('flag_diff')}, ill-conditioned skipped "
+                 f"{g.get('ill_conditioned_skipped')} (tol {g.get('tol_tail')}/{g.get('tol')}); QEMU {q.get('seconds')} s")
+        for k, (ok, d) in r["checks"].items():
+            L.append(f"  {'PASS' if ok else 'FAIL'}  {k}: {d if len(str(d)) < 100 else str(d)[:100] + '...'}")
+        L.append("")
+    L.append("targets:")
+    for k, (ok, d) in targets.items():
+        L.append(f"  {'PASS' if ok else 'FAIL'}  {k}: {d}")
+    L.append(f"\nwall time {seconds:.1f} s")
+    return "\n".join(L)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
+    ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
+    ap.add_argument("--standin", default=env_standin())
+    ap.add_argument("--timeout", type=float, default=120.0, help="seconds per QEMU run")
+    ap.add_argument("--no-targets", action="store_true", help="report the performance targets but do not fail on them")
+    a = ap.parse_args(argv)
+    for tool, pkg in ((CC, "gcc-arm-none-eabi libnewlib-arm-none-eabi"), (QEMU, "qemu-system-arm")):
+        need_tool(tool, pkg)
+    gen, build = a.gen.resolve(), a.build.resolve()
+    check_generated(gen)
+    with Timer() as t:
+        gv = golden(build, a.standin)
+        results = {f"{v.name} {opt}": build_variant(gen, build, gv, v, a.timeout, opt) for v in VARIANTS for opt in OPT_LEVELS}
+        targets = check_targets(results)
+    text = report(results, targets, t.s)
+    log(text)
+    (build / "report.txt").write_text(text + "\n")
+    (build / "report.json").write_text(json.dumps({"results": results, "targets": targets}, indent=1, sort_keys=True, default=str) + "\n")
+    checks_ok = all(ok for r in results.values() for ok, _ in r["checks"].values())
+    targets_ok = all(ok for ok, _ in targets.values())
+    log(f"embedded: checks {'PASSED' if checks_ok else 'FAILED'}, targets {'PASSED' if targets_ok else 'FAILED'}")
+    return 0 if checks_ok and (targets_ok or a.no_targets) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,43 @@
+"""Atomic writes: an interrupted write leaves the old file (or none) and no temporary file."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from robofish.runtime import atomic
+
+
+class _Boom(Exception):
+    pass
+
+
+class _HalfFigure:
+    """savefig writes some bytes and then fails, like an interrupted run."""
+
+    def savefig(self, fh, **kw):
+        fh.write(b"partial-png-bytes")
+        raise _Boom("interrupted")
+
+
+def test_interrupted_write_keeps_old_file_and_leaves_no_temp(tmp_path):
+    target = tmp_path / "fig.png"
+    target.write_bytes(b"old")
+    with pytest.raises(_Boom):
+        atomic.save_figure(target, _HalfFigure())
+    assert target.read_bytes() == b"old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig.png"]
+
+
+def test_interrupted_first_write_creates_nothing(tmp_path):
+    with pytest.raises(_Boom):
+        atomic.save_figure(tmp_path / "new.png", _HalfFigure())
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_complete_writes(tmp_path):
+    atomic.write_text(tmp_path / "sub" / "a.txt", "hello")
+    assert (tmp_path / "sub" / "a.txt").read_text() == "hello"
+    atomic.save_npz(tmp_path / "b.npz", x=np.arange(3))
+    np.testing.assert_array_equal(np.load(tmp_path / "b.npz")["x"], np.arange(3))
+    assert not [p for p in tmp_path.rglob("*.tmp")]

@@ -1,0 +1,79 @@
+"""CLI: clear errors naming the bad flag/key/value; a small simulate run writes its figure."""
+
+from __future__ import annotations
+
+import warnings
+
+import pytest
+
+from robofish.runtime import backend
+from robofish.runtime.cli import main
+
+needs_gen = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
+
+
+@pytest.fixture(autouse=True)
+def _quiet():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        yield
+
+
+def _err(capsys, argv):
+    code = main(argv)
+    return code, capsys.readouterr().err
+
+
+@needs_gen
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["simulate", "--gain", "K_Q=1"], "unknown backstepping gain(s) ['K_Q']"),
+        (["simulate", "--gain", "K_Xe"], "--gain expects NAME=VALUE"),
+        (["simulate", "--param", "m_b=-1"], "m_b"),
+        (["simulate", "--duration", "-5"], "duration must be a positive"),
+        (["simulate", "--controller", "pi", "--gain", "K_P1=-2"], "K_P1"),
+        (["simulate", "--trajectory", "circle", "--traj-opt", "radius=-0.2"], "circle radius"),
+        (["simulate", "--trajectory", "line", "--traj-opt", "wobble=1"], "bad option"),
+        (["simulate", "--seed", "-1"], "seed"),
+    ],
+)
+def test_bad_values_name_the_problem(capsys, argv, needle):
+    code, err = _err(capsys, argv)
+    assert code == 2
+    assert needle in err, err
+
+
+def test_bad_config_file(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("duration = [oops\n")
+    code, err = _err(capsys, ["simulate", "--config", str(bad)])
+    assert code == 2 and "invalid TOML" in err
+    code, err = _err(capsys, ["simulate", "--config", str(tmp_path / "missing.toml")])
+    assert code == 2 and "file not found" in err
+    unk = tmp_path / "unk.toml"
+    unk.write_text('trajectory = "line"\ndurration = 10\n')
+    code, err = _err(capsys, ["simulate", "--config", str(unk)])
+    assert code == 2 and "durration" in err
+
+
+def test_bad_choice_is_rejected_by_argparse(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["simulate", "--plant", "ocean"])
+    assert exc.value.code == 2
+    assert "ocean" in capsys.readouterr().err
+
+
+@needs_gen
+def test_simulate_from_toml_with_flag_override(tmp_path, capsys):
+    cfg = tmp_path / "run.toml"
+    cfg.write_text('trajectory = "circle"\ncontroller = "pi"\nduration = 200.0\nseed = 4\n'
+                   '[gains]\nlookahead = 0.1\n[trajectory_options]\nradius = 0.25\n')
+    fig = tmp_path / "out.png"
+    npz = tmp_path / "out.npz"
+    code = main(["simulate", "--config", str(cfg), "--duration", "8", "--output", str(fig), "--npz", str(npz),
+                 "--no-progress"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert "pi / circle / resolved: ok" in out
+    assert fig.stat().st_size > 1000 and npz.stat().st_size > 100

@@ -1,0 +1,172 @@
+"""Sampled-data loop and plants: step-halving convergence, resolved-vs-averaged consistency, failures."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+from robofish.runtime import backend
+from robofish.runtime import trajectories as T
+from robofish.runtime.control import ControlOutput
+from robofish.runtime.estimator import StateEstimator
+from robofish.runtime.loop import DivergenceLimits, simulate
+from robofish.runtime.plants import AveragedPlant, ResolvedPlant, Segment
+from robofish.runtime.scenario import Scenario
+
+needs_gen = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
+
+POS_BOUND = 1e-5  # m: halving the integration step changes positions by less than this (stated in docs)
+
+
+@pytest.fixture(autouse=True)
+def _quiet():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the paper's K_2 violates a gain condition (GainConditionWarning)
+        yield
+
+
+def _open_loop(plant, tail, u, beats):
+    x, t = np.zeros(6), 0.0
+    for _ in range(beats):
+        seg = plant.advance(x, t, tail, u, plant.hold_period(0.66))
+        x, t = seg.x_end, seg.t_sub[-1]
+    return x, seg
+
+
+@needs_gen
+def test_resolved_step_halving_open_loop():
+    p = backend.default_params()
+    tail = np.deg2rad([15.0, 25.0])
+    x64, _ = _open_loop(ResolvedPlant(p, 64), tail, None, 45)  # 30 s
+    x128, _ = _open_loop(ResolvedPlant(p, 128), tail, None, 45)
+    assert np.max(np.abs(x64[:2] - x128[:2])) < POS_BOUND
+    assert abs(x64[2] - x128[2]) < POS_BOUND
+    x16, _ = _open_loop(ResolvedPlant(p, 16), tail, None, 45)  # a coarse step is visibly worse
+    assert np.max(np.abs(x16[:2] - x128[:2])) > 10 * np.max(np.abs(x64[:2] - x128[:2]))
+
+
+@needs_gen
+def test_averaged_step_halving_open_loop():
+    p = backend.default_params()
+    u = np.array([0.2, 0.05])
+    x8, _ = _open_loop(AveragedPlant(p, 8), None, u, 45)
+    x16, _ = _open_loop(AveragedPlant(p, 16), None, u, 45)
+    assert np.max(np.abs(x8[:3] - x16[:3])) < POS_BOUND
+
+
+@needs_gen
+def test_closed_loop_step_halving():
+    a = Scenario(trajectory="circle", duration=40, seed=3, n_sub=64).run()
+    b = Scenario(trajectory="circle", duration=40, seed=3, n_sub=128).run()
+    assert a.ok and b.ok
+    assert np.max(np.abs(a.x[:2] - b.x[:2])) < POS_BOUND
+
+
+@needs_gen
+@pytest.mark.parametrize("tail_deg", [(0.0, 30.0), (20.0, 25.0), (-30.0, 30.0)])
+def test_resolved_beat_mean_velocity_close_to_averaged(tail_deg):
+    """Open loop, same tail: the resolved model's beat-mean surge within 10 % of the averaged model's and the
+    yaw rate of the same sign within 45 % (K_m is affine in alpha_0; docs/runtime.md)."""
+    p = backend.default_params()
+    tail = np.deg2rad(tail_deg)
+    (u,) = backend.unpack("tail_map", backend.fast("tail_map")(tail))
+    u = np.array(u, dtype=float)
+    _, seg = _open_loop(ResolvedPlant(p), tail, None, 45)
+    xa, _ = _open_loop(AveragedPlant(p), None, u, 45)
+    xm = seg.x_mean_last_beat
+    assert xm[3] == pytest.approx(xa[3], rel=0.10)
+    if tail_deg[0] != 0:
+        assert np.sign(xm[5]) == np.sign(xa[5])
+        assert xm[5] == pytest.approx(xa[5], rel=0.45)
+
+
+@needs_gen
+@pytest.mark.parametrize("trajectory, bound", [("line", 0.01), ("circle", 0.05)])
+def test_backstepping_tracks_on_both_plants(trajectory, bound):
+    for plant in ("averaged", "resolved"):
+        r = Scenario(trajectory=trajectory, plant=plant, duration=90, seed=5).run()
+        assert r.ok, r.fail_cause
+        assert r.metrics()["final_error"] < bound, (plant, r.metrics())
+
+
+@needs_gen
+def test_raw_samples_alias_on_resolved_plant():
+    """The estimator matters (model-notes Sec. 5): raw samples track far worse than beat means."""
+    good = Scenario(trajectory="line", duration=90, seed=1, estimator="beat_mean").run()
+    raw = Scenario(trajectory="line", duration=90, seed=1, estimator="latest").run()
+    assert good.metrics()["final_error"] < 0.01
+    assert not raw.ok or raw.metrics()["final_error"] > 5 * good.metrics()["final_error"]
+
+
+# ---- stand-ins (no generated code): failure handling --------------------------------------------------
+class _Hold:
+    name = "hold"
+
+    def __init__(self, fail=None):
+        self.fail = fail
+
+    def reset(self):
+        pass
+
+    def internal_state(self):
+        return np.zeros(1)
+
+    def step(self, t, x_hat, ref, dt):
+        if self.fail == "raise" and t > 3:
+            raise ValueError("eta crossed zero")
+        if self.fail == "nan" and t > 3:
+            return ControlOutput(np.array([np.nan, 0.1]), np.zeros(2), np.zeros(2), False)
+        return ControlOutput(np.array([0.0, 0.3]), np.array([0.2, 0.0]), np.array([0.2, 0.0]), False)
+
+
+class _Kinematic:
+    """x' = (u1/10, 0, 0, ...) with a NaN injected from t_nan on."""
+
+    name = "stand-in"
+
+    def __init__(self, t_nan=None, n=8):
+        self.t_nan, self.n = t_nan, n
+
+    def hold_period(self, t_s):
+        return t_s
+
+    def advance(self, x, t, tail, u, period):
+        ts = t + period * np.arange(1, self.n + 1) / self.n
+        xs = np.repeat(x[:, None], self.n, axis=1)
+        xs[0] += 0.02 * (ts - t)
+        xs[3] = 0.02
+        if self.t_nan is not None:
+            xs[:, ts >= self.t_nan] = np.nan
+        return Segment(xs[:, -1].copy(), ts, xs, xs.mean(axis=1))
+
+
+def test_non_finite_state_stops_trial_with_time_and_cause():
+    r = simulate(_Kinematic(t_nan=5.0), _Hold(), T.line(), np.zeros(6), 20.0, 0.5, StateEstimator("latest"))
+    assert r.status == "failed"
+    assert r.fail_cause == "non-finite state"
+    assert 5.0 <= r.fail_time <= 5.5
+    assert r.t[-1] <= 5.5 and np.all(np.isfinite(r.x[:, :-1]))
+    assert np.isnan(r.metrics()["final_error"])
+
+
+def test_divergence_and_controller_errors_are_reported():
+    r = simulate(_Kinematic(), _Hold(), T.line(speed=0.05), np.array([0.0, 0.2, 0, 0, 0, 0]), 20.0, 0.5,
+                 limits=DivergenceLimits(max_position_error=0.25))
+    assert r.status == "failed" and r.fail_cause.startswith("diverged: position error")
+    r = simulate(_Kinematic(), _Hold("raise"), T.line(), np.zeros(6), 20.0, 0.5)
+    assert r.status == "failed" and "eta crossed zero" in r.fail_cause and r.fail_time == pytest.approx(3.5)
+    r = simulate(_Kinematic(), _Hold("nan"), T.line(), np.zeros(6), 20.0, 0.5)
+    assert r.fail_cause == "non-finite control command"
+    ok = simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 20.0, 0.5)
+    assert ok.ok and ok.t[-1] == pytest.approx(20.0) and ok.tail.shape == (2, 40)
+
+
+def test_loop_rejects_bad_arguments():
+    with pytest.raises(ValueError, match="x0"):
+        simulate(_Kinematic(), _Hold(), T.line(), np.zeros(5), 10.0)
+    with pytest.raises(ValueError, match="duration"):
+        simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), -1.0)
+    with pytest.raises(ValueError, match="t_s"):
+        simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 10.0, t_s=0.0)

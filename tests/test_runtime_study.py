@@ -1,0 +1,78 @@
+"""The reproduction study: bookkeeping, failed trials reported while the others finish and are written."""
+
+from __future__ import annotations
+
+import csv
+import json
+import warnings
+
+import numpy as np
+import pytest
+
+from robofish.runtime import backend, experiments
+from robofish.runtime.loop import DivergenceLimits
+from robofish.runtime.scenario import InitialConditionSpec, Scenario, random_initial_condition
+from robofish.runtime import trajectories as T
+
+needs_gen = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
+
+
+@pytest.fixture(autouse=True)
+def _quiet():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        yield
+
+
+def test_initial_conditions_are_seeded_and_inside_the_distribution():
+    tr = T.line()
+    spec = InitialConditionSpec()
+    a, b = random_initial_condition(tr, 7, spec), random_initial_condition(tr, 7, spec)
+    np.testing.assert_array_equal(a, b)
+    xs = np.array([random_initial_condition(tr, s, spec) for s in range(200)])
+    assert np.all((xs[:, 0] >= spec.along_min) & (xs[:, 0] <= spec.along_max))
+    assert np.all(np.abs(xs[:, 1]) <= spec.lateral)
+    assert np.all(np.abs(xs[:, 2]) <= np.radians(spec.heading_deg))
+    assert np.all(xs[:, 3:] == 0)
+    with pytest.raises(ValueError, match="along_min"):
+        InitialConditionSpec(along_min=1.0, along_max=0.0)
+
+
+def test_study_config_validation():
+    with pytest.raises(ValueError, match="n_trials"):
+        experiments.StudyConfig(n_trials=0).validate()
+    with pytest.raises(ValueError, match="unknown study controller"):
+        experiments.StudyConfig(controllers=("lqr",)).validate()
+
+
+@needs_gen
+def test_failed_trials_reported_others_complete_and_written(tmp_path, monkeypatch):
+    cfg = experiments.StudyConfig(trajectories=("line",), controllers=("backstepping", "pi"), n_trials=3,
+                                  duration=12.0, seed=100)
+    real_run = Scenario.run
+
+    def run(self, progress=False, divergence=DivergenceLimits()):
+        if self.seed == 101 and self.controller == "pi":  # make one trial diverge
+            divergence = DivergenceLimits(max_position_error=0.02)
+        return real_run(self, progress, divergence)
+
+    monkeypatch.setattr(Scenario, "run", run)
+    study = experiments.run_study(cfg, progress=False)
+    written = experiments.write_outputs(study, tmp_path)
+    names = {p.name for p in written}
+    assert {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json",
+            "fig2_line_trajectories.png", "fig4_line_error.png"} <= names
+    rows = list(csv.DictReader(open(tmp_path / "trials.csv")))
+    assert len(rows) == 6
+    failed = [r for r in rows if r["status"] == "failed"]
+    assert len(failed) == 1 and failed[0]["seed"] == "101" and "position error" in failed[0]["fail_cause"]
+    assert float(failed[0]["fail_time"]) > 0
+    summ = {(r["trajectory"], r["controller"]): r for r in csv.DictReader(open(tmp_path / "summary.csv"))}
+    assert summ[("line", "pi")]["failed"] == "1" and summ[("line", "backstepping")]["ok"] == "3"
+    md = (tmp_path / "summary.md").read_text()
+    assert "Failed trials" in md and "seed 101" in md
+    conf = json.loads((tmp_path / "config.json").read_text())
+    assert conf["study"]["n_trials"] == 3 and len(conf["x0"]["line/pi"]) == 3
+    z = np.load(tmp_path / "timeseries.npz")
+    assert "line/pi/1/x_fine" in z.files and z["line/backstepping/0/x"].shape[0] == 6
+    assert not list(tmp_path.glob(".*tmp"))
