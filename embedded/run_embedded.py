@@ -165,7 +165,7 @@ def _num(s: str):
             return s
 
 
-def build_variant(gen, build, gv_dir, v, timeout, opt) -> dict:
+def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:
     out = build / f"m4f_{v.tag}_{opt.lstrip('-')}"
     out.mkdir(parents=True, exist_ok=True)
     res: dict = {"precision": v.name, "opt": opt, "checks": {}}
@@ -187,7 +187,7 @@ def build_variant(gen, build, gv_dir, v, timeout, opt) -> dict:
     total, chain, ext = worst_chain(nodes, edges, root)
     res["stack_static"] = {"bytes": total, "chain": chain, "external": ext}
     # test firmware
-    fw_flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}"]
+    fw_flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
     fobjs = list(objs)
     for src in (gen / "robofish_fw_main.c", gv_dir / "golden_vectors.c"):
         o = out / f"{src.stem}.o"

@@ -59,7 +59,7 @@ resolved_dynamics = load("resolved_dynamics")
 resolved_rk4 = load("resolved_rk4")
 resolved_beat = load("resolved_beat")
 
-GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 8, 'AUX_RK4_SUBSTEPS': 4, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64}
+GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 8, 'EXPM_DEGREE': 10, 'EXPM_SQUARINGS': 3, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64}
 
 __all__ = [
     "BackendError", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",

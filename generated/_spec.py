@@ -123,11 +123,11 @@ FUNCTIONS = {
             ("tail", 2, 1, '[alpha_0, alpha_a] to apply over the next period (rad)'),
             ("u", 2, 1, '[u1, u2] implementable inputs'),
             ("v", 2, 1, '[v1, v2] nominal inputs'),
-            ("lam_next", 4, 1, 'lambda after dt (4 RK4 substeps, x and u - v held)'),
+            ("lam_next", 4, 1, 'lambda after dt (exact zero-order-hold discretisation, x and u - v held)'),
             ("flags", 3, 1, '[saturated, ref_slow, eta_singular] (0/1)'),
         ),
-        "sz_arg": 6, "sz_res": 5, "sz_iw": 0, "sz_w": 61,
-        "n_instructions": 1080, "sympy_size": 2336, "has_f32": True,
+        "sz_arg": 6, "sz_res": 5, "sz_iw": 0, "sz_w": 59,
+        "n_instructions": 1127, "sympy_size": 2336, "has_f32": True,
     },
     "averaged_dynamics": {
         "c_name": "robofish_averaged_dynamics",
@@ -282,5 +282,5 @@ C_SOURCES_F32 = (
     "robofish_resolved_rk4_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "04f5024e0ddeff7a41482ca1a9a8866873e1a9e3152e96caf2ef7fba5427da29"
-SOURCE_SHA256_F32 = "beedca8a78f4e1786305d63bb66e43c77320a12c01f1e60cdc3c01d747e19671"
+SOURCE_SHA256 = "8124a3eb1614c525f825ac4a908e093b5138b9ad20e13cfcc8b257c666984878"
+SOURCE_SHA256_F32 = "44ec984ca2ac912d08b01b17f202d4637ef89728f1cf500b3f9085911f687713"

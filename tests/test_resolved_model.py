@@ -18,6 +18,9 @@ from robofish.derivation.resolved_model import (
 )
 from robofish.derivation.symbols import ALPHA_JET, STATE
 
+# numpy evaluates both branches of the model's regularised Piecewise(V_cx guard): harmless 1/0 warnings.
+pytestmark = pytest.mark.filterwarnings("ignore:divide by zero:RuntimeWarning")
+
 PV = np.array(DEFAULT_PARAMS, dtype=float)
 WA = PV[list(P).index("omega_a")]
 T_BEAT = 2 * np.pi / WA

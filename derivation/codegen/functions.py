@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import casadi as ca
+import numpy as np
 import sympy as sp
 
 from .. import symbols as S
@@ -29,7 +30,8 @@ from .translate import Translator
 V_MIN = 1e-4  # m/s, slowest reference speed the law uses as is
 ETA_FLOOR_REL = 1e-3  # eta floor relative to omega_a^2 |K_m c9| (i.e. mu-equivalent 1e-3)
 NEWTON_ITERATIONS = 8
-AUX_RK4_SUBSTEPS = 4
+EXPM_DEGREE = 10  # Taylor degree of the auxiliary system's matrix exponential
+EXPM_SQUARINGS = 3
 SAT_TOL = 1e-5  # |u - v| above this (per component) reports "saturated"
 N_SUB_BEAT = 64
 _OMEGA_INDEX = [e.name for e in PARAMS].index("omega_a")
@@ -213,16 +215,37 @@ def _tail_inverse(v: ca.SX, cfg: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
     return ca.vertcat(alpha0, alpha_a), u, saturated
 
 
-def _aux_rk4(aux_fn: ca.Function, lam: ca.SX, dt: ca.SX, extra: list[ca.SX]) -> ca.SX:
-    """Advance lambda over dt with AUX_RK4_SUBSTEPS classical RK4 steps, (u - v) and x held (ZOH)."""
-    h = dt / AUX_RK4_SUBSTEPS
-    for _ in range(AUX_RK4_SUBSTEPS):
-        k1 = aux_fn(lam, *extra)
-        k2 = aux_fn(lam + h / 2 * k1, *extra)
-        k3 = aux_fn(lam + h / 2 * k2, *extra)
-        k4 = aux_fn(lam + h * k3, *extra)
-        lam = lam + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return lam
+def _expm_taylor(m: ca.SX) -> ca.SX:
+    """exp(m) by scaling and squaring: Taylor degree EXPM_DEGREE of m / 2^EXPM_SQUARINGS, squared back."""
+    n = m.shape[0]
+    scaled = m / (2**EXPM_SQUARINGS)
+    eye = ca.SX.eye(n)
+    e = eye
+    for j in range(EXPM_DEGREE, 0, -1):  # Horner: I + M (I + M/2 (I + M/3 (...)))
+        e = eye + ca.mtimes(scaled, e) / j
+    for _ in range(EXPM_SQUARINGS):
+        e = ca.mtimes(e, e)
+    return e
+
+
+def _aux_zoh(lam: ca.SX, delta2: ca.SX, delta4: ca.SX, zeta: ca.SX, dt: ca.SX) -> ca.SX:
+    """Exact zero-order-hold discretisation of the auxiliary system over dt, input held.
+
+    Each chain (lambda_1, lambda_2 | input delta_2) and (lambda_3, lambda_4 | delta_4) is advanced by the
+    exponential of its 3x3 augmented matrix [[-z_a, 1, 0], [0, -z_b, 1], [0, 0, 0]] * dt (no divided
+    differences, so zeta_a = zeta_b, as in the paper's zeta_3 = zeta_4, needs no special case).
+    """
+    out = []
+    for i, d in ((0, delta2), (2, delta4)):
+        m = ca.SX(3, 3)
+        m[0, 0] = -zeta[i] * dt
+        m[0, 1] = dt
+        m[1, 1] = -zeta[i + 1] * dt
+        m[1, 2] = dt
+        e = _expm_taylor(m)
+        z = ca.mtimes(e, ca.vertcat(lam[i], lam[i + 1], d))
+        out += [z[0], z[1]]
+    return ca.vertcat(*out)
 
 
 def _ports(inp: _Inputs, names: list[str]) -> tuple[list[ca.SX], tuple[Port, ...]]:
@@ -341,11 +364,9 @@ def build_functions() -> tuple[GenSpec, ...]:
     # --- controller_step -----------------------------------------------------------------------------
     s = inp.sx
     tail_c, u_c, sat_c = _tail_inverse(law.v, s["cfg"])
-    lam_sym = ca.SX.sym("lam_rk", 4)
-    aux_at = ca.substitute(law.aux, s["lam"], lam_sym)
-    aux_at = ca.substitute(aux_at, ca.vertcat(s["u"], s["v"]), ca.vertcat(u_c, law.v))
-    aux_fn = ca.Function("aux_frozen", [lam_sym, s["x"], s["ref"], s["p"], s["k"], s["cfg"], s["lam"]], [aux_at])
-    lam_next = _aux_rk4(aux_fn, s["lam"], s["cfg"][0], [s["x"], s["ref"], s["p"], s["k"], s["cfg"], s["lam"]])
+    held = ca.substitute(law.aux, ca.vertcat(s["lam"], s["u"], s["v"]), ca.vertcat(ca.SX.zeros(4), u_c, law.v))
+    zeta = s["k"][[e.name for e in GAINS].index("zeta_1") + np.arange(4)]
+    lam_next = _aux_zoh(s["lam"], held[1], held[3], zeta, s["cfg"][0])
     specs.append(
         _fn(
             "controller_step",
@@ -355,7 +376,7 @@ def build_functions() -> tuple[GenSpec, ...]:
                 ("tail", tail_c, "[alpha_0, alpha_a] to apply over the next period (rad)"),
                 ("u", u_c, "[u1, u2] implementable inputs"),
                 ("v", law.v, "[v1, v2] nominal inputs"),
-                ("lam_next", lam_next, f"lambda after dt ({AUX_RK4_SUBSTEPS} RK4 substeps, x and u - v held)"),
+                ("lam_next", lam_next, "lambda after dt (exact zero-order-hold discretisation, x and u - v held)"),
                 ("flags", ca.vertcat(sat_c, law.ref_slow, law.eta_singular), "[saturated, ref_slow, eta_singular] (0/1)"),
             ],
             "One controller period: law (eqs. 48-59) -> inversion of eqs. 22-23 -> saturation -> auxiliary update.",

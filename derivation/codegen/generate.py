@@ -25,7 +25,7 @@ import sympy as sp
 from ..lyapunov import gain_conditions
 from ..params import GAINS, PARAM_COMBINATION_RULES, PARAMS
 from .emit_c import emit
-from .functions import CFG, ETA_FLOOR_REL, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, AUX_RK4_SUBSTEPS, build_functions
+from .functions import CFG, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, build_functions
 
 PINNED = {"casadi": "3.8.2", "sympy": "1.14.0", "jinja2": "3.1.6"}
 REPO = Path(__file__).resolve().parents[2]
@@ -138,7 +138,8 @@ def generate(out: Path) -> list[Path]:
             "V_MIN": V_MIN,
             "ETA_FLOOR_REL": ETA_FLOOR_REL,
             "NEWTON_ITERATIONS": NEWTON_ITERATIONS,
-            "AUX_RK4_SUBSTEPS": AUX_RK4_SUBSTEPS,
+            "EXPM_DEGREE": EXPM_DEGREE,
+            "EXPM_SQUARINGS": EXPM_SQUARINGS,
             "SAT_TOL": SAT_TOL,
             "N_SUB_BEAT": N_SUB_BEAT,
         },

@@ -37,11 +37,11 @@
 #endif
 
 /* Fixed work buffers, sized at generation time from CasADi's sz_arg/sz_res/sz_iw/sz_w
- * (6, 5, 0, 61); at least 1 element (C99 has no empty arrays). */
+ * (6, 5, 0, 59); at least 1 element (C99 has no empty arrays). */
 #define ROBOFISH_BUF_ARG 6
 #define ROBOFISH_BUF_RES 5
 #define ROBOFISH_BUF_IW 1
-#define ROBOFISH_BUF_W 61
+#define ROBOFISH_BUF_W 59
 #define ROBOFISH_N_IN 6
 #define ROBOFISH_N_OUT 5
 

@@ -1,7 +1,7 @@
 /* GENERATED FILE - DO NOT EDIT.
  * Rendered from templates/c/robofish.h.jinja by derivation/codegen/c_api.py (robofish).
  * Wraps the CasADi 3.8.2 function robofish_controller_step / robofish_controller_step_f32
- * (1080 SX instructions).
+ * (1127 SX instructions).
  *
  * robofish.h - stable, allocation-free C99 API of the Castano & Tan backstepping controller.
  *
@@ -99,7 +99,7 @@ typedef double robofish_real;
 /* v[2]: [v1, v2] nominal inputs Units: 1 (rad^2, rad^3). */
 #define ROBOFISH_V_V_1 0
 #define ROBOFISH_V_V_2 1
-/* lam_next[4]: lambda after dt (4 RK4 substeps, x and u - v held) Units: m, m/s, rad, rad/s. */
+/* lam_next[4]: lambda after dt (exact zero-order-hold discretisation, x and u - v held) Units: m, m/s, rad, rad/s. */
 #define ROBOFISH_LAM_NEXT_LAMBDA_1 0
 #define ROBOFISH_LAM_NEXT_LAMBDA_2 1
 #define ROBOFISH_LAM_NEXT_LAMBDA_3 2

@@ -1,0 +1,272 @@
+/* Fuzz driver of the generated robofish C API (host, built with ASan + UBSan by embedded/fuzz.py).
+ * Not generated: support code. Usage: fuzz N SEED [GOLDEN.txt]
+ *
+ * Input classes (chosen per iteration): typical random, extreme magnitudes, zeros, NaN/inf injection,
+ * golden seeds perturbed by 1e-16..1e-3 (near-singular eta, saturation boundaries), zero speed, reference at
+ * rest, special dt, random parameters/gains/cfg through init, and carried-over lambda (sequences).
+ * Invariants checked on every call:
+ *   - outputs (tail, u, v, lam_next) finite; tail inside [alpha0_min, alpha0_max] x [0, alpha_a_max];
+ *   - returned status == out.status; the input error bits say exactly which input was non-finite
+ *     (ERR_X, ERR_REF, ERR_DT, ERR_LAM); with valid inputs the only possible error is ERR_NUMERIC;
+ *   - on error: the safe output, and lambda in the struct unchanged; on success: lambda == lam_next.
+ * Exit status 0 iff no invariant was violated (sanitizer reports abort the run).
+ */
+#define _POSIX_C_SOURCE 199309L
+#include "robofish.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef robofish_real real;
+#ifdef ROBOFISH_FLOAT32
+#define MAX_EXP10 38
+#define RMAX FLT_MAX
+#define RMIN FLT_MIN
+#define RTRUE_MIN 1.40129846e-45f
+#else
+#define MAX_EXP10 307
+#define RMAX DBL_MAX
+#define RMIN DBL_MIN
+#define RTRUE_MIN 4.9406564584124654e-324
+#endif
+
+#define N_IN (ROBOFISH_NX + ROBOFISH_NLAM + ROBOFISH_NREF + ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)
+#define MAX_SEEDS 4096
+
+static uint64_t rng_state;
+static uint64_t rnd(void)
+{
+    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+static double u01(void) { return (double)(rnd() >> 11) * (1.0 / 9007199254740992.0); }
+static int coin(double p) { return u01() < p; }
+static real sym(double scale) { return (real)((2.0 * u01() - 1.0) * scale); }
+
+static real special(void)
+{
+    switch (rnd() % 12) {
+    case 0: return (real)0;
+    case 1: return -(real)0;
+    case 2: return (real)NAN;
+    case 3: return (real)INFINITY;
+    case 4: return -(real)INFINITY;
+    case 5: return (real)RMAX;
+    case 6: return -(real)RMAX;
+    case 7: return (real)RMIN;
+    case 8: return (real)RTRUE_MIN;
+    case 9: return (real)1;
+    case 10: return (real)-1;
+    default: return (real)1e-30f;
+    }
+}
+static real extreme(void)
+{
+    double e = (2.0 * u01() - 1.0) * MAX_EXP10;
+    double v = pow(10.0, e);
+    return (real)(coin(0.5) ? v : -v);
+}
+static int nonfinite_in(const real *v, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        if (!isfinite(v[i])) return 1;
+    return 0;
+}
+
+typedef struct {
+    real in[N_IN];
+    real dt;
+} seed;
+static seed seeds[MAX_SEEDS];
+static int n_seeds = 0;
+
+static void load_seeds(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    char line[16384];
+    if (!f) return;
+    while (n_seeds < MAX_SEEDS && fgets(line, sizeof line, f)) {
+        char name[64], *s = line, *end;
+        int status, used = 0, i, ok = 1;
+        if (line[0] == '#') continue;
+        if (sscanf(s, "%63s %d%n", name, &status, &used) != 2) continue;
+        if (status & ROBOFISH_ERR_MASK) continue;
+        s += used;
+        seeds[n_seeds].dt = (real)strtod(s, &end);
+        s = end;
+        for (i = 0; i < N_IN; ++i) {
+            double v = strtod(s, &end);
+            if (end == s) { ok = 0; break; }
+            s = end;
+            seeds[n_seeds].in[i] = (real)v;
+        }
+        if (ok) ++n_seeds;
+    }
+    fclose(f);
+}
+
+static long counts[16];
+static long numeric_by_mode[10];
+static long n_fail = 0, n_calls = 0, n_init_rejected = 0;
+
+static void fail(const char *what, long it, int st)
+{
+    ++n_fail;
+    if (n_fail <= 10) fprintf(stderr, "FUZZ FAIL iteration %ld: %s (status 0x%x %s)\n", it, what, (unsigned)st, robofish_status_str(st));
+}
+
+int main(int argc, char **argv)
+{
+    long n = argc > 1 ? atol(argv[1]) : 1000000L, it;
+    uint64_t seed0 = argc > 2 ? (uint64_t)strtoull(argv[2], 0, 0) : 1ull;
+    real p0[ROBOFISH_NP], k0[ROBOFISH_NK], cfg0[ROBOFISH_NCFG];
+    robofish_ctrl c;
+    struct timespec t0, t1;
+    int i, custom = 0;
+    rng_state = seed0;
+    if (argc > 3) load_seeds(argv[3]);
+    robofish_default_params(p0);
+    robofish_default_gains(k0);
+    robofish_default_cfg(cfg0);
+    if (robofish_init(&c, p0, k0, cfg0) != ROBOFISH_OK) {
+        fprintf(stderr, "default init failed\n");
+        return 1;
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (it = 0; it < n; ++it) {
+        real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], dt, lam_before[ROBOFISH_NLAM];
+        robofish_output o;
+        int mode = (int)(rnd() % 10), st, expect = 0, initialised;
+        /* typical values */
+        x[0] = sym(2); x[1] = sym(2); x[2] = sym(7); x[3] = sym(0.2); x[4] = sym(0.05); x[5] = sym(1.5);
+        for (i = 0; i < ROBOFISH_NLAM; ++i) lam[i] = sym(0.3);
+        for (i = 0; i < ROBOFISH_NREF; ++i) ref[i] = sym(i == 0 || i == 4 ? 2.0 : 0.1);
+        dt = (real)(0.01 + 2.0 * u01());
+        /* every class except 8 (random parameters) runs with the default parameters */
+        if (mode != 8 && (c.init_key != ROBOFISH_INIT_KEY || custom)) {
+            (void)robofish_init(&c, p0, k0, cfg0);
+            custom = 0;
+        }
+        if (mode == 8) custom = 1;
+        switch (mode) {
+        case 1: /* extreme magnitudes */
+            for (i = 0; i < ROBOFISH_NX; ++i) if (coin(0.3)) x[i] = extreme();
+            for (i = 0; i < ROBOFISH_NREF; ++i) if (coin(0.3)) ref[i] = extreme();
+            for (i = 0; i < ROBOFISH_NLAM; ++i) if (coin(0.2)) lam[i] = extreme();
+            if (coin(0.2)) dt = (real)fabs((double)extreme());
+            break;
+        case 2: /* zeros */
+            for (i = 0; i < ROBOFISH_NX; ++i) if (coin(0.7)) x[i] = 0;
+            for (i = 0; i < ROBOFISH_NREF; ++i) if (coin(0.7)) ref[i] = 0;
+            for (i = 0; i < ROBOFISH_NLAM; ++i) if (coin(0.7)) lam[i] = 0;
+            break;
+        case 3: { /* NaN / inf / specials */
+            int m = 1 + (int)(rnd() % 3), j;
+            for (j = 0; j < m; ++j) {
+                int w = (int)(rnd() % 4);
+                if (w == 0) x[rnd() % ROBOFISH_NX] = special();
+                else if (w == 1) ref[rnd() % ROBOFISH_NREF] = special();
+                else if (w == 2) lam[rnd() % ROBOFISH_NLAM] = special();
+                else dt = special();
+            }
+            break;
+        }
+        case 4: /* golden seed, perturbed */
+            if (n_seeds > 0) {
+                const seed *s = &seeds[rnd() % (uint64_t)n_seeds];
+                double rel = pow(10.0, -16.0 + 13.0 * u01());
+                for (i = 0; i < ROBOFISH_NX; ++i) x[i] = (real)((double)s->in[i] * (1.0 + rel * (2.0 * u01() - 1.0)) + (coin(0.3) ? rel * (2.0 * u01() - 1.0) : 0.0));
+                for (i = 0; i < ROBOFISH_NLAM; ++i) lam[i] = s->in[ROBOFISH_NX + i];
+                for (i = 0; i < ROBOFISH_NREF; ++i) ref[i] = (real)((double)s->in[ROBOFISH_NX + ROBOFISH_NLAM + i] * (1.0 + rel * (2.0 * u01() - 1.0)));
+                dt = s->dt;
+            }
+            break;
+        case 5: /* zero speed (fish and/or reference) */
+            if (coin(0.5)) { x[3] = 0; x[4] = 0; x[5] = 0; }
+            if (coin(0.7)) { ref[1] = 0; ref[5] = 0; ref[8] = 0; if (coin(0.5)) { ref[1] = sym(1e-9); ref[5] = sym(1e-9); } }
+            break;
+        case 6: /* reference at rest */
+            for (i = 0; i < ROBOFISH_NREF; ++i) if (i != 0 && i != 4) ref[i] = 0;
+            break;
+        case 7: { /* dt specials */
+            static const double dts[] = {0.0, -0.0, 1e-300, 1e-45, 1e-12, 1e3, 1e30, -0.5, -1e-300};
+            dt = (real)dts[rnd() % (sizeof dts / sizeof dts[0])];
+            if (coin(0.2)) dt = special();
+            break;
+        }
+        case 8: { /* random parameters / gains / cfg through init */
+            real p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
+            memcpy(p, p0, sizeof p); memcpy(k, k0, sizeof k); memcpy(cfg, cfg0, sizeof cfg);
+            for (i = 0; i < ROBOFISH_NP; ++i) if (coin(0.1)) p[i] = coin(0.5) ? (real)(p[i] * (real)pow(10.0, 4.0 * u01() - 2.0)) : (coin(0.5) ? -p[i] : special());
+            for (i = 0; i < ROBOFISH_NK; ++i) if (coin(0.1)) k[i] = coin(0.5) ? (real)(k[i] * (real)pow(10.0, 4.0 * u01() - 2.0)) : (coin(0.5) ? -k[i] : special());
+            for (i = 0; i < ROBOFISH_NCFG; ++i) if (coin(0.1)) cfg[i] = coin(0.5) ? sym(3) : special();
+            st = robofish_init(&c, p, k, cfg);
+            if (st != ROBOFISH_OK) {
+                ++n_init_rejected;
+                if (!(st & (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG))) fail("init rejected without saying why", it, st);
+                if (c.init_key == ROBOFISH_INIT_KEY) fail("rejected init left the struct initialised", it, st);
+            }
+            break;
+        }
+        default:
+            break;
+        }
+        /* lambda: through reset (mode 9: carried over from the previous step), sometimes corrupted directly */
+        if (mode != 9 && c.init_key == ROBOFISH_INIT_KEY) {
+            st = robofish_reset(&c, lam);
+            if (nonfinite_in(lam, ROBOFISH_NLAM) != (st == ROBOFISH_ERR_LAM)) fail("reset status vs lambda finiteness", it, st);
+            if (st == ROBOFISH_ERR_LAM && coin(0.5)) memcpy(c.lam, lam, sizeof lam); /* corrupt the struct directly */
+        }
+        initialised = c.init_key == ROBOFISH_INIT_KEY;
+        memcpy(lam_before, c.lam, sizeof lam_before);
+        if (!initialised) expect = ROBOFISH_ERR_NOT_INIT;
+        else {
+            if (nonfinite_in(x, ROBOFISH_NX)) expect |= ROBOFISH_ERR_X;
+            if (nonfinite_in(ref, ROBOFISH_NREF)) expect |= ROBOFISH_ERR_REF;
+            if (!(isfinite(dt) && dt > 0)) expect |= ROBOFISH_ERR_DT;
+            if (nonfinite_in(c.lam, ROBOFISH_NLAM)) expect |= ROBOFISH_ERR_LAM;
+        }
+        memset(&o, 0xA5, sizeof o);
+        st = robofish_step_full(&c, x, ref, dt, &o);
+        ++n_calls;
+        for (i = 0; i < 16; ++i) if (st & (1 << i)) ++counts[i];
+        if (st & ROBOFISH_ERR_NUMERIC) ++numeric_by_mode[mode];
+        if (st != o.status) fail("return != out.status", it, st);
+        if ((st & (ROBOFISH_ERR_MASK & ~ROBOFISH_ERR_NUMERIC)) != expect) fail("error bits do not match the invalid inputs", it, st);
+        if (nonfinite_in(o.tail, 2) || nonfinite_in(o.u, 2) || nonfinite_in(o.v, 2) || nonfinite_in(o.lam_next, ROBOFISH_NLAM))
+            fail("non-finite output", it, st);
+        if (initialised) {
+            if (!(o.tail[0] >= c.cfg[ROBOFISH_CFG_ALPHA0_MIN] && o.tail[0] <= c.cfg[ROBOFISH_CFG_ALPHA0_MAX] && o.tail[1] >= 0 &&
+                  o.tail[1] <= c.cfg[ROBOFISH_CFG_ALPHA_A_MAX]))
+                fail("tail outside the limits", it, st);
+        } else if (!(o.tail[0] == 0 && o.tail[1] == 0)) fail("uninitialised: tail not (0, 0)", it, st);
+        if (st & ROBOFISH_ERR_MASK) {
+            if (o.tail[1] != 0) fail("error without the safe output", it, st);
+            if (memcmp(lam_before, c.lam, sizeof lam_before) != 0) fail("error modified lambda", it, st);
+        } else {
+            if (memcmp(c.lam, o.lam_next, sizeof c.lam) != 0) fail("lambda != lam_next after success", it, st);
+        }
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    printf("FUZZ precision=%s calls=%ld seconds=%.2f failures=%ld init_rejected=%ld seeds=%d", ROBOFISH_PRECISION, n_calls,
+           (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec), n_fail, n_init_rejected, n_seeds);
+    {
+        static const char *names[16] = {"saturated", "ref_slow", "eta_singular", "bit3", "err_null", "err_x", "err_ref",
+                                        "err_dt", "err_lam", "err_not_init", "err_param", "err_gain", "err_cfg", "err_work",
+                                        "err_numeric", "bit15"};
+        for (i = 0; i < 16; ++i)
+            if (counts[i]) printf(" %s=%ld", names[i], counts[i]);
+    }
+    printf(" numeric_by_class=");
+    for (i = 0; i < 10; ++i) printf("%s%ld", i ? "," : "", numeric_by_mode[i]);
+    printf("\n");
+    return n_fail ? 1 : 0;
+}

@@ -1,0 +1,75 @@
+"""``make fuzz``: build embedded/fuzz.c against generated/c with ASan + UBSan and run it (both precisions).
+
+Default 10^6 calls per precision (``-n``). The golden vectors (build/embedded/golden.txt) seed the
+perturbation class (near-singular eta, saturation boundaries). Writes build/embedded/fuzz.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import re
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from _common import CASADI_RELAX, DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, run  # noqa: E402
+
+FUZZ_SANITIZE = SANITIZE + ["-fsanitize=float-cast-overflow"]
+
+
+def build(gen: pathlib.Path, out: pathlib.Path, v) -> pathlib.Path:
+    out.mkdir(parents=True, exist_ok=True)
+    flags = [*STRICT, *v.defs, "-O1", f"-I{gen}", *FUZZ_SANITIZE]
+    cs = out / f"casadi_{v.tag}.o"
+    run(["gcc", *flags, *CASADI_RELAX, "-c", gen / v.casadi, "-o", cs])
+    exe = out / f"fuzz_{v.tag}"
+    run(["gcc", *flags, gen / "robofish.c", EMBEDDED / "fuzz.c", cs, "-lm", "-o", exe])
+    return exe
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
+    ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
+    ap.add_argument("--standin", default=env_standin())
+    ap.add_argument("-n", type=int, default=1_000_000, help="calls per precision")
+    ap.add_argument("--seed", type=int, default=20261213)
+    ap.add_argument("--precision", choices=["float32", "double", "both"], default="both")
+    a = ap.parse_args(argv)
+    gen, bdir = a.gen.resolve(), a.build.resolve()
+    check_generated(gen)
+    if not (bdir / "golden.txt").exists():
+        golden(bdir, a.standin)
+    results, ok = {}, True
+    for v in VARIANTS:
+        if a.precision not in ("both", v.name):
+            continue
+        exe = build(gen, bdir / "fuzz", v)
+        with Timer() as t:
+            p = run([exe, str(a.n), str(a.seed), bdir / "golden.txt"], check=False, timeout=600)
+        line = next((ln for ln in p.stdout.splitlines() if ln.startswith("FUZZ ")), "")
+        log(line or p.stdout.strip())
+        if p.returncode != 0:
+            ok = False
+            log(p.stderr.strip()[-3000:])
+        r = {k: _num(val) for k, val in re.findall(r"(\w+)=(\S+)", line)}
+        r.update(rc=p.returncode, wall_seconds=round(t.s, 2))
+        results[v.name] = r
+    (bdir / "fuzz.json").write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
+    log(f"fuzz: {'PASSED' if ok else 'FAILED'}")
+    return 0 if ok else 1
+
+
+def _num(s: str):
+    try:
+        return int(s)
+    except ValueError:
+        try:
+            return float(s)
+        except ValueError:
+            return s
+
+
+if __name__ == "__main__":
+    sys.exit(main())
