@@ -86,7 +86,7 @@ def tip_force(state=STATE, alpha_jet=ALPHA_JET) -> sp.Matrix:
 
 def _integral_term(state, alpha_jet, accel) -> sp.Matrix:
     """Tail added-mass ("integral") force and moment, linear in the body accelerations ``accel``."""
-    X, Y, psi, vx, vy, wz = state
+    _, _, _, vx, vy, wz = state
     a, ad, add = alpha_jet
     L, c = P["L"], P["c"]
     m = derived_constants().m_tail

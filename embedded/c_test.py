@@ -17,15 +17,15 @@ import shutil
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import CASADI_RELAX, DEFAULT_BUILD, DEFAULT_GEN, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, run  # noqa: E402
 
 
 def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: str = "-O1", cc: str = "gcc") -> pathlib.Path:
     out.mkdir(parents=True, exist_ok=True)
     tag = f"{v.tag}{'_san' if sanitize else ''}"
-    flags = STRICT + v.defs + [opt, f"-I{gen}"] + (SANITIZE if sanitize else [])
+    flags = STRICT + v.defs + ["-DROBOFISH_CHECK_LAYOUT", opt, f"-I{gen}"] + (SANITIZE if sanitize else [])
     cs_obj = out / f"casadi_{tag}.o"
-    run([cc, *flags, *CASADI_RELAX, "-c", gen / v.casadi, "-o", cs_obj])
+    run([cc, *flags, "-c", gen / v.casadi, "-o", cs_obj])
     exe = out / f"harness_{tag}"
     run([cc, *flags, gen / "robofish.c", gen / "robofish_test_harness.c", cs_obj, "-lm", "-o", exe])
     return exe

@@ -13,16 +13,16 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import CASADI_RELAX, DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, run  # noqa: E402
 
 FUZZ_SANITIZE = SANITIZE + ["-fsanitize=float-cast-overflow"]
 
 
 def build(gen: pathlib.Path, out: pathlib.Path, v) -> pathlib.Path:
     out.mkdir(parents=True, exist_ok=True)
-    flags = [*STRICT, *v.defs, "-O1", f"-I{gen}", *FUZZ_SANITIZE]
+    flags = [*STRICT, *v.defs, "-DROBOFISH_CHECK_LAYOUT", "-O1", f"-I{gen}", *FUZZ_SANITIZE]
     cs = out / f"casadi_{v.tag}.o"
-    run(["gcc", *flags, *CASADI_RELAX, "-c", gen / v.casadi, "-o", cs])
+    run(["gcc", *flags, "-c", gen / v.casadi, "-o", cs])
     exe = out / f"fuzz_{v.tag}"
     run(["gcc", *flags, gen / "robofish.c", EMBEDDED / "fuzz.c", cs, "-lm", "-o", exe])
     return exe

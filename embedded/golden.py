@@ -103,7 +103,7 @@ class Backend:
         self.step = step
 
         def rk4(x, u, p, h):
-            o = g.averaged_rk4(x, u, p, np.float64(h)) if True else None
+            o = g.averaged_rk4(x, u, p, np.float64(h))
             v = o if isinstance(o, np.ndarray) else (o["x_next"] if isinstance(o, dict) else getattr(o, "x_next"))
             return np.asarray(v, float).ravel()
 

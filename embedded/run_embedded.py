@@ -24,7 +24,7 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import CASADI_RELAX, DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, need_tool, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, need_tool, run  # noqa: E402
 
 CC, NM, SIZE, QEMU = "arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm"
 SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
@@ -132,15 +132,21 @@ def worst_chain(nodes, edges, root: str) -> tuple[int, list[str], list[str]]:
 def compile_controller(gen, out, v, opt) -> list[pathlib.Path]:
     flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}"]
     objs = []
-    for src, relax in ((gen / "robofish.c", []), (gen / v.casadi, CASADI_RELAX)):
+    for src in (gen / "robofish.c", gen / v.casadi):
         obj = out / f"{src.stem}.o"
-        run([CC, *flags, *relax, "-fstack-usage", "-fcallgraph-info=su", "-c", src, "-o", obj], cwd=out)
+        run([CC, *flags, "-fstack-usage", "-fcallgraph-info=su", "-c", src, "-o", obj], cwd=out)
         objs.append(obj)
     return objs
 
 
 def qemu(elf, timeout) -> tuple[int, str]:
-    p = run([QEMU, *QEMU_ARGS, "-kernel", elf], check=False, timeout=timeout)
+    import subprocess
+
+    try:
+        p = run([QEMU, *QEMU_ARGS, "-kernel", elf], check=False, timeout=timeout)
+    except subprocess.TimeoutExpired as e:
+        out = e.stdout.decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
+        return 124, out + f"\nQEMU timeout after {timeout} s (hang: fault loop, missing semihosting?)"
     return p.returncode, p.stdout + p.stderr
 
 
@@ -188,7 +194,11 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:
     res["stack_static"] = {"bytes": total, "chain": chain, "external": ext}
     # test firmware
     fw_flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
-    fobjs = list(objs)
+    # the test firmware links its own robofish.o with the optional layout check enabled
+    api_chk = out / "robofish_layoutcheck.o"
+    run([CC, *M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", "-DROBOFISH_CHECK_LAYOUT", "-c", gen / "robofish.c",
+         "-o", api_chk])
+    fobjs = [api_chk, objs[1]]
     for src in (gen / "robofish_fw_main.c", gv_dir / "golden_vectors.c"):
         o = out / f"{src.stem}.o"
         run([CC, *fw_flags, "-c", src, "-o", o])
@@ -305,6 +315,20 @@ def main(argv=None) -> int:
         results = {f"{v.name} {opt}": build_variant(gen, build, gv, v, a.timeout, opt) for v in VARIANTS for opt in OPT_LEVELS}
         targets = check_targets(results)
     text = report(results, targets, t.s)
+    extra = []
+    for name, label in (("c_test.json", "host C (make c-test)"), ("fuzz.json", "fuzz (make fuzz)")):
+        f = build / name
+        if f.exists():
+            d = json.loads(f.read_text())
+            for prec in ("float32", "double"):
+                r = d.get(prec, {})
+                if name == "c_test.json" and "ns_per_step" in r:
+                    extra.append(f"  {label} [{prec}]: {r['ns_per_step']} ns/step (-O2, x86-64), golden max err tail "
+                                 f"{r.get('max_err_tail')} other {r.get('max_err_other')}")
+                elif name == "fuzz.json" and "calls" in r:
+                    extra.append(f"  {label} [{prec}]: {r['calls']} calls in {r.get('seconds')} s, failures {r.get('failures')}")
+    if extra:
+        text += "\n\nfrom earlier runs in this build directory:\n" + "\n".join(extra)
     log(text)
     (build / "report.txt").write_text(text + "\n")
     (build / "report.json").write_text(json.dumps({"results": results, "targets": targets}, indent=1, sort_keys=True, default=str) + "\n")

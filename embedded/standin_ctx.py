@@ -53,6 +53,12 @@ def make_ctx(function=None, casadi_version: str | None = None) -> dict:
         "header": "robofish_controller_step.h",
         "header_f32": "robofish_controller_step_f32.h",
     }
+    try:
+        import robofish.generated as g
+
+        conds = [{"text": c[0], "why": c[1]} for c in g.GAIN_CONDITIONS]
+    except Exception:  # generated package absent or without conditions
+        conds = []
     ent = lambda e: {"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc}  # noqa: E731
     return {
         "prefix": "robofish",
@@ -61,4 +67,5 @@ def make_ctx(function=None, casadi_version: str | None = None) -> dict:
         "params": [ent(e) for e in dp.PARAMS],
         "gains": [ent(e) for e in dp.GAINS],
         "cfg": [dict(c) for c in CFG],
+        "gain_conditions": conds,
     }

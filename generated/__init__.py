@@ -22,6 +22,9 @@ Functions (docs/interfaces.md has the vector orders):
 - ``resolved_dynamics(x, alpha_jet, p)`` -> xdot
 - ``resolved_rk4(x, t, h, tail, p)`` -> x_next
 - ``resolved_beat(x, t0, tail, p)`` -> x_end, x_sub, x_mean
+- ``resolved_dynamics_tip(x, alpha_jet, p)`` -> xdot
+- ``resolved_rk4_tip(x, t, h, tail, p)`` -> x_next
+- ``resolved_beat_tip(x, t0, tail, p)`` -> x_end, x_sub, x_mean
 """
 
 from ._backend import BackendError, GeneratedFunction, Result, casadi_function, library, load
@@ -58,8 +61,11 @@ path_speed_jet = load("path_speed_jet")
 resolved_dynamics = load("resolved_dynamics")
 resolved_rk4 = load("resolved_rk4")
 resolved_beat = load("resolved_beat")
+resolved_dynamics_tip = load("resolved_dynamics_tip")
+resolved_rk4_tip = load("resolved_rk4_tip")
+resolved_beat_tip = load("resolved_beat_tip")
 
-GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 8, 'EXPM_DEGREE': 10, 'EXPM_SQUARINGS': 3, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64}
+GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'EXPM_DEGREE': 8, 'EXPM_SQUARINGS': 4, 'ZETA_DT_MAX': 8.0, 'DT_MAX': 5.0, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64}
 
 __all__ = [
     "BackendError", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",
@@ -81,4 +87,7 @@ __all__ = [
     "resolved_dynamics",
     "resolved_rk4",
     "resolved_beat",
+    "resolved_dynamics_tip",
+    "resolved_rk4_tip",
+    "resolved_beat_tip",
 ]

@@ -106,7 +106,7 @@ FUNCTIONS = {
             ("saturated", 1, 1, '1 if u != v'),
         ),
         "sz_arg": 2, "sz_res": 3, "sz_iw": 0, "sz_w": 17,
-        "n_instructions": 205, "sympy_size": 0, "has_f32": True,
+        "n_instructions": 173, "sympy_size": 0, "has_f32": True,
     },
     "controller_step": {
         "c_name": "robofish_controller_step",
@@ -127,7 +127,7 @@ FUNCTIONS = {
             ("flags", 3, 1, '[saturated, ref_slow, eta_singular] (0/1)'),
         ),
         "sz_arg": 6, "sz_res": 5, "sz_iw": 0, "sz_w": 59,
-        "n_instructions": 1127, "sympy_size": 2336, "has_f32": True,
+        "n_instructions": 1054, "sympy_size": 2336, "has_f32": True,
     },
     "averaged_dynamics": {
         "c_name": "robofish_averaged_dynamics",
@@ -201,7 +201,7 @@ FUNCTIONS = {
     },
     "resolved_dynamics": {
         "c_name": "robofish_resolved_dynamics",
-        "doc": 'Tail-beat-resolved model (Lighthill tip force + tail added mass).',
+        "doc": 'Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant).',
         "inputs": (
             ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
             ("alpha_jet", 3, 1, "[alpha, alpha', alpha''] instantaneous tail angle (rad, rad/s, rad/s^2)", ['alpha', "alpha'", "alpha''"]),
@@ -215,7 +215,7 @@ FUNCTIONS = {
     },
     "resolved_rk4": {
         "c_name": "robofish_resolved_rk4",
-        "doc": 'One RK4 step of the resolved model with alpha(t) = alpha_0 + alpha_a sin(omega_a t).',
+        "doc": 'One RK4 step (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).',
         "inputs": (
             ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
             ("t", 1, 1, 'time (s); tail angle alpha(t) = alpha_0 + alpha_a sin(omega_a t)', ['0']),
@@ -231,7 +231,7 @@ FUNCTIONS = {
     },
     "resolved_beat": {
         "c_name": "robofish_resolved_beat",
-        "doc": 'One tail-beat period 2 pi/omega_a of the resolved model from t0, 64 RK4 steps.',
+        "doc": 'One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) from t0, 64 RK4 steps.',
         "inputs": (
             ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
             ("t0", 1, 1, 'start time of the beat (s)', ['0']),
@@ -244,6 +244,53 @@ FUNCTIONS = {
             ("x_mean", 6, 1, 'beat mean of the state (trapezoid)'),
         ),
         "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2176,
+        "n_instructions": 22, "sympy_size": 0, "has_f32": False,
+    },
+    "resolved_dynamics_tip": {
+        "c_name": "robofish_resolved_dynamics_tip",
+        "doc": 'Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("alpha_jet", 3, 1, "[alpha, alpha', alpha''] instantaneous tail angle (rad, rad/s, rad/s^2)", ['alpha', "alpha'", "alpha''"]),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("xdot", 6, 1, 'state derivative'),
+        ),
+        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 26,
+        "n_instructions": 144, "sympy_size": 309, "has_f32": False,
+    },
+    "resolved_rk4_tip": {
+        "c_name": "robofish_resolved_rk4_tip",
+        "doc": 'One RK4 step (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("t", 1, 1, 'time (s); tail angle alpha(t) = alpha_0 + alpha_a sin(omega_a t)', ['0']),
+            ("h", 1, 1, 'step (s)', ['0']),
+            ("tail", 2, 1, '[alpha_0, alpha_a] tail bias and amplitude (rad)', ['alpha_0', 'alpha_a']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("x_next", 6, 1, 'state after one RK4 step'),
+        ),
+        "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 66,
+        "n_instructions": 514, "sympy_size": 0, "has_f32": False,
+    },
+    "resolved_beat_tip": {
+        "c_name": "robofish_resolved_beat_tip",
+        "doc": 'One tail-beat period 2 pi/omega_a (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) from t0, 64 RK4 steps.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("t0", 1, 1, 'start time of the beat (s)', ['0']),
+            ("tail", 2, 1, '[alpha_0, alpha_a] tail bias and amplitude (rad)', ['alpha_0', 'alpha_a']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+        ),
+        "outputs": (
+            ("x_end", 6, 1, 'state after one beat'),
+            ("x_sub", 6, 64, 'states after each of the 64 RK4 steps (6 x N)'),
+            ("x_mean", 6, 1, 'beat mean of the state (trapezoid)'),
+        ),
+        "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2078,
         "n_instructions": 22, "sympy_size": 0, "has_f32": False,
     },
 }
@@ -264,6 +311,9 @@ C_SOURCES = (
     "robofish_resolved_dynamics.c",
     "robofish_resolved_rk4.c",
     "robofish_resolved_beat.c",
+    "robofish_resolved_dynamics_tip.c",
+    "robofish_resolved_rk4_tip.c",
+    "robofish_resolved_beat_tip.c",
 )
 C_SOURCES_F32 = (
     "robofish_backstepping_law_f32.c",
@@ -282,5 +332,5 @@ C_SOURCES_F32 = (
     "robofish_resolved_rk4_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "8124a3eb1614c525f825ac4a908e093b5138b9ad20e13cfcc8b257c666984878"
-SOURCE_SHA256_F32 = "44ec984ca2ac912d08b01b17f202d4637ef89728f1cf500b3f9085911f687713"
+SOURCE_SHA256 = "f7bd1323f836ba3edbeab260aa6e5daf4e4943dce52ead213e6af4705e4ced01"
+SOURCE_SHA256_F32 = "586755d1d187c3b4265eff3f59212c09806294d98cb8f08fc655dc0d34b2f205"

@@ -19,6 +19,7 @@ DEFAULT_PARAMS = np.array([0.725, -0.217, -0.7888, 0.00266, -0.000793, 1000.0, 0
 GAIN_NAMES = ("K_Xe", "K_Ze", "K_1", "K_2", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "k_ze1", "k_ze2", )
 GAIN_UNITS = ("1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1", "s/m^2", )
 DEFAULT_GAINS = np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ])
+DT_MAX = 5.0  # s, longest hold period make_cfg accepts
 CFG_NAMES = ("dt", "alpha0_min", "alpha0_max", "alpha_a_max", )
 CFG_UNITS = ("s", "rad", "rad", "rad", )
 DEFAULT_CFG = np.array([0.66, -0.8726646259971648, 0.8726646259971648, 0.5235987755982988, ])
@@ -143,8 +144,8 @@ def make_cfg(**overrides: float) -> np.ndarray:
     """Controller configuration cfg = [dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad), validated."""
     c = _vector(CFG_NAMES, DEFAULT_CFG, overrides, "cfg entry")
     dt, lo, hi, amax = c
-    if not dt > 0:
-        raise ValueError(f"cfg 'dt' must be > 0 s, got {dt}")
+    if not 0 < dt <= DT_MAX:
+        raise ValueError(f"cfg 'dt' must be in (0, {DT_MAX}] s, got {dt}")
     if not lo <= 0 <= hi:
         raise ValueError(f"cfg needs alpha0_min <= 0 <= alpha0_max, got [{lo}, {hi}]")
     if not 0 < amax <= 1.0:

@@ -24,6 +24,8 @@ OUTPUTS: dict[str, tuple[str, ...]] = {
     "resolved_dynamics": ("xdot",),
     "resolved_rk4": ("x_next",),
     "resolved_beat": ("x_end", "x_sub", "x_mean"),
+    "resolved_rk4_tip": ("x_next",),
+    "resolved_beat_tip": ("x_end", "x_sub", "x_mean"),
     "path_speed_jet": ("ur",),
 }
 

@@ -1,8 +1,9 @@
 """Command line: ``robofish reproduce`` (the paper's study) and ``robofish simulate`` (one run).
 
-    robofish reproduce [--out DIR] [--trials N] [--duration S] [--seed N] [--plant resolved|averaged]
+    robofish reproduce [--out DIR] [--config STUDY.toml] [--trials N] [--duration S] [--seed N]
+                       [--plant resolved|resolved_tip|averaged]
     robofish simulate [--config FILE.toml] [--trajectory NAME] [--traj-opt KEY=VALUE ...]
-                      [--controller backstepping|pi] [--plant resolved|averaged] [--gain NAME=VALUE ...]
+                      [--controller backstepping|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
                       [--param NAME=VALUE ...] [--x0 X Y PSI VX VY WZ] [--duration S] [--seed N]
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
 
@@ -53,7 +54,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--trials", type=int, default=None, help="trials per case (default 10)")
     r.add_argument("--duration", type=float, default=None, help="simulated seconds per trial (default 150)")
     r.add_argument("--seed", type=int, default=None, help="base seed (default 2019)")
-    r.add_argument("--plant", choices=("resolved", "averaged"), default=None)
+    r.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"), default=None)
+    r.add_argument("--config", type=Path, help="TOML file with StudyConfig keys (flags override it)")
     r.add_argument("--no-progress", action="store_true")
     s = sub.add_parser("simulate", help="one closed-loop run")
     s.add_argument("--config", type=Path, help="TOML scenario file")
@@ -61,7 +63,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--traj-opt", action="append", default=[], metavar="KEY=VALUE",
                    help="trajectory option, e.g. radius=0.3 or points=[[0,0],[1,0.2]]")
     s.add_argument("--controller", choices=("backstepping", "pi"))
-    s.add_argument("--plant", choices=("resolved", "averaged"))
+    s.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"))
     s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
     s.add_argument("--x0", type=float, nargs=6, metavar=("X", "Y", "PSI", "VX", "VY", "WZ"))
@@ -140,13 +142,24 @@ def _simulate(args: argparse.Namespace) -> int:
 def _reproduce(args: argparse.Namespace) -> int:
     from .experiments import StudyConfig, run_study, summary_markdown, write_outputs
 
-    cfg = StudyConfig()
+    import dataclasses
+
+    d = _load_toml(args.config) if args.config else {}
+    valid = {f.name for f in dataclasses.fields(StudyConfig)}
+    unknown = sorted(set(d) - valid)
+    if unknown:
+        raise UsageError(f"--config {args.config}: unknown study key(s) {unknown}; valid keys: {sorted(valid)}")
+    for key in ("trajectories", "controllers"):
+        if key in d:
+            d[key] = tuple(d[key])
+    cfg = StudyConfig(**d)
     for k in ("trials", "duration", "seed", "plant"):
         v = getattr(args, k)
         if v is not None:
             setattr(cfg, "n_trials" if k == "trials" else k, v)
-    if cfg.duration <= 0:
-        raise UsageError(f"--duration must be positive, got {cfg.duration}")
+    if not isinstance(cfg.duration, (int, float)) or cfg.duration <= 0:
+        raise UsageError(f"duration must be a positive number of seconds, got {cfg.duration!r}")
+    cfg.validate()
     study = run_study(cfg, progress=not args.no_progress)
     paths = write_outputs(study, args.out)
     print(summary_markdown(study))

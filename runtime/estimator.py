@@ -32,7 +32,7 @@ def resolve_mode(mode: str, plant_name: str) -> str:
     if mode not in MODES:
         raise ValueError(f"unknown estimator {mode!r}; expected one of {MODES}")
     if mode == "auto":
-        return "beat_mean" if plant_name == "resolved" else "latest"
+        return "beat_mean" if plant_name.startswith("resolved") else "latest"
     return mode
 
 

@@ -36,15 +36,18 @@ class DivergenceLimits:
     max_yaw_rate: float = 30.0  # rad/s
 
 
-def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits) -> str | None:
-    if not np.all(np.isfinite(x_sub)):
-        return "non-finite state"
-    if np.any(pos_err > lim.max_position_error):
-        return f"diverged: position error > {lim.max_position_error} m"
-    if np.any(np.hypot(x_sub[3], x_sub[4]) > lim.max_speed):
-        return f"diverged: speed > {lim.max_speed} m/s"
-    if np.any(np.abs(x_sub[5]) > lim.max_yaw_rate):
-        return f"diverged: |omega_z| > {lim.max_yaw_rate} rad/s"
+def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits) -> tuple[str, int] | None:
+    """(cause, index of the first offending sub-sample) or None."""
+    with np.errstate(invalid="ignore"):
+        tests = (
+            (~np.all(np.isfinite(x_sub), axis=0), "non-finite state"),
+            (pos_err > lim.max_position_error, f"diverged: position error > {lim.max_position_error} m"),
+            (np.hypot(x_sub[3], x_sub[4]) > lim.max_speed, f"diverged: speed > {lim.max_speed} m/s"),
+            (np.abs(x_sub[5]) > lim.max_yaw_rate, f"diverged: |omega_z| > {lim.max_yaw_rate} rad/s"),
+        )
+    for mask, cause in tests:
+        if mask.any():
+            return cause, int(np.argmax(mask))
     return None
 
 
@@ -114,16 +117,14 @@ def simulate(
         XH[:, k], TAIL[:, k], U[:, k], V[:, k], SAT[k] = x_hat, out.tail, out.u, out.v, out.saturated
         step = max(1, seg.x_sub.shape[1] // fine_per_hold)
         idx = np.arange(step - 1, seg.x_sub.shape[1], step)
-        pr = trajectory.positions(seg.t_sub[idx])
-        err = np.hypot(seg.x_sub[0, idx] - pr[0], seg.x_sub[1, idx] - pr[1])
-        bad = _check(seg.x_sub, err, limits)
+        pr_all = trajectory.positions(seg.t_sub)
+        err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])
+        bad = _check(seg.x_sub, err_all, limits)
         t_fine.append(seg.t_sub[idx])
         x_fine.append(seg.x_sub[:, idx])
         if bad is not None:
-            # time of the first offending sub-sample
-            finite = np.all(np.isfinite(seg.x_sub), axis=0)
-            first = int(np.argmin(finite)) if not finite.all() else seg.x_sub.shape[1] - 1
-            status, fail_time, cause = "failed", float(seg.t_sub[first] if not finite.all() else t + hold), bad
+            cause, first = bad
+            status, fail_time = "failed", float(seg.t_sub[first])
             CS.append(controller.internal_state())
             k_done = k + 1
             break

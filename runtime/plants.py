@@ -9,7 +9,8 @@ Both advance the state over one hold period with the generated explicit classica
   a whole number of tail beats T_b = 2 pi / omega_a (0.6667 s at 1.5 Hz), so new tail parameters take effect
   at a beat boundary, where alpha = alpha_0 (the phase restarts at 0). Default: the generated
   ``resolved_beat`` (64 RK4 steps per beat, h = T_b/64 = 10.4 ms); ``n_sub != 64`` uses ``resolved_rk4``
-  with h = T_b / n_sub (for the convergence check).
+  with h = T_b / n_sub (for the convergence check). ``variant="tip"`` (plant name ``resolved_tip``) drops the
+  tail added-mass term (Lighthill tip force only); see docs/runtime.md for why ``added_mass`` is the default.
 """
 
 from __future__ import annotations
@@ -67,19 +68,25 @@ class AveragedPlant:
 class ResolvedPlant:
     """Tail-beat-resolved model; the hold period is rounded to whole beats (>= 1)."""
 
-    name = "resolved"
+    VARIANTS = {"added_mass": "", "tip": "_tip"}  # variant -> suffix of the generated functions
 
-    def __init__(self, p: np.ndarray, n_sub: int = N_SUB_BEAT) -> None:
+    def __init__(self, p: np.ndarray, n_sub: int = N_SUB_BEAT, variant: str = "added_mass") -> None:
         if int(n_sub) < 4:
             raise ValueError(f"resolved plant n_sub (RK4 steps per beat) must be >= 4, got {n_sub}")
+        if variant not in self.VARIANTS:
+            raise ValueError(f"resolved plant variant must be one of {tuple(self.VARIANTS)}, got {variant!r}")
+        self.variant = variant
+        self.name = "resolved" if variant == "added_mass" else "resolved_tip"
+        suffix = self.VARIANTS[variant]
+        self._beat_name, self._rk4_name = f"resolved_beat{suffix}", f"resolved_rk4{suffix}"
         self.p = np.ascontiguousarray(p, float)
         self.n_sub = int(n_sub)
         self.omega_a = float(self.p[-1])
         self.t_beat = 2 * math.pi / self.omega_a
         if self.n_sub == N_SUB_BEAT:
-            self._beat = backend.fast("resolved_beat")
+            self._beat = backend.fast(self._beat_name)
         else:
-            self._rk4 = backend.fast("resolved_rk4")
+            self._rk4 = backend.fast(self._rk4_name)
 
     def beats_per_hold(self, t_s: float) -> int:
         return max(1, int(round(t_s / self.t_beat)))
@@ -91,14 +98,14 @@ class ResolvedPlant:
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """States after each RK4 step (6, n_sub) and the beat mean (trapezoid over x(t0), x_sub)."""
         if self.n_sub == N_SUB_BEAT:
-            _, x_sub, x_mean = backend.unpack("resolved_beat", self._beat(x, np.float64(t0), tail, self.p))
+            _, x_sub, x_mean = backend.unpack(self._beat_name, self._beat(x, np.float64(t0), tail, self.p))
             # copies: .fast returns its internal buffers
             return np.array(x_sub, dtype=float).reshape(6, N_SUB_BEAT), np.array(x_mean, dtype=float).ravel()
         h = self.t_beat / self.n_sub
         xs = np.empty((6, self.n_sub))
         xk = x
         for i in range(self.n_sub):
-            (xk,) = backend.unpack("resolved_rk4", self._rk4(xk, np.float64(t0 + i * h), np.float64(h), tail, self.p))
+            (xk,) = backend.unpack(self._rk4_name, self._rk4(xk, np.float64(t0 + i * h), np.float64(h), tail, self.p))
             xk = np.asarray(xk, float).ravel()
             xs[:, i] = xk
         return xs, (xs.sum(axis=1) - xs[:, -1] / 2 + np.asarray(x, float) / 2) / self.n_sub
@@ -120,9 +127,9 @@ class ResolvedPlant:
 
 
 def make_plant(name: str, p: np.ndarray, n_sub: int | None = None):
-    """Plant by name: ``resolved`` (default study plant) or ``averaged``."""
-    if name == "resolved":
-        return ResolvedPlant(p, N_SUB_BEAT if n_sub is None else n_sub)
+    """Plant by name: ``resolved`` (default study plant), ``resolved_tip`` (no tail added mass) or ``averaged``."""
+    if name in ("resolved", "resolved_tip"):
+        return ResolvedPlant(p, N_SUB_BEAT if n_sub is None else n_sub, "added_mass" if name == "resolved" else "tip")
     if name == "averaged":
         return AveragedPlant(p, 8 if n_sub is None else n_sub)
-    raise ValueError(f"unknown plant {name!r}; expected 'resolved' or 'averaged'")
+    raise ValueError(f"unknown plant {name!r}; expected 'resolved', 'resolved_tip' or 'averaged'")

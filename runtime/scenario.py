@@ -26,7 +26,7 @@ from .plants import make_plant
 from .result import Result
 
 CONTROLLERS = ("backstepping", "pi")
-PLANTS = ("resolved", "averaged")
+PLANTS = ("resolved", "resolved_tip", "averaged")
 
 
 @dataclass(frozen=True)
@@ -83,6 +83,7 @@ class Scenario:
     plant: str = "resolved"
     gains: dict = field(default_factory=dict)  # backstepping: GAIN_NAMES; pi: PIGains fields
     params: dict = field(default_factory=dict)  # PARAM_NAMES overrides (plant and controller model)
+    plant_params: dict = field(default_factory=dict)  # further overrides for the plant only (model mismatch)
     x0: list | None = None
     seed: int = 0
     duration: float = 120.0
@@ -113,6 +114,8 @@ class Scenario:
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
             raise ValueError(f"seed must be a non-negative integer, got {self.seed!r}")
         resolve_mode(self.estimator, self.plant)
+        if self.n_sub is not None and (not isinstance(self.n_sub, int) or isinstance(self.n_sub, bool) or self.n_sub < 1):
+            raise ValueError(f"n_sub must be a positive integer (RK4 steps), got {self.n_sub!r}")
         if self.x0 is not None:
             x0 = np.asarray(self.x0, dtype=float)
             if x0.shape != (6,) or not np.all(np.isfinite(x0)):
@@ -159,13 +162,16 @@ class Scenario:
             g = PIGains(**self.gains)
             ctrl = PIController(p, g, limits)
             gains_rec = dataclasses.asdict(g)
-        plant = make_plant(self.plant, p, self.n_sub)
+        p_plant = (_vector(backend.module().make_params, backend.param_names(), {**self.params, **self.plant_params},
+                           "plant parameter(s)") if self.plant_params else p)
+        plant = make_plant(self.plant, p_plant, self.n_sub)
         x0 = (np.asarray(self.x0, float) if self.x0 is not None
               else random_initial_condition(traj, self.seed, InitialConditionSpec(**self.initial)))
         est = StateEstimator(resolve_mode(self.estimator, self.plant))
         config = self.to_dict()
         config.update(
             params_used=dict(zip(backend.param_names(), p.tolist())),
+            plant_params_used=dict(zip(backend.param_names(), p_plant.tolist())),
             gains_used=gains_rec,
             x0_used=x0.tolist(),
             hold_period=plant.hold_period(self.t_s),

@@ -14,14 +14,14 @@ sys.path.insert(0, str(ROOT / "embedded"))
 
 
 def have_generated() -> bool:
-    return all((GEN_C / f).exists() for f in CASADI_FILES) and (ROOT / "generated" / "casadi" / "controller_step.casadi").exists()
+    return all((GEN_C / f).exists() for f in CASADI_FILES)
 
 
 def make_ctx():
-    import casadi as ca
+    import robofish.generated as g
     from standin_ctx import make_ctx as _make
 
-    return _make(ca.Function.load(str(ROOT / "generated" / "casadi" / "controller_step.casadi")))
+    return _make(g.casadi_function("controller_step"))
 
 
 def render_fresh(out: pathlib.Path) -> pathlib.Path:

@@ -125,3 +125,18 @@ def test_extreme_finite_inputs_give_finite_feasible_steps():
         s = controller_step(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_CFG)
         assert np.all(np.isfinite(s.tail)), (x, ref, lam)
         assert DEFAULT_CFG[1] <= s.tail[0] <= DEFAULT_CFG[2] and 0 <= s.tail[1] <= DEFAULT_CFG[3]
+
+
+def test_hold_period_limits():
+    with pytest.raises(ValueError, match="dt"):
+        make_cfg(dt=6.0)
+    lam = np.array([0.01, 0.02, 0.1, 0.1])
+    ref_lam = None
+    for dt in (5.0, 100.0, 1e6, 1e300):
+        cfg = DEFAULT_CFG.copy()
+        cfg[0] = dt
+        s = controller_step(X, lam, REF, DEFAULT_PARAMS, DEFAULT_GAINS, cfg)
+        assert np.all(np.isfinite(s.lam_next)) and np.max(np.abs(s.lam_next)) < 10
+        if dt >= 100.0:  # beyond the internal clamp 8/max(zeta) every dt gives the same (converged) update
+            ref_lam = s.lam_next if ref_lam is None else ref_lam
+            np.testing.assert_array_equal(s.lam_next, ref_lam)

@@ -44,7 +44,10 @@ def test_render_tolerates_extra_keys_and_missing_rules(tmp_path):
         e["new_field"] = 3
     paths = _render(tmp_path, ctx)
     h = (tmp_path / "robofish.c").read_text()
-    assert "m_b positive" in h  # rule recovered from derivation.params
+    import re
+
+    m = re.search(r"robofish_p_rule\[ROBOFISH_NP\] = \{ ([0-9, ]+) \}", h)
+    assert m and m.group(1).split(", ")[0] == "1"  # m_b positive: rule recovered from derivation.params
     assert len(paths) == 7
 
 
@@ -64,7 +67,7 @@ def test_header_documents_layout_and_status(tmp_path):
                   "ROBOFISH_SATURATED", "ROBOFISH_ERR_NULL", "robofish_step(", "#ifdef ROBOFISH_FLOAT32"):
         assert token in h, token
     c = (tmp_path / "robofish.c").read_text()
-    assert "malloc" not in c and "stdio" not in c and "static_assert" in c
+    assert "malloc(" not in c and "<stdio.h>" not in c and "static_assert" in c
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="no host gcc")
@@ -92,3 +95,28 @@ def test_static_assert_catches_undersized_buffers(tmp_path):
     p = subprocess.run(["gcc", "-std=c99", "-c", str(gen / "robofish.c"), "-o", str(tmp_path / "x.o")],
                        capture_output=True, text=True)
     assert p.returncode != 0 and "static_assert_sz_arg_fits" in p.stderr
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="no host gcc")
+def test_gain_conditions_match_python(tmp_path):
+    """robofish_check_gain_conditions flags the same conditions as the Python GAIN_CONDITIONS."""
+    import numpy as np
+    import robofish.generated as g
+
+    gen = render_fresh(tmp_path / "gen")
+    rng = np.random.default_rng(0)
+    gains = [np.asarray(g.DEFAULT_GAINS, float)] + [np.asarray(g.DEFAULT_GAINS) * rng.uniform(0.1, 3.0, 10) for _ in range(20)]
+    src = tmp_path / "gc.c"
+    rows = ",\n".join("{" + ", ".join(float(v).hex() for v in k) + "}" for k in gains)
+    src.write_text('#include <stdio.h>\n#include "robofish.h"\nstatic const double K[][ROBOFISH_NK] = {' + rows + '};\n'
+                   'int main(void) { unsigned i; for (i = 0; i < sizeof K / sizeof K[0]; ++i) '
+                   'printf("%d\\n", robofish_check_gain_conditions(K[i])); return 0; }\n')
+    exe = tmp_path / "gc"
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Werror", f"-I{gen}", str(src), str(gen / "robofish.c"),
+                    str(gen / "robofish_controller_step.c"), "-lm", "-o", str(exe)], check=True)
+    got = [int(v) for v in subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()]
+    names = list(g.GAIN_NAMES)
+    for k, mask in zip(gains, got):
+        env = dict(zip(names, k))
+        want = sum(1 << i for i, c in enumerate(g.GAIN_CONDITIONS) if not eval(c[0], {}, env))
+        assert mask == want, (k, mask, want)

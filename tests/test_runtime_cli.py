@@ -77,3 +77,26 @@ def test_simulate_from_toml_with_flag_override(tmp_path, capsys):
     assert code == 0, out
     assert "pi / circle / resolved: ok" in out
     assert fig.stat().st_size > 1000 and npz.stat().st_size > 100
+
+
+@needs_gen
+def test_reproduce_small_study_writes_everything(tmp_path, capsys):
+    cfg = tmp_path / "study.toml"
+    cfg.write_text('trajectories = ["circle"]\ncontrollers = ["backstepping", "pi"]\nduration = 6.0\n')
+    out = tmp_path / "out"
+    code = main(["reproduce", "--config", str(cfg), "--trials", "2", "--out", str(out), "--no-progress"])
+    assert code == 0
+    names = {p.name for p in out.iterdir()}
+    assert {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json",
+            "fig3_circle_trajectories.png", "fig5_circle_error.png"} == names
+    assert "| circle | backstepping | 2/2 |" in (out / "summary.md").read_text()
+
+
+def test_reproduce_bad_config_key(tmp_path, capsys):
+    cfg = tmp_path / "study.toml"
+    cfg.write_text("n_trails = 3\n")
+    code, err = _err(capsys, ["reproduce", "--config", str(cfg), "--out", str(tmp_path / "o")])
+    assert code == 2 and "n_trails" in err
+    cfg.write_text('controllers = ["lqr"]\n')
+    code, err = _err(capsys, ["reproduce", "--config", str(cfg), "--out", str(tmp_path / "o")])
+    assert code == 2 and "lqr" in err

@@ -54,3 +54,14 @@ def test_user_limits_respected():
     for v in rng.normal(0, 0.5, (2000, 2)):
         r = tail_inverse(v, cfg)
         assert _feasible(r.tail, cfg)
+
+
+def test_newton_converges_to_machine_precision_on_a_dense_grid():
+    """The fixed iteration count suffices everywhere in the feasible set, down to alpha_a = 1e-4 rad."""
+    worst = 0.0
+    for a0 in np.linspace(DEFAULT_CFG[1], DEFAULT_CFG[2], 61):
+        for aa in np.geomspace(1e-4, AA_MAX, 61):
+            tail = np.array([a0, aa])
+            r = tail_inverse(tail_map(tail).u, DEFAULT_CFG)
+            worst = max(worst, float(np.max(np.abs(r.tail - tail) / np.maximum(np.abs(tail), 1e-3))))
+    assert worst < 1e-12

@@ -13,7 +13,8 @@ It renders, deterministically (no timestamps, no absolute paths):
 Context keys read (others are ignored): ``prefix``, ``casadi_version``,
 ``functions.controller_step.{c_name, c_name_f32, header, header_f32, inputs, outputs, sz_arg, sz_res,
 sz_iw, sz_w, n_instructions}``, ``params``/``gains``/``cfg`` entries ``{name, default, unit?, doc?, rule?}``.
-Validity rules missing from the context are taken from ``derivation.params`` (by name); the
+``gain_conditions`` (optional: ``[{text, why}]``, the Lyapunov gain conditions) become
+``robofish_check_gain_conditions``. Validity rules missing from the context are taken from ``derivation.params`` (by name); the
 parameter combination rules (``m_b - m_ax > 0`` ...) from ``ctx["param_rules"]`` if present, else from
 ``derivation.params.PARAM_COMBINATION_RULES``.
 """
@@ -161,6 +162,43 @@ def _combination_rules(ctx: dict[str, Any], params: list[dict[str, Any]]) -> lis
     return out
 
 
+_NUM = re.compile(r"(?<![\w.\]])(\d+\.?\d*(?:[eE][+-]?\d+)?)(?![\w.\[])")
+
+
+def _expr_to_c(expr: str, names: dict[str, str], vec: str, prefix: str) -> str:
+    """Translate a rule like 'K_1*K_Xe - 1/4 > 0' into C on vec[MACRO], numerals as PREFIX_R(n) (float-safe)."""
+    if not re.fullmatch(r"[A-Za-z0-9_ .+\-*/()<>=]+", expr):
+        raise ValueError(f"cannot translate rule {expr!r} to C")
+    out, pos = [], 0
+    for m in re.finditer(r"[A-Za-z_][A-Za-z0-9_]*|\d+\.?\d*(?:[eE][+-]?\d+)?", expr):
+        out.append(expr[pos:m.start()])
+        tok = m.group(0)
+        if tok[0].isdigit():
+            out.append(f"{prefix.upper()}_R({tok})")
+        elif tok in names:
+            out.append(f"{vec}[{names[tok]}]")
+        else:
+            raise ValueError(f"unknown name {tok!r} in rule {expr!r}")
+        pos = m.end()
+    out.append(expr[pos:])
+    return "".join(out)
+
+
+def _gain_conditions(ctx: dict[str, Any], gains: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
+    names = {g["name"]: g["macro"] for g in gains}
+    out = []
+    for c in ctx.get("gain_conditions", ()) or ():
+        text = c["text"] if isinstance(c, dict) else str(c[0])
+        why = c.get("why", "") if isinstance(c, dict) else (str(c[1]) if len(c) > 1 else "")
+        if not re.search(r"[<>=]", text):  # the generator passes the expression that must be positive
+            text = f"{text} > 0"
+        out.append({"expr": text, "c_expr": _expr_to_c(text, names, "k", prefix),
+                    "doc": " ".join(str(why).split()).replace("*/", "* /")})
+    if len(out) > 30:
+        raise ValueError("more than 30 gain conditions do not fit the int bitmask")
+    return out
+
+
 def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     """Normalise the generator's ctx into the template context (pure function of ctx)."""
     prefix = str(ctx.get("prefix", "robofish"))
@@ -213,6 +251,8 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         "gains": gains,
         "cfg": cfg,
         "param_rules": _combination_rules(ctx, params),
+        "gain_conditions": _gain_conditions(ctx, gains, prefix),
+        "guards": {"DT_MAX": float(ctx.get("guards", {}).get("DT_MAX", 5.0))},
     }
 
 
@@ -222,14 +262,17 @@ def render_c_api(env: jinja2.Environment, ctx: dict[str, Any], out_dir: pathlib.
     # Our templates are written for trim_blocks/lstrip_blocks; overlay so the caller's choice does not matter.
     env = env.overlay(trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, undefined=jinja2.StrictUndefined)
     out_dir = pathlib.Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = []
+    # Render everything first, then write: a template error leaves out_dir untouched (no half-rendered API).
+    rendered = []
     for tname, oname in TEMPLATES:
         template = env.get_template(f"{TEMPLATE_DIR}/{tname}")
         text = template.render(**tctx, template_name=f"templates/{TEMPLATE_DIR}/{tname}")
         if not text.endswith("\n"):
             text += "\n"
-        path = out_dir / oname.format(prefix=tctx["prefix"])
+        rendered.append((out_dir / oname.format(prefix=tctx["prefix"]), text))
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = []
+    for path, text in rendered:
         path.write_text(text, encoding="utf-8", newline="\n")
         written.append(path)
     return written

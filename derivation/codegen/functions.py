@@ -29,9 +29,11 @@ from .translate import Translator
 
 V_MIN = 1e-4  # m/s, slowest reference speed the law uses as is
 ETA_FLOOR_REL = 1e-3  # eta floor relative to omega_a^2 |K_m c9| (i.e. mu-equivalent 1e-3)
-NEWTON_ITERATIONS = 8
-EXPM_DEGREE = 10  # Taylor degree of the auxiliary system's matrix exponential
-EXPM_SQUARINGS = 3
+NEWTON_ITERATIONS = 6
+EXPM_DEGREE = 8  # Taylor degree of the auxiliary system's matrix exponential
+EXPM_SQUARINGS = 4
+ZETA_DT_MAX = 8.0  # max zeta_i * dt of the auxiliary update: ||M / 2^4|| <= 0.5 (Taylor-8 error < 1e-7 there)
+DT_MAX = 5.0  # s, longest hold period the APIs accept (cfg dt); the paper's is 0.66 s
 SAT_TOL = 1e-5  # |u - v| above this (per component) reports "saturated"
 N_SUB_BEAT = 64
 _OMEGA_INDEX = [e.name for e in PARAMS].index("omega_a")
@@ -233,8 +235,14 @@ def _aux_zoh(lam: ca.SX, delta2: ca.SX, delta4: ca.SX, zeta: ca.SX, dt: ca.SX) -
 
     Each chain (lambda_1, lambda_2 | input delta_2) and (lambda_3, lambda_4 | delta_4) is advanced by the
     exponential of its 3x3 augmented matrix [[-z_a, 1, 0], [0, -z_b, 1], [0, 0, 0]] * dt (no divided
-    differences, so zeta_a = zeta_b, as in the paper's zeta_3 = zeta_4, needs no special case).
+    differences, so zeta_a = zeta_b, as in the paper's zeta_3 = zeta_4, needs no special case). Exact to
+    ~1e-15 for max(zeta) dt <= 1 and ~1e-7 at max(zeta) dt = ZETA_DT_MAX; dt is clamped to that range.
     """
+    # dt is clamped to [0, ZETA_DT_MAX / max(zeta)]: inactive for the paper's hold and gains (0.66 s,
+    # zeta <= 0.9 -> limit 8.9 s) and for any dt <= DT_MAX with zeta <= 1.6; it keeps the exponential
+    # accurate and finite for absurd inputs (the APIs reject dt > DT_MAX).
+    zeta_max = ca.fmax(ca.fmax(zeta[0], zeta[1]), ca.fmax(zeta[2], zeta[3]))
+    dt = ca.fmin(ca.fmax(dt, 0), ZETA_DT_MAX / zeta_max)
     out = []
     for i, d in ((0, delta2), (2, delta4)):
         m = ca.SX(3, 3)
@@ -418,21 +426,27 @@ def build_functions() -> tuple[GenSpec, ...]:
     psj = path_speed_jet()
     specs.append(_fn("path_speed_jet", inp_r, ["ref"], [("ur", Translator(jm).many(psj), "[V_r, V_r', V_r''] (m/s, m/s^2, m/s^3)")], "Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).", _size(psj)))
 
-    specs.extend(_resolved_functions())
+    specs.extend(_resolved_functions("added_mass", ""))
+    specs.extend(_resolved_functions("tip", "_tip"))
     return tuple(specs)
 
 
-def _resolved_functions() -> list[GenSpec]:
-    """Tail-beat-resolved model (derivation/resolved_model.py), if present."""
-    try:
-        from ..resolved_model import resolved_dynamics
-    except ImportError:
-        return []
+_RESOLVED_DOC = {
+    "added_mass": "Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)",
+    "tip": "Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)",
+}
+
+
+def _resolved_functions(variant: str, suffix: str) -> list[GenSpec]:
+    """Tail-beat-resolved model ``variant`` (derivation/resolved_model.py): dynamics, RK4 step, one beat."""
+    from ..resolved_model import resolved_dynamics
+
     inp = _Inputs()
     tr = Translator(inp.base_map())
-    exprs = list(resolved_dynamics("added_mass"))
+    exprs = list(resolved_dynamics(variant))
     xdot = tr.many(exprs)
-    out = [_fn("resolved_dynamics", inp, ["x", "alpha_jet", "p"], [("xdot", xdot, "state derivative")], "Tail-beat-resolved model (Lighthill tip force + tail added mass).", _size(exprs))]
+    what = _RESOLVED_DOC[variant]
+    out = [_fn(f"resolved_dynamics{suffix}", inp, ["x", "alpha_jet", "p"], [("xdot", xdot, "state derivative")], f"{what}.", _size(exprs))]
     f_res = ca.Function("f_res", [inp.sx["x"], inp.sx["alpha_jet"], inp.sx["p"]], [xdot])
     w = inp.sx["p"][_OMEGA_INDEX]
 
@@ -449,14 +463,14 @@ def _resolved_functions() -> list[GenSpec]:
         return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
     x, t, h = inp.sx["x"], inp.sx["t"], inp.sx["h"]
-    out.append(_fn("resolved_rk4", inp, ["x", "t", "h", "tail", "p"], [("x_next", rk4_t(x, t, h), "state after one RK4 step")], "One RK4 step of the resolved model with alpha(t) = alpha_0 + alpha_a sin(omega_a t).", 0))
+    out.append(_fn(f"resolved_rk4{suffix}", inp, ["x", "t", "h", "tail", "p"], [("x_next", rk4_t(x, t, h), "state after one RK4 step")], f"One RK4 step ({what}) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).", 0))
     step = ca.Function("res_step", [x, t, h, inp.sx["tail"], inp.sx["p"]], [rk4_t(x, t, h)])
     # One beat as a loop in the generated C (mapaccum over an MX graph), not unrolled.
     xs, ts = ca.SX.sym("xs", 6), ca.SX.sym("ts")
     tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
     hb = 2 * ca.pi / p_s[_OMEGA_INDEX] / N_SUB_BEAT
-    body = ca.Function("robofish_beat_body", [xs, ts, tail_s, p_s], [step(xs, ts, hb, tail_s, p_s), ts + hb])
-    acc = body.mapaccum("robofish_beat_loop", N_SUB_BEAT, [0, 1], [0, 1])
+    body = ca.Function(f"robofish_beat_body{suffix}", [xs, ts, tail_s, p_s], [step(xs, ts, hb, tail_s, p_s), ts + hb])
+    acc = body.mapaccum(f"robofish_beat_loop{suffix}", N_SUB_BEAT, [0, 1], [0, 1])
     xm, t0m, tailm, pm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS))
     x_sub, _ = acc(xm, t0m, tailm, pm)
     x_end = x_sub[:, N_SUB_BEAT - 1]
@@ -464,8 +478,8 @@ def _resolved_functions() -> list[GenSpec]:
     x_mean = (ca.sum2(x_sub) - x_end / 2 + xm / 2) / N_SUB_BEAT
     names_in = ["x", "t0", "tail", "p"]
     outs = [("x_end", x_end, "state after one beat"), ("x_sub", x_sub, f"states after each of the {N_SUB_BEAT} RK4 steps (6 x N)"), ("x_mean", x_mean, "beat mean of the state (trapezoid)")]
-    fb = ca.Function("robofish_resolved_beat", [xm, t0m, tailm, pm], [ca.densify(o[1]) for o in outs], names_in, [o[0] for o in outs])
+    fb = ca.Function(f"robofish_resolved_beat{suffix}", [xm, t0m, tailm, pm], [ca.densify(o[1]) for o in outs], names_in, [o[0] for o in outs])
     ports_in = tuple(Port(n, *inp.sx[n].shape, IN_DOCS[n]) for n in names_in)
     ports_out = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
-    out.append(GenSpec("resolved_beat", fb, ports_in, ports_out, f"One tail-beat period 2 pi/omega_a of the resolved model from t0, {N_SUB_BEAT} RK4 steps.", 0))
+    out.append(GenSpec(f"resolved_beat{suffix}", fb, ports_in, ports_out, f"One tail-beat period 2 pi/omega_a ({what}) from t0, {N_SUB_BEAT} RK4 steps.", 0))
     return out

@@ -25,12 +25,12 @@ import sympy as sp
 from ..lyapunov import gain_conditions
 from ..params import GAINS, PARAM_COMBINATION_RULES, PARAMS
 from .emit_c import emit
-from .functions import CFG, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, build_functions
+from .functions import CFG, DT_MAX, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, ZETA_DT_MAX, build_functions
 
 PINNED = {"casadi": "3.8.2", "sympy": "1.14.0", "jinja2": "3.1.6"}
 REPO = Path(__file__).resolve().parents[2]
 TEMPLATES = REPO / "templates"
-NO_F32 = {"resolved_beat"}  # MX loop for host simulation only
+NO_F32 = {"resolved_beat", "resolved_beat_tip", "resolved_rk4_tip", "resolved_dynamics_tip"}  # host simulation only
 
 
 def _check_versions() -> None:
@@ -140,6 +140,8 @@ def generate(out: Path) -> list[Path]:
             "NEWTON_ITERATIONS": NEWTON_ITERATIONS,
             "EXPM_DEGREE": EXPM_DEGREE,
             "EXPM_SQUARINGS": EXPM_SQUARINGS,
+            "ZETA_DT_MAX": ZETA_DT_MAX,
+            "DT_MAX": DT_MAX,
             "SAT_TOL": SAT_TOL,
             "N_SUB_BEAT": N_SUB_BEAT,
         },

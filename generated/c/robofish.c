@@ -36,21 +36,28 @@
 #define ROBOFISH_GEN_SZ_W robofish_controller_step_SZ_W
 #endif
 
-/* Fixed work buffers, sized at generation time from CasADi's sz_arg/sz_res/sz_iw/sz_w
- * (6, 5, 0, 59); at least 1 element (C99 has no empty arrays). */
-#define ROBOFISH_BUF_ARG 6
-#define ROBOFISH_BUF_RES 5
-#define ROBOFISH_BUF_IW 1
-#define ROBOFISH_BUF_W 59
+/* Fixed work buffers. Generation-time bounds from CasADi's Function (sz_arg, sz_res, sz_iw, sz_w of the SX
+ * function: 6, 5, 0, 59); the buffers take the exact need of the generated C
+ * (its header's *_SZ_* macros: CasADi's C keeps SX temporaries in locals, so it may need less), at least 1
+ * element (C99 has no empty arrays). Static asserts: need <= bound; runtime (init): *_work() <= buffer. */
+#define ROBOFISH_SZ_ARG_BOUND 6
+#define ROBOFISH_SZ_RES_BOUND 5
+#define ROBOFISH_SZ_IW_BOUND 1
+#define ROBOFISH_SZ_W_BOUND 59
+#define ROBOFISH_AT_LEAST_1(n) ((n) > 0 ? (n) : 1)
+#define ROBOFISH_BUF_ARG ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_ARG)
+#define ROBOFISH_BUF_RES ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_RES)
+#define ROBOFISH_BUF_IW ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_IW)
+#define ROBOFISH_BUF_W ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_W)
 #define ROBOFISH_N_IN 6
 #define ROBOFISH_N_OUT 5
 
 /* C99 static assertion: a negative array size is a compile error. */
 #define ROBOFISH_STATIC_ASSERT(cond, tag) typedef char robofish_static_assert_##tag[(cond) ? 1 : -1]
-ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_ARG >= ROBOFISH_GEN_SZ_ARG, sz_arg_fits);
-ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_RES >= ROBOFISH_GEN_SZ_RES, sz_res_fits);
-ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_IW >= ROBOFISH_GEN_SZ_IW, sz_iw_fits);
-ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_W >= ROBOFISH_GEN_SZ_W, sz_w_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_ARG <= ROBOFISH_SZ_ARG_BOUND, sz_arg_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_RES <= ROBOFISH_SZ_RES_BOUND, sz_res_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_IW <= ROBOFISH_SZ_IW_BOUND, sz_iw_fits);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_W <= ROBOFISH_SZ_W_BOUND, sz_w_fits);
 ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_ARG >= ROBOFISH_N_IN, n_in_fits);
 ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_RES >= ROBOFISH_N_OUT, n_out_fits);
 ROBOFISH_STATIC_ASSERT(sizeof(casadi_real) == sizeof(robofish_real), casadi_real_matches_precision);
@@ -94,8 +101,10 @@ static const robofish_real robofish_cfg_default[ROBOFISH_NCFG] = {
     ROBOFISH_R(0x1.becde5da115a9p-1), /* alpha0_max = 0.8726646259971648 */
     ROBOFISH_R(0x1.0c152382d7365p-1) /* alpha_a_max = 0.5235987755982988 */
 };
+#ifdef ROBOFISH_CHECK_LAYOUT
 static const int robofish_in_size[ROBOFISH_N_IN] = { 6, 4, 11, 16, 10, 4 };
 static const int robofish_out_size[ROBOFISH_N_OUT] = { 2, 2, 2, 4, 3 };
+#endif
 
 static void robofish_copy(robofish_real *dst, const robofish_real *src, int n)
 {
@@ -175,6 +184,23 @@ int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad)
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_GAIN;
 }
 
+int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK])
+{
+    int violated = 0;
+    if (!k) return -1;
+    if (!(k[ROBOFISH_K_K_XE] > ROBOFISH_R(0))) violated |= 1 << 0; /* K_Xe > 0 */
+    if (!(k[ROBOFISH_K_K_1]*k[ROBOFISH_K_K_XE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0))) violated |= 1 << 1; /* K_1*K_Xe - 1/4 > 0 */
+    if (!(k[ROBOFISH_K_K_ZE] > ROBOFISH_R(0))) violated |= 1 << 2; /* K_Ze > 0 */
+    if (!(k[ROBOFISH_K_K_2]*k[ROBOFISH_K_K_ZE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0))) violated |= 1 << 3; /* K_2*K_Ze - 1/4 > 0 */
+    if (!(k[ROBOFISH_K_ZETA_1] > ROBOFISH_R(0))) violated |= 1 << 4; /* zeta_1 > 0 */
+    if (!(k[ROBOFISH_K_ZETA_2] > ROBOFISH_R(0))) violated |= 1 << 5; /* zeta_2 > 0 */
+    if (!(k[ROBOFISH_K_ZETA_3] > ROBOFISH_R(0))) violated |= 1 << 6; /* zeta_3 > 0 */
+    if (!(k[ROBOFISH_K_ZETA_4] > ROBOFISH_R(0))) violated |= 1 << 7; /* zeta_4 > 0 */
+    if (!(k[ROBOFISH_K_K_ZE1] > ROBOFISH_R(0))) violated |= 1 << 8; /* k_ze1 > 0 */
+    if (!(k[ROBOFISH_K_K_ZE2] > ROBOFISH_R(0))) violated |= 1 << 9; /* k_ze2 > 0 */
+    return violated;
+}
+
 int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad)
 {
     int i, where = -1;
@@ -194,17 +220,23 @@ int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad)
 static int robofish_check_generated(void)
 {
     casadi_int n_arg = 0, n_res = 0, n_iw = 0, n_w = 0;
+#ifdef ROBOFISH_CHECK_LAYOUT
     casadi_int i;
+#endif
     if (ROBOFISH_GEN_WORK(&n_arg, &n_res, &n_iw, &n_w) != 0) return ROBOFISH_ERR_WORK;
     if (n_arg > ROBOFISH_BUF_ARG || n_res > ROBOFISH_BUF_RES || n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W)
         return ROBOFISH_ERR_WORK;
     if (ROBOFISH_GEN_N_IN() != ROBOFISH_N_IN || ROBOFISH_GEN_N_OUT() != ROBOFISH_N_OUT) return ROBOFISH_ERR_WORK;
+#ifdef ROBOFISH_CHECK_LAYOUT
+    /* Optional (-DROBOFISH_CHECK_LAYOUT, ~300 B of code): every argument/result is a dense vector of the
+     * documented length. Enabled by the host tests and the test firmware. */
     for (i = 0; i < ROBOFISH_N_IN + ROBOFISH_N_OUT; ++i) {
         const casadi_int *sp = i < ROBOFISH_N_IN ? ROBOFISH_GEN_SP_IN(i) : ROBOFISH_GEN_SP_OUT(i - ROBOFISH_N_IN);
         int n = i < ROBOFISH_N_IN ? robofish_in_size[i] : robofish_out_size[i - ROBOFISH_N_IN];
         /* dense column vector: compact form {n, 1, 1} or full form {n, 1, 0, n, rows...} */
         if (!sp || sp[0] != n || sp[1] != 1 || !(sp[2] == 1 || sp[3] == n)) return ROBOFISH_ERR_WORK;
     }
+#endif
     return ROBOFISH_OK;
 }
 
@@ -278,7 +310,7 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     }
     if (!robofish_all_finite(x, ROBOFISH_NX)) st |= ROBOFISH_ERR_X;
     if (!robofish_all_finite(ref, ROBOFISH_NREF)) st |= ROBOFISH_ERR_REF;
-    if (!(ROBOFISH_ISFINITE(dt) && dt > ROBOFISH_R(0))) st |= ROBOFISH_ERR_DT;
+    if (!(ROBOFISH_ISFINITE(dt) && dt > ROBOFISH_R(0) && dt <= ROBOFISH_DT_MAX)) st |= ROBOFISH_ERR_DT;
     if (!robofish_all_finite(c->lam, ROBOFISH_NLAM)) st |= ROBOFISH_ERR_LAM;
     if (!robofish_all_finite(c->cfg, ROBOFISH_NCFG)) st |= ROBOFISH_ERR_NOT_INIT;
     if (st) {
@@ -351,7 +383,7 @@ const char *robofish_status_str(int status)
     if (status & ROBOFISH_ERR_CFG) return "invalid configuration";
     if (status & ROBOFISH_ERR_X) return "non-finite state x";
     if (status & ROBOFISH_ERR_REF) return "non-finite reference";
-    if (status & ROBOFISH_ERR_DT) return "dt non-finite or not positive";
+    if (status & ROBOFISH_ERR_DT) return "dt non-finite, not positive or above DT_MAX";
     if (status & ROBOFISH_ERR_LAM) return "non-finite lambda";
     if (status & ROBOFISH_ERR_NUMERIC) return "numerical overflow";
     if (status & ROBOFISH_ETA_SINGULAR) return "eta singular (guarded)";

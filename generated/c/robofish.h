@@ -1,7 +1,7 @@
 /* GENERATED FILE - DO NOT EDIT.
  * Rendered from templates/c/robofish.h.jinja by derivation/codegen/c_api.py (robofish).
  * Wraps the CasADi 3.8.2 function robofish_controller_step / robofish_controller_step_f32
- * (1127 SX instructions).
+ * (1054 SX instructions).
  *
  * robofish.h - stable, allocation-free C99 API of the Castano & Tan backstepping controller.
  *
@@ -63,6 +63,7 @@ typedef double robofish_real;
 #define ROBOFISH_NK 10     /* controller gains */
 #define ROBOFISH_NCFG 4    /* configuration */
 #define ROBOFISH_NTAIL 2   /* tail-beat parameters */
+#define ROBOFISH_DT_MAX ROBOFISH_R(5.0) /* s, longest control period step accepts */
 #define ROBOFISH_NU 2      /* implementable inputs u (and nominal v) */
 
 /* ---- Array layouts (element index macros) ---- */
@@ -155,7 +156,7 @@ typedef double robofish_real;
 #define ROBOFISH_ERR_NULL        0x0010 /* a required pointer argument is NULL */
 #define ROBOFISH_ERR_X           0x0020 /* measured state x has a NaN/inf element */
 #define ROBOFISH_ERR_REF         0x0040 /* reference jet has a NaN/inf element */
-#define ROBOFISH_ERR_DT          0x0080 /* dt is NaN/inf or <= 0 */
+#define ROBOFISH_ERR_DT          0x0080 /* dt is NaN/inf, <= 0 or > ROBOFISH_DT_MAX */
 #define ROBOFISH_ERR_LAM         0x0100 /* lambda in the struct (or passed to reset) is NaN/inf */
 #define ROBOFISH_ERR_NOT_INIT    0x0200 /* struct not initialised by a successful robofish_init */
 #define ROBOFISH_ERR_PARAM       0x0400 /* init: a parameter is non-finite or violates a physical rule */
@@ -179,6 +180,7 @@ typedef double robofish_real;
 #define robofish_check_params robofish_f32_check_params
 #define robofish_check_gains robofish_f32_check_gains
 #define robofish_check_cfg robofish_f32_check_cfg
+#define robofish_check_gain_conditions robofish_f32_check_gain_conditions
 #define robofish_default_params robofish_f32_default_params
 #define robofish_default_gains robofish_f32_default_gains
 #define robofish_default_cfg robofish_f32_default_cfg
@@ -221,6 +223,21 @@ void robofish_default_cfg(robofish_real cfg[ROBOFISH_NCFG]);
 int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad);
 int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad);
 int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad);
+
+/* Lyapunov gain conditions (advisory, as the Python check_gains: init does not reject them). Returns a
+ * bitmask, bit i set when condition i is violated (0: all hold):
+ *   bit 0: K_Xe > 0 (V2' < 0 needs the X_e/Z_1 block of Q positive (eq. 45/60))
+ *   bit 1: K_1*K_Xe - 1/4 > 0 (V2' < 0 needs det of the X_e/Z_1 block of Q positive (eq. 45/60))
+ *   bit 2: K_Ze > 0 (V2' < 0 needs the Z_e/Z_2 block of Q positive (eq. 45/60))
+ *   bit 3: K_2*K_Ze - 1/4 > 0 (V2' < 0 needs det of the Z_e/Z_2 block of Q positive (eq. 45/60))
+ *   bit 4: zeta_1 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
+ *   bit 5: zeta_2 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
+ *   bit 6: zeta_3 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
+ *   bit 7: zeta_4 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
+ *   bit 8: k_ze1 > 0 (eq. 25 takes k_ze1 > 0)
+ *   bit 9: k_ze2 > 0 (eq. 25 takes k_ze2 > 0)
+ */
+int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK]);
 
 /* Validate p, k, cfg, check the generated code's work sizes, copy them into *c and set lambda = 0.
  * Returns ROBOFISH_OK, or an OR of ERR_NULL / ERR_PARAM / ERR_GAIN / ERR_CFG / ERR_WORK; on error *c is

@@ -1,7 +1,8 @@
 /*
  * GENERATED FILE -- DO NOT EDIT BY HAND. Regenerate with `make generate`.
  *
- * robofish_resolved_beat (double): One tail-beat period 2 pi/omega_a of the resolved model from t0, 64 RK4 steps.
+ * robofish_resolved_beat (double): One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass;
+ * default variant)) from t0, 64 RK4 steps.
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.

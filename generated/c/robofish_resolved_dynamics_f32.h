@@ -1,7 +1,7 @@
 /*
  * GENERATED FILE -- DO NOT EDIT BY HAND. Regenerate with `make generate`.
  *
- * robofish_resolved_dynamics_f32 (float32): Tail-beat-resolved model (Lighthill tip force + tail added mass).
+ * robofish_resolved_dynamics_f32 (float32): Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant).
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja; float32 post-processing by

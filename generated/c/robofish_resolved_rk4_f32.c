@@ -1,7 +1,8 @@
 /*
  * GENERATED FILE -- DO NOT EDIT BY HAND. Regenerate with `make generate`.
  *
- * robofish_resolved_rk4_f32 (float32): One RK4 step of the resolved model with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
+ * robofish_resolved_rk4_f32 (float32): One RK4 step (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant))
+ * with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja; float32 post-processing by

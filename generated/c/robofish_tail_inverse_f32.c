@@ -13,7 +13,7 @@
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja; float32 post-processing by
  * derivation/codegen/emit_c.py (single-precision libm calls, f-suffixed literals).
- * Op count: 205 CasADi instructions (200 SX nodes); un-shared SymPy source: 0 ops.
+ * Op count: 173 CasADi instructions (168 SX nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] v[2]: [v1, v2] nominal inputs of eqs. 58-59
@@ -246,38 +246,6 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=(a09/a14);
   a06=(a06?a09:0);
   a16=(a16-a06);
-  a16=casadi_fmax(a16,a00);
-  a16=casadi_fmin(a16,a03);
-  a06=(a13*a16);
-  a06=(a06-a15);
-  a06=(a06*a16);
-  a06=(a06+a11);
-  a09=(a06<a00);
-  a14=(a05*a16);
-  a14=(a14-a01);
-  a14=(a14*a16);
-  a14=(a14+a11);
-  a14=(a14*a16);
-  a14=(a14+a07);
-  a14=(a14/a06);
-  a09=(a09?a14:0);
-  a16=(a16-a09);
-  a16=casadi_fmax(a16,a00);
-  a16=casadi_fmin(a16,a03);
-  a09=(a13*a16);
-  a09=(a09-a15);
-  a09=(a09*a16);
-  a09=(a09+a11);
-  a14=(a09<a00);
-  a06=(a05*a16);
-  a06=(a06-a01);
-  a06=(a06*a16);
-  a06=(a06+a11);
-  a06=(a06*a16);
-  a06=(a06+a07);
-  a06=(a06/a09);
-  a14=(a14?a06:0);
-  a16=(a16-a14);
   a16=casadi_fmax(a16,a00);
   a16=casadi_fmin(a16,a03);
   a13=(a13*a16);

@@ -245,6 +245,10 @@ static void api_checks(void)
     EXPECT(robofish_check_params(p, &bad) == ROBOFISH_OK && bad == -1, "default params valid");
     EXPECT(robofish_check_gains(k, &bad) == ROBOFISH_OK && bad == -1, "default gains valid");
     EXPECT(robofish_check_cfg(cfg, &bad) == ROBOFISH_OK && bad == -1, "default cfg valid");
+    printf("gain conditions violated by the default gains: 0x%x\n", (unsigned)robofish_check_gain_conditions(k));
+    EXPECT(robofish_check_gain_conditions(0) == -1, "gain conditions NULL");
+    { robofish_real q[ROBOFISH_NK]; memcpy(q, k, sizeof q); for (i = 0; i < ROBOFISH_NK; ++i) q[i] = -q[i];
+      EXPECT(robofish_check_gain_conditions(q) != 0, "negated gains violate a gain condition"); }
     /* uninitialised struct */
     st = robofish_step(&c, x, ref, cfg[0], tail);
     EXPECT(st == ROBOFISH_ERR_NOT_INIT && tail[0] == 0 && tail[1] == 0, "step before init");

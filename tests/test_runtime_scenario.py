@@ -1,0 +1,58 @@
+"""Notebook API: Scenario -> Result with recorded parameters, custom trajectories, model mismatch, plot."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+from robofish.runtime import backend
+from robofish.runtime import trajectories as T
+from robofish.runtime.scenario import Scenario
+
+pytestmark = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
+
+
+@pytest.fixture(autouse=True)
+def _quiet():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        yield
+
+
+def test_run_records_everything_and_plots():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    tr = T.from_callable(lambda t: [[0.02 * t, 0.02, 0, 0], [0.1, 0, 0, 0]], name="shifted line")
+    sc = Scenario(trajectory=tr, controller="pi", duration=20, x0=[-0.05, 0.05, 0.0, 0, 0, 0],
+                  gains={"K_P1": 3.0}, params={"K_D": 5e-3})
+    r = sc.run()
+    assert r.ok
+    assert r.config["trajectory"] == "shifted line"
+    assert r.config["gains_used"]["K_P1"] == 3.0 and r.config["params_used"]["K_D"] == 5e-3
+    assert r.config["x0_used"] == [-0.05, 0.05, 0.0, 0, 0, 0]
+    assert r.config["hold_period"] == pytest.approx(2 * np.pi / (3 * np.pi))
+    n = r.tail.shape[1]
+    assert r.t.shape == (n + 1,) and r.x.shape == (6, n + 1) and r.u.shape == (2, n)
+    assert r.x_fine.shape[1] == r.t_fine.size == r.ref_fine.shape[1]
+    assert np.all(np.degrees(r.tail[1]) <= 30 + 1e-9) and np.all(np.abs(np.degrees(r.tail[0])) <= 50 + 1e-9)
+    fig = r.plot()
+    assert len(fig.axes) == 3
+
+
+def test_plant_only_parameters_make_a_model_mismatch():
+    a = Scenario(trajectory="line", duration=30, seed=2).run()
+    b = Scenario(trajectory="line", duration=30, seed=2, plant_params={"C_D": 1.5}).run()
+    assert b.config["plant_params_used"]["C_D"] == 1.5 and b.config["params_used"]["C_D"] == 0.97
+    assert not np.allclose(a.x[:, -1], b.x[:, -1])
+
+
+@pytest.mark.parametrize("d, match", [({"durration": 3}, "durration"), ({"controller": "lqr"}, "controller"),
+                                       ({"plant": "sea"}, "plant"), ({"x0": [0, 0]}, "x0"),
+                                       ({"n_sub": 0}, "n_sub"), ({"limits": {"alpha0_max_deg": -60}}, "alpha0"),
+                                       ({"estimator": "kalman"}, "estimator"), ({"params": {"m_q": 1}}, "m_q")])
+def test_bad_scenarios(d, match):
+    with pytest.raises(ValueError, match=match):
+        Scenario.from_dict(d).run()
