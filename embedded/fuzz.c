@@ -197,7 +197,7 @@ int main(int argc, char **argv)
             for (i = 0; i < ROBOFISH_NREF; ++i) if (i != 0 && i != 4) ref[i] = 0;
             break;
         case 7: { /* dt specials */
-            static const double dts[] = {0.0, -0.0, 1e-300, 1e-45, 1e-12, 1e3, 1e30, -0.5, -1e-300};
+            static const double dts[] = {0.0, -0.0, 1e-300, 1e-45, 1e-12, 5.0, 5.0001, 1e3, 1e30, -0.5, -1e-300};
             dt = (real)dts[rnd() % (sizeof dts / sizeof dts[0])];
             if (coin(0.2)) dt = special();
             break;
@@ -231,7 +231,7 @@ int main(int argc, char **argv)
         else {
             if (nonfinite_in(x, ROBOFISH_NX)) expect |= ROBOFISH_ERR_X;
             if (nonfinite_in(ref, ROBOFISH_NREF)) expect |= ROBOFISH_ERR_REF;
-            if (!(isfinite(dt) && dt > 0)) expect |= ROBOFISH_ERR_DT;
+            if (!(isfinite(dt) && dt > 0 && dt <= ROBOFISH_DT_MAX)) expect |= ROBOFISH_ERR_DT;
             if (nonfinite_in(c.lam, ROBOFISH_NLAM)) expect |= ROBOFISH_ERR_LAM;
         }
         memset(&o, 0xA5, sizeof o);

@@ -209,7 +209,7 @@ int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad)
     for (i = 0; i < ROBOFISH_NCFG && where < 0; ++i) {
         if (!ROBOFISH_ISFINITE(cfg[i])) where = i;
     }
-    if (where < 0 && !(cfg[ROBOFISH_CFG_DT] > 0)) where = ROBOFISH_CFG_DT;
+    if (where < 0 && !(cfg[ROBOFISH_CFG_DT] > 0 && cfg[ROBOFISH_CFG_DT] <= ROBOFISH_DT_MAX)) where = ROBOFISH_CFG_DT;
     if (where < 0 && !(cfg[ROBOFISH_CFG_ALPHA0_MIN] <= cfg[ROBOFISH_CFG_ALPHA0_MAX])) where = ROBOFISH_CFG_ALPHA0_MAX;
     if (where < 0 && !(cfg[ROBOFISH_CFG_ALPHA_A_MAX] > 0)) where = ROBOFISH_CFG_ALPHA_A_MAX;
     if (bad) *bad = where;

@@ -141,7 +141,7 @@ typedef double robofish_real;
 #define ROBOFISH_K_K_ZE2 9  /* k_ze2 [s/m^2] correction-angle slope (eq. 25); default 63.3; must be positive */
 
 /* cfg[4]: configuration. cfg[dt] is the default period; robofish_step's dt overrides it per call.
- * Rules: dt > 0, alpha0_min <= alpha0_max, alpha_a_max > 0, all finite. */
+ * Rules: 0 < dt <= ROBOFISH_DT_MAX, alpha0_min <= alpha0_max, alpha_a_max > 0, all finite. */
 #define ROBOFISH_CFG_DT 0  /* dt [s] hold period over which lambda is advanced; default 0.66 */
 #define ROBOFISH_CFG_ALPHA0_MIN 1  /* alpha0_min [rad] lower tail-bias limit; default -0.8726646259971648 */
 #define ROBOFISH_CFG_ALPHA0_MAX 2  /* alpha0_max [rad] upper tail-bias limit; default 0.8726646259971648 */
