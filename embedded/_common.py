@@ -38,6 +38,17 @@ def log(msg: str) -> None:
     print(msg, flush=True)
 
 
+def parse_number(s: str) -> int | float | str:
+    """``key=value`` report values: int, else float, else the string itself."""
+    try:
+        return int(s)
+    except ValueError:
+        try:
+            return float(s)
+        except ValueError:
+            return s
+
+
 def run(cmd: list[str], *, cwd=None, timeout: float | None = None, check: bool = True, env=None) -> subprocess.CompletedProcess:
     """Run a command, capture output; on failure raise with the command line and its output."""
     cmd = [str(c) for c in cmd]

@@ -13,7 +13,7 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, parse_number, run  # noqa: E402
 
 FUZZ_SANITIZE = SANITIZE + ["-fsanitize=float-cast-overflow"]
 
@@ -53,22 +53,12 @@ def main(argv=None) -> int:
         if p.returncode != 0:
             ok = False
             log(p.stderr.strip()[-3000:])
-        r = {k: _num(val) for k, val in re.findall(r"(\w+)=(\S+)", line)}
+        r = {k: parse_number(val) for k, val in re.findall(r"(\w+)=(\S+)", line)}
         r.update(rc=p.returncode, wall_seconds=round(t.s, 2))
         results[v.name] = r
     (bdir / "fuzz.json").write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
     log(f"fuzz: {'PASSED' if ok else 'FAILED'}")
     return 0 if ok else 1
-
-
-def _num(s: str):
-    try:
-        return int(s)
-    except ValueError:
-        try:
-            return float(s)
-        except ValueError:
-            return s
 
 
 if __name__ == "__main__":

@@ -24,7 +24,7 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, need_tool, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, parse_number, need_tool, run  # noqa: E402
 
 CC, NM, SIZE, QEMU = "arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm"
 SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
@@ -155,20 +155,10 @@ def parse_fw(text: str) -> dict:
     for line in text.splitlines():
         if line.startswith("FW_"):
             key, *kv = line.split()
-            out[key] = {k: _num(v) for k, v in (x.split("=", 1) for x in kv if "=" in x)}
+            out[key] = {k: parse_number(v) for k, v in (x.split("=", 1) for x in kv if "=" in x)}
             if key == "FW_RESULT":
                 out[key] = kv[0] if kv else "?"
     return out
-
-
-def _num(s: str):
-    try:
-        return int(s)
-    except ValueError:
-        try:
-            return float(s)
-        except ValueError:
-            return s
 
 
 def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:

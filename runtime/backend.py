@@ -84,12 +84,3 @@ def param_names() -> tuple[str, ...]:
 
 def gain_names() -> tuple[str, ...]:
     return tuple(module().GAIN_NAMES)
-
-
-def available() -> bool:
-    """True when the generated code has landed (controller_step and resolved_beat exist)."""
-    try:
-        gen = module()
-    except ImportError:
-        return False
-    return all(hasattr(gen, n) for n in ("controller_step", "resolved_beat", "averaged_rk4", "tail_inverse"))

@@ -2,21 +2,13 @@
 
 from __future__ import annotations
 
-import warnings
 
 import pytest
 
-from robofish.runtime import backend
 from robofish.runtime.cli import main
 
-needs_gen = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
 
-
-@pytest.fixture(autouse=True)
-def _quiet():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        yield
+pytestmark = pytest.mark.usefixtures("quiet_warnings")
 
 
 def _err(capsys, argv):
@@ -24,7 +16,6 @@ def _err(capsys, argv):
     return code, capsys.readouterr().err
 
 
-@needs_gen
 @pytest.mark.parametrize(
     "argv, needle",
     [
@@ -64,7 +55,6 @@ def test_bad_choice_is_rejected_by_argparse(capsys):
     assert "ocean" in capsys.readouterr().err
 
 
-@needs_gen
 def test_simulate_from_toml_with_flag_override(tmp_path, capsys):
     cfg = tmp_path / "run.toml"
     cfg.write_text('trajectory = "circle"\ncontroller = "pi"\nduration = 200.0\nseed = 4\n'
@@ -79,7 +69,6 @@ def test_simulate_from_toml_with_flag_override(tmp_path, capsys):
     assert fig.stat().st_size > 1000 and npz.stat().st_size > 100
 
 
-@needs_gen
 def test_reproduce_small_study_writes_everything(tmp_path, capsys):
     cfg = tmp_path / "study.toml"
     cfg.write_text('trajectories = ["circle"]\ncontrollers = ["backstepping", "pi"]\nduration = 6.0\n')

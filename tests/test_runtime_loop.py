@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 import pytest
@@ -15,16 +14,10 @@ from robofish.runtime.loop import DivergenceLimits, simulate
 from robofish.runtime.plants import AveragedPlant, ResolvedPlant, Segment
 from robofish.runtime.scenario import Scenario
 
-needs_gen = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
-
 POS_BOUND = 1e-5  # m: halving the integration step changes positions by less than this (stated in docs)
 
 
-@pytest.fixture(autouse=True)
-def _quiet():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the paper's K_2 violates a gain condition (GainConditionWarning)
-        yield
+pytestmark = pytest.mark.usefixtures("quiet_warnings")  # the paper's K_2 violates a gain condition
 
 
 def _open_loop(plant, tail, u, beats):
@@ -35,7 +28,6 @@ def _open_loop(plant, tail, u, beats):
     return x, seg
 
 
-@needs_gen
 def test_resolved_step_halving_open_loop():
     p = backend.default_params()
     tail = np.deg2rad([15.0, 25.0])
@@ -47,7 +39,6 @@ def test_resolved_step_halving_open_loop():
     assert np.max(np.abs(x16[:2] - x128[:2])) > 10 * np.max(np.abs(x64[:2] - x128[:2]))
 
 
-@needs_gen
 def test_averaged_step_halving_open_loop():
     p = backend.default_params()
     u = np.array([0.2, 0.05])
@@ -56,7 +47,6 @@ def test_averaged_step_halving_open_loop():
     assert np.max(np.abs(x8[:3] - x16[:3])) < POS_BOUND
 
 
-@needs_gen
 def test_closed_loop_step_halving():
     a = Scenario(trajectory="circle", duration=40, seed=3, n_sub=64).run()
     b = Scenario(trajectory="circle", duration=40, seed=3, n_sub=128).run()
@@ -64,7 +54,6 @@ def test_closed_loop_step_halving():
     assert np.max(np.abs(a.x[:2] - b.x[:2])) < POS_BOUND
 
 
-@needs_gen
 @pytest.mark.parametrize("tail_deg", [(0.0, 30.0), (20.0, 25.0), (-30.0, 30.0)])
 def test_resolved_beat_mean_velocity_close_to_averaged(tail_deg):
     """Open loop, same tail: the resolved model's beat-mean surge within 10 % of the averaged model's and the
@@ -82,7 +71,6 @@ def test_resolved_beat_mean_velocity_close_to_averaged(tail_deg):
         assert xm[5] == pytest.approx(xa[5], rel=0.45)
 
 
-@needs_gen
 @pytest.mark.parametrize("trajectory, bound", [("line", 0.01), ("circle", 0.05)])
 def test_backstepping_tracks_on_both_plants(trajectory, bound):
     for plant in ("averaged", "resolved"):
@@ -91,7 +79,6 @@ def test_backstepping_tracks_on_both_plants(trajectory, bound):
         assert r.metrics()["final_error"] < bound, (plant, r.metrics())
 
 
-@needs_gen
 def test_raw_samples_alias_on_resolved_plant():
     """The estimator matters (model-notes Sec. 5): raw samples track far worse than beat means."""
     good = Scenario(trajectory="line", duration=90, seed=1, estimator="beat_mean").run()

@@ -2,23 +2,14 @@
 
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 import pytest
 
-from robofish.runtime import backend
 from robofish.runtime import trajectories as T
 from robofish.runtime.scenario import Scenario
 
-pytestmark = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
-
-
-@pytest.fixture(autouse=True)
-def _quiet():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        yield
+pytestmark = pytest.mark.usefixtures("quiet_warnings")
 
 
 def test_run_records_everything_and_plots():

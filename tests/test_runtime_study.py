@@ -4,24 +4,17 @@ from __future__ import annotations
 
 import csv
 import json
-import warnings
 
 import numpy as np
 import pytest
 
-from robofish.runtime import backend, experiments
+from robofish.runtime import experiments
 from robofish.runtime.loop import DivergenceLimits
 from robofish.runtime.scenario import InitialConditionSpec, Scenario, random_initial_condition
 from robofish.runtime import trajectories as T
 
-needs_gen = pytest.mark.skipif(not backend.available(), reason="generated code missing (make generate)")
 
-
-@pytest.fixture(autouse=True)
-def _quiet():
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        yield
+pytestmark = pytest.mark.usefixtures("quiet_warnings")
 
 
 def test_initial_conditions_are_seeded_and_inside_the_distribution():
@@ -45,7 +38,6 @@ def test_study_config_validation():
         experiments.StudyConfig(controllers=("lqr",)).validate()
 
 
-@needs_gen
 def test_failed_trials_reported_others_complete_and_written(tmp_path, monkeypatch):
     cfg = experiments.StudyConfig(trajectories=("line",), controllers=("backstepping", "pi"), n_trials=3,
                                   duration=12.0, seed=100)
