@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 import pathlib
 import shutil
 import subprocess
@@ -73,12 +72,10 @@ def check_generated(gen: pathlib.Path) -> None:
         raise SystemExit(f"{gen}: missing {', '.join(missing)}; run `make generate` first")
 
 
-def golden(build: pathlib.Path, standin: str | None = None, steps: int = 40) -> pathlib.Path:
+def golden(build: pathlib.Path, steps: int = 40) -> pathlib.Path:
     """Write the golden vectors into build/ (golden.txt, golden_vectors.c/.h); return the directory."""
     build.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(EMBEDDED / "golden.py"), "--out", str(build), "--steps", str(steps)]
-    if standin:
-        cmd += ["--standin", standin]
     p = run(cmd)
     log(p.stdout.strip())
     return build
@@ -93,5 +90,3 @@ class Timer:
         self.s = time.perf_counter() - self.t0
 
 
-def env_standin() -> str | None:
-    return os.environ.get("ROBOFISH_STANDIN") or None

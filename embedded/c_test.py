@@ -17,7 +17,7 @@ import shutil
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, run  # noqa: E402
 
 
 def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: str = "-O1", cc: str = "gcc") -> pathlib.Path:
@@ -47,14 +47,13 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
     ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
-    ap.add_argument("--standin", default=env_standin())
     ap.add_argument("--bench", type=int, default=300, help="benchmark passes over the golden cases (0: skip)")
     ap.add_argument("--no-golden", action="store_true", help="reuse build/golden.txt")
     a = ap.parse_args(argv)
     gen, build = a.gen.resolve(), a.build.resolve()
     check_generated(gen)
     if not a.no_golden or not (build / "golden.txt").exists():
-        golden(build, a.standin)
+        golden(build)
     gtxt = build / "golden.txt"
     host = build / "host"
     results: dict = {"cxx_header": cxx_header_check(gen, host)}

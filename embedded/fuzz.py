@@ -13,7 +13,7 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, parse_number, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, run  # noqa: E402
 
 FUZZ_SANITIZE = SANITIZE + ["-fsanitize=float-cast-overflow"]
 
@@ -32,7 +32,6 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
     ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
-    ap.add_argument("--standin", default=env_standin())
     ap.add_argument("-n", type=int, default=1_000_000, help="calls per precision")
     ap.add_argument("--seed", type=int, default=20261213)
     ap.add_argument("--precision", choices=["float32", "double", "both"], default="both")
@@ -40,7 +39,7 @@ def main(argv=None) -> int:
     gen, bdir = a.gen.resolve(), a.build.resolve()
     check_generated(gen)
     if not (bdir / "golden.txt").exists():
-        golden(bdir, a.standin)
+        golden(bdir)
     results, ok = {}, True
     for v in VARIANTS:
         if a.precision not in ("both", v.name):

@@ -1,9 +1,7 @@
 """Golden vectors for the C API: closed-loop runs on the averaged model plus edge and error cases.
 
 Expected outputs come from the Python runtime's generated callable ``robofish.generated.controller_step``
-(the same CasADi function the C code is generated from), the plant from ``averaged_rk4``. For
-development before the generator lands, ``--standin DIR`` (or ``ROBOFISH_STANDIN``) loads
-``controller_step.casadi`` / ``averaged_rk4.casadi`` from DIR instead.
+(the same CasADi function the C code is generated from), the plant from ``averaged_rk4``.
 
 Writes (deterministic, exact: every number as a C99/Python hex float):
 - ``golden.txt``: one case per line, read by the host harness (``robofish_test_harness.c``);
@@ -20,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import pathlib
 import sys
 
@@ -44,97 +41,32 @@ def _metric(a, b) -> float:
 FORMAT_VERSION = 1
 
 
-def _flags(o, get) -> np.ndarray:
-    """flags[3] = saturated, ref_slow, eta_singular, from a 'flags' field or three named fields."""
-    try:
-        return np.asarray(get("flags"), float).ravel()
-    except (AttributeError, KeyError):
-        return np.array([float(np.asarray(get(n)).ravel()[0]) for n in ("saturated", "ref_slow", "eta_singular")])
-
-
 class Backend:
-    """controller_step(x, lam, ref, p, k, cfg) -> dict; rk4(x, u, p, h) -> x_next; defaults."""
+    """The generated Python callables the golden vectors come from (the code the C is generated from)."""
 
-    def __init__(self, standin: str | None = None):
-        self.eta = None
-        self.path_speed = None
-        if standin:
-            import casadi as ca
+    name = "robofish.generated"
 
-            d = pathlib.Path(standin)
-            f = ca.Function.load(str(d / "controller_step.casadi"))
-            r = ca.Function.load(str(d / "averaged_rk4.casadi"))
-            self.name = f"stand-in ({d})"
-
-            def step(x, lam, ref, p, k, cfg):
-                o = f(x, lam, ref, p, k, cfg)
-                fl = np.asarray(o[4]).ravel()
-                return {
-                    "tail": np.asarray(o[0]).ravel(), "u": np.asarray(o[1]).ravel(),
-                    "v": np.asarray(o[2]).ravel(), "lam_next": np.asarray(o[3]).ravel(),
-                    "flags": fl,
-                }
-
-            self.step = step
-            self.rk4 = lambda x, u, p, h: np.asarray(r(x, u, p, h)).ravel()
-            from robofish.derivation import params as dp
-
-            self.p = np.array(dp.DEFAULT_PARAMS, float)
-            self.k = np.array(dp.DEFAULT_GAINS, float)
-            sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-            from standin_ctx import CFG
-
-            self.cfg = np.array([c["default"] for c in CFG], float)
-            return
+    def __init__(self) -> None:
         import robofish.generated as g  # noqa: PLC0415
 
-        self.name = "robofish.generated"
-        cs = g.controller_step
-
-        def step(x, lam, ref, p, k, cfg):
-            o = cs(x, lam, ref, p, k, cfg)
-            get = (lambda n: o[n]) if isinstance(o, dict) else (lambda n: getattr(o, n))
-            return {
-                "tail": np.asarray(get("tail"), float).ravel(), "u": np.asarray(get("u"), float).ravel(),
-                "v": np.asarray(get("v"), float).ravel(), "lam_next": np.asarray(get("lam_next"), float).ravel(),
-                "flags": _flags(o, get),
-            }
-
-        self.step = step
-
-        def rk4(x, u, p, h):
-            o = g.averaged_rk4(x, u, p, np.float64(h))
-            v = o if isinstance(o, np.ndarray) else (o["x_next"] if isinstance(o, dict) else getattr(o, "x_next"))
-            return np.asarray(v, float).ravel()
-
-        self.rk4 = rk4
+        self._g = g
         self.p = np.asarray(g.DEFAULT_PARAMS, float)
         self.k = np.asarray(g.DEFAULT_GAINS, float)
         self.cfg = np.asarray(g.DEFAULT_CFG, float)
-        if hasattr(g, "backstepping_law"):
-            def eta(x, lam, ref, p, k):
-                o = g.backstepping_law(x, lam, ref, p, k)
-                return float(np.asarray(o["eta"] if isinstance(o, dict) else o.eta).ravel()[0])
 
-            self.eta = eta
-        if hasattr(g, "path_speed_jet"):
-            def ps(ref):
-                o = g.path_speed_jet(ref)
-                v = o if isinstance(o, np.ndarray) else (o["ur"] if isinstance(o, dict) else getattr(o, "ur"))
-                return np.asarray(v, float).ravel()
+    def step(self, x, lam, ref, p, k, cfg) -> dict:
+        """controller_step outputs as float64 arrays."""
+        o = self._g.controller_step(x, lam, ref, p, k, cfg)
+        return {n: np.asarray(getattr(o, n), float).ravel() for n in ("tail", "u", "v", "lam_next", "flags")}
 
-            self.path_speed = ps
+    def rk4(self, x, u, p, h) -> np.ndarray:
+        return np.asarray(self._g.averaged_rk4(x, u, p, np.float64(h)).x_next, float)
 
+    def eta(self, x, lam, ref, p, k) -> float:
+        return float(self._g.backstepping_law(x, lam, ref, p, k).eta)
 
-def _path_speed(ref: np.ndarray) -> np.ndarray:
-    """[V, V', V''] of the planar path jet (used when the generated path_speed_jet is absent)."""
-    x1, x2, x3, y1, y2, y3 = ref[1], ref[2], ref[3], ref[5], ref[6], ref[7]
-    v = math.hypot(x1, y1)
-    if v < 1e-12:
-        return np.zeros(3)
-    v1 = (x1 * x2 + y1 * y2) / v
-    v2 = (x2 * x2 + x1 * x3 + y2 * y2 + y1 * y3 - v1 * v1) / v
-    return np.array([v, v1, v2])
+    def path_speed(self, ref) -> np.ndarray:
+        return np.asarray(self._g.path_speed_jet(ref).ur, float)
 
 
 def reference(kind: str, t: float) -> np.ndarray:
@@ -170,7 +102,7 @@ def reference(kind: str, t: float) -> np.ndarray:
 
 def _with_speed(be: Backend, ref: np.ndarray) -> np.ndarray:
     ref = ref.copy()
-    ref[8:11] = be.path_speed(ref) if be.path_speed else _path_speed(ref)
+    ref[8:11] = be.path_speed(ref)
     return ref
 
 
@@ -249,33 +181,32 @@ def edge_cases(be: Backend):
     cases.append(_case(be, "short_dt", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k, cfg, dt=1e-3))
     cases.append(_case(be, "long_dt", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k, cfg, dt=5.0))
     # near-singular eta: bisection along a few state directions for a sign change of the law's eta
-    if be.eta is not None:
-        found = False
-        for axis, lo_, hi_ in ((0, -0.2, 0.2), (1, -0.2, 0.2), (3, -1.0, 1.0), (2, -3.0, 3.0)):
-            if found:
+    found = False
+    for axis, lo_, hi_ in ((0, -0.2, 0.2), (1, -0.2, 0.2), (3, -1.0, 1.0), (2, -3.0, 3.0)):
+        if found:
+            break
+        xs = x_near.copy()
+        grid = np.linspace(lo_, hi_, 401) + xs[axis]
+        vals = []
+        for g_ in grid:
+            xs[axis] = g_
+            vals.append(be.eta(xs, lam0, ref_line, p, k))
+        for i in range(len(grid) - 1):
+            if np.sign(vals[i]) != np.sign(vals[i + 1]) and np.isfinite(vals[i]) and np.isfinite(vals[i + 1]):
+                lo, hi = grid[i], grid[i + 1]
+                for _ in range(80):
+                    mid = 0.5 * (lo + hi)
+                    xs[axis] = mid
+                    if np.sign(be.eta(xs, lam0, ref_line, p, k)) == np.sign(vals[i]):
+                        lo = mid
+                    else:
+                        hi = mid
+                for tag, off in (("eta_near_zero", 0.0), ("eta_near_zero_1e-9", 1e-9), ("eta_near_zero_1e-6", 1e-6),
+                                 ("eta_near_zero_1e-3", 1e-3)):
+                    xs[axis] = lo + off
+                    cases.append(_case(be, tag, xs.copy(), lam0, ref_line, p, k, cfg))
+                found = True
                 break
-            xs = x_near.copy()
-            grid = np.linspace(lo_, hi_, 401) + xs[axis]
-            vals = []
-            for g_ in grid:
-                xs[axis] = g_
-                vals.append(be.eta(xs, lam0, ref_line, p, k))
-            for i in range(len(grid) - 1):
-                if np.sign(vals[i]) != np.sign(vals[i + 1]) and np.isfinite(vals[i]) and np.isfinite(vals[i + 1]):
-                    lo, hi = grid[i], grid[i + 1]
-                    for _ in range(80):
-                        mid = 0.5 * (lo + hi)
-                        xs[axis] = mid
-                        if np.sign(be.eta(xs, lam0, ref_line, p, k)) == np.sign(vals[i]):
-                            lo = mid
-                        else:
-                            hi = mid
-                    for tag, off in (("eta_near_zero", 0.0), ("eta_near_zero_1e-9", 1e-9), ("eta_near_zero_1e-6", 1e-6),
-                                     ("eta_near_zero_1e-3", 1e-3)):
-                        xs[axis] = lo + off
-                        cases.append(_case(be, tag, xs.copy(), lam0, ref_line, p, k, cfg))
-                    found = True
-                    break
     # rejected inputs: expected safe output and the error bit
     nan, inf = float("nan"), float("inf")
     xb = x_near.copy(); xb[2] = nan
@@ -357,12 +288,11 @@ def write(cases, out_dir: pathlib.Path, source: str) -> list[pathlib.Path]:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default="build/embedded", help="output directory")
-    ap.add_argument("--standin", default=os.environ.get("ROBOFISH_STANDIN"), help="dir with stand-in .casadi files")
     ap.add_argument("--steps", type=int, default=40, help="closed-loop steps per scenario")
     a = ap.parse_args(argv)
-    be = Backend(a.standin)
+    be = Backend()
     cases = all_cases(be, a.steps)
-    paths = write(cases, pathlib.Path(a.out), "stand-in law" if a.standin else be.name)
+    paths = write(cases, pathlib.Path(a.out), be.name)
     n_sat = sum(1 for c in cases if c["status"] & ST_SAT)
     n_err = sum(1 for c in cases if c["status"] & 0xFFF0)
     n_ill = sum(1 for c in cases if c["status"] & GV_ILL_CONDITIONED_F32)

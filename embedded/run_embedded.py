@@ -24,7 +24,7 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, env_standin, golden, log, parse_number, need_tool, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, need_tool, run  # noqa: E402
 
 CC, NM, SIZE, QEMU = "arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm"
 SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
@@ -292,7 +292,6 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
     ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
-    ap.add_argument("--standin", default=env_standin())
     ap.add_argument("--timeout", type=float, default=120.0, help="seconds per QEMU run")
     ap.add_argument("--no-targets", action="store_true", help="report the performance targets but do not fail on them")
     a = ap.parse_args(argv)
@@ -301,7 +300,7 @@ def main(argv=None) -> int:
     gen, build = a.gen.resolve(), a.build.resolve()
     check_generated(gen)
     with Timer() as t:
-        gv = golden(build, a.standin)
+        gv = golden(build)
         results = {f"{v.name} {opt}": build_variant(gen, build, gv, v, a.timeout, opt) for v in VARIANTS for opt in OPT_LEVELS}
         targets = check_targets(results)
     text = report(results, targets, t.s)

@@ -18,10 +18,10 @@ def have_generated() -> bool:
 
 
 def make_ctx():
-    import robofish.generated as g
-    from standin_ctx import make_ctx as _make
+    """The generator's own C-API context (what `make generate` renders the templates with)."""
+    from robofish.derivation.codegen.generate import c_api_context
 
-    return _make(g.casadi_function("controller_step"))
+    return c_api_context()
 
 
 def render_fresh(out: pathlib.Path) -> pathlib.Path:

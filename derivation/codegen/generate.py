@@ -23,7 +23,8 @@ import jinja2
 import sympy as sp
 
 from ..lyapunov import gain_conditions
-from ..params import GAINS, PARAM_COMBINATION_RULES, PARAMS
+from ..params import GAIN_NAMES, GAINS, PARAM_COMBINATION_RULES, PARAMS
+from .c_api import render_c_api
 from .emit_c import emit
 from .functions import CFG, DT_MAX, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, ZETA_DT_MAX, build_functions
 
@@ -61,6 +62,66 @@ def _elements(doc: str, n: int) -> list[str]:
     return [str(i) for i in range(n)]
 
 
+def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
+    """Template context of one generated function: names, ports, CasADi work sizes, op counts."""
+    f = spec.function
+    return {
+        "name": spec.name,
+        "c_name": f.name(),
+        "c_name_f32": f.name() + "_f32",
+        "header": f"{f.name()}.h",
+        "header_f32": f"{f.name()}_f32.h",
+        "doc": spec.doc,
+        "inputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc, "elements": _elements(p.doc, p.rows * p.cols)} for p in spec.inputs],
+        "outputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc} for p in spec.outputs],
+        "sz_arg": f.sz_arg(),
+        "sz_res": f.sz_res(),
+        "sz_iw": f.sz_iw(),
+        "sz_w": f.sz_w(),
+        "n_instructions": f.n_instructions(),
+        "sympy_size": spec.sympy_size,
+        "has_f32": spec.name not in NO_F32,
+    }
+
+
+def _gain_condition_context() -> list[dict[str, str]]:
+    """Derived gain conditions as text, Python code over k[i], and the reason."""
+    out = []
+    for c in gain_conditions():
+        code = str(c.expr.subs({sp.Symbol(n, real=True): sp.Symbol(f"k[{i}]") for i, n in enumerate(GAIN_NAMES)}))
+        out.append({"text": str(c.expr), "why": c.why, "code": code})
+    return out
+
+
+GUARDS = {
+    "V_MIN": V_MIN,
+    "ETA_FLOOR_REL": ETA_FLOOR_REL,
+    "NEWTON_ITERATIONS": NEWTON_ITERATIONS,
+    "EXPM_DEGREE": EXPM_DEGREE,
+    "EXPM_SQUARINGS": EXPM_SQUARINGS,
+    "ZETA_DT_MAX": ZETA_DT_MAX,
+    "DT_MAX": DT_MAX,
+    "SAT_TOL": SAT_TOL,
+    "N_SUB_BEAT": N_SUB_BEAT,
+}
+
+
+def c_api_context(fn_ctx: list[dict] | None = None, conds: list[dict[str, str]] | None = None) -> dict:
+    """The context render_c_api (derivation/codegen/c_api.py) receives."""
+    if fn_ctx is None:
+        fn_ctx = [_function_context(s) for s in build_functions()]
+    return {
+        "prefix": "robofish",
+        "casadi_version": ca.__version__,
+        "functions": {f["name"]: f for f in fn_ctx},
+        "params": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in PARAMS],
+        "gains": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in GAINS],
+        "cfg": [{"name": c[0], "default": c[1], "unit": c[2], "doc": c[3]} for c in CFG],
+        "guards": GUARDS,
+        "gain_conditions": _gain_condition_context() if conds is None else conds,
+    }
+
+
 def _write(path: Path, text: str) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)
@@ -88,26 +149,7 @@ def generate(out: Path) -> list[Path]:
             written.append(_write(out / "c" / f"{e.c_name}.h", e.header))
             (c_sources if prec == "double" else c_sources_f32).append(f"{e.c_name}.c")
         written.append(_write(out / "casadi" / f"{spec.name}.casadi", spec.function.serialize() + "\n"))
-        f = spec.function
-        fn_ctx.append(
-            {
-                "name": spec.name,
-                "c_name": f.name(),
-                "c_name_f32": f.name() + "_f32",
-                "header": f"{f.name()}.h",
-                "header_f32": f"{f.name()}_f32.h",
-                "doc": spec.doc,
-                "inputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc, "elements": _elements(p.doc, p.rows * p.cols)} for p in spec.inputs],
-                "outputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc} for p in spec.outputs],
-                "sz_arg": f.sz_arg(),
-                "sz_res": f.sz_res(),
-                "sz_iw": f.sz_iw(),
-                "sz_w": f.sz_w(),
-                "n_instructions": f.n_instructions(),
-                "sympy_size": spec.sympy_size,
-                "has_f32": spec.name not in NO_F32,
-            }
-        )
+        fn_ctx.append(_function_context(spec))
 
     def digest(names: list[str]) -> str:
         h = hashlib.sha256()
@@ -115,15 +157,10 @@ def generate(out: Path) -> list[Path]:
             h.update(n.encode() + b"\0" + (out / "c" / n).read_bytes())
         return h.hexdigest()
 
-    conds = []
-    from ..params import GAIN_NAMES
-
-    for c in gain_conditions():
-        code = str(c.expr.subs({sp.Symbol(n, real=True): sp.Symbol(f"k[{i}]") for i, n in enumerate(GAIN_NAMES)}))
-        conds.append({"text": str(c.expr), "why": c.why, "code": code})
-    common = {"casadi_version": ca.__version__, "sympy_version": sp.__version__}
+    conds = _gain_condition_context()
     ctx = {
-        **common,
+        "casadi_version": ca.__version__,
+        "sympy_version": sp.__version__,
         "functions": fn_ctx,
         "c_sources": c_sources,
         "c_sources_f32": c_sources_f32,
@@ -134,17 +171,7 @@ def generate(out: Path) -> list[Path]:
         "cfg": CFG,
         "param_combinations": PARAM_COMBINATION_RULES,
         "gain_conditions": conds,
-        "guards": {
-            "V_MIN": V_MIN,
-            "ETA_FLOOR_REL": ETA_FLOOR_REL,
-            "NEWTON_ITERATIONS": NEWTON_ITERATIONS,
-            "EXPM_DEGREE": EXPM_DEGREE,
-            "EXPM_SQUARINGS": EXPM_SQUARINGS,
-            "ZETA_DT_MAX": ZETA_DT_MAX,
-            "DT_MAX": DT_MAX,
-            "SAT_TOL": SAT_TOL,
-            "N_SUB_BEAT": N_SUB_BEAT,
-        },
+        "guards": GUARDS,
     }
     for template, target in (
         ("python/init.py.jinja", "__init__.py"),
@@ -154,27 +181,8 @@ def generate(out: Path) -> list[Path]:
     ):
         text = env.get_template(template).render(**ctx, template=template.split("/", 1)[1])
         written.append(_write(out / target, text))
-    written += _render_c_api(env, ctx, fn_ctx, out)
+    written += render_c_api(env, c_api_context(fn_ctx, conds), out / "c")
     return written
-
-
-def _render_c_api(env: jinja2.Environment, ctx: dict, fn_ctx: list[dict], out: Path) -> list[Path]:
-    """The embedded C API (templates/c/, derivation/codegen/c_api.py), when present."""
-    try:
-        from .c_api import render_c_api
-    except ImportError:
-        return []
-    api_ctx = {
-        "prefix": "robofish",
-        "casadi_version": ctx["casadi_version"],
-        "functions": {f["name"]: f for f in fn_ctx},
-        "params": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in PARAMS],
-        "gains": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in GAINS],
-        "cfg": [{"name": c[0], "default": c[1], "unit": c[2], "doc": c[3]} for c in CFG],
-        "guards": ctx["guards"],
-        "gain_conditions": ctx["gain_conditions"],
-    }
-    return list(render_c_api(env, api_ctx, out / "c"))
 
 
 def _tree(root: Path) -> dict[str, bytes]:
