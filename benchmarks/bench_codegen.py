@@ -48,14 +48,13 @@ def pure_c_ns(name: str, rows: np.ndarray) -> float:
 
 
 def main() -> None:
-    import casadi as ca
     import sympy as sp
     from sympy_reference import random_points
 
     from robofish.derivation import symbols as S
+    from robofish.derivation.codegen.functions import composed_law_outputs
     from robofish.derivation.functions import NUMPY_FUNCTIONS
-    from robofish.derivation.reference import path_quantities
-    from robofish.derivation.tracking import derive, error_definitions
+    from robofish.derivation.tracking import derive
     from robofish.generated import FUNCTIONS, backstepping_law, casadi_function
 
     pts = random_points(200, seed=3)
@@ -75,11 +74,7 @@ def main() -> None:
     f_ca = casadi_function("backstepping_law")
     t_ca = best_per_call(lambda: f_ca(*args[next(it) % 200]), 2000)
     # sympy.lambdify of the same expressions (the SymPy law composed from the jet like the generated one)
-    d = derive()
-    pq = path_quantities()
-    errs = [e.subs(S.psir, pq[S.psir]) for e in error_definitions()]
-    sub = {**dict(zip(S.ERROR, errs)), **{s: pq[s] for s in S.PATH}}
-    exprs = [e.subs(sub) for e in (*d.v_solution, d.Ze, d.mu, d.tau, d.eta, d.delta, d.Z1, d.Z2, d.V2)]
+    exprs = composed_law_outputs(derive())
     lam_fn = sp.lambdify([S.STATE, S.LAM, S.REF, S.P_VECTOR, S.K_VECTOR], exprs, modules=[NUMPY_FUNCTIONS, "numpy"])
     t_lam = best_per_call(lambda: lam_fn(*args[next(it) % 200]), 500)
     print(f"fast Python (.fast, ctypes):  {t_fast * 1e6:9.2f} us/call   = {t_fast * 1e9 / c_ns:5.1f}x pure C")

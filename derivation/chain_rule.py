@@ -44,7 +44,3 @@ class TimeDerivative:
             if partial != 0:
                 total += partial * self.rates[s]
         return total
-
-    def matrix(self, m: sp.Matrix) -> sp.Matrix:
-        """Element-wise time derivative of a matrix."""
-        return m.applyfunc(self)

@@ -32,7 +32,6 @@ from .reference import reference_rates
 from .symbols import (
     LAM,
     Vcx,
-    Vcy,
     Vr,
     X,
     Xe,
@@ -129,10 +128,6 @@ class BacksteppingDesign:
     V1: sp.Expr  # eq. 52 (eq. 26 at lambda = 0)
     V2: sp.Expr  # eq. 56 (eq. 36 at lambda = 0)
     v_solution: tuple[sp.Expr, sp.Expr] = field(default=(sp.Integer(0), sp.Integer(0)))
-
-    def closed_loop_residual(self) -> sp.Matrix:
-        """Zbar' + K Zbar for the virtual errors, with u, v free: zero iff v solves the law."""
-        return sp.Matrix([self.dt(self.Z1) + K["K_1"] * self.Z1, self.dt(self.Z2) + K["K_2"] * self.Z2])
 
 
 @lru_cache(maxsize=4)
@@ -242,13 +237,3 @@ def derive(variant: str = "consistent") -> BacksteppingDesign:
 def aux_rhs_expressions(design: BacksteppingDesign) -> list[sp.Expr]:
     """The auxiliary system's right-hand side [lambda_1' .. lambda_4'] (derived input terms)."""
     return [design.lam_rates[s] for s in LAM]
-
-
-def lam_symbols() -> list[sp.Symbol]:
-    """lambda_1..lambda_4 in vector order."""
-    return list(LAM)
-
-
-def velocity_symbols() -> list[sp.Symbol]:
-    """Body velocities in vector order."""
-    return [Vcx, Vcy, wz]

@@ -31,7 +31,7 @@ FUNCTIONS = {
             ("eta_singular", 1, 1, '1 if |eta| below its floor'),
         ),
         "sz_arg": 5, "sz_res": 14, "sz_iw": 0, "sz_w": 78,
-        "n_instructions": 587, "sympy_size": 2336, "has_f32": True,
+        "n_instructions": 587, "sympy_size": 4091, "has_f32": True,
     },
     "aux_rhs": {
         "c_name": "robofish_aux_rhs",
@@ -127,7 +127,7 @@ FUNCTIONS = {
             ("flags", 3, 1, '[saturated, ref_slow, eta_singular] (0/1)'),
         ),
         "sz_arg": 6, "sz_res": 5, "sz_iw": 0, "sz_w": 59,
-        "n_instructions": 1054, "sympy_size": 2336, "has_f32": True,
+        "n_instructions": 1054, "sympy_size": 4091, "has_f32": True,
     },
     "averaged_dynamics": {
         "c_name": "robofish_averaged_dynamics",
@@ -332,5 +332,5 @@ C_SOURCES_F32 = (
     "robofish_resolved_rk4_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "f7bd1323f836ba3edbeab260aa6e5daf4e4943dce52ead213e6af4705e4ced01"
-SOURCE_SHA256_F32 = "586755d1d187c3b4265eff3f59212c09806294d98cb8f08fc655dc0d34b2f205"
+SOURCE_SHA256 = "ba0e25ff8ad2798208036e175a6df1736b0ba1eee55de023294df934c356017c"
+SOURCE_SHA256_F32 = "e87f3cfceaf4e462c6e8353b1371e2458f76f587d19499b00d04e93625147bf7"

@@ -1,7 +1,7 @@
 """The generated functions, built as CasADi SX Functions from the SymPy derivation.
 
 Each entry of ``build_functions()`` is a ``GenSpec``: a CasADi Function with named inputs/outputs plus
-docs. Numerical guards (documented in docs/guards.md and in the generated docstrings) live here, in
+docs. Numerical guards (documented in docs/derivation.md and in the generated docstrings) live here, in
 one place, applied on top of the exact derivation:
 
 - reference speed: if V_r < V_MIN the reference velocity is lifted to V_MIN in its own direction
@@ -15,6 +15,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+
+import math
 
 import casadi as ca
 import numpy as np
@@ -40,9 +42,9 @@ _OMEGA_INDEX = [e.name for e in PARAMS].index("omega_a")
 
 CFG = (
     ("dt", 0.66, "s", "hold period over which lambda is advanced"),
-    ("alpha0_min", -50.0 * 3.141592653589793 / 180.0, "rad", "lower tail-bias limit"),
-    ("alpha0_max", 50.0 * 3.141592653589793 / 180.0, "rad", "upper tail-bias limit"),
-    ("alpha_a_max", 30.0 * 3.141592653589793 / 180.0, "rad", "tail-amplitude limit (minimum is 0)"),
+    ("alpha0_min", math.radians(-50.0), "rad", "lower tail-bias limit (Sec. IV: -50 deg)"),
+    ("alpha0_max", math.radians(50.0), "rad", "upper tail-bias limit (Sec. IV: 50 deg)"),
+    ("alpha_a_max", math.radians(30.0), "rad", "tail-amplitude limit (Sec. IV: 30 deg; the minimum is 0)"),
 )
 
 
@@ -90,7 +92,7 @@ IN_DOCS = {
 
 
 class _Inputs:
-    """CasADi symbols for every input vector and the translator over them."""
+    """CasADi symbols for every input vector, and their map from the SymPy symbols."""
 
     def __init__(self) -> None:
         self.sx = {
@@ -173,8 +175,7 @@ class _LawGraph:
         v2 = gamma[1] / eta_used
         v1 = (gamma[0] - self.B[0][1] * v2) / self.B[0][0]
         self.v = ca.vertcat(v1, v2)
-        self.aux = Translator(law_map).many(aux_rhs_expressions(design))
-        self.aux_map = law_map
+        self.aux = tr.many(aux_rhs_expressions(design))
 
 
 def _u_of_tail(alpha0: ca.SX, alpha_a: ca.SX) -> ca.SX:
@@ -270,7 +271,18 @@ def _fn(name: str, inp: _Inputs, in_names: list[str], outs: list[tuple[str, ca.S
 
 
 def _size(exprs: list[sp.Expr]) -> int:
+    """Operation count of the expression trees, every repeated sub-tree counted again (no sharing)."""
     return int(sum(sp.count_ops(e, visual=False) for e in exprs))
+
+
+def composed_law_outputs(design: BacksteppingDesign) -> list[sp.Expr]:
+    """The law's outputs as plain SymPy expressions of (x, lam, ref, p, k): path quantities and error
+    coordinates substituted, no guards (the "un-shared SymPy" size that CasADi's graph is compared with)."""
+    pq = path_quantities()
+    errs = [e.subs(S.psir, pq[S.psir]) for e in error_definitions()]
+    sub = {**dict(zip(S.ERROR, errs)), **{s: pq[s] for s in S.PATH}}
+    outs = [*design.v_solution, design.Ze, design.mu, design.tau, design.eta, design.delta, design.Z1, design.Z2, design.V2]
+    return [e.subs(sub) for e in outs]
 
 
 def _rk4(f, x: ca.SX, h: ca.SX, *args: ca.SX) -> ca.SX:  # type: ignore[no-untyped-def]
@@ -305,7 +317,7 @@ def build_functions() -> tuple[GenSpec, ...]:
         ("V2", law.V2, "Vbar_2, eq. 56"),
     ]
     flags = [("ref_slow", law.ref_slow, "1 if V_r < V_MIN (reference lifted)"), ("eta_singular", law.eta_singular, "1 if |eta| below its floor")]
-    law_size = _size([*design.Gamma, *design.B, *design.v_solution])
+    law_size = _size(composed_law_outputs(design))
     specs.append(
         _fn(
             "backstepping_law",

@@ -143,9 +143,9 @@ typedef double robofish_real;
 /* cfg[4]: configuration. cfg[dt] is the default period; robofish_step's dt overrides it per call.
  * Rules: 0 < dt <= ROBOFISH_DT_MAX, alpha0_min <= alpha0_max, alpha_a_max > 0, all finite. */
 #define ROBOFISH_CFG_DT 0  /* dt [s] hold period over which lambda is advanced; default 0.66 */
-#define ROBOFISH_CFG_ALPHA0_MIN 1  /* alpha0_min [rad] lower tail-bias limit; default -0.8726646259971648 */
-#define ROBOFISH_CFG_ALPHA0_MAX 2  /* alpha0_max [rad] upper tail-bias limit; default 0.8726646259971648 */
-#define ROBOFISH_CFG_ALPHA_A_MAX 3  /* alpha_a_max [rad] tail-amplitude limit (minimum is 0); default 0.5235987755982988 */
+#define ROBOFISH_CFG_ALPHA0_MIN 1  /* alpha0_min [rad] lower tail-bias limit (Sec. IV: -50 deg); default -0.8726646259971648 */
+#define ROBOFISH_CFG_ALPHA0_MAX 2  /* alpha0_max [rad] upper tail-bias limit (Sec. IV: 50 deg); default 0.8726646259971648 */
+#define ROBOFISH_CFG_ALPHA_A_MAX 3  /* alpha_a_max [rad] tail-amplitude limit (Sec. IV: 30 deg; the minimum is 0); default 0.5235987755982988 */
 
 /* ---- Status: an int bitmask. Bits 0..2 are informational (the output is valid), bits 4..14 are errors
  * (the input was rejected or the result was unusable; the safe output was written). ---- */
