@@ -95,7 +95,6 @@ def _integral_term(state, alpha_jet, accel) -> sp.Matrix:
     # Time-dependent stand-ins to differentiate through, then substitute the jets back.
     fvx, fvy, fwz, fa = (sp.Function(nm, real=True)(t) for nm in ("fvx", "fvy", "fwz", "fa"))
     n = sp.Matrix([-sp.sin(fa), sp.cos(fa)])
-    sp.Matrix([sp.cos(fa), sp.sin(fa)])
     r_s = sp.Matrix([-c - s * sp.cos(fa), -s * sp.sin(fa)])
     v_s = sp.Matrix([fvx, fvy]) + fwz * sp.Matrix([-r_s[1], r_s[0]]) + sp.diff(r_s, t)
     w_s = sp.simplify(v_s.dot(n))
