@@ -65,7 +65,7 @@ resolved_dynamics_tip = load("resolved_dynamics_tip")
 resolved_rk4_tip = load("resolved_rk4_tip")
 resolved_beat_tip = load("resolved_beat_tip")
 
-GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'EXPM_DEGREE': 8, 'EXPM_SQUARINGS': 4, 'ZETA_DT_MAX': 8.0, 'DT_MAX': 5.0, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64}
+GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'EXPM_DEGREE': 8, 'EXPM_SQUARINGS': 5, 'ZETA_DT_MAX': 16.0, 'DT_MAX': 5.0, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64, 'HALF_PI': 1.5707963267948966}
 
 __all__ = [
     "BackendError", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",

@@ -5,6 +5,7 @@
 
 ``load(name)`` returns a ``GeneratedFunction``. Calling it validates every argument (shape, finiteness;
 ValueError naming the argument and element) and returns a result object with the named outputs (copies).
+``controller_step`` and ``tail_inverse`` also check cfg, the gains and max(zeta) dt (the C API's rules).
 ``.fast(*arrays)`` skips validation and returns the internal output buffers (valid until the next call;
 not re-entrant: use ``.clone()`` per thread).
 
@@ -26,10 +27,23 @@ from typing import Any
 import numpy as np
 
 from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
+from .parameters import check_hold, validate_cfg, validate_gains
 
 _HERE = Path(__file__).resolve().parent
 _FLAGS = {"ref_slow", "eta_singular", "saturated"}
 _LIBS: dict[str, ctypes.CDLL] = {}
+
+
+def _controller_step_domain(named: dict[str, np.ndarray]) -> None:
+    cfg = validate_cfg(named["cfg"])
+    check_hold(validate_gains(named["k"], warn=False), cfg[0])
+
+
+# Semantic checks of the validated call (beyond shape and finiteness), the same rules as the C API.
+_DOMAIN = {
+    "controller_step": _controller_step_domain,
+    "tail_inverse": lambda named: validate_cfg(named["cfg"]),
+}
 
 
 class BackendError(RuntimeError):
@@ -233,6 +247,12 @@ class GeneratedFunction:
                     raise ValueError(f"{self.name}: argument '{name}' must have shape {want}: {doc}; got shape {a.shape}")
                 a = a.reshape(-1, order="F")
             out.append(a)
+        domain = _DOMAIN.get(self.name)
+        if domain is not None and all(np.isfinite(a).all() for a in out):
+            try:
+                domain(dict(zip(self.input_names, out)))
+            except ValueError as exc:
+                raise ValueError(f"{self.name}: {exc}") from None
         return out
 
     def _nonfinite(self, arrays: list[np.ndarray]) -> None:

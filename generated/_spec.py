@@ -127,7 +127,7 @@ FUNCTIONS = {
             ("flags", 3, 1, '[saturated, ref_slow, eta_singular] (0/1)'),
         ),
         "sz_arg": 6, "sz_res": 5, "sz_iw": 0, "sz_w": 59,
-        "n_instructions": 1054, "sympy_size": 4091, "has_f32": True,
+        "n_instructions": 1077, "sympy_size": 4091, "has_f32": True,
     },
     "averaged_dynamics": {
         "c_name": "robofish_averaged_dynamics",
@@ -332,5 +332,5 @@ C_SOURCES_F32 = (
     "robofish_resolved_rk4_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "ba0e25ff8ad2798208036e175a6df1736b0ba1eee55de023294df934c356017c"
-SOURCE_SHA256_F32 = "e87f3cfceaf4e462c6e8353b1371e2458f76f587d19499b00d04e93625147bf7"
+SOURCE_SHA256 = "a763e4844b92e60325dd1d3fff49af9dc30c693696a6e43259958bc1550f275d"
+SOURCE_SHA256_F32 = "bafd56a0f55b867049fdab2824e5c59f9f368901b7bcd49032e8b632440ea0ff"

@@ -19,10 +19,13 @@ DEFAULT_PARAMS = np.array([0.725, -0.217, -0.7888, 0.00266, -0.000793, 1000.0, 0
 GAIN_NAMES = ("K_Xe", "K_Ze", "K_1", "K_2", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "k_ze1", "k_ze2", )
 GAIN_UNITS = ("1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1", "s/m^2", )
 DEFAULT_GAINS = np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ])
-DT_MAX = 5.0  # s, longest hold period make_cfg accepts
+DT_MAX = 5.0  # s, longest hold period accepted (cfg dt)
+ZETA_DT_MAX = 16.0  # max(zeta_i) * dt for which the auxiliary update is exact
+HALF_PI = 1.5707963267948966
 CFG_NAMES = ("dt", "alpha0_min", "alpha0_max", "alpha_a_max", )
 CFG_UNITS = ("s", "rad", "rad", "rad", )
 DEFAULT_CFG = np.array([0.66, -0.8726646259971648, 0.8726646259971648, 0.5235987755982988, ])
+_ZETA_INDEX = tuple(GAIN_NAMES.index(n) for n in ("zeta_1", "zeta_2", "zeta_3", "zeta_4"))
 for _a in (DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_CFG):
     _a.flags.writeable = False
 
@@ -140,17 +143,37 @@ def make_gains(warn: bool = True, **overrides: float) -> np.ndarray:
     return validate_gains(_vector(GAIN_NAMES, DEFAULT_GAINS, overrides, "gain"), warn=warn)
 
 
-def make_cfg(**overrides: float) -> np.ndarray:
-    """Controller configuration cfg = [dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad), validated."""
-    c = _vector(CFG_NAMES, DEFAULT_CFG, overrides, "cfg entry")
+def validate_cfg(cfg: np.ndarray) -> np.ndarray:
+    """Check cfg = [dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad): 0 < dt <= DT_MAX,
+    -pi/2 <= alpha0_min < alpha0_max <= pi/2, 0 < alpha_a_max <= pi/2 (the C API applies the same rules)."""
+    c = np.asarray(cfg, dtype=np.float64)
+    if c.shape != (len(CFG_NAMES),):
+        raise ValueError(f"cfg must have shape ({len(CFG_NAMES)},) in order {CFG_NAMES}, got {c.shape}")
+    if not np.all(np.isfinite(c)):
+        raise ValueError(f"cfg entries {[n for n, x in zip(CFG_NAMES, c) if not np.isfinite(x)]} must be finite")
     dt, lo, hi, amax = c
     if not 0 < dt <= DT_MAX:
         raise ValueError(f"cfg 'dt' must be in (0, {DT_MAX}] s, got {dt}")
-    if not lo <= 0 <= hi:
-        raise ValueError(f"cfg needs alpha0_min <= 0 <= alpha0_max, got [{lo}, {hi}]")
-    if not 0 < amax <= 1.0:
-        raise ValueError(f"cfg 'alpha_a_max' must be in (0, 1] rad, got {amax}")
+    if not -HALF_PI <= lo < hi <= HALF_PI:
+        raise ValueError(f"cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad), got [{lo}, {hi}]")
+    if not 0 < amax <= HALF_PI:
+        raise ValueError(f"cfg 'alpha_a_max' must be in (0, pi/2] rad, got {amax}")
     return c
+
+
+def check_hold(k: np.ndarray, dt: float) -> None:
+    """The auxiliary update is exact only for max(zeta_i) * dt <= ZETA_DT_MAX; raise ValueError otherwise."""
+    zeta_max = float(np.max(np.asarray(k, dtype=np.float64)[list(_ZETA_INDEX)]))
+    if not zeta_max * float(dt) <= ZETA_DT_MAX:
+        raise ValueError(
+            f"max(zeta_i) * dt = {zeta_max:g} * {float(dt):g} exceeds {ZETA_DT_MAX:g}: the auxiliary update would not be "
+            "exact; shorten dt or lower the zeta gains"
+        )
+
+
+def make_cfg(**overrides: float) -> np.ndarray:
+    """Controller configuration cfg = [dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad), validated."""
+    return validate_cfg(_vector(CFG_NAMES, DEFAULT_CFG, overrides, "cfg entry"))
 
 
 class GainConditionWarning(UserWarning):

@@ -128,15 +128,26 @@ def test_extreme_finite_inputs_give_finite_feasible_steps():
 
 
 def test_hold_period_limits():
+    """dt and max(zeta) dt outside the accepted domain are rejected by the validated call (like the C API);
+    the raw generated function still bounds the auxiliary update (dt clamped to ZETA_DT_MAX / max(zeta))."""
     with pytest.raises(ValueError, match="dt"):
         make_cfg(dt=6.0)
     lam = np.array([0.01, 0.02, 0.1, 0.1])
-    ref_lam = None
-    for dt in (5.0, 100.0, 1e6, 1e300):
+    for dt in (6.0, 100.0):
         cfg = DEFAULT_CFG.copy()
         cfg[0] = dt
-        s = controller_step(X, lam, REF, DEFAULT_PARAMS, DEFAULT_GAINS, cfg)
-        assert np.all(np.isfinite(s.lam_next)) and np.max(np.abs(s.lam_next)) < 10
-        if dt >= 100.0:  # beyond the internal clamp 8/max(zeta) every dt gives the same (converged) update
-            ref_lam = s.lam_next if ref_lam is None else ref_lam
-            np.testing.assert_array_equal(s.lam_next, ref_lam)
+        with pytest.raises(ValueError, match="'dt' must be in"):
+            controller_step(X, lam, REF, DEFAULT_PARAMS, DEFAULT_GAINS, cfg)
+    with pytest.raises(ValueError, match=r"max\(zeta_i\) \* dt"):
+        controller_step(X, lam, REF, DEFAULT_PARAMS, make_gains(warn=False, zeta_4=30.0), DEFAULT_CFG)
+    with pytest.raises(ValueError, match="alpha0_min < alpha0_max"):
+        controller_step(X, lam, REF, DEFAULT_PARAMS, DEFAULT_GAINS, np.array([0.66, 0.3, 0.3, 0.5]))
+    fast = controller_step.fast
+    ref_lam = None
+    for dt in (100.0, 1e6, 1e300):
+        cfg = DEFAULT_CFG.copy()
+        cfg[0] = dt
+        lam_next = fast(X, lam, REF, DEFAULT_PARAMS, DEFAULT_GAINS, cfg)[3].copy()
+        assert np.all(np.isfinite(lam_next)) and np.max(np.abs(lam_next)) < 10
+        ref_lam = lam_next if ref_lam is None else ref_lam
+        np.testing.assert_array_equal(lam_next, ref_lam)

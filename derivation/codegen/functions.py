@@ -33,8 +33,8 @@ V_MIN = 1e-4  # m/s, slowest reference speed the law uses as is
 ETA_FLOOR_REL = 1e-3  # eta floor relative to omega_a^2 |K_m c9| (i.e. mu-equivalent 1e-3)
 NEWTON_ITERATIONS = 6
 EXPM_DEGREE = 8  # Taylor degree of the auxiliary system's matrix exponential
-EXPM_SQUARINGS = 4
-ZETA_DT_MAX = 8.0  # max zeta_i * dt of the auxiliary update: ||M / 2^4|| <= 0.5 (Taylor-8 error < 1e-7 there)
+EXPM_SQUARINGS = 5
+ZETA_DT_MAX = 16.0  # max zeta_i * dt of the auxiliary update: ||M / 2^5|| <= 0.5 (Taylor-8 error < 1e-7 there)
 DT_MAX = 5.0  # s, longest hold period the APIs accept (cfg dt); the paper's is 0.66 s
 SAT_TOL = 1e-5  # |u - v| above this (per component) reports "saturated"
 N_SUB_BEAT = 64
@@ -239,9 +239,8 @@ def _aux_zoh(lam: ca.SX, delta2: ca.SX, delta4: ca.SX, zeta: ca.SX, dt: ca.SX) -
     differences, so zeta_a = zeta_b, as in the paper's zeta_3 = zeta_4, needs no special case). Exact to
     ~1e-15 for max(zeta) dt <= 1 and ~1e-7 at max(zeta) dt = ZETA_DT_MAX; dt is clamped to that range.
     """
-    # dt is clamped to [0, ZETA_DT_MAX / max(zeta)]: inactive for the paper's hold and gains (0.66 s,
-    # zeta <= 0.9 -> limit 8.9 s) and for any dt <= DT_MAX with zeta <= 1.6; it keeps the exponential
-    # accurate and finite for absurd inputs (the APIs reject dt > DT_MAX).
+    # dt is clamped to [0, ZETA_DT_MAX / max(zeta)]: the APIs reject max(zeta) dt > ZETA_DT_MAX (and
+    # dt > DT_MAX), so the clamp only keeps the raw function finite for inputs outside that domain.
     zeta_max = ca.fmax(ca.fmax(zeta[0], zeta[1]), ca.fmax(zeta[2], zeta[3]))
     dt = ca.fmin(ca.fmax(dt, 0), ZETA_DT_MAX / zeta_max)
     out = []

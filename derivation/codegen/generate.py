@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import math
 import hashlib
 import shutil
 import sys
@@ -103,6 +104,7 @@ GUARDS = {
     "DT_MAX": DT_MAX,
     "SAT_TOL": SAT_TOL,
     "N_SUB_BEAT": N_SUB_BEAT,
+    "HALF_PI": math.pi / 2,
 }
 
 
