@@ -4,7 +4,8 @@ the real-time factor of one resolved-model run.
 Baseline (measured in the same run): the same trials with ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6,
 atol 1e-9) on a plain numpy right-hand side of the resolved model from ``sympy.lambdify``, the backstepping
 law and auxiliary system through ``sympy.lambdify`` of the derivation, the inversion of eqs. 22-23 by
-``numpy.roots``, the same PI logic, estimator (beat means, trapezoid over 65 samples) and hold. It is
+``numpy.roots``, the same PI logic, estimator (beat means, trapezoid over 65 samples) and hold, with each
+scenario's parameters (``params``, ``plant_params``), gains, tail limits and initial condition. It is
 much slower, so it runs on a subset (``--baseline-trials`` trials per case and ``--baseline-duration`` s)
 and its time is scaled linearly to the full study (trials x duration); the scale factor is printed.
 
@@ -103,19 +104,25 @@ class _Baseline:
     def run(self, sc) -> dict:
         from scipy.integrate import solve_ivp
 
-        from robofish.runtime import backend
+        from robofish import generated as G
         from robofish.runtime.actuation import TailLimits
         from robofish.runtime.pi_controller import PIController, PIGains
-        from robofish.runtime.scenario import random_initial_condition
+        from robofish.runtime.scenario import InitialConditionSpec, random_initial_condition
 
+        # the scenario's own parameters, gains, limits and initial-condition spec (as Scenario.run uses them)
         traj = sc.build_trajectory()
-        p = backend.default_params()
-        k = backend.default_gains()
-        wa = p[-1]
+        p = G.make_params(**{n: float(v) for n, v in sc.params.items()})
+        p_plant = G.make_params(**{n: float(v) for n, v in {**sc.params, **sc.plant_params}.items()})
+        wa = p_plant[-1]
         Tb = 2 * math.pi / wa
-        lim = TailLimits()
-        pi = PIController(p, PIGains(**sc.gains), lim, inverse=self.inverse) if sc.controller == "pi" else None
-        x = random_initial_condition(traj, sc.seed)
+        lim = TailLimits(**sc.limits)
+        if sc.controller == "pi":
+            pi = PIController(p, PIGains(**sc.gains), lim, inverse=self.inverse)
+        else:
+            pi = None
+            k = G.make_gains(**{n: float(v) for n, v in sc.gains.items()})
+        x = (np.asarray(sc.x0, float) if sc.x0 is not None
+             else random_initial_condition(traj, sc.seed, InitialConditionSpec(**sc.initial)))
         x_hat = x.copy()
         lam = np.zeros(4)
         n = int(math.ceil(sc.duration / Tb - 1e-9))
@@ -138,7 +145,7 @@ class _Baseline:
             def f(tt, xx):
                 th = wa * tt
                 return np.array(self.rhs(xx, [a0 + aa * math.sin(th), aa * wa * math.cos(th),
-                                              -aa * wa * wa * math.sin(th)], p), dtype=float)
+                                              -aa * wa * wa * math.sin(th)], p_plant), dtype=float)
 
             ts = t + Tb * np.arange(65) / 64
             sol = solve_ivp(f, (t, t + Tb), x, t_eval=ts, rtol=1e-6, atol=1e-9)

@@ -38,8 +38,8 @@ moment about the body centre C from Lighthill's large-amplitude elongated-body t
 Variants (``resolved_dynamics(variant)``):
 
 * ``"added_mass"`` (DEFAULT): tip term + integral term. Its beat-mean steady speeds match the averaged model
-  with the paper's K_f = 0.7 (effective K_f = 0.7 (V_resolved/V_averaged)^2 = 0.61-0.72 over alpha_0 = 0-40 deg;
-  tests/test_resolved_model.py, docs/runtime.md), i.e.
+  with the paper's K_f = 0.7 to within 13 % (effective K_f = 0.7 (V_resolved/V_averaged)^2 = 0.61-0.72 over
+  alpha_0 = 0-40 deg; tests/test_resolved_model.py, docs/runtime.md), i.e.
   it is the model the published K_f was fitted to, as far as we can tell (model-notes Sec. 1.5).
 * ``"tip"``: tip term only. 22-37 % too fast (effective K_f = 1.01-1.31), kept for comparison.
 """

@@ -39,9 +39,11 @@ from .parameters import (
     PARAM_NAMES,
     GainConditionWarning,
     check_gains,
+    check_hold,
     make_cfg,
     make_gains,
     make_params,
+    validate_cfg,
     validate_gains,
     validate_params,
 )
@@ -70,7 +72,7 @@ GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'EXPM
 __all__ = [
     "BackendError", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",
     "CFG_NAMES", "DEFAULT_CFG", "DEFAULT_GAINS", "DEFAULT_PARAMS", "GAIN_CONDITIONS", "GAIN_NAMES", "PARAM_NAMES",
-    "GainConditionWarning", "check_gains", "make_cfg", "make_gains", "make_params", "validate_gains", "validate_params",
+    "GainConditionWarning", "check_gains", "check_hold", "make_cfg", "make_gains", "make_params", "validate_cfg", "validate_gains", "validate_params",
     "GUARDS",
     "backstepping_law",
     "aux_rhs",

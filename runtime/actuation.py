@@ -1,4 +1,4 @@
-"""Actuation: tail-beat limits, the ``cfg`` vector, inversion of eqs. 22-23 with saturation, tail angle.
+"""Actuation: tail-beat limits, the ``cfg`` vector, inversion of eqs. 22-23 with saturation.
 
 The inversion itself is the generated ``tail_inverse(v, cfg)`` (the same code ``controller_step`` runs):
 nominal (v1, v2) -> (alpha_0, alpha_a) solving eqs. 22-23 -> saturation to [alpha0_min, alpha0_max] x
@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from . import backend
+from robofish import generated as G
 
 
 @dataclass(frozen=True)
@@ -57,11 +57,5 @@ class TailCommand:
 
 def tail_inverse(v: np.ndarray, cfg: np.ndarray) -> TailCommand:
     """Map nominal v = (v1, v2) to feasible tail parameters via the generated ``tail_inverse``."""
-    tail, u, sat = backend.unpack("tail_inverse", backend.fast("tail_inverse")(np.asarray(v, float), cfg))
-    return TailCommand(np.array(tail, dtype=float).ravel(), np.array(u, dtype=float).ravel(),
-                       bool(np.any(np.asarray(sat) > 0.5)))
-
-
-def tail_angle(tail: np.ndarray, omega_a: float, t) -> np.ndarray:
-    """alpha(t) = alpha_0 + alpha_a sin(omega_a t) (eq. 1), rad."""
-    return tail[0] + tail[1] * np.sin(omega_a * np.asarray(t, float))
+    tail, u, sat = G.tail_inverse.fast(np.asarray(v, float), cfg)
+    return TailCommand(tail.copy(), u.copy(), bool(np.any(sat > 0.5)))  # copies: .fast returns its buffers

@@ -1,6 +1,8 @@
 """Atomic file output: write to a temporary file in the target folder, fsync, then ``os.replace``.
 
 An interrupted run therefore leaves either the previous file or the complete new one, never half a file.
+The file gets the usual mode of a new file, 0o666 & ~umask (``mkstemp`` creates 0o600, which ``os.replace``
+would otherwise keep, leaving result files unreadable to others).
 """
 
 from __future__ import annotations
@@ -12,6 +14,17 @@ from pathlib import Path
 from typing import Callable
 
 
+def _target_mode() -> int:
+    """Permission bits of a newly created file: 0o666 minus the process umask.
+
+    Used for replaced files too (not their old mode), so that files written with mkstemp's 0o600 by an
+    earlier version become readable again on the next run.
+    """
+    umask = os.umask(0)  # reading the umask means setting it; restore at once
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
 def _write_atomic(path: str | os.PathLike, write: Callable[[io.BufferedWriter], None]) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -20,6 +33,7 @@ def _write_atomic(path: str | os.PathLike, write: Callable[[io.BufferedWriter], 
         with os.fdopen(fd, "wb") as fh:
             write(fh)
             fh.flush()
+            os.fchmod(fh.fileno(), _target_mode())
             os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:

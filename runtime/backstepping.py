@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import backend
+from robofish import generated as G
+
 from .actuation import TailLimits
 from .control import ControlOutput
 
@@ -23,7 +24,7 @@ class BacksteppingController:
         self.p = np.ascontiguousarray(p, dtype=float)
         self.k = np.ascontiguousarray(k, dtype=float)
         self.limits = limits
-        self._step = backend.fast("controller_step")
+        self._step = G.controller_step.fast
         self._cfg_dt = None
         self._cfg = None
         self.lam = np.zeros(4)
@@ -37,16 +38,15 @@ class BacksteppingController:
     def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
         """Generated controller_step at t_k; lambda advances to t_k + dt."""
         if dt != self._cfg_dt:
-            self._cfg, self._cfg_dt = self.limits.cfg(dt), dt
-        res = self._step(np.ascontiguousarray(x_hat, float), self.lam, np.ascontiguousarray(ref, float),
-                         self.p, self.k, self._cfg)
-        tail, u, v, lam_next, flags = backend.unpack("controller_step", res)
-        self.lam = np.array(lam_next, dtype=float).ravel()  # copies: .fast returns its buffers
-        flags = np.asarray(flags, float).ravel()
+            cfg = G.validate_cfg(self.limits.cfg(dt))
+            G.check_hold(self.k, dt)  # the generated auxiliary update is exact only for max(zeta) dt <= 16
+            self._cfg, self._cfg_dt = cfg, dt
+        tail, u, v, lam_next, flags = self._step(x_hat, self.lam, ref, self.p, self.k, self._cfg)
+        self.lam = lam_next.copy()  # copies: .fast returns its internal buffers
         return ControlOutput(
-            tail=np.array(tail, dtype=float).ravel(),
-            u=np.array(u, dtype=float).ravel(),
-            v=np.array(v, dtype=float).ravel(),
+            tail=tail.copy(),
+            u=u.copy(),
+            v=v.copy(),
             saturated=bool(flags[0] > 0.5),
             info={"ref_slow": float(flags[1]), "eta_singular": float(flags[2])},
         )

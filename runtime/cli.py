@@ -151,6 +151,9 @@ def _reproduce(args: argparse.Namespace) -> int:
         raise UsageError(f"--config {args.config}: unknown study key(s) {unknown}; valid keys: {sorted(valid)}")
     for key in ("trajectories", "controllers"):
         if key in d:
+            if not isinstance(d[key], list) or not all(isinstance(v, str) for v in d[key]):
+                raise UsageError(f"--config {args.config}: {key} must be a list of names, e.g. {key} = "
+                                 f"[\"{'line' if key == 'trajectories' else 'backstepping'}\"], got {d[key]!r}")
             d[key] = tuple(d[key])
     cfg = StudyConfig(**d)
     for k in ("trials", "duration", "seed", "plant"):

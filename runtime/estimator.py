@@ -7,7 +7,8 @@ velocity. The estimator therefore reports (mode ``beat_mean``) the mean over the
 state (trapezoid rule over the beat, from the generated ``resolved_beat``):
 
 * velocities V_cx, V_cy, omega_z: the beat mean is what the averaged (design) model describes; raw samples
-  made the law diverge (model-notes Sec. 5; ``latest`` below: 52 cm final error on the line);
+  made the law diverge (model-notes Sec. 5; ``latest`` below: on the line the run wanders, 23.5 cm final
+  error for seed 1 and up to 1 m; docs/runtime.md);
 * pose X, Y, psi: also the beat mean, not the latest sample. Measured (docs/runtime.md): with the latest
   pose the intra-beat sway, which depends on the alpha_0 just applied, feeds back into the next update and
   the line run settles into a period-2 oscillation of alpha_0 (|delta alpha_0| ~ 20-30 deg per beat); the

@@ -5,9 +5,10 @@ seed + i)`` (paired comparison). All trials run on the resolved model by default
 atomically into one folder (``write_outputs``):
 
 * ``fig2_line_trajectories.png``, ``fig3_circle_trajectories.png``: paths, start diamonds, path start circle;
-* ``fig4_line_error.png``, ``fig5_circle_error.png``: mean +- std of |C - P_r| over the trials vs time;
+* ``fig4_line_error.png``, ``fig5_circle_error.png``: mean +- std of |C - P_r| vs time over the successful
+  trials (failed trials are left out, as in the summary; the legend gives the count);
 * ``summary.csv`` / ``summary.md``: per trajectory and controller, final error, RMS error, time to converge
-  within ``band`` (mean +- std over the successful trials) and the failures;
+  within ``band`` and within ``band2`` (mean +- std over the successful trials) and the failures;
 * ``trials.csv``: the same per trial (status, failure time and cause);
 * ``timeseries.npz``: every trial's time series (keys ``<traj>/<controller>/<trial>/<series>``);
 * ``config.json``: the exact study configuration, parameters and gains used.
@@ -54,6 +55,7 @@ class StudyConfig:
     plant: str = "resolved"
     t_s: float = 0.66
     band: float = 0.05  # m, convergence band of the position error
+    band2: float = 0.07  # m, a second, wider band (the verdict should not hinge on one band)
     initial: dict = field(default_factory=lambda: dataclasses.asdict(InitialConditionSpec()))
     params: dict = field(default_factory=dict)
     gains: dict = field(default_factory=dict)  # {"backstepping": {...}, "pi": {...}}
@@ -61,8 +63,10 @@ class StudyConfig:
     def validate(self) -> None:
         if not isinstance(self.n_trials, int) or self.n_trials < 1:
             raise ValueError(f"n_trials must be a positive integer, got {self.n_trials!r}")
-        if not (math.isfinite(self.band) and self.band > 0):
-            raise ValueError(f"band must be a positive distance in m, got {self.band!r}")
+        for name in ("band", "band2"):
+            val = getattr(self, name)
+            if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
+                raise ValueError(f"{name} must be a positive distance in m, got {val!r}")
         unknown = sorted(set(self.controllers) - set(CONTROLLER_PRESETS))
         if unknown:
             raise ValueError(f"unknown study controller(s) {unknown}; expected some of {sorted(CONTROLLER_PRESETS)}")
@@ -96,6 +100,7 @@ class StudyResult:
         for (tr, ctrl), rs in self.results.items():
             for i, r in enumerate(rs):
                 m = r.metrics(band=self.config.band)
+                m["t_converge2"] = r.metrics(band=self.config.band2)["t_converge"]
                 out.append({"trajectory": tr, "controller": ctrl, "trial": i, "seed": self.config.seed + i,
                             "status": r.status, "fail_time": r.fail_time, "fail_cause": r.fail_cause or "", **m})
         return out
@@ -105,15 +110,17 @@ class StudyResult:
         out = []
         for (tr, ctrl), rs in self.results.items():
             ms = [r.metrics(band=self.config.band) for r in rs if r.ok]
+            tc2 = [r.metrics(band=self.config.band2)["t_converge"] for r in rs if r.ok]
             row = {"trajectory": tr, "controller": ctrl, "trials": len(rs), "ok": len(ms), "failed": len(rs) - len(ms)}
             for key in ("final_error", "rms_error", "max_error"):
                 vals = np.array([m[key] for m in ms]) if ms else np.array([np.nan])
                 row[f"{key}_mean"], row[f"{key}_std"] = float(np.mean(vals)), float(np.std(vals))
-            tc = np.array([m["t_converge"] for m in ms]) if ms else np.array([np.nan])
-            conv = tc[np.isfinite(tc)]
-            row["converged"] = int(conv.size)
-            row["t_converge_mean"] = float(np.mean(conv)) if conv.size else float("nan")
-            row["t_converge_std"] = float(np.std(conv)) if conv.size else float("nan")
+            for suffix, tcs in (("", [m["t_converge"] for m in ms]), ("2", tc2)):
+                tc = np.array(tcs, dtype=float)
+                conv = tc[np.isfinite(tc)]
+                row[f"converged{suffix}"] = int(conv.size)
+                row[f"t_converge{suffix}_mean"] = float(np.mean(conv)) if conv.size else float("nan")
+                row[f"t_converge{suffix}_std"] = float(np.std(conv)) if conv.size else float("nan")
             out.append(row)
         return out
 
@@ -130,8 +137,26 @@ def run_study(config: StudyConfig = StudyConfig(), progress: bool = True) -> Stu
     t0 = time.perf_counter()
     results: dict = {}
     for tr, ctrl, i, sc in it:
-        results.setdefault((tr, ctrl), []).append(sc.run())
+        results.setdefault((tr, ctrl), []).append(_run_trial(sc))
     return StudyResult(config, results, time.perf_counter() - t0)
+
+
+def _run_trial(sc: Scenario) -> Result:
+    """``sc.run()``; any exception it raises gives a failed Result (time unknown), so that one bad trial
+    does not stop the study.
+
+    ``simulate`` itself reports the failures inside the run with their time (``loop.TRIAL_ERRORS``); this
+    catches what is raised outside them: set-up, the trajectory pre-check, or an unexpected exception type.
+    """
+    try:
+        return sc.run()
+    except Exception as exc:  # noqa: BLE001 -- recorded with its type in trials.csv / summary.md
+        empty = np.zeros((0,))
+        return Result(t=empty, x=np.zeros((6, 0)), x_hat=np.zeros((6, 0)), ref=np.zeros((11, 0)),
+                      tail=np.zeros((2, 0)), u=np.zeros((2, 0)), v=np.zeros((2, 0)), saturated=np.zeros(0, bool),
+                      ctrl_state=np.zeros((0, 0)), t_fine=empty, x_fine=np.zeros((6, 0)), ref_fine=np.zeros((2, 0)),
+                      status="failed", fail_time=None, fail_cause=f"{type(exc).__name__}: {exc}",
+                      config={"title": sc.title, "seed": sc.seed})
 
 
 def _csv(rows: list[dict]) -> str:
@@ -153,10 +178,12 @@ def _fmt(mean: float, std: float, unit: str = "", scale: float = 1.0) -> str:
 def summary_markdown(study: StudyResult) -> str:
     c = study.config
     lines = [
-        f"# Reproduction study: {c.n_trials} trials per case, {c.plant} plant, {c.duration:g} s, band {c.band * 100:g} cm",
+        f"# Reproduction study: {c.n_trials} trials per case, {c.plant} plant, {c.duration:g} s, "
+        f"bands {c.band * 100:g} cm and {c.band2 * 100:g} cm",
         "",
-        "| trajectory | controller | ok/trials | final error (cm) | RMS error (cm) | max error (cm) | t to converge (s) | converged |",
-        "|---|---|---|---|---|---|---|---|",
+        f"| trajectory | controller | ok/trials | final error (cm) | RMS error (cm) | max error (cm) | "
+        f"t to converge, {c.band * 100:g} cm (s) | converged | t to converge, {c.band2 * 100:g} cm (s) | converged |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in study.summary():
         lines.append(
@@ -164,26 +191,36 @@ def summary_markdown(study: StudyResult) -> str:
             f"{_fmt(r['final_error_mean'], r['final_error_std'], '', 100)} | "
             f"{_fmt(r['rms_error_mean'], r['rms_error_std'], '', 100)} | "
             f"{_fmt(r['max_error_mean'], r['max_error_std'], '', 100)} | "
-            f"{_fmt(r['t_converge_mean'], r['t_converge_std'])} | {r['converged']}/{r['ok']} |"
+            f"{_fmt(r['t_converge_mean'], r['t_converge_std'])} | {r['converged']}/{r['ok']} | "
+            f"{_fmt(r['t_converge2_mean'], r['t_converge2_std'])} | {r['converged2']}/{r['ok']} |"
         )
     fails = [r for r in study.rows() if r["status"] != "ok"]
     if fails:
         lines += ["", "Failed trials:", ""]
         lines += [f"- {r['trajectory']}/{r['controller']} trial {r['trial']} (seed {r['seed']}): "
-                  f"{r['fail_cause']} at t = {r['fail_time']:.1f} s" for r in fails]
-    lines += ["", f"Final error: mean over the last 10 s. t to converge: first time after which |C - P_r| stays "
-              f"below {c.band * 100:g} cm (mean over the trials that converged). Wall time {study.wall_time:.1f} s."]
+                  f"{r['fail_cause']} " + (f"at t = {r['fail_time']:.1f} s" if r["fail_time"] is not None else "(time unknown)")
+                  for r in fails]
+    lines += ["", f"Mean ± std over the successful trials (failed trials, if any, are listed above and left out). "
+              f"Final error: mean over the last 10 s. t to converge: first time after which |C - P_r| stays "
+              f"below the band ({c.band * 100:g} cm, {c.band2 * 100:g} cm) until the end (mean over the trials "
+              f"that converged). Wall time {study.wall_time:.1f} s."]
     return "\n".join(lines) + "\n"
 
 
 def _error_matrix(rs: list[Result]) -> tuple[np.ndarray, np.ndarray]:
-    """Common fine time grid and per-trial error (NaN after a failure)."""
-    t = max((r.t_fine for r in rs), key=len)
-    E = np.full((len(rs), t.size), np.nan)
-    for i, r in enumerate(rs):
-        e = r.position_error()
-        n = min(e.size, t.size)
-        E[i, :n] = e[:n]
+    """Common fine time grid and the error of each successful trial (rows); failed trials are left out.
+
+    The successful trials of one case share plant, hold and duration, hence the fine grid; the grid is cut
+    to the shortest one should they differ.
+    """
+    ok = [r for r in rs if r.ok]
+    if not ok:
+        return np.zeros(0), np.zeros((0, 0))
+    n = min(r.t_fine.size for r in ok)
+    t = ok[0].t_fine[:n]
+    E = np.array([r.position_error()[:n] for r in ok])
+    if not np.all(np.isfinite(E)):
+        raise ValueError("non-finite position error in a successful trial")
     return t, E
 
 
@@ -201,14 +238,17 @@ def _figures(study: StudyResult, out: Path) -> list[Path]:
         fig, axes = plt.subplots(1, len(ctrls), figsize=(6 * len(ctrls), 5), squeeze=False)
         for ax, ctrl in zip(axes[0], ctrls):
             rs = study.results[(tr, ctrl)]
-            ref = rs[0]
+            ref = max(rs, key=lambda r: r.t_fine.size)
             ax.plot(ref.ref_fine[0], ref.ref_fine[1], "k--", lw=1.5, label="reference")
             for r in rs:
-                ax.plot(r.x_fine[0], r.x_fine[1], lw=0.8, color=colors.get(ctrl), alpha=0.8 if r.ok else 0.3)
-                ax.plot(r.x[0, 0], r.x[1, 0], "D", color="tab:purple", ms=5)
-            ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start")
+                ax.plot(r.x_fine[0], r.x_fine[1], lw=0.8, color=colors.get(ctrl), alpha=0.8 if r.ok else 0.3,
+                        ls="-" if r.ok else ":")
+                if r.x.shape[1]:
+                    ax.plot(r.x[0, 0], r.x[1, 0], "D", color="tab:purple", ms=5)
+            if ref.ref.shape[1]:
+                ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start")
             ok = sum(r.ok for r in rs)
-            ax.set_title(f"{tr}: {ctrl} ({ok}/{len(rs)} ok)")
+            ax.set_title(f"{tr}: {ctrl} ({ok}/{len(rs)} ok" + (", failed dotted)" if ok < len(rs) else ")"))
             ax.set_xlabel("X (m)")
             ax.set_ylabel("Y (m)")
             ax.set_aspect("equal", adjustable="datalim")
@@ -219,20 +259,21 @@ def _figures(study: StudyResult, out: Path) -> list[Path]:
 
         fig, ax = plt.subplots(figsize=(8, 4.5))
         for ctrl in ctrls:
-            t, E = _error_matrix(study.results[(tr, ctrl)])
-            with np.errstate(all="ignore"):
-                import warnings
-
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore", RuntimeWarning)
-                    mu, sd = np.nanmean(E, axis=0), np.nanstd(E, axis=0)
-            ax.plot(t, mu * 100, color=colors.get(ctrl), label=f"{ctrl} mean")
+            rs = study.results[(tr, ctrl)]
+            t, E = _error_matrix(rs)
+            n_ok = E.shape[0]
+            if n_ok == 0:
+                ax.plot([], [], color=colors.get(ctrl), label=f"{ctrl}: all {len(rs)} trials failed")
+                continue
+            mu, sd = E.mean(axis=0), E.std(axis=0)
+            failed = f", {len(rs) - n_ok} failed left out" if n_ok < len(rs) else ""
+            ax.plot(t, mu * 100, color=colors.get(ctrl), label=f"{ctrl} mean ({n_ok} ok trials{failed})")
             ax.fill_between(t, (mu - sd) * 100, (mu + sd) * 100, color=colors.get(ctrl), alpha=0.2,
                             label=f"{ctrl} ± STD")
         ax.axhline(study.config.band * 100, color="gray", ls=":", lw=1, label="convergence band")
         ax.set_xlabel("t (s)")
         ax.set_ylabel("|position error| (cm)")
-        ax.set_title(f"{tr}: position error, mean ± std over {study.config.n_trials} trials")
+        ax.set_title(f"{tr}: position error, mean ± std over the successful trials (of {study.config.n_trials})")
         ax.legend(fontsize=8)
         fig.tight_layout()
         written.append(atomic.save_figure(out / names[1], fig, dpi=120))

@@ -2,15 +2,20 @@
 
 At each update time t_k = k * T_hold:
 
-1. the estimator gives x_hat (``estimator.py``: beat-mean velocities, latest pose on the resolved plant);
+1. the estimator gives x_hat (``estimator.py``: on the resolved plant the mean over the last tail beat of the
+   whole state, pose and velocities; the raw sample on the averaged plant);
 2. the controller computes the tail parameters from x_hat and ref(t_k) (backstepping: the generated
    ``controller_step``, carrying lambda; PI: ``pi_controller.py``);
 3. the plant advances one hold period with those parameters held (``plants.py``); on the resolved plant
    T_hold = t_s rounded to whole tail beats, so new parameters take effect at a beat boundary.
 
-A trial stops and is reported failed (time and cause) when the state or the command is non-finite, the
-generated code rejects its input, or it diverges: |C - P_r| > ``max_position_error`` (5 m), |V| > ``max_speed``
-(2 m/s) or |omega_z| > ``max_yaw_rate`` (30 rad/s). The time series up to the failure are kept.
+A trial stops and is reported failed (time and cause) when the state, the command, the nominal input v or the
+controller's internal state (lambda, PI integrals) is non-finite, when the controller, the plant or the
+trajectory raises (ValueError, ArithmeticError, RuntimeError: e.g. the generated code rejecting its input),
+or when it diverges: |C - P_r| > ``max_position_error`` (5 m), |V| > ``max_speed`` (2 m/s) or
+|omega_z| > ``max_yaw_rate`` (30 rad/s). Only valid samples are kept: the update times before the failure
+and, for a failure inside a hold period, the last valid sub-step (``t`` set to its time); the fine series
+end before ``fail_time``.
 """
 
 from __future__ import annotations
@@ -51,6 +56,11 @@ def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits) -> tup
     return None
 
 
+# Errors a failing trial may raise (generated code: ValueError from validation, RuntimeError from .fast;
+# numpy: ArithmeticError incl. FloatingPointError; user trajectories: wrapped into ValueError).
+TRIAL_ERRORS = (ValueError, ArithmeticError, RuntimeError)
+
+
 def simulate(
     plant,
     controller: Controller,
@@ -76,79 +86,115 @@ def simulate(
     hold = plant.hold_period(t_s)
     n = max(1, int(math.ceil(duration / hold - 1e-9)))
     t_grid = hold * np.arange(n + 1)
-    refs = trajectory.jets(t_grid)
     estimator = estimator or StateEstimator("latest")
     estimator.reset(x0)
     controller.reset()
+    try:  # all update-time references at once; if that raises, per step below (reports the failure time)
+        refs = trajectory.jets(t_grid)
+    except TRIAL_ERRORS:
+        refs = None
 
+    T = t_grid.copy()
     X = np.full((6, n + 1), np.nan)
+    REF = np.full((11, n + 1), np.nan)
     XH = np.full((6, n), np.nan)
     TAIL = np.full((2, n), np.nan)
     U = np.full((2, n), np.nan)
     V = np.full((2, n), np.nan)
     SAT = np.zeros(n, dtype=bool)
     CS = [controller.internal_state()]
-    t_fine, x_fine = [np.array([0.0])], [x0[:, None]]
+    t_fine, x_fine, r_fine = [], [], []
     X[:, 0] = x0
     x = x0.copy()
     status, fail_time, cause = "ok", None, None
-    it = range(n)
+    it = range(n + 1)
     if progress:
         from tqdm import tqdm
 
         it = tqdm(it, desc="simulate", unit="hold", leave=False)
-    k_done = 0
+    n_x = 0  # valid columns of T / X / REF
+    n_u = 0  # commands applied
     for k in it:
-        t = t_grid[k]
+        t = float(t_grid[k])
+        try:
+            REF[:, k] = trajectory.jet(t) if refs is None else refs[:, k]
+        except TRIAL_ERRORS as exc:
+            status, fail_time, cause = "failed", t, f"trajectory error: {exc}"
+            break
+        n_x = k + 1
+        if k == 0:
+            t_fine.append(np.array([0.0]))
+            x_fine.append(x0[:, None])
+            r_fine.append(REF[[0, 4], :1])
+        if k == n:
+            break
         x_hat = estimator.estimate()
         try:
-            out = controller.step(t, x_hat, refs[:, k], hold)
-        except (ValueError, FloatingPointError, ArithmeticError) as exc:
-            status, fail_time, cause = "failed", float(t), f"controller error: {exc}"
+            out = controller.step(t, x_hat, REF[:, k], hold)
+        except TRIAL_ERRORS as exc:
+            status, fail_time, cause = "failed", t, f"controller error: {exc}"
             break
+        cs = controller.internal_state()
         if not (np.all(np.isfinite(out.tail)) and np.all(np.isfinite(out.u))):
-            status, fail_time, cause = "failed", float(t), "non-finite control command"
+            status, fail_time, cause = "failed", t, "non-finite control command"
+            break
+        if not (np.all(np.isfinite(out.v)) and np.all(np.isfinite(cs))):
+            status, fail_time, cause = "failed", t, "non-finite nominal input / controller state"
             break
         try:
             seg = plant.advance(x, t, out.tail, out.u, hold)
-        except (ValueError, FloatingPointError, ArithmeticError) as exc:
-            status, fail_time, cause = "failed", float(t), f"plant error: {exc}"
+        except TRIAL_ERRORS as exc:
+            status, fail_time, cause = "failed", t, f"plant error: {exc}"
+            break
+        try:
+            pr_all = trajectory.positions(seg.t_sub)
+        except TRIAL_ERRORS as exc:
+            status, fail_time, cause = "failed", t, f"trajectory error: {exc}"
             break
         XH[:, k], TAIL[:, k], U[:, k], V[:, k], SAT[k] = x_hat, out.tail, out.u, out.v, out.saturated
-        step = max(1, seg.x_sub.shape[1] // fine_per_hold)
-        idx = np.arange(step - 1, seg.x_sub.shape[1], step)
-        pr_all = trajectory.positions(seg.t_sub)
+        CS.append(cs)
+        n_u = k + 1
         err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])
         bad = _check(seg.x_sub, err_all, limits)
-        t_fine.append(seg.t_sub[idx])
-        x_fine.append(seg.x_sub[:, idx])
+        m = seg.x_sub.shape[1]
+        step = max(1, m // fine_per_hold)
+        idx = np.arange(step - 1, m, step)
         if bad is not None:
             cause, first = bad
             status, fail_time = "failed", float(seg.t_sub[first])
-            CS.append(controller.internal_state())
-            k_done = k + 1
+            # keep only the valid sub-steps: the fine samples before the failure and the last valid one
+            idx = idx[idx < first - 1]
+            if first > 0:
+                idx = np.append(idx, first - 1)
+                last = first - 1
+                try:
+                    REF[:, k + 1] = trajectory.jet(float(seg.t_sub[last]))
+                    T[k + 1], X[:, k + 1] = seg.t_sub[last], seg.x_sub[:, last]
+                    n_x = k + 2
+                except TRIAL_ERRORS:
+                    pass
+        t_fine.append(seg.t_sub[idx])
+        x_fine.append(seg.x_sub[:, idx])
+        r_fine.append(pr_all[:, idx])
+        if bad is not None:
             break
         x = seg.x_end
         X[:, k + 1] = x
         estimator.update(seg)
-        CS.append(controller.internal_state())
-        k_done = k + 1
-    tf = np.concatenate(t_fine)
-    xf = np.concatenate(x_fine, axis=1)
-    keep = k_done + 1
+    empty = (np.zeros(0), np.zeros((6, 0)), np.zeros((2, 0)))
     res = Result(
-        t=t_grid[:keep],
-        x=X[:, :keep],
-        x_hat=XH[:, :k_done],
-        ref=refs[:, :keep],
-        tail=TAIL[:, :k_done],
-        u=U[:, :k_done],
-        v=V[:, :k_done],
-        saturated=SAT[:k_done],
+        t=T[:n_x],
+        x=X[:, :n_x],
+        x_hat=XH[:, :n_u],
+        ref=REF[:, :n_x],
+        tail=TAIL[:, :n_u],
+        u=U[:, :n_u],
+        v=V[:, :n_u],
+        saturated=SAT[:n_u],
         ctrl_state=np.array(CS).T,
-        t_fine=tf,
-        x_fine=xf,
-        ref_fine=trajectory.positions(tf),
+        t_fine=np.concatenate(t_fine) if t_fine else empty[0],
+        x_fine=np.concatenate(x_fine, axis=1) if x_fine else empty[1],
+        ref_fine=np.concatenate(r_fine, axis=1) if r_fine else empty[2],
         status=status,
         fail_time=fail_time,
         fail_cause=cause,

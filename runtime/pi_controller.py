@@ -9,10 +9,14 @@ psi_bar_r = atan2(Y_r', X_r')):
   the fish lags); ``u1 = u1_ff + K_P1 e1 + K_I1 int e1``, with the feed-forward u1_ff = the steady thrust
   that holds the surge u_r on the averaged model (c1 u_r^2 = m1 K_f c7 w_a^2 u1, from the generated
   ``averaged_dynamics``; ``feedforward=False`` drops it);
-* heading channel -> u2 (turning, eq. 23): line-of-sight heading error e2 = wrap(psi_d - psi) (rad), with
-  psi_d = psi_bar_r - atan(y_c / lookahead), y_c the cross-track offset of the fish from the tangent (classic
-  LOS path guidance: lateral errors are steered out, psi_d = psi_bar_r on the path, and the fish never turns
-  back toward a reference point it has overtaken: along-track errors are left to the surge channel);
+* heading channel -> u2 (turning, eq. 23): line-of-sight heading error e2 = wrap(psi_d - psi) (rad).
+  Default ``guidance="point"``: psi_d points from the fish to the reference point moved ``lookahead`` ahead
+  along the path tangent, psi_d = atan2(Y_r - Y + l sin psi_bar_r, X_r - X + l cos psi_bar_r) with
+  l = ``lookahead``, so both the lateral and the along-track offset steer the fish toward P_r(t).
+  Option ``guidance="path"``: classic LOS path guidance, psi_d = psi_bar_r - atan(y_c / lookahead) with y_c
+  the cross-track offset of the fish from the tangent (lateral errors are steered out, psi_d = psi_bar_r on
+  the path, and a fish that overtook the reference point does not turn back: along-track errors are left
+  to the surge channel);
   ``u2 = -(K_P2 e2 + K_I2 int e2)``: c9 < 0, so a positive u2 turns clockwise.
 
 The command goes through the same generated inversion/saturation (``tail_inverse``) and zero-order hold as
@@ -29,7 +33,8 @@ from typing import Callable
 
 import numpy as np
 
-from . import backend
+from robofish import generated as G
+
 from .actuation import TailCommand, TailLimits, tail_inverse
 from .control import ControlOutput
 
@@ -68,10 +73,11 @@ def _wrap(a: float) -> float:
 
 def thrust_feedforward_gain(p: np.ndarray) -> float:
     """k_ff such that u1 = k_ff u_r^2 holds the surge u_r steady on the averaged model (generated code)."""
-    f = backend.fast("averaged_dynamics")
+    f = G.averaged_dynamics
     x = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0])
-    d0 = np.array(backend.unpack("averaged_dynamics", f(x, np.zeros(2), p))[0], dtype=float).ravel()
-    d1 = np.array(backend.unpack("averaged_dynamics", f(x, np.array([1.0, 0.0]), p))[0], dtype=float).ravel()
+    p = np.asarray(p, dtype=float)
+    d0 = f(x, np.zeros(2), p).xdot
+    d1 = f(x, np.array([1.0, 0.0]), p).xdot
     b1 = d1[3] - d0[3]  # K_f c7 w_a^2
     if not b1 > 0:
         raise ValueError("averaged model has no positive thrust gain K_f c7 w_a^2; check the parameters")
@@ -102,6 +108,8 @@ class PIController:
         else:
             self.y_max = np.array([math.sqrt(a2), a0])  # achievable alpha_a, |alpha_0| (rad)
         self.integral = np.zeros(2)
+        self._cfg_dt: float | None = None
+        self._cfg: np.ndarray | None = None
 
     def reset(self) -> None:
         self.integral = np.zeros(2)
@@ -139,7 +147,9 @@ class PIController:
     def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
         g = self.g
         e1, e2 = self.errors(x_hat, ref)
-        cfg = self.limits.cfg(dt)
+        if dt != self._cfg_dt:
+            self._cfg, self._cfg_dt = self.limits.cfg(dt), dt
+        cfg = self._cfg
         ff = self.k_ff * max(ref[8], 0.0) ** 2  # u1 for steady surge u_r
         if g.outputs == "tail" and ff > 0:
             ff = float(self._inverse(np.array([ff, 0.0]), cfg).tail[1])  # the alpha_a giving it
@@ -155,11 +165,12 @@ class PIController:
         # Clamp each integral term to the achievable output range.
         bound = np.where(ki > 0, self.y_max / np.where(ki > 0, ki, 1.0), 0.0)
         self.integral = np.clip(new, -bound, bound)
-        v = y if g.outputs == "u" else self._saturate(np.array([max(y[0], 0.0), y[1]]), np.array([dt, -9, 9, 9]))[0].u
+        # v: the nominal (pre-saturation) channel outputs, i.e. (u1, u2) for outputs="u" and
+        # (alpha_a, alpha_0) in rad for outputs="tail" (docs/runtime.md).
         return ControlOutput(
             tail=cmd.tail,
             u=cmd.u,
-            v=np.asarray(v, float),
+            v=y,
             saturated=cmd.saturated,
             info={"e1": e1, "e2": e2, "ff": ff, "windup_hold": float(limited.any())},
         )

@@ -4,6 +4,8 @@ Both advance the state over one hold period with the generated explicit classica
 
 * ``AveragedPlant``: eqs. 2-13 with constant (u1, u2); ``n_sub`` RK4 steps ``averaged_rk4`` per hold period
   (default 8 per 0.66 s, h = 0.0825 s; the averaged model is smooth and slow, time constants >= 0.5 s).
+  Its ``x_mean_last_beat`` is the trapezoid mean over the hold period (x(t_k) and the n_sub sub-steps), the
+  same rule as the resolved plant's beat mean.
 * ``ResolvedPlant``: the tail-beat-resolved model (derivation/resolved_model.py, default variant
   ``added_mass``) driven by alpha(t) = alpha_0 + alpha_a sin(omega_a t) (eq. 1, t absolute). A hold period is
   a whole number of tail beats T_b = 2 pi / omega_a (0.6667 s at 1.5 Hz), so new tail parameters take effect
@@ -20,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import backend
+from robofish import generated as G
 
 N_SUB_BEAT = 64  # RK4 steps per beat inside the generated resolved_beat
 
@@ -35,6 +37,11 @@ class Segment:
     x_mean_last_beat: np.ndarray
 
 
+def trapezoid_mean(x0: np.ndarray, xs: np.ndarray) -> np.ndarray:
+    """Trapezoid-rule mean over equally spaced samples x0 = x(t_0) and xs[:, i] = x(t_0 + (i + 1) h)."""
+    return (xs.sum(axis=1) - xs[:, -1] / 2 + x0 / 2) / xs.shape[1]
+
+
 class AveragedPlant:
     """Averaged model (eqs. 2-13), constant u over the hold period, ``n_sub`` generated RK4 steps."""
 
@@ -45,8 +52,7 @@ class AveragedPlant:
             raise ValueError(f"averaged plant n_sub must be >= 1, got {n_sub}")
         self.p = np.ascontiguousarray(p, float)
         self.n_sub = int(n_sub)
-        self.omega_a = float(self.p[-1])
-        self._rk4 = backend.fast("averaged_rk4")
+        self._rk4 = G.averaged_rk4.fast
 
     def hold_period(self, t_s: float) -> float:
         """The averaged model has no beat phase: the hold period is t_s itself (s)."""
@@ -58,11 +64,11 @@ class AveragedPlant:
         xk = np.ascontiguousarray(x, float)
         u = np.ascontiguousarray(u, float)
         for i in range(self.n_sub):
-            (xk,) = backend.unpack("averaged_rk4", self._rk4(xk, u, self.p, h))
-            xk = np.asarray(xk, float).ravel()
-            xs[:, i] = xk
+            (xk,) = self._rk4(xk, u, self.p, h)
+            xs[:, i] = xk  # copies out of the generated buffer
+            xk = xs[:, i]
         t_sub = t + h * np.arange(1, self.n_sub + 1)
-        return Segment(xk.copy(), t_sub, xs, xs.mean(axis=1))
+        return Segment(xs[:, -1].copy(), t_sub, xs, trapezoid_mean(np.asarray(x, float), xs))
 
 
 class ResolvedPlant:
@@ -84,9 +90,9 @@ class ResolvedPlant:
         self.omega_a = float(self.p[-1])
         self.t_beat = 2 * math.pi / self.omega_a
         if self.n_sub == N_SUB_BEAT:
-            self._beat = backend.fast(self._beat_name)
+            self._beat = getattr(G, self._beat_name).fast
         else:
-            self._rk4 = backend.fast(self._rk4_name)
+            self._rk4 = getattr(G, self._rk4_name).fast
 
     def beats_per_hold(self, t_s: float) -> int:
         return max(1, int(round(t_s / self.t_beat)))
@@ -98,17 +104,16 @@ class ResolvedPlant:
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """States after each RK4 step (6, n_sub) and the beat mean (trapezoid over x(t0), x_sub)."""
         if self.n_sub == N_SUB_BEAT:
-            _, x_sub, x_mean = backend.unpack(self._beat_name, self._beat(x, np.float64(t0), tail, self.p))
-            # copies: .fast returns its internal buffers
-            return np.array(x_sub, dtype=float).reshape(6, N_SUB_BEAT), np.array(x_mean, dtype=float).ravel()
+            _, x_sub, x_mean = self._beat(x, np.float64(t0), tail, self.p)
+            return x_sub.copy(), x_mean.copy()  # copies: .fast returns its internal buffers
         h = self.t_beat / self.n_sub
         xs = np.empty((6, self.n_sub))
         xk = x
         for i in range(self.n_sub):
-            (xk,) = backend.unpack(self._rk4_name, self._rk4(xk, np.float64(t0 + i * h), np.float64(h), tail, self.p))
-            xk = np.asarray(xk, float).ravel()
+            (xk,) = self._rk4(xk, np.float64(t0 + i * h), np.float64(h), tail, self.p)
             xs[:, i] = xk
-        return xs, (xs.sum(axis=1) - xs[:, -1] / 2 + np.asarray(x, float) / 2) / self.n_sub
+            xk = xs[:, i]
+        return xs, trapezoid_mean(np.asarray(x, float), xs)
 
     def advance(self, x: np.ndarray, t: float, tail: np.ndarray, u: np.ndarray, period: float) -> Segment:
         nb = max(1, int(round(period / self.t_beat)))

@@ -11,11 +11,15 @@ import numpy as np
 class Result:
     """Time series of one run (SI units, angles in rad).
 
-    Per controller update k (times ``t``, n): ``x`` plant state at t_k (6, n), ``x_hat`` state seen by the
-    controller (6, n), ``ref`` reference jet (11, n), ``tail`` (alpha_0, alpha_a) (2, n), ``u``/``v``
-    implementable/nominal inputs (2, n), ``saturated`` (n,), ``ctrl_state`` lambda or PI integrals (m, n).
+    Update times ``t`` (m): ``x`` plant state (6, m) and ``ref`` reference jet (11, m) at those times. Per
+    controller update k (n = m - 1 for a complete run): ``x_hat`` state seen by the controller (6, n),
+    ``tail`` (alpha_0, alpha_a) (2, n), ``u``/``v`` implementable/nominal inputs (2, n) (for the PI with
+    ``outputs="tail"``, ``v`` is its nominal channel outputs (alpha_a, alpha_0) in rad), ``saturated`` (n,),
+    ``ctrl_state`` lambda or PI integrals before the first and after each update (q, n + 1).
     Fine grid (``t_fine``, ``x_fine`` (6, N), ``ref_fine`` (2, N)): plant states inside the hold periods.
-    ``status`` is ``"ok"`` or ``"failed"`` (then ``fail_time`` s and ``fail_cause``); ``config`` records the
+    ``status`` is ``"ok"`` or ``"failed"`` (then ``fail_time`` s, None if unknown, and ``fail_cause``). A
+    failed run holds only valid samples (loop.py): its last ``t``/``x`` column may be the last valid
+    sub-step inside the failing hold, and its fine series end before ``fail_time``. ``config`` records the
     scenario, parameters and gains.
     """
 
@@ -79,10 +83,7 @@ class Result:
 
     def plot(self, axes=None, title: str | None = None):
         """Path vs reference, position error, tail parameters. Returns the matplotlib figure."""
-        import matplotlib
-
         if axes is None:
-            matplotlib.use(matplotlib.get_backend())
             import matplotlib.pyplot as plt
 
             fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))

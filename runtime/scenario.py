@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import backend
+from robofish import generated as G
+
 from . import trajectories as trj
 from .actuation import TailLimits
 from .estimator import StateEstimator, resolve_mode
@@ -150,19 +151,19 @@ class Scenario:
         self.validate()
         traj = self.build_trajectory()
         traj.check(self.duration)
-        p = _vector(backend.module().make_params, backend.param_names(), self.params, "model parameter(s)")
+        p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
         limits = TailLimits(**self.limits)
         if self.controller == "backstepping":
-            k = _vector(backend.module().make_gains, backend.gain_names(), self.gains, "backstepping gain(s)")
+            k = _vector(G.make_gains, G.GAIN_NAMES, self.gains, "backstepping gain(s)")
             from .backstepping import BacksteppingController
 
             ctrl = BacksteppingController(p, k, limits)
-            gains_rec = dict(zip(backend.gain_names(), k.tolist()))
+            gains_rec = dict(zip(G.GAIN_NAMES, k.tolist()))
         else:
             g = PIGains(**self.gains)
             ctrl = PIController(p, g, limits)
             gains_rec = dataclasses.asdict(g)
-        p_plant = (_vector(backend.module().make_params, backend.param_names(), {**self.params, **self.plant_params},
+        p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
                            "plant parameter(s)") if self.plant_params else p)
         plant = make_plant(self.plant, p_plant, self.n_sub)
         x0 = (np.asarray(self.x0, float) if self.x0 is not None
@@ -170,8 +171,8 @@ class Scenario:
         est = StateEstimator(resolve_mode(self.estimator, self.plant))
         config = self.to_dict()
         config.update(
-            params_used=dict(zip(backend.param_names(), p.tolist())),
-            plant_params_used=dict(zip(backend.param_names(), p_plant.tolist())),
+            params_used=dict(zip(G.PARAM_NAMES, p.tolist())),
+            plant_params_used=dict(zip(G.PARAM_NAMES, p_plant.tolist())),
             gains_used=gains_rec,
             x0_used=x0.tolist(),
             hold_period=plant.hold_period(self.t_s),

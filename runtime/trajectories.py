@@ -21,45 +21,29 @@ from typing import Callable
 
 import numpy as np
 
+from robofish import generated as G
+
 ArrayFn = Callable[[np.ndarray], np.ndarray]
 
 REF_LEN = 11
 
 
-def path_speed_jet_numpy(xy: np.ndarray) -> np.ndarray:
-    """[V_r, V_r', V_r''] (m/s, m/s^2, m/s^3) from the planar jet ``xy`` of shape (2, 4, n).
-
-    NOTE: numpy stand-in for the generated ``path_speed_jet`` (derivation/reference.py); ``Trajectory`` uses
-    the generated function when it exists (see ``_path_speed``) and this one only as a fallback.
-    """
-    d1, d2, d3 = xy[:, 1], xy[:, 2], xy[:, 3]
-    v = np.sqrt(np.sum(d1 * d1, axis=0))
-    s1 = np.sum(d1 * d2, axis=0)
-    v1 = s1 / v
-    v2 = (np.sum(d2 * d2, axis=0) + np.sum(d1 * d3, axis=0)) / v - s1 * s1 / v**3
-    return np.stack([v, v1, v2])
-
-
 def _path_speed(xy: np.ndarray) -> np.ndarray:
-    """Path speed jet, from the generated ``path_speed_jet`` if available (one call per sample)."""
-    try:
-        from robofish import generated as G
+    """[V_r, V_r', V_r''] (m/s, m/s^2, m/s^3), shape (3, n), from the planar jet ``xy`` (2, 4, n).
 
-        f = G.path_speed_jet.fast
-    except (ImportError, AttributeError):
-        return path_speed_jet_numpy(xy)
+    The generated ``path_speed_jet`` (derivation/reference.py) is the single implementation. It takes one
+    sample per call; with the Python loop that is ~2 us per sample (measured: 0.9 ms for the 401 samples of
+    ``check``, 0.5 ms for the 226 update times of a 150 s run), negligible next to the plant.
+    """
+    f = G.path_speed_jet.fast
     n = xy.shape[2]
     out = np.empty((3, n))
     ref = np.zeros(REF_LEN)
     for i in range(n):
         ref[0:4] = xy[0, :, i]
         ref[4:8] = xy[1, :, i]
-        out[:, i] = np.asarray(_field(f(ref), "ur"), dtype=float).ravel()
+        (out[:, i],) = f(ref)
     return out
-
-
-def _field(res, name):
-    return getattr(res, name) if hasattr(res, name) else res[name] if isinstance(res, dict) else res
 
 
 @dataclass(frozen=True)

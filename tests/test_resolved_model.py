@@ -52,12 +52,14 @@ def test_beat_average_at_rest_reproduces_averaged_input_terms(variant):
         u1, u2 = _u(a0, aa)
         model = np.array([K["c7"] * WA**2 * u1, K["c8"] * WA**2 * u2, K["c9"] * WA**2 * u2])
         got = np.array([f[0] / K["m1"], f[1] / K["m2"], f[2] / K["J3"]])
-        # Next term of the polynomial approximation is O(alpha^2) relative to the leading one.
-        tol = 0.25 * (a0**2 + aa**2) ** 1 + 1e-3
-        scale = np.abs(np.array([K["c7"] * WA**2 * aa**2 * 3, K["c8"] * WA**2 * aa**2, abs(K["c9"]) * WA**2 * aa**2]))
-        np.testing.assert_array_less(np.abs(got - model), tol * scale + 1e-12, err_msg=f"{variant} at {(a0d, aad)}")
+        # Next term of the polynomial approximation is O(alpha^2) relative to the leading one: the tolerance
+        # is relative to each channel's own model term (|model|), with an absolute floor only for a channel
+        # whose model term vanishes (alpha_0 = 0: no lateral force or moment, by symmetry).
+        tol = 0.25 * (a0**2 + aa**2) + 1e-3
+        floor = 1e-9 * np.abs(model).max()
+        np.testing.assert_array_less(np.abs(got - model), tol * np.abs(model) + floor, err_msg=f"{variant} at {(a0d, aad)}")
         if max(abs(a0d), aad) <= 5:
-            np.testing.assert_allclose(got, model, rtol=5e-3, atol=1e-12 * scale.max())
+            np.testing.assert_allclose(got, model, rtol=5e-3, atol=floor)
 
 
 def test_tip_kinematics_zero_velocity():

@@ -41,3 +41,23 @@ def test_complete_writes(tmp_path):
     atomic.save_npz(tmp_path / "b.npz", x=np.arange(3))
     np.testing.assert_array_equal(np.load(tmp_path / "b.npz")["x"], np.arange(3))
     assert not [p for p in tmp_path.rglob("*.tmp")]
+
+
+def test_file_mode_follows_the_umask_not_mkstemp(tmp_path):
+    import os
+    import stat
+
+    old = os.umask(0o022)
+    try:
+        atomic.write_text(tmp_path / "new.txt", "x")
+        assert stat.S_IMODE(os.stat(tmp_path / "new.txt").st_mode) == 0o644  # not mkstemp's 0o600
+        target = tmp_path / "old.npz"  # a file left 0o600 by an earlier version becomes readable again
+        target.write_bytes(b"old")
+        os.chmod(target, 0o600)
+        atomic.save_npz(target, x=np.arange(2))
+        assert stat.S_IMODE(os.stat(target).st_mode) == 0o644
+        os.umask(0o077)
+        atomic.write_text(tmp_path / "private.txt", "x")
+        assert stat.S_IMODE(os.stat(tmp_path / "private.txt").st_mode) == 0o600
+    finally:
+        os.umask(old)

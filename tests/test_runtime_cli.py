@@ -89,3 +89,13 @@ def test_reproduce_bad_config_key(tmp_path, capsys):
     cfg.write_text('controllers = ["lqr"]\n')
     code, err = _err(capsys, ["reproduce", "--config", str(cfg), "--out", str(tmp_path / "o")])
     assert code == 2 and "lqr" in err
+
+
+@pytest.mark.parametrize("key", ["trajectories", "controllers"])
+def test_reproduce_string_where_a_list_is_expected(tmp_path, capsys, key):
+    """A TOML string is not split into characters: the error names the key."""
+    cfg = tmp_path / "study.toml"
+    cfg.write_text(f'{key} = "line"\n')
+    code, err = _err(capsys, ["reproduce", "--config", str(cfg), "--out", str(tmp_path / "o")])
+    assert code == 2 and f"{key} must be a list" in err, err
+    assert not (tmp_path / "o").exists()

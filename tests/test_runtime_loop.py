@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from robofish.runtime import backend
+from robofish import generated as G
 from robofish.runtime import trajectories as T
 from robofish.runtime.control import ControlOutput
 from robofish.runtime.estimator import StateEstimator
@@ -29,7 +29,7 @@ def _open_loop(plant, tail, u, beats):
 
 
 def test_resolved_step_halving_open_loop():
-    p = backend.default_params()
+    p = G.DEFAULT_PARAMS.copy()
     tail = np.deg2rad([15.0, 25.0])
     x64, _ = _open_loop(ResolvedPlant(p, 64), tail, None, 45)  # 30 s
     x128, _ = _open_loop(ResolvedPlant(p, 128), tail, None, 45)
@@ -40,7 +40,7 @@ def test_resolved_step_halving_open_loop():
 
 
 def test_averaged_step_halving_open_loop():
-    p = backend.default_params()
+    p = G.DEFAULT_PARAMS.copy()
     u = np.array([0.2, 0.05])
     x8, _ = _open_loop(AveragedPlant(p, 8), None, u, 45)
     x16, _ = _open_loop(AveragedPlant(p, 16), None, u, 45)
@@ -58,10 +58,9 @@ def test_closed_loop_step_halving():
 def test_resolved_beat_mean_velocity_close_to_averaged(tail_deg):
     """Open loop, same tail: the resolved model's beat-mean surge within 10 % of the averaged model's and the
     yaw rate of the same sign within 45 % (K_m is affine in alpha_0; docs/runtime.md)."""
-    p = backend.default_params()
+    p = G.DEFAULT_PARAMS.copy()
     tail = np.deg2rad(tail_deg)
-    (u,) = backend.unpack("tail_map", backend.fast("tail_map")(tail))
-    u = np.array(u, dtype=float)
+    u = G.tail_map(tail).u
     _, seg = _open_loop(ResolvedPlant(p), tail, None, 45)
     xa, _ = _open_loop(AveragedPlant(p), None, u, 45)
     xm = seg.x_mean_last_beat
@@ -93,18 +92,25 @@ class _Hold:
 
     def __init__(self, fail=None):
         self.fail = fail
+        self.state = np.zeros(1)
 
     def reset(self):
         pass
 
     def internal_state(self):
-        return np.zeros(1)
+        return self.state.copy()
 
     def step(self, t, x_hat, ref, dt):
         if self.fail == "raise" and t > 3:
             raise ValueError("eta crossed zero")
+        if self.fail == "runtime" and t > 3:
+            raise RuntimeError("controller_step: generated C returned an error")
         if self.fail == "nan" and t > 3:
             return ControlOutput(np.array([np.nan, 0.1]), np.zeros(2), np.zeros(2), False)
+        if self.fail == "nan_v" and t > 3:  # finite (clamped) command from a NaN nominal input
+            return ControlOutput(np.array([0.0, 0.3]), np.array([0.2, 0.0]), np.array([np.nan, 0.0]), False)
+        if self.fail == "nan_state" and t > 3:
+            self.state = np.array([np.nan])
         return ControlOutput(np.array([0.0, 0.3]), np.array([0.2, 0.0]), np.array([0.2, 0.0]), False)
 
 
@@ -129,13 +135,34 @@ class _Kinematic:
         return Segment(xs[:, -1].copy(), ts, xs, xs.mean(axis=1))
 
 
+def _only_valid_samples(r):
+    assert np.all(np.isfinite(r.x)) and np.all(np.isfinite(r.ref)) and np.all(np.isfinite(r.x_fine))
+    assert r.t.size == r.x.shape[1] == r.ref.shape[1]
+    assert r.t_fine.size == r.x_fine.shape[1] == r.ref_fine.shape[1]
+    assert r.t[-1] <= r.fail_time and r.t_fine[-1] <= r.fail_time
+    assert np.all(np.diff(r.t) > 0) and np.all(np.diff(r.t_fine) > 0)
+
+
 def test_non_finite_state_stops_trial_with_time_and_cause():
-    r = simulate(_Kinematic(t_nan=5.0), _Hold(), T.line(), np.zeros(6), 20.0, 0.5, StateEstimator("latest"))
+    r = simulate(_Kinematic(t_nan=5.1), _Hold(), T.line(), np.zeros(6), 20.0, 0.5, StateEstimator("latest"))
     assert r.status == "failed"
     assert r.fail_cause == "non-finite state"
-    assert 5.0 <= r.fail_time <= 5.5
-    assert r.t[-1] <= 5.5 and np.all(np.isfinite(r.x[:, :-1]))
+    assert r.fail_time == pytest.approx(5.125)  # first sub-step at or after 5.1 s (h = 0.0625 s)
+    _only_valid_samples(r)
+    assert r.t[-1] < r.fail_time and r.t_fine[-1] < r.fail_time  # failed inside the hold
+    # the last column is the last valid sub-step inside the failing hold, not a NaN column at t_k + hold
+    assert r.t[-1] == pytest.approx(5.0625) and r.t_fine[-1] == pytest.approx(5.0625)
+    np.testing.assert_allclose(r.x[:, -1], r.x_fine[:, -1])
+    assert r.tail.shape[1] == r.x.shape[1] - 1  # the commands, ten full holds and the failing one
     assert np.isnan(r.metrics()["final_error"])
+
+
+def test_failure_at_the_first_sub_step_keeps_the_update_time_state():
+    r = simulate(_Kinematic(t_nan=5.01), _Hold(), T.line(), np.zeros(6), 20.0, 0.5, StateEstimator("latest"))
+    assert r.fail_cause == "non-finite state" and r.fail_time == pytest.approx(5.0 + 0.0625)
+    _only_valid_samples(r)
+    assert r.t[-1] == pytest.approx(5.0) and r.t_fine[-1] == pytest.approx(5.0)
+    assert r.tail.shape[1] == r.x.shape[1]  # the command of the failing hold is kept
 
 
 def test_divergence_and_controller_errors_are_reported():
@@ -146,6 +173,9 @@ def test_divergence_and_controller_errors_are_reported():
     assert r.status == "failed" and "eta crossed zero" in r.fail_cause and r.fail_time == pytest.approx(3.5)
     r = simulate(_Kinematic(), _Hold("nan"), T.line(), np.zeros(6), 20.0, 0.5)
     assert r.fail_cause == "non-finite control command"
+    r = simulate(_Kinematic(), _Hold("runtime"), T.line(), np.zeros(6), 20.0, 0.5)
+    assert r.status == "failed" and "generated C returned an error" in r.fail_cause
+    assert r.fail_time == pytest.approx(3.5)
     ok = simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 20.0, 0.5)
     assert ok.ok and ok.t[-1] == pytest.approx(20.0) and ok.tail.shape == (2, 40)
 
@@ -157,3 +187,36 @@ def test_loop_rejects_bad_arguments():
         simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), -1.0)
     with pytest.raises(ValueError, match="t_s"):
         simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 10.0, t_s=0.0)
+
+
+@pytest.mark.parametrize("fail", ["nan_v", "nan_state"])
+def test_nan_nominal_input_or_controller_state_fails(fail):
+    """The generated inversion clamps a NaN v into a finite tail: the loop must still stop the trial."""
+    r = simulate(_Kinematic(), _Hold(fail), T.line(), np.zeros(6), 20.0, 0.5)
+    assert r.status == "failed"
+    assert r.fail_cause == "non-finite nominal input / controller state"
+    assert r.fail_time == pytest.approx(3.5)
+    assert np.all(np.isfinite(r.v)) and np.all(np.isfinite(r.ctrl_state))
+
+
+def test_generated_inversion_clamps_nan_v_to_a_finite_tail():
+    """Why the check above is needed: tail_inverse.fast(NaN v) returns finite numbers."""
+    tail, u, _ = G.tail_inverse.fast(np.array([np.nan, 0.0]), np.array([0.66, -0.87, 0.87, 0.52]))
+    assert np.all(np.isfinite(tail)) and np.all(np.isfinite(u))
+
+
+def _raising_line(t_bad):
+    def fn(t):
+        if t > t_bad:
+            raise RuntimeError("reference lookup failed")
+        return [[0.02 * t, 0.02, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]
+
+    return T.from_callable(fn, name="raising")
+
+
+def test_trajectory_raising_inside_the_run_fails_that_trial_with_time_and_cause():
+    r = simulate(_Kinematic(), _Hold(), _raising_line(4.2), np.zeros(6), 20.0, 0.5)
+    assert r.status == "failed" and "reference lookup failed" in r.fail_cause
+    assert r.fail_cause.startswith("trajectory error")
+    assert r.fail_time == pytest.approx(4.0)  # the hold [4.0, 4.5) needs P_r past 4.2 s
+    _only_valid_samples(r)

@@ -1,4 +1,6 @@
-"""PI baseline: error signs, anti-windup (conditional integration + clamp), validation. No generated code."""
+"""PI baseline: error signs, anti-windup (conditional integration + clamp), validation.
+
+Most tests use a stand-in inversion; the last anti-windup test uses the generated tail_inverse."""
 
 from __future__ import annotations
 
@@ -76,3 +78,34 @@ def test_tail_output_variant_respects_limits():
 def test_bad_gains(kw, match):
     with pytest.raises(ValueError, match=match):
         PIGains(**kw)
+
+
+def test_anti_windup_with_the_generated_inversion_and_real_parameters():
+    """Real generated tail_inverse, Table I parameters, the thrust feed-forward. A small lag first charges the
+    surge integral (unsaturated); a long saturation (fish 1 m behind, turned 90 deg away) then leaves the
+    integrals bounded and unchanged; once it ends they unwind."""
+    from robofish import generated as G
+
+    c = PIController(G.DEFAULT_PARAMS.copy(), PIGains(), TailLimits())
+    assert c.k_ff > 0
+    lag = np.array([0.98, 0.0, 0.0, 0, 0, 0])  # 2 cm behind, on the path, aligned
+    for _ in range(50):
+        out = c.step(0.0, lag, REF, 0.66)
+        assert not out.saturated
+    charged = c.integral.copy()
+    assert charged[0] == pytest.approx(50 * 0.02 * 0.66)
+    far = np.array([0.0, 0.0, np.pi / 2, 0, 0, 0])
+    bound = c.y_max / np.array([c.g.K_I1, c.g.K_I2])
+    for _ in range(300):  # 200 s saturated
+        out = c.step(0.0, far, REF, 0.66)
+        assert np.all(np.abs(c.integral) <= bound + 1e-12)
+    assert out.saturated and out.tail[1] == pytest.approx(np.radians(30))  # full amplitude
+    assert abs(out.tail[0]) == pytest.approx(np.radians(50))  # full turn
+    assert out.v[0] > 3 * out.u[0]  # nominal thrust far beyond the achievable one
+    np.testing.assert_allclose(c.integral, charged, atol=1e-12)  # frozen while limited in the pushing direction
+    # Saturation ends: the fish is on the path, aligned, 2 cm ahead of the reference point.
+    ahead = np.array([1.02, 0.0, 0.0, 0, 0, 0])
+    for i in range(1, 11):
+        out = c.step(0.0, ahead, REF, 0.66)
+        assert not out.saturated and out.u[0] == pytest.approx(out.v[0], abs=1e-9)
+        assert c.integral[0] == pytest.approx(charged[0] - i * 0.02 * 0.66)  # unwinding at the error rate

@@ -37,7 +37,12 @@ def test_plant_only_parameters_make_a_model_mismatch():
     a = Scenario(trajectory="line", duration=30, seed=2).run()
     b = Scenario(trajectory="line", duration=30, seed=2, plant_params={"C_D": 1.5}).run()
     assert b.config["plant_params_used"]["C_D"] == 1.5 and b.config["params_used"]["C_D"] == 0.97
-    assert not np.allclose(a.x[:, -1], b.x[:, -1])
+    assert a.ok and b.ok
+    # More drag on the plant than the controller assumes: the fish is slower on average and lags (same x0),
+    # and the controller, seeing the lag, asks for more thrust.
+    assert b.x_fine[3].mean() < a.x_fine[3].mean() - 1e-4
+    assert b.x[0, -1] < a.x[0, -1] - 0.005
+    assert b.u[0].mean() > 1.2 * a.u[0].mean()
 
 
 @pytest.mark.parametrize("d, match", [({"durration": 3}, "durration"), ({"controller": "lqr"}, "controller"),

@@ -68,3 +68,59 @@ def test_failed_trials_reported_others_complete_and_written(tmp_path, monkeypatc
     z = np.load(tmp_path / "timeseries.npz")
     assert "line/pi/1/x_fine" in z.files and z["line/backstepping/0/x"].shape[0] == 6
     assert not list(tmp_path.glob(".*tmp"))
+
+
+def test_trial_raising_inside_the_run_fails_with_time_others_written(tmp_path, monkeypatch):
+    """A user trajectory that raises at an interior time: that trial fails with time and cause, the study
+    finishes and writes everything. The 401-point pre-check (Trajectory.check) would reject this trajectory
+    before the run; it is switched off to reach the in-loop handling (a failure on an interval the check's
+    grid misses behaves the same)."""
+
+    def fn(t):
+        if t > 7.3:
+            raise RuntimeError("lookup table exhausted")
+        return [[0.02 * t, 0.02, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]
+
+    monkeypatch.setitem(T.BUILTIN, "raising", lambda: T.from_callable(fn, name="raising"))
+    monkeypatch.setattr(T.Trajectory, "check", lambda self, t_end, n=401: None)
+    cfg = experiments.StudyConfig(trajectories=("line", "raising"), controllers=("backstepping",), n_trials=2,
+                                  duration=12.0, seed=100)
+    study = experiments.run_study(cfg, progress=False)
+    written = {p.name for p in experiments.write_outputs(study, tmp_path)}
+    assert {"summary.csv", "trials.csv", "timeseries.npz", "fig_raising_error.png", "fig4_line_error.png"} <= written
+    rows = list(csv.DictReader(open(tmp_path / "trials.csv")))
+    by = {(r["trajectory"], r["trial"]): r for r in rows}
+    assert all(by[("line", i)]["status"] == "ok" for i in ("0", "1"))
+    for i in ("0", "1"):
+        r = by[("raising", i)]
+        assert r["status"] == "failed" and "lookup table exhausted" in r["fail_cause"]
+        assert 6.6 < float(r["fail_time"]) <= 7.3  # the hold whose positions need t > 7.3 s
+    md = (tmp_path / "summary.md").read_text()
+    assert "raising/backstepping trial 0" in md
+
+
+def test_trial_failing_before_the_loop_is_recorded(tmp_path, monkeypatch):
+    """An exception outside the loop (here: the trajectory pre-check) fails that trial only."""
+
+    def fn(t):
+        raise KeyError("no such reference")
+
+    monkeypatch.setitem(T.BUILTIN, "broken", lambda: T.from_callable(fn, name="broken"))
+    cfg = experiments.StudyConfig(trajectories=("broken", "line"), controllers=("pi",), n_trials=1, duration=6.0)
+    study = experiments.run_study(cfg, progress=False)
+    experiments.write_outputs(study, tmp_path)
+    rows = {r["trajectory"]: r for r in csv.DictReader(open(tmp_path / "trials.csv"))}
+    assert rows["line"]["status"] == "ok"
+    assert rows["broken"]["status"] == "failed" and "KeyError" in rows["broken"]["fail_cause"]
+    assert "(time unknown)" in (tmp_path / "summary.md").read_text()
+
+
+def test_error_figure_leaves_failed_trials_out():
+    ok = Scenario(trajectory="line", duration=6.0, seed=1).run()
+    bad = Scenario(trajectory="line", duration=6.0, seed=2).run(divergence=DivergenceLimits(max_position_error=0.01))
+    assert not bad.ok
+    t, E = experiments._error_matrix([ok, bad, ok])
+    assert E.shape == (2, ok.t_fine.size) and np.all(np.isfinite(E))
+    np.testing.assert_array_equal(t, ok.t_fine)
+    t, E = experiments._error_matrix([bad])
+    assert E.size == 0

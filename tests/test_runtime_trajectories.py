@@ -42,18 +42,18 @@ def test_jet_layout_and_path_speed():
     np.testing.assert_allclose(ref[8], 0.2 * 0.09)
 
 
-def test_numpy_path_speed_matches_generated():
-    G = pytest.importorskip("robofish.generated")
-    if not hasattr(G, "path_speed_jet"):
-        pytest.skip("generated path_speed_jet missing")
+def test_path_speed_is_the_generated_path_speed_jet_and_its_derivatives():
+    """u_r = V_r = |P_r'| (the generated path_speed_jet, the single implementation), and u_r', u_r'' are
+    its time derivatives (finite differences of the closed form |P_r'|)."""
     tr = T.lemniscate()
-    t = np.linspace(0, 90, 13)
-    xy = tr.xy_jet(t)
-    mine = T.path_speed_jet_numpy(xy)
-    for i in range(t.size):
-        ref = np.zeros(11)
-        ref[0:4], ref[4:8] = xy[0, :, i], xy[1, :, i]
-        np.testing.assert_allclose(G.path_speed_jet(ref).ur, mine[:, i], rtol=1e-9, atol=1e-14)
+    t = np.linspace(1.0, 90.0, 13)
+    ref = tr.jets(t)
+    np.testing.assert_allclose(ref[8], np.hypot(ref[1], ref[5]), rtol=1e-12)
+    h = 1e-3
+    speed = lambda s: np.hypot(tr.xy_jet(s)[0, 1], tr.xy_jet(s)[1, 1])  # noqa: E731
+    np.testing.assert_allclose(ref[9], (speed(t + h) - speed(t - h)) / (2 * h), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(ref[10], (speed(t + h) - 2 * speed(t) + speed(t - h)) / h**2, rtol=0, atol=1e-7)
+    assert np.ptp(ref[9]) > 1e-4  # the lemniscate's speed does vary: the check is not vacuous
 
 
 def test_circle_is_clockwise_as_printed():
