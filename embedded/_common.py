@@ -14,7 +14,6 @@ DEFAULT_GEN = ROOT / "generated" / "c"
 DEFAULT_BUILD = ROOT / "build" / "embedded"
 
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
-# CasADi's raw functions do not use iw/w/mem: the only warning we relax, and only for the CasADi file.
 SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g"]
 M4F = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
 

@@ -3,8 +3,9 @@
 For double and float32: compile ``generated/c`` + the rendered harness with
 ``-std=c99 -Wall -Wextra -Werror -pedantic`` (float32 also ``-Wdouble-promotion``), once with
 AddressSanitizer + UndefinedBehaviorSanitizer (``-fno-sanitize-recover=all``) and run the API checks
-and golden vectors; once at -O2 without sanitizers for the ns/step benchmark. Also checks that
-``robofish.h`` compiles as C++ (``extern "C"``). Exit status non-zero on any failure.
+and golden vectors; once at -O2 without sanitizers for the ns/step benchmark. Also compiles a C++11 file
+calling ``robofish_init``/``robofish_step`` and links it against the C-compiled API and CasADi objects (both
+precisions; proves the ``extern "C"`` guards). Exit status non-zero on any failure.
 """
 
 from __future__ import annotations
@@ -31,15 +32,49 @@ def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: 
     return exe
 
 
-def cxx_header_check(gen: pathlib.Path, out: pathlib.Path) -> str:
+CXX_MAIN = r"""// C++ consumer of robofish.h: calls the C API; linked against the C-compiled objects (extern "C" check).
+#include "robofish.h"
+#include <cstdio>
+int main()
+{
+    robofish_ctrl c;
+    robofish_real p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG], x[ROBOFISH_NX] = {}, ref[ROBOFISH_NREF] = {};
+    robofish_real tail[ROBOFISH_NTAIL];
+    robofish_default_params(p);
+    robofish_default_gains(k);
+    robofish_default_cfg(cfg);
+    if (robofish_init(&c, p, k, cfg) != ROBOFISH_OK) return 1;
+    x[ROBOFISH_X_V_CX] = static_cast<robofish_real>(0.03);
+    ref[ROBOFISH_REF_X_R1] = static_cast<robofish_real>(0.05);
+    ref[ROBOFISH_REF_U_R] = static_cast<robofish_real>(0.05);
+    int st = robofish_step(&c, x, ref, cfg[ROBOFISH_CFG_DT], tail);
+    std::printf("cxx [%s]: status 0x%x (%s) tail %g %g\n", ROBOFISH_PRECISION, static_cast<unsigned>(st), robofish_status_str(st),
+                static_cast<double>(tail[0]), static_cast<double>(tail[1]));
+    return (st & ROBOFISH_ERR_MASK) ? 2 : 0;
+}
+"""
+
+
+def cxx_link_check(gen: pathlib.Path, out: pathlib.Path) -> str:
+    """Compile a C++ file that calls robofish_init/robofish_step (strict C++11) and link it against robofish.o and
+    the CasADi object compiled as C, both precisions, then run it: the link only succeeds if extern "C" works."""
     cxx = shutil.which("g++")
     if not cxx:
         return "skipped (no g++)"
     out.mkdir(parents=True, exist_ok=True)
-    src = out / "cxx_check.cpp"
-    src.write_text('#include "robofish.h"\nint main() { robofish_ctrl c; (void)c; return ROBOFISH_OK; }\n')
-    for d in ([], ["-DROBOFISH_FLOAT32"]):
-        run([cxx, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic", *d, f"-I{gen}", "-fsyntax-only", src])
+    src = out / "cxx_main.cpp"
+    src.write_text(CXX_MAIN)
+    for v in VARIANTS:
+        objs = []
+        for c_src in (gen / "robofish.c", gen / v.casadi):
+            o = out / f"cxx_{v.tag}_{c_src.stem}.o"
+            run(["gcc", *STRICT, *v.defs, "-O1", f"-I{gen}", "-c", c_src, "-o", o])
+            objs.append(o)
+        main_o = out / f"cxx_{v.tag}_main.o"
+        run([cxx, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic", *v.defs, f"-I{gen}", "-c", src, "-o", main_o])
+        exe = out / f"cxx_{v.tag}"
+        run([cxx, main_o, *objs, "-lm", "-o", exe])
+        log(run([exe]).stdout.strip())
     return "ok"
 
 
@@ -56,7 +91,7 @@ def main(argv=None) -> int:
         golden(build)
     gtxt = build / "golden.txt"
     host = build / "host"
-    results: dict = {"cxx_header": cxx_header_check(gen, host)}
+    results: dict = {"cxx_link": cxx_link_check(gen, host)}
     ok = True
     for v in VARIANTS:
         with Timer() as t:
@@ -81,7 +116,7 @@ def main(argv=None) -> int:
             ok &= p.returncode == 0
         results[v.name] = r
     (build / "c_test.json").write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
-    log(f"c-test: {'PASSED' if ok else 'FAILED'} (C++ header: {results['cxx_header']})")
+    log(f"c-test: {'PASSED' if ok else 'FAILED'} (C++ link against the C objects: {results['cxx_link']})")
     return 0 if ok else 1
 
 

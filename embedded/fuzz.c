@@ -1,26 +1,30 @@
 /* Fuzz driver of the generated robofish C API (host, built with ASan + UBSan by embedded/fuzz.py).
  * Not generated: support code. Usage: fuzz N SEED [GOLDEN.txt]
  *
- * Input classes (chosen per iteration): typical random, extreme magnitudes, zeros, NaN/inf injection,
- * golden seeds perturbed by 1e-16..1e-3 (near-singular eta, saturation boundaries), zero speed, reference at
- * rest, special dt, random parameters/gains/cfg through init, and carried-over lambda (sequences).
+ * Input classes (chosen per iteration; "typical" = the class keeps inputs of ordinary magnitude):
+ *   0 typical random          (typical)        5 zero speed (fish and/or reference)   (typical)
+ *   1 extreme magnitudes                       6 reference at rest                    (typical)
+ *   2 zeros                   (typical)        7 special dt (0, tiny, > DT_MAX, NaN...) (typical x/ref)
+ *   3 NaN/inf/huge injection                   8 random parameters/gains/cfg through init
+ *   4 golden seeds perturbed by 1e-16..1e-3 (near-singular eta, saturation edges)   (typical)
+ *   9 carried-over lambda (the previous step's lambda, also across a class-8 re-init)
  * Invariants checked on every call:
  *   - outputs (tail, u, v, lam_next) finite; tail inside [alpha0_min, alpha0_max] x [0, alpha_a_max];
- *   - returned status == out.status; the input error bits say exactly which input was non-finite
- *     (ERR_X, ERR_REF, ERR_DT, ERR_LAM); with valid inputs the only possible error is ERR_NUMERIC;
- *   - on error: the safe output, and lambda in the struct unchanged; on success: lambda == lam_next.
+ *   - returned status == out.status; the input error bits say exactly which input was invalid
+ *     (ERR_X, ERR_REF, ERR_DT incl. max(zeta) * dt > ZETA_DT_MAX, ERR_LAM); with valid inputs the only
+ *     possible error is ERR_NUMERIC, and it is a failure in the typical classes 0, 2, 4, 5, 6, 7;
+ *   - on error: the safe output in full (tail = (clip(0), 0), u = v = 0, lam_next[i] = lambda[i] if finite
+ *     else 0) and lambda in the struct unchanged; on success: lambda == lam_next;
+ *   - reference at rest (class 6, and class 5 when the reference speed is zeroed): REF_SLOW on success;
+ *   - init (class 8): ERR_CFG exactly when the cfg rules (or, with valid gains, the cross rule) fail.
  * Exit status 0 iff no invariant was violated (sanitizer reports abort the run).
  */
 #define _POSIX_C_SOURCE 199309L
-#include "robofish.h"
+#define ROBOFISH_HARNESS_LIB /* only the golden-file reader of the rendered harness: one parser */
+#include "robofish_test_harness.c"
 
 #include <float.h>
-#include <math.h>
 #include <stdint.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include <time.h>
 
 typedef robofish_real real;
 #ifdef ROBOFISH_FLOAT32
@@ -35,8 +39,7 @@ typedef robofish_real real;
 #define RTRUE_MIN 4.9406564584124654e-324
 #endif
 
-#define N_IN (ROBOFISH_NX + ROBOFISH_NLAM + ROBOFISH_NREF + ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)
-#define MAX_SEEDS 4096
+#define TYPICAL_CLASSES ((1 << 0) | (1 << 2) | (1 << 4) | (1 << 5) | (1 << 6) | (1 << 7))
 
 static uint64_t rng_state;
 static uint64_t rnd(void)
@@ -80,42 +83,44 @@ static int nonfinite_in(const real *v, int n)
         if (!isfinite(v[i])) return 1;
     return 0;
 }
+static real clampr(real v, real lo, real hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-typedef struct {
-    real in[N_IN];
-    real dt;
-} seed;
-static seed seeds[MAX_SEEDS];
+/* The documented rules, written out independently of robofish.c. */
+static int cfg_rules_ok(const real *cfg)
+{
+    real dt = cfg[ROBOFISH_CFG_DT], lo = cfg[ROBOFISH_CFG_ALPHA0_MIN], hi = cfg[ROBOFISH_CFG_ALPHA0_MAX];
+    real am = cfg[ROBOFISH_CFG_ALPHA_A_MAX];
+    return dt > 0 && dt <= ROBOFISH_DT_MAX && -ROBOFISH_HALF_PI <= lo && lo < hi && hi <= ROBOFISH_HALF_PI && am > 0 &&
+           am <= ROBOFISH_HALF_PI;
+}
+static int zeta_dt_ok(const real *k, real dt)
+{
+    real m = k[ROBOFISH_K_ZETA_1];
+    if (k[ROBOFISH_K_ZETA_2] > m) m = k[ROBOFISH_K_ZETA_2];
+    if (k[ROBOFISH_K_ZETA_3] > m) m = k[ROBOFISH_K_ZETA_3];
+    if (k[ROBOFISH_K_ZETA_4] > m) m = k[ROBOFISH_K_ZETA_4];
+    return m * dt <= ROBOFISH_ZETA_DT_MAX;
+}
+
+/* Valid golden cases (the reader of robofish_test_harness.c), the seeds of class 4. */
+static inputs *seeds = 0;
 static int n_seeds = 0;
 
 static void load_seeds(const char *path)
 {
-    FILE *f = fopen(path, "r");
-    char line[16384];
-    if (!f) return;
-    while (n_seeds < MAX_SEEDS && fgets(line, sizeof line, f)) {
-        char name[64], *s = line, *end;
-        int status, used = 0, i, ok = 1;
-        if (line[0] == '#') continue;
-        if (sscanf(s, "%63s %d%n", name, &status, &used) != 2) continue;
-        if (status & ROBOFISH_ERR_MASK) continue;
-        s += used;
-        seeds[n_seeds].dt = (real)strtod(s, &end);
-        s = end;
-        for (i = 0; i < N_IN; ++i) {
-            double v = strtod(s, &end);
-            if (end == s) { ok = 0; break; }
-            s = end;
-            seeds[n_seeds].in[i] = (real)v;
-        }
-        if (ok) ++n_seeds;
-    }
-    fclose(f);
+    gcase *cases = 0;
+    int n = load(path, &cases), i;
+    if (n <= 0) return;
+    seeds = (inputs *)malloc(sizeof(inputs) * (size_t)n);
+    if (!seeds) { free(cases); return; }
+    for (i = 0; i < n; ++i)
+        if (!(cases[i].status & ROBOFISH_ERR_MASK)) split(&cases[i], &seeds[n_seeds++]);
+    free(cases);
 }
 
 static long counts[16];
 static long numeric_by_mode[10];
-static long n_fail = 0, n_calls = 0, n_init_rejected = 0;
+static long n_fail = 0, n_calls = 0, n_init_rejected = 0, n_rest_checked = 0, n_carried = 0;
 
 static void fail(const char *what, long it, int st)
 {
@@ -127,7 +132,7 @@ int main(int argc, char **argv)
 {
     long n = argc > 1 ? atol(argv[1]) : 1000000L, it;
     uint64_t seed0 = argc > 2 ? (uint64_t)strtoull(argv[2], 0, 0) : 1ull;
-    real p0[ROBOFISH_NP], k0[ROBOFISH_NK], cfg0[ROBOFISH_NCFG];
+    real p0[ROBOFISH_NP], k0[ROBOFISH_NK], cfg0[ROBOFISH_NCFG], lam_carry[ROBOFISH_NLAM];
     robofish_ctrl c;
     struct timespec t0, t1;
     int i, custom = 0;
@@ -140,20 +145,26 @@ int main(int argc, char **argv)
         fprintf(stderr, "default init failed\n");
         return 1;
     }
+    memset(lam_carry, 0, sizeof lam_carry);
     clock_gettime(CLOCK_MONOTONIC, &t0);
     for (it = 0; it < n; ++it) {
         real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], dt, lam_before[ROBOFISH_NLAM];
         robofish_output o;
-        int mode = (int)(rnd() % 10), st, expect = 0, initialised;
+        int mode = (int)(rnd() % 10), st, expect = 0, initialised, at_rest = 0;
         /* typical values */
         x[0] = sym(2); x[1] = sym(2); x[2] = sym(7); x[3] = sym(0.2); x[4] = sym(0.05); x[5] = sym(1.5);
         for (i = 0; i < ROBOFISH_NLAM; ++i) lam[i] = sym(0.3);
         for (i = 0; i < ROBOFISH_NREF; ++i) ref[i] = sym(i == 0 || i == 4 ? 2.0 : 0.1);
         dt = (real)(0.01 + 2.0 * u01());
-        /* every class except 8 (random parameters) runs with the default parameters */
+        /* every class except 8 (random parameters) runs with the default parameters; class 9 keeps the
+         * carried-over lambda across that re-init */
         if (mode != 8 && (c.init_key != ROBOFISH_INIT_KEY || custom)) {
-            (void)robofish_init(&c, p0, k0, cfg0);
+            if (robofish_init(&c, p0, k0, cfg0) != ROBOFISH_OK) fail("default re-init failed", it, 0);
             custom = 0;
+            if (mode == 9) { /* restore the carried state (a corrupted one is written back as it was) */
+                if (nonfinite_in(lam_carry, ROBOFISH_NLAM)) memcpy(c.lam, lam_carry, sizeof lam_carry);
+                else if (robofish_reset(&c, lam_carry) != ROBOFISH_OK) fail("reset of the carried lambda failed", it, 0);
+            }
         }
         if (mode == 8) custom = 1;
         switch (mode) {
@@ -181,20 +192,24 @@ int main(int argc, char **argv)
         }
         case 4: /* golden seed, perturbed */
             if (n_seeds > 0) {
-                const seed *s = &seeds[rnd() % (uint64_t)n_seeds];
+                const inputs *sd = &seeds[rnd() % (uint64_t)n_seeds];
                 double rel = pow(10.0, -16.0 + 13.0 * u01());
-                for (i = 0; i < ROBOFISH_NX; ++i) x[i] = (real)((double)s->in[i] * (1.0 + rel * (2.0 * u01() - 1.0)) + (coin(0.3) ? rel * (2.0 * u01() - 1.0) : 0.0));
-                for (i = 0; i < ROBOFISH_NLAM; ++i) lam[i] = s->in[ROBOFISH_NX + i];
-                for (i = 0; i < ROBOFISH_NREF; ++i) ref[i] = (real)((double)s->in[ROBOFISH_NX + ROBOFISH_NLAM + i] * (1.0 + rel * (2.0 * u01() - 1.0)));
-                dt = s->dt;
+                for (i = 0; i < ROBOFISH_NX; ++i) x[i] = (real)((double)sd->x[i] * (1.0 + rel * (2.0 * u01() - 1.0)) + (coin(0.3) ? rel * (2.0 * u01() - 1.0) : 0.0));
+                for (i = 0; i < ROBOFISH_NLAM; ++i) lam[i] = sd->lam[i];
+                for (i = 0; i < ROBOFISH_NREF; ++i) ref[i] = (real)((double)sd->ref[i] * (1.0 + rel * (2.0 * u01() - 1.0)));
+                dt = sd->dt;
             }
             break;
         case 5: /* zero speed (fish and/or reference) */
             if (coin(0.5)) { x[3] = 0; x[4] = 0; x[5] = 0; }
-            if (coin(0.7)) { ref[1] = 0; ref[5] = 0; ref[8] = 0; if (coin(0.5)) { ref[1] = sym(1e-9); ref[5] = sym(1e-9); } }
+            if (coin(0.7)) {
+                ref[1] = 0; ref[5] = 0; ref[8] = 0; at_rest = 1;
+                if (coin(0.5)) { ref[1] = sym(1e-9); ref[5] = sym(1e-9); }
+            }
             break;
         case 6: /* reference at rest */
             for (i = 0; i < ROBOFISH_NREF; ++i) if (i != 0 && i != 4) ref[i] = 0;
+            at_rest = 1;
             break;
         case 7: { /* dt specials */
             static const double dts[] = {0.0, -0.0, 1e-300, 1e-45, 1e-12, 5.0, 5.0001, 1e3, 1e30, -0.5, -1e-300};
@@ -204,11 +219,14 @@ int main(int argc, char **argv)
         }
         case 8: { /* random parameters / gains / cfg through init */
             real p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
+            int cfg_bad;
             memcpy(p, p0, sizeof p); memcpy(k, k0, sizeof k); memcpy(cfg, cfg0, sizeof cfg);
             for (i = 0; i < ROBOFISH_NP; ++i) if (coin(0.1)) p[i] = coin(0.5) ? (real)(p[i] * (real)pow(10.0, 4.0 * u01() - 2.0)) : (coin(0.5) ? -p[i] : special());
             for (i = 0; i < ROBOFISH_NK; ++i) if (coin(0.1)) k[i] = coin(0.5) ? (real)(k[i] * (real)pow(10.0, 4.0 * u01() - 2.0)) : (coin(0.5) ? -k[i] : special());
             for (i = 0; i < ROBOFISH_NCFG; ++i) if (coin(0.1)) cfg[i] = coin(0.5) ? sym(3) : special();
             st = robofish_init(&c, p, k, cfg);
+            cfg_bad = !cfg_rules_ok(cfg) || (robofish_check_gains(k, 0) == ROBOFISH_OK && !zeta_dt_ok(k, cfg[ROBOFISH_CFG_DT]));
+            if (cfg_bad != ((st & ROBOFISH_ERR_CFG) != 0)) fail("init ERR_CFG does not match the cfg rules", it, st);
             if (st != ROBOFISH_OK) {
                 ++n_init_rejected;
                 if (!(st & (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG))) fail("init rejected without saying why", it, st);
@@ -219,11 +237,15 @@ int main(int argc, char **argv)
         default:
             break;
         }
-        /* lambda: through reset (mode 9: carried over from the previous step), sometimes corrupted directly */
+        /* lambda: through reset (class 9: carried over from the previous step), sometimes corrupted directly */
         if (mode != 9 && c.init_key == ROBOFISH_INIT_KEY) {
             st = robofish_reset(&c, lam);
             if (nonfinite_in(lam, ROBOFISH_NLAM) != (st == ROBOFISH_ERR_LAM)) fail("reset status vs lambda finiteness", it, st);
             if (st == ROBOFISH_ERR_LAM && coin(0.5)) memcpy(c.lam, lam, sizeof lam); /* corrupt the struct directly */
+        }
+        if (mode == 9 && c.init_key == ROBOFISH_INIT_KEY) {
+            ++n_carried;
+            if (memcmp(c.lam, lam_carry, sizeof lam_carry) != 0) fail("class 9: lambda not carried over", it, 0);
         }
         initialised = c.init_key == ROBOFISH_INIT_KEY;
         memcpy(lam_before, c.lam, sizeof lam_before);
@@ -231,33 +253,49 @@ int main(int argc, char **argv)
         else {
             if (nonfinite_in(x, ROBOFISH_NX)) expect |= ROBOFISH_ERR_X;
             if (nonfinite_in(ref, ROBOFISH_NREF)) expect |= ROBOFISH_ERR_REF;
-            if (!(isfinite(dt) && dt > 0 && dt <= ROBOFISH_DT_MAX)) expect |= ROBOFISH_ERR_DT;
+            if (!(isfinite(dt) && dt > 0 && dt <= ROBOFISH_DT_MAX && zeta_dt_ok(c.k, dt))) expect |= ROBOFISH_ERR_DT;
             if (nonfinite_in(c.lam, ROBOFISH_NLAM)) expect |= ROBOFISH_ERR_LAM;
         }
         memset(&o, 0xA5, sizeof o);
         st = robofish_step_full(&c, x, ref, dt, &o);
         ++n_calls;
         for (i = 0; i < 16; ++i) if (st & (1 << i)) ++counts[i];
-        if (st & ROBOFISH_ERR_NUMERIC) ++numeric_by_mode[mode];
+        if (st & ROBOFISH_ERR_NUMERIC) {
+            ++numeric_by_mode[mode];
+            if (TYPICAL_CLASSES & (1 << mode)) fail("ERR_NUMERIC in a class of typical inputs", it, st);
+        }
         if (st != o.status) fail("return != out.status", it, st);
         if ((st & (ROBOFISH_ERR_MASK & ~ROBOFISH_ERR_NUMERIC)) != expect) fail("error bits do not match the invalid inputs", it, st);
-        if (nonfinite_in(o.tail, 2) || nonfinite_in(o.u, 2) || nonfinite_in(o.v, 2) || nonfinite_in(o.lam_next, ROBOFISH_NLAM))
+        if (nonfinite_in(o.tail, ROBOFISH_NTAIL) || nonfinite_in(o.u, ROBOFISH_NU) || nonfinite_in(o.v, ROBOFISH_NU) ||
+            nonfinite_in(o.lam_next, ROBOFISH_NLAM))
             fail("non-finite output", it, st);
         if (initialised) {
             if (!(o.tail[0] >= c.cfg[ROBOFISH_CFG_ALPHA0_MIN] && o.tail[0] <= c.cfg[ROBOFISH_CFG_ALPHA0_MAX] && o.tail[1] >= 0 &&
                   o.tail[1] <= c.cfg[ROBOFISH_CFG_ALPHA_A_MAX]))
                 fail("tail outside the limits", it, st);
         } else if (!(o.tail[0] == 0 && o.tail[1] == 0)) fail("uninitialised: tail not (0, 0)", it, st);
-        if (st & ROBOFISH_ERR_MASK) {
-            if (o.tail[1] != 0) fail("error without the safe output", it, st);
+        if (st & ROBOFISH_ERR_MASK) { /* the documented safe output, in full */
+            real a0 = initialised ? clampr(0, c.cfg[ROBOFISH_CFG_ALPHA0_MIN], c.cfg[ROBOFISH_CFG_ALPHA0_MAX]) : 0;
+            if (o.tail[0] != a0 || o.tail[1] != 0) fail("error: tail is not the safe output", it, st);
+            for (i = 0; i < ROBOFISH_NU; ++i)
+                if (o.u[i] != 0 || o.v[i] != 0) fail("error: u/v not zero", it, st);
+            for (i = 0; i < ROBOFISH_NLAM; ++i)
+                if (o.lam_next[i] != ((initialised && isfinite(lam_before[i])) ? lam_before[i] : 0)) fail("error: lam_next rule", it, st);
+            if (st & ROBOFISH_FLAG_MASK) fail("error: flag bits reported", it, st);
             if (memcmp(lam_before, c.lam, sizeof lam_before) != 0) fail("error modified lambda", it, st);
         } else {
             if (memcmp(c.lam, o.lam_next, sizeof c.lam) != 0) fail("lambda != lam_next after success", it, st);
+            if (at_rest) {
+                ++n_rest_checked;
+                if (!(st & ROBOFISH_REF_SLOW)) fail("reference at rest without REF_SLOW", it, st);
+            }
         }
+        if (initialised) memcpy(lam_carry, c.lam, sizeof lam_carry);
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
-    printf("FUZZ precision=%s calls=%ld seconds=%.2f failures=%ld init_rejected=%ld seeds=%d", ROBOFISH_PRECISION, n_calls,
-           (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec), n_fail, n_init_rejected, n_seeds);
+    printf("FUZZ precision=%s calls=%ld seconds=%.2f failures=%ld init_rejected=%ld seeds=%d rest_checked=%ld carried=%ld",
+           ROBOFISH_PRECISION, n_calls, (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec), n_fail,
+           n_init_rejected, n_seeds, n_rest_checked, n_carried);
     {
         static const char *names[16] = {"saturated", "ref_slow", "eta_singular", "bit3", "err_null", "err_x", "err_ref",
                                         "err_dt", "err_lam", "err_not_init", "err_param", "err_gain", "err_cfg", "err_work",
@@ -268,5 +306,6 @@ int main(int argc, char **argv)
     printf(" numeric_by_class=");
     for (i = 0; i < 10; ++i) printf("%s%ld", i ? "," : "", numeric_by_mode[i]);
     printf("\n");
+    free(seeds);
     return n_fail ? 1 : 0;
 }

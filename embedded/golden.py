@@ -11,7 +11,12 @@ Line format (whitespace separated): ``name status dt x[6] lam[4] ref[11] p[16] k
 lam_next[4] flags[3]``. ``status`` is the expected status bitmask (robofish.h): for valid inputs
 saturated|ref_slow<<1|eta_singular<<2 from the Python flags, plus GV_ILL_CONDITIONED_F32 (0x10000) when the
 outputs are not determined to float32 precision (float32 checks then test only the invariants); for rejected inputs the error bit, and the
-expected outputs are the documented safe output (tail = (clip(0), 0), u = v = 0, lam_next = lam, flags 0).
+expected outputs are the documented safe output (tail = (clip(0), 0), u = v = 0, lam_next = lam per finite
+element else 0, flags 0). ERR_PARAM/ERR_GAIN/ERR_CFG mean init must reject the case's p/k/cfg (then step returns
+ERR_NOT_INIT, tail (0, 0)); ERR_LAM means the case's non-finite lambda is written into the struct directly.
+Every rejection is cross-checked against the Python runtime (its controller_step must raise ValueError for the
+same inputs, and accept the valid ones), so the C rules and the Python rules are the same.
+Tolerances and the metric come from derivation/codegen/c_api.py (TOLERANCES), the one source.
 """
 
 from __future__ import annotations
@@ -23,21 +28,28 @@ import sys
 
 import numpy as np
 
+from robofish.derivation.codegen.c_api import TOLERANCES
+
 N_IN = (6, 4, 11, 16, 10, 4)
 N_OUT = (2, 2, 2, 4, 3)
 ST_SAT, ST_SLOW, ST_ETA = 0x1, 0x2, 0x4
 ERR_X, ERR_REF, ERR_DT, ERR_LAM = 0x20, 0x40, 0x80, 0x100
+ERR_PARAM, ERR_GAIN, ERR_CFG = 0x400, 0x800, 0x1000
 # Not a robofish status bit: marks a case whose outputs are not determined to float32 precision (the double
-# result at float32-rounded inputs differs from the double result by more than COND_TAIL / COND_OTHER, e.g. at
-# the sign decision of the eta guard). float32 checks skip the numeric comparison for it (invariants only).
+# result at float32-rounded inputs differs from the double result by more than half the float32
+# tolerance, in the same metric, e.g. at the sign decision of the eta guard). float32 checks skip the numeric
+# comparison for it (invariants only).
 GV_ILL_CONDITIONED_F32 = 0x10000
-COND_TAIL, COND_OTHER = 1e-5, 1e-4
+_T32 = TOLERANCES["float32"]
+COND_TAIL, COND_OTHER = _T32["tail"] / 2, _T32["other"] / 2
 
 
-def _metric(a, b) -> float:
-    """err = |a - b| / max(|b|, 1): relative above 1, absolute below (the harness metric)."""
+def _metric(a, b, floor: float) -> float:
+    """max over elements of |a - b| / max(|b|, floor) (the metric of the C harness and firmware)."""
     a, b = np.asarray(a, float), np.asarray(b, float)
-    return float(np.max(np.abs(a - b) / np.maximum(np.abs(b), 1.0))) if a.size else 0.0
+    return float(np.max(np.abs(a - b) / np.maximum(np.abs(b), floor))) if a.size else 0.0
+
+
 FORMAT_VERSION = 1
 
 
@@ -123,37 +135,66 @@ def _case(be: Backend, name, x, lam, ref, p, k, cfg, dt=None):
     r32 = lambda v: np.asarray(v, float).astype(np.float32).astype(float)  # noqa: E731
     cfg32 = r32(cfg_step)
     o32 = be.step(r32(x), r32(lam), r32(ref), r32(p), r32(k), cfg32)
-    if (_metric(o32["tail"], o["tail"]) > COND_TAIL
-            or max(_metric(o32[n], o[n]) for n in ("u", "v", "lam_next")) > COND_OTHER):
+    if (_metric(o32["tail"], o["tail"], _T32["floor_tail"]) > COND_TAIL
+            or max(_metric(o32[n], o[n], _T32["floor_other"]) for n in ("u", "v", "lam_next")) > COND_OTHER):
         status |= GV_ILL_CONDITIONED_F32
     return {"name": name, "status": status, "dt": dt,
             "inputs": [np.asarray(v, float) for v in (x, lam, ref, p, k, cfg)], "outputs": outs}
 
 
-def _error_case(name, status, x, lam, ref, p, k, cfg, dt):
-    a0 = min(max(0.0, cfg[1]), cfg[2])
+def _python_rejects(be: Backend, x, lam, ref, p, k, cfg) -> bool:
+    """True when the Python runtime's controller_step refuses these inputs (ValueError)."""
+    try:
+        be.step(np.asarray(x, float), np.asarray(lam, float), np.asarray(ref, float), np.asarray(p, float),
+                np.asarray(k, float), np.asarray(cfg, float))
+    except ValueError:
+        return True
+    return False
+
+
+def _error_case(name, status, x, lam, ref, p, k, cfg, dt, be: Backend | None = None):
+    """A rejected input: the expected safe output. With be, the Python runtime must reject it too (the same
+    domain rules): for ERR_DT with the per-call dt in cfg, for init errors with the case's cfg, and for
+    ERR_DT the cfg itself must be accepted (init succeeds in C)."""
+    cfg = np.asarray(cfg, float)
     lam = np.asarray(lam, float)
-    outs = [np.array([a0, 0.0]), np.zeros(2), np.zeros(2), np.where(np.isfinite(lam), lam, 0.0), np.zeros(3)]
+    init_err = status & (ERR_PARAM | ERR_GAIN | ERR_CFG)
+    if be is not None:
+        cfg_step = cfg.copy()
+        cfg_step[0] = dt
+        finite = all(np.all(np.isfinite(v)) for v in (x, lam, ref))
+        if init_err:
+            assert _python_rejects(be, np.zeros(6), np.zeros(4), np.zeros(11), p, k, cfg), name
+        elif status & ERR_DT and finite:
+            assert _python_rejects(be, x, lam, ref, p, k, cfg_step), name
+            assert not _python_rejects(be, x, lam, ref, p, k, cfg), name
+    a0 = 0.0 if init_err else min(max(0.0, cfg[1]), cfg[2])
+    outs = [np.array([a0, 0.0]), np.zeros(2), np.zeros(2),
+            np.zeros(4) if init_err else np.where(np.isfinite(lam), lam, 0.0), np.zeros(3)]
     return {"name": name, "status": status, "dt": float(dt),
             "inputs": [np.asarray(v, float) for v in (x, lam, ref, p, k, cfg)], "outputs": outs}
 
 
-def closed_loop(be: Backend, kind: str, x0, n_steps: int, n_sub: int = 4):
-    """Run the controller on the averaged model (ZOH of u over dt, n_sub RK4 steps); one case per step."""
-    p, k, cfg = be.p, be.k, be.cfg
+def closed_loop(be: Backend, kind: str, x0, n_steps: int, n_sub: int = 4, p=None, k=None, cfg=None, tag=None):
+    """Run the controller on the averaged model (ZOH of u over dt, n_sub RK4 steps); one case per step.
+    p, k, cfg default to the generated defaults (the plant uses the same p as the controller)."""
+    p = be.p if p is None else np.asarray(p, float)
+    k = be.k if k is None else np.asarray(k, float)
+    cfg = be.cfg if cfg is None else np.asarray(cfg, float)
+    tag = tag or kind
     dt = float(cfg[0])
     x = np.asarray(x0, float)
     lam = np.zeros(4)
     cases = []
     for i in range(n_steps):
         ref = _with_speed(be, reference(kind, i * dt))
-        c = _case(be, f"{kind}_{i:03d}", x, lam, ref, p, k, cfg)
+        c = _case(be, f"{tag}_{i:03d}", x, lam, ref, p, k, cfg)
         cases.append(c)
         u = c["outputs"][1]
         for _ in range(n_sub):
             x = be.rk4(x, u, p, dt / n_sub)
         if not np.all(np.isfinite(x)):
-            raise RuntimeError(f"closed loop {kind} diverged at step {i}")
+            raise RuntimeError(f"closed loop {tag} diverged at step {i}")
         lam = c["outputs"][3]
     return cases
 
@@ -220,6 +261,51 @@ def edge_cases(be: Backend):
     cases.append(_error_case("dt_nan", ERR_DT, x_near, lam0, ref_line, p, k, cfg, nan))
     xb = x_near.copy(); xb[5] = nan; rb = ref_line.copy(); rb[0] = nan
     cases.append(_error_case("x_and_ref_nan", ERR_X | ERR_REF, xb, lam0, rb, p, k, cfg, cfg[0]))
+    cases += domain_cases(be, x_near, ref_line)
+    return cases
+
+
+def domain_cases(be: Backend, x_near, ref_line):
+    """Perturbed p/k/cfg edge cases and the accepted-domain rejections (each checked against Python)."""
+    p, k, cfg = be.p, be.k, be.cfg
+    lam0 = np.zeros(4)
+    nan, inf = float("nan"), float("inf")
+    dt_max, zeta_dt_max, half_pi = (float(be._g.parameters.DT_MAX), float(be._g.parameters.ZETA_DT_MAX),
+                                    float(be._g.parameters.HALF_PI))
+    iz = [list(be._g.GAIN_NAMES).index(n) for n in ("zeta_1", "zeta_2", "zeta_3", "zeta_4")]
+    cases = []
+    # valid edge cases with non-default limits
+    c_small = cfg.copy(); c_small[3] = 0.05
+    cases.append(_case(be, "small_alpha_a_max", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, c_small))
+    c_asym = cfg.copy(); c_asym[1:4] = [-0.15, 1.2, 0.3]
+    cases.append(_case(be, "asym_alpha0_sat_low", np.array([0.45, 0.5, -1.0, 0.03, 0.0, 0.0]), lam0, ref_line, p, k, c_asym))
+    cases.append(_case(be, "asym_alpha0_sat_high", np.array([0.45, -0.5, 1.0, 0.03, 0.0, 0.0]), lam0, ref_line, p, k, c_asym))
+    c_pos = cfg.copy(); c_pos[1:3] = [0.1, 0.4]
+    cases.append(_case(be, "alpha0_range_positive", x_near, lam0, ref_line, p, k, c_pos))
+    h32 = float(np.nextafter(np.float32(half_pi), np.float32(0)))  # <= pi/2 also after rounding to float32
+    c_full = cfg.copy(); c_full[1:4] = [-h32, h32, h32]
+    cases.append(_case(be, "limits_at_half_pi", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, c_full))
+    k_edge = k.copy(); k_edge[iz[1]] = zeta_dt_max / 4.0  # max(zeta) * dt == ZETA_DT_MAX exactly (accepted; exact in float32)
+    cases.append(_case(be, "zeta_dt_at_bound", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k_edge, cfg, dt=4.0))
+    # rejected by step: per-call dt
+    cases.append(_error_case("dt_above_max", ERR_DT, x_near, lam0, ref_line, p, k, cfg, dt_max * 1.001, be))
+    cases.append(_error_case("dt_inf", ERR_DT, x_near, lam0, ref_line, p, k, cfg, inf, be))
+    k_big = k.copy(); k_big[iz[2]] = 30.0  # 30 * 0.66 = 19.8 > 16: init rejects the default cfg dt
+    c_short = cfg.copy(); c_short[0] = 0.4  # 30 * 0.4 = 12 <= 16: init accepts
+    cases.append(_error_case("zeta_dt_step", ERR_DT, x_near, lam0, ref_line, p, k_big, c_short, 0.66, be))
+    cases.append(_case(be, "zeta_dt_step_ok", x_near, lam0, ref_line, p, k_big, c_short, dt=0.5))
+    # rejected by step: non-finite lambda in the struct
+    cases.append(_error_case("lam_nan", ERR_LAM, x_near, np.array([0.01, nan, -0.02, 0.0]), ref_line, p, k, cfg, cfg[0]))
+    cases.append(_error_case("lam_inf_and_x_nan", ERR_LAM | ERR_X, np.where(np.arange(6) == 1, nan, x_near),
+                             np.array([inf, 0.0, -inf, 0.1]), ref_line, p, k, cfg, cfg[0]))
+    # rejected by init (ERR_CFG): cfg rules and the cross rule at cfg[dt]
+    cases.append(_error_case("init_zeta_dt", ERR_CFG, x_near, lam0, ref_line, p, k_big, cfg, cfg[0], be))
+    for name, idx, val in (("init_dt_above_max", 0, dt_max * 1.001), ("init_dt_zero", 0, 0.0),
+                           ("init_alpha0_equal", 2, cfg[1]), ("init_alpha0_min_below", 1, -half_pi * 1.001),
+                           ("init_alpha0_max_above", 2, half_pi * 1.001), ("init_alpha_a_max_above", 3, half_pi * 1.001),
+                           ("init_alpha_a_max_zero", 3, 0.0)):
+        cb = cfg.copy(); cb[idx] = val
+        cases.append(_error_case(name, ERR_CFG, x_near, lam0, ref_line, p, k, cb, cfg[0], be))
     return cases
 
 
@@ -229,6 +315,15 @@ def all_cases(be: Backend, n_steps: int = 40):
     cases += closed_loop(be, "circle", [0.0, 0.15, 0.0, 0.0, 0.0, 0.0], n_steps)
     cases += closed_loop(be, "sine", [-0.05, 0.05, 0.1, 0.01, 0.0, 0.0], n_steps)
     cases += closed_loop(be, "fast", [0.0, -0.15, 0.3, 0.0, 0.0, 0.0], n_steps // 2)
+    # perturbed parameters and gains (plant and controller share p), asymmetric limits, small amplitude limit
+    rng = np.random.default_rng(4)
+    p_pert = be.p * rng.uniform(0.8, 1.25, be.p.size)
+    k_pert = be.k * rng.uniform(0.5, 2.0, be.k.size)
+    cfg_pert = np.array([0.5, -0.3, 0.6, 0.2])
+    cases += closed_loop(be, "circle", [0.0, 0.15, 0.0, 0.0, 0.0, 0.0], n_steps // 2, p=p_pert, k=k_pert, cfg=cfg_pert,
+                         tag="pert_circle")
+    cases += closed_loop(be, "sine", [-0.05, 0.05, 0.1, 0.01, 0.0, 0.0], n_steps // 2, cfg=[0.66, -0.2, 0.9, 0.35],
+                         tag="asym_sine")
     cases += edge_cases(be)
     return cases
 
@@ -295,8 +390,9 @@ def main(argv=None) -> int:
     paths = write(cases, pathlib.Path(a.out), be.name)
     n_sat = sum(1 for c in cases if c["status"] & ST_SAT)
     n_err = sum(1 for c in cases if c["status"] & 0xFFF0)
+    n_init = sum(1 for c in cases if c["status"] & (ERR_PARAM | ERR_GAIN | ERR_CFG))
     n_ill = sum(1 for c in cases if c["status"] & GV_ILL_CONDITIONED_F32)
-    print(f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected, {n_ill} ill-conditioned in float32)"
+    print(f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected ({n_init} by init), {n_ill} ill-conditioned in float32)"
           f" from {be.name} -> {paths[0].parent}")
     return 0
 

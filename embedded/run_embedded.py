@@ -5,13 +5,15 @@ Steps (double and float32):
 2. controller objects (robofish.c + the CasADi file) with arm-none-eabi-gcc, hard float, -O2, strict
    warnings (-Wdouble-promotion for float32), -fstack-usage and -fcallgraph-info=su;
 3. static checks on the controller objects: no heap/stdio/thread symbols, no mutable globals
-   (data = bss = 0), float32 object references no __aeabi_d* (software double) helper;
+   (data = bss = 0), float32 objects reference no __aeabi_d* / *2d (software double) helper and no double libm
+   function (the same check on the example's main.o and linked ELF);
 4. test firmware (robofish_fw_main.c + startup + linker script, newlib rdimon semihosting) run under
    ``qemu-system-arm -M mps2-an386 -icount shift=0``: golden check, SysTick instruction counts, stack
    high-water mark;
 5. footprint of the minimal firmware (examples/firmware/main.c, nano + nosys, --gc-sections), which is also run;
 6. report (stdout, build/embedded/report.txt, report.json) and targets: float32 step <= 8000 instructions
-   (max over the golden cases), controller text <= 8 KiB, stack <= 1 KiB, zero heap.
+   (max over the golden cases), controller text <= 8 KiB, stack <= 1 KiB (max of the measured high-water mark,
+   which includes libm, and the static chain, which excludes libm), zero heap. Tool versions come from --version.
 Exit status non-zero when any check or target fails.
 """
 
@@ -33,6 +35,27 @@ QEMU_ARGS = ["-M", "mps2-an386", "-nographic", "-monitor", "none", "-serial", "n
              "-semihosting-config", "enable=on,target=native", "-icount", "shift=0"]
 FORBIDDEN = re.compile(r"^(malloc|calloc|realloc|free|_sbrk|_sbrk_r|_malloc_r|_free_r|printf|sprintf|snprintf|puts|"
                        r"fopen|fwrite|fputs|putchar|pthread_\w+|abort|exit|__errno|errno)$")
+# Software-double helpers of the ARM EABI (__aeabi_dadd, __aeabi_i2d, __aeabi_d2f, ...).
+SOFT_DOUBLE = re.compile(r"^__aeabi_(d\w+|\w+2d)$")
+# math.h functions: in a float32 object only the f-suffixed forms are allowed (no double / long double libm).
+LIBM = frozenset("""acos acosh asin asinh atan atan2 atanh cbrt ceil copysign cos cosh erf erfc exp exp2 expm1 fabs fdim
+floor fma fmax fmin fmod frexp hypot ilogb ldexp lgamma llrint llround log log10 log1p log2 logb lrint lround modf nan
+nearbyint nextafter pow remainder remquo rint round scalbln scalbn sin sinh sqrt tan tanh tgamma trunc""".split())
+
+
+def double_symbols(symbols) -> list[str]:
+    """Symbols that mean double arithmetic: __aeabi_d* / *2d helpers and libm functions without the f suffix."""
+    return sorted(s for s in symbols if SOFT_DOUBLE.match(s) or s in LIBM or (s.endswith("l") and s[:-1] in LIBM))
+
+
+def tool_version(tool: str) -> str:
+    """First line of `tool --version` (e.g. 'QEMU emulator version 7.2.15 (Debian ...)')."""
+    try:
+        return run([tool, "--version"]).stdout.splitlines()[0].strip()
+    except Exception as exc:  # noqa: BLE001 - report, do not fail the build on a version probe
+        return f"{tool}: version unknown ({exc})"
+
+
 TARGETS = {"f32_instr_per_step": 8000, "controller_text_bytes": 8192, "stack_bytes": 1024, "heap_bytes": 0}
 EXAMPLE = ROOT / "examples" / "firmware"
 
@@ -176,12 +199,14 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:
     res["checks"]["no mutable globals (data = bss = 0)"] = (tot["data"] == 0 and tot["bss"] == 0 and not gl,
                                                           f"data {tot['data']} bss {tot['bss']} {' '.join(gl)}")
     if v.f32:
-        dbl = [s for s in und if s.startswith("__aeabi_d") or s in ("sin", "cos", "atan2", "sqrt", "exp", "tan", "atan")]
-        res["checks"]["float32 object: no __aeabi_d* / double libm"] = (not dbl, ", ".join(dbl) or "none")
+        dbl = double_symbols(und)
+        res["checks"]["float32 controller objects: no __aeabi_d*/*2d helper, no double libm"] = (not dbl, ", ".join(dbl) or "none")
     nodes, edges = parse_ci(sorted(out.glob("*.ci")))
     root = "robofish_f32_step" if v.f32 else "robofish_step"
     total, chain, ext = worst_chain(nodes, edges, root)
-    res["stack_static"] = {"bytes": total, "chain": chain, "external": ext}
+    # static chain of our code only: external callees (libm, __aeabi_* helpers) count 0 here; the measured
+    # high-water mark includes them, and the stack target uses max(measured, static)
+    res["stack_static"] = {"bytes": total, "chain": chain, "external": ext, "excludes": "libm and other external callees"}
     # test firmware
     fw_flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
     # the test firmware links its own robofish.o with the optional layout check enabled
@@ -224,8 +249,14 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:
     run([CC, *M4F, "-T", gen / "robofish_mps2_an386.ld", "--specs=nano.specs", "--specs=nosys.specs",
          "-Wl,--gc-sections", f"-Wl,-Map={ex / 'example.map'}", *ex_objs, "-lm", "-o", ex_elf])
     fp = sizes([ex_elf])[ex_elf.name]
-    heap = "_sbrk" in run([NM, ex_elf]).stdout or "malloc" in run([NM, ex_elf]).stdout
+    elf_syms = {ln.split()[-1] for ln in run([NM, ex_elf]).stdout.splitlines() if ln.strip()}
+    heap = bool(elf_syms & {"_sbrk", "_sbrk_r", "malloc", "_malloc_r"})
     res["footprint"] = {**fp, "heap_linked": heap}
+    if v.f32:  # the example itself must be float32 too (ROBOFISH_R(0.01) * (robofish_real)n, not 0.01 * n)
+        dbl_main = double_symbols(undefined_symbols([ex / "main.o"]))
+        dbl_elf = double_symbols(elf_syms)
+        res["checks"]["float32 example: main.o and ELF free of __aeabi_d*/*2d and double libm"] = (
+            not dbl_main and not dbl_elf, f"main.o: {', '.join(dbl_main) or 'none'}; ELF: {', '.join(dbl_elf) or 'none'}")
     res["linked_controller"] = map_contribution(ex / "example.map", {o.name for o in objs})
     rc2, text2 = qemu(ex_elf, timeout)
     res["checks"]["example firmware runs (semihosting exit 0)"] = (rc2 == 0, f"rc {rc2} {text2.strip()[:120]}")
@@ -248,14 +279,15 @@ def check_targets(results) -> dict:
     for opt in OPT_LEVELS:
         r = results[f"float32 {opt}"]
         stk = max(r["qemu"].get("FW_STACK", {}).get("step_full_max_bytes", 10**9), r["stack_static"]["bytes"])
-        t[f"float32 {opt} stack <= 1 KiB (max of measured and static)"] = (stk <= TARGETS["stack_bytes"], f"{stk} B")
+        t[f"float32 {opt} stack <= 1 KiB (max of measured incl. libm and static excl. libm)"] = (stk <= TARGETS["stack_bytes"], f"{stk} B")
     heap = any(r["footprint"]["heap_linked"] for r in results.values())
     t["zero heap"] = (not heap, "no malloc/_sbrk in the minimal firmware" if not heap else "heap linked")
     return t
 
 
-def report(results, targets, seconds) -> str:
-    L = ["robofish embedded report (Cortex-M4F, mps2-an386 under QEMU 7.2, arm-none-eabi-gcc, -mfloat-abi=hard)", ""]
+def report(results, targets, seconds, versions) -> str:
+    L = ["robofish embedded report (Cortex-M4F, mps2-an386 under QEMU, -mfloat-abi=hard)",
+         f"  {versions['qemu']}", f"  {versions['gcc']}", ""]
     for key, r in results.items():
         o = r["objects"]
         q = r["qemu"]
@@ -274,10 +306,11 @@ def report(results, targets, seconds) -> str:
                  f"mean {st.get('mean_instr')} min {st.get('min_instr')} max {st.get('max_instr')} over {st.get('calls')} calls;"
                  f" rejected-input path mean {rj.get('mean_instr')}")
         L.append(f"  stack: measured high-water {q.get('FW_STACK', {}).get('step_full_max_bytes')} B (painting, incl. libm); "
-                 f"static {r['stack_static']['bytes']} B: {' -> '.join(r['stack_static']['chain'])}")
+                 f"static (excluding libm) {r['stack_static']['bytes']} B: {' -> '.join(r['stack_static']['chain'])}")
         L.append(f"  golden on target: {g.get('cases')} cases, failures {g.get('failures')}, max err tail {g.get('max_err_tail')}, "
                  f"u/v/lam {g.get('max_err_other')}, flag diffs {g.get('flag_diff')}, ill-conditioned skipped "
-                 f"{g.get('ill_conditioned_skipped')} (tol {g.get('tol_tail')}/{g.get('tol')}); QEMU {q.get('seconds')} s")
+                 f"{g.get('ill_conditioned_skipped')}, init rejections {g.get('init_rejected')} (tol tail {g.get('tol_tail')} floor "
+                 f"{g.get('floor_tail')} rad / other {g.get('tol')} floor {g.get('floor')}); QEMU {q.get('seconds')} s")
         for k, (ok, d) in r["checks"].items():
             L.append(f"  {'PASS' if ok else 'FAIL'}  {k}: {d if len(str(d)) < 100 else str(d)[:100] + '...'}")
         L.append("")
@@ -303,7 +336,8 @@ def main(argv=None) -> int:
         gv = golden(build)
         results = {f"{v.name} {opt}": build_variant(gen, build, gv, v, a.timeout, opt) for v in VARIANTS for opt in OPT_LEVELS}
         targets = check_targets(results)
-    text = report(results, targets, t.s)
+    versions = {"qemu": tool_version(QEMU), "gcc": tool_version(CC)}
+    text = report(results, targets, t.s, versions)
     extra = []
     for name, label in (("c_test.json", "host C (make c-test)"), ("fuzz.json", "fuzz (make fuzz)")):
         f = build / name
@@ -320,7 +354,7 @@ def main(argv=None) -> int:
         text += "\n\nfrom earlier runs in this build directory:\n" + "\n".join(extra)
     log(text)
     (build / "report.txt").write_text(text + "\n")
-    (build / "report.json").write_text(json.dumps({"results": results, "targets": targets}, indent=1, sort_keys=True, default=str) + "\n")
+    (build / "report.json").write_text(json.dumps({"results": results, "targets": targets, "versions": versions}, indent=1, sort_keys=True, default=str) + "\n")
     checks_ok = all(ok for r in results.values() for ok, _ in r["checks"].values())
     targets_ok = all(ok for ok, _ in targets.values())
     log(f"embedded: checks {'PASSED' if checks_ok else 'FAILED'}, targets {'PASSED' if targets_ok else 'FAILED'}")

@@ -3,7 +3,6 @@
 #   make embedded  Cortex-M4F: cross-compile, QEMU mps2-an386 golden run, size/stack/instructions report
 #   make fuzz      host: >= 10^6 random/extreme/NaN inputs per precision under ASan/UBSan
 # Outputs go to $(EMBEDDED_BUILD) (report.txt, report.json, c_test.json, fuzz.json).
-# ROBOFISH_STANDIN=dir makes golden.py use stand-in .casadi files instead of robofish.generated.
 PYTHON ?= python3
 EMBEDDED_GEN ?= generated/c
 EMBEDDED_BUILD ?= build/embedded

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import re
 import shutil
 import subprocess
 import sys
@@ -60,14 +61,60 @@ def test_render_rejects_reordered_interface(tmp_path):
 
 
 def test_header_documents_layout_and_status(tmp_path):
+    import re
+
     _render(tmp_path, make_ctx())
     h = (tmp_path / "robofish.h").read_text()
-    for token in ("extern \"C\"", "ROBOFISH_NX 6", "ROBOFISH_NREF 11", "ROBOFISH_P_M_B 0", "ROBOFISH_K_K_XE 0",
+    for token in ("ROBOFISH_NX 6", "ROBOFISH_NREF 11", "ROBOFISH_NFLAGS 3", "ROBOFISH_P_M_B 0", "ROBOFISH_K_K_XE 0",
                   "ROBOFISH_CFG_ALPHA_A_MAX 3", "ROBOFISH_ERR_X", "ROBOFISH_REF_SLOW", "ROBOFISH_ETA_SINGULAR",
-                  "ROBOFISH_SATURATED", "ROBOFISH_ERR_NULL", "robofish_step(", "#ifdef ROBOFISH_FLOAT32"):
+                  "ROBOFISH_SATURATED", "ROBOFISH_ERR_NULL", "robofish_step(", "#ifdef ROBOFISH_FLOAT32", "Rules"):
         assert token in h, token
+    # one set of dimension macros; the safe output is described per element, without a non-existent flags field
+    assert not re.search(r"#define ROBOFISH_N_[A-Z]", h)
+    assert "flags = 0" not in h and "lam_next[i] = lambda[i] if that" in h
+    # extern "C" opens and closes under __cplusplus (that it works is proven by the C++ link test in c-test)
+    assert re.search(r'#ifdef __cplusplus\nextern "C" \{\n#endif', h) and re.search(r'#ifdef __cplusplus\n\} /\* extern "C" \*/\n#endif', h)
     c = (tmp_path / "robofish.c").read_text()
-    assert "malloc(" not in c and "<stdio.h>" not in c and "static_assert" in c
+    assert "malloc(" not in c and "<stdio.h>" not in c
+    # the static asserts are real declarations (negative array size), one per work size
+    assert re.search(r"#define ROBOFISH_STATIC_ASSERT\(cond, tag\) typedef char robofish_static_assert_##tag\[\(cond\) \? 1 : -1\]", c)
+    for w in ("ARG", "RES", "IW", "W"):
+        assert f"ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_{w} <= ROBOFISH_SZ_{w}_BOUND" in c, w
+    # parameter combination rules go through the same translator as the gain conditions (numbers wrapped)
+    assert "p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AX] > ROBOFISH_R(0)" in c
+
+
+def test_guards_rendered_from_ctx(tmp_path):
+    """DT_MAX, ZETA_DT_MAX and HALF_PI come from the generator's guards (exact hex literals)."""
+    import math
+
+    ctx = make_ctx()
+    ctx["guards"] = dict(ctx["guards"], ZETA_DT_MAX=12.5, DT_MAX=3.0)
+    _render(tmp_path, ctx)
+    h = (tmp_path / "robofish.h").read_text()
+    assert f"#define ROBOFISH_ZETA_DT_MAX ROBOFISH_R({(12.5).hex()})" in h
+    assert f"#define ROBOFISH_DT_MAX ROBOFISH_R({(3.0).hex()})" in h
+    assert f"#define ROBOFISH_HALF_PI ROBOFISH_R({(math.pi / 2).hex()})" in h
+    from robofish.derivation.codegen.generate import GUARDS
+
+    _render(tmp_path / "d", make_ctx())
+    h = (tmp_path / "d" / "robofish.h").read_text()
+    for name in ("DT_MAX", "ZETA_DT_MAX", "HALF_PI"):
+        assert f"#define ROBOFISH_{name} ROBOFISH_R({float(GUARDS[name]).hex()})" in h, name
+
+
+def test_golden_tolerances_have_one_source(tmp_path):
+    from robofish.derivation.codegen.c_api import TOLERANCES
+
+    _render(tmp_path, make_ctx())
+    for f in ("robofish_test_harness.c", "robofish_fw_main.c"):
+        t = (tmp_path / f).read_text()
+        for prec in ("float32", "double"):
+            for key in ("tail", "other", "floor_tail", "floor_other"):
+                assert str(TOLERANCES[prec][key]) in t, (f, prec, key)
+    import golden
+
+    assert golden.TOLERANCES is TOLERANCES
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="no host gcc")
@@ -81,8 +128,13 @@ def test_host_harness_strict_sanitized_golden(tmp_path):
 
     r = json.loads((tmp_path / "build" / "c_test.json").read_text())
     assert r["double"]["max_err_tail"] <= 1e-12 and r["double"]["max_err_other"] <= 1e-12
-    assert r["float32"]["max_err_tail"] <= 1e-4
+    assert r["float32"]["max_err_tail"] <= 1e-4 and r["float32"]["max_err_other"] <= 1e-4
     assert r["double"]["ns_per_step"] > 0
+    # a C++ translation unit calling robofish_init/robofish_step linked against the C objects (extern "C")
+    assert r["cxx_link"] == "ok"
+    assert "cxx [float32]" in p.stdout and "cxx [double]" in p.stdout
+    # the accepted-domain rejections and the init rejections of the golden set were exercised
+    assert re.search(r"init rejections [1-9]", p.stdout)
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="no host gcc")
@@ -120,3 +172,46 @@ def test_gain_conditions_match_python(tmp_path):
         env = dict(zip(names, k))
         want = sum(1 << i for i, c in enumerate(g.GAIN_CONDITIONS) if not eval(c[0], {}, env))
         assert mask == want, (k, mask, want)
+
+
+def test_golden_covers_domain_rules_and_perturbed_settings(tmp_path):
+    """Golden cases with perturbed p/k/cfg and every accepted-domain rejection (golden.py asserts that the Python
+    runtime rejects the same inputs)."""
+    import golden
+
+    subprocess.run([sys.executable, str(ROOT / "embedded" / "golden.py"), "--out", str(tmp_path), "--steps", "10"],
+                   check=True, capture_output=True, text=True)
+    rows = [ln.split() for ln in (tmp_path / "golden.txt").read_text().splitlines() if not ln.startswith("#")]
+    status = {r[0]: int(r[1]) for r in rows}
+    expect = {"dt_above_max": golden.ERR_DT, "dt_inf": golden.ERR_DT, "zeta_dt_step": golden.ERR_DT,
+              "lam_nan": golden.ERR_LAM, "lam_inf_and_x_nan": golden.ERR_LAM | golden.ERR_X,
+              "init_zeta_dt": golden.ERR_CFG, "init_dt_above_max": golden.ERR_CFG, "init_alpha0_equal": golden.ERR_CFG,
+              "init_alpha0_min_below": golden.ERR_CFG, "init_alpha0_max_above": golden.ERR_CFG,
+              "init_alpha_a_max_above": golden.ERR_CFG}
+    for name, bits in expect.items():
+        assert status[name] & 0xFFF0 == bits, name
+    for name in ("zeta_dt_at_bound", "zeta_dt_step_ok", "small_alpha_a_max", "asym_alpha0_sat_low", "limits_at_half_pi"):
+        assert status[name] & 0xFFF0 == 0, name
+    assert any(n.startswith("pert_circle_") for n in status) and any(n.startswith("asym_sine_") for n in status)
+    # perturbed cases really use non-default p and k
+    n_in = sum(golden.N_IN)
+    defaults = next(r for r in rows if r[0] == "line_000")[3 + 21:3 + 21 + 26]
+    pert = next(r for r in rows if r[0] == "pert_circle_000")[3 + 21:3 + 21 + 26]
+    assert defaults != pert and len(rows[0]) == 3 + n_in + sum(golden.N_OUT)
+
+
+@pytest.mark.skipif(shutil.which("make") is None, reason="no make")
+def test_makefile_fragment_dir_fixed_at_include_time(tmp_path):
+    """ROBOFISH_DIR defaults to the fragment's directory even after later includes; no per-file CasADi flags."""
+    gen = tmp_path / "gen"
+    _render(gen, make_ctx())
+    mk = (gen / "robofish.mk").read_text()
+    assert "ROBOFISH_GEN_CFLAGS" not in mk and "-Wno-unused-parameter" not in mk
+    (tmp_path / "other.mk").write_text("OTHER := 1\n")
+    (tmp_path / "Makefile").write_text(f"include {gen}/robofish.mk\ninclude other.mk\n"
+                                       "show:\n\t@echo $(ROBOFISH_DIR) $(ROBOFISH_API_SRC)\n")
+    out = subprocess.run(["make", "-s", "-C", str(tmp_path), "show"], capture_output=True, text=True, check=True).stdout.split()
+    assert out == [str(gen), f"{gen}/robofish.c"]
+    out = subprocess.run(["make", "-s", "-C", str(tmp_path), "show", "ROBOFISH_DIR=/x"], capture_output=True, text=True,
+                         check=True).stdout.split()
+    assert out == ["/x", "/x/robofish.c"]

@@ -18,7 +18,21 @@ pytestmark = [
 ]
 
 
+def test_double_symbol_check():
+    """The software-double / double-libm detector (regex and libm names without the f suffix)."""
+    sys.path.insert(0, str(ROOT / "embedded"))
+    import run_embedded as re_
+
+    syms = ["__aeabi_dmul", "__aeabi_i2d", "__aeabi_f2d", "__aeabi_d2f", "__aeabi_fmul", "__aeabi_f2iz", "sinf",
+            "atan2f", "sqrt", "cos", "expl", "memset", "floorf", "ldexp"]
+    assert re_.double_symbols(syms) == sorted(["__aeabi_dmul", "__aeabi_i2d", "__aeabi_f2d", "__aeabi_d2f", "sqrt", "cos",
+                                               "expl", "ldexp"])
+
+
 def test_make_embedded_report(tmp_path):
+    sys.path.insert(0, str(ROOT / "embedded"))
+    import run_embedded as re_
+
     gen = render_fresh(tmp_path / "gen")
     build = tmp_path / "build"
     p = subprocess.run([sys.executable, str(ROOT / "embedded" / "run_embedded.py"), "--gen", str(gen), "--build",
@@ -30,9 +44,14 @@ def test_make_embedded_report(tmp_path):
         assert all(ok for ok, _ in r["checks"].values()), (key, r["checks"])
         assert r["objects"]["total"]["data"] == 0 and r["objects"]["total"]["bss"] == 0
     f32 = rep["results"]["float32 -O2"]
-    assert not [s for s in f32["undefined"] if s.startswith("__aeabi_d")]
+    assert not re_.double_symbols(f32["undefined"])
+    for opt in ("-O2", "-Os"):
+        checks = rep["results"][f"float32 {opt}"]["checks"]
+        assert any(k.startswith("float32 example: main.o and ELF") and ok for k, (ok, _) in checks.items()), checks
     assert f32["qemu"]["FW_STEP"]["max_instr"] <= 8000
-    assert "instructions/step" in (build / "report.txt").read_text()
+    text = (build / "report.txt").read_text()
+    assert "instructions/step" in text and "static (excluding libm)" in text
+    assert "QEMU emulator version" in text and rep["versions"]["qemu"].startswith("QEMU")
 
 
 def test_firmware_failure_propagates_to_exit_code(tmp_path):

@@ -26,5 +26,12 @@ def test_fuzz_one_million_per_precision(tmp_path):
     for prec in ("double", "float32"):
         assert r[prec]["failures"] == 0 and r[prec]["calls"] == N
         # every rejection class was exercised and attributed
-        for key in ("err_x", "err_ref", "err_dt", "err_lam", "saturated", "ref_slow", "eta_singular"):
+        for key in ("err_x", "err_ref", "err_dt", "err_lam", "err_not_init", "saturated", "ref_slow", "eta_singular"):
             assert r[prec].get(key, 0) > 0, (prec, key)
+        # classes 0 typical, 2 zeros, 4 perturbed golden seeds, 5 zero speed, 6 reference at rest, 7 special dt:
+        # ordinary magnitudes, so ERR_NUMERIC there is a failure (fuzz.c fails on it; checked here as well)
+        numeric = [int(v) for v in str(r[prec]["numeric_by_class"]).split(",")]
+        assert len(numeric) == 10
+        assert all(numeric[c] == 0 for c in (0, 2, 4, 5, 6, 7)), (prec, numeric)
+        # the REF_SLOW cross-check at rest and the class-9 carry-over actually ran
+        assert r[prec]["rest_checked"] > 0 and r[prec]["carried"] > 0 and r[prec]["seeds"] > 0

@@ -16,7 +16,10 @@ sz_iw, sz_w, n_instructions}``, ``params``/``gains``/``cfg`` entries ``{name, de
 ``gain_conditions`` (optional: ``[{text, why}]``, the Lyapunov gain conditions) become
 ``robofish_check_gain_conditions``. Validity rules missing from the context are taken from ``derivation.params`` (by name); the
 parameter combination rules (``m_b - m_ax > 0`` ...) from ``ctx["param_rules"]`` if present, else from
-``derivation.params.PARAM_COMBINATION_RULES``.
+``derivation.params.PARAM_COMBINATION_RULES``; both kinds of rule go through ``_expr_to_c`` (numbers as
+``PREFIX_R(n)``). ``guards`` (the generator's GUARDS) supplies ``DT_MAX``, ``ZETA_DT_MAX`` and ``HALF_PI``, rendered
+as header macros and enforced by init/step together with the gains ``zeta_1..zeta_4`` (max(zeta) * dt rule).
+``TOLERANCES`` is the one definition of the golden-vector tolerances (harness, firmware, embedded/golden.py).
 """
 
 from __future__ import annotations
@@ -64,12 +67,21 @@ ELEMENT_UNITS = {
     "lam_next": "m, m/s, rad, rad/s",
     "flags": "0.0/1.0",
 }
-_RULE_C = {
-    "positive": "{v} > 0",
-    "nonnegative": "{v} >= 0",
-    "negative_or_zero": "{v} <= 0",
-    "negative": "{v} < 0",
-    "any": None,
+# Accepted-domain guards the C API enforces (the generator's GUARDS; defaults only for stand-alone rendering).
+GUARD_NAMES = ("DT_MAX", "ZETA_DT_MAX", "HALF_PI")
+GUARD_DEFAULTS = {"DT_MAX": 5.0, "ZETA_DT_MAX": 16.0, "HALF_PI": math.pi / 2}
+ZETA_GAINS = ("zeta_1", "zeta_2", "zeta_3", "zeta_4")
+
+# Golden-vector tolerances: the one source, rendered into the host harness and the test firmware and imported
+# by embedded/golden.py. Per output element err = |c - e| / max(|e|, floor): relative, with an absolute floor
+# (rad for the tail, the outputs' units for u, v, lam_next) below which the allowance is tol * floor.
+# u, v, lam_next: floor 1e-3 in both precisions (their elements are O(0.01..1); lambda elements that are 0 up to
+# roundoff come out as +-1e-18 on the target, whose newlib libm differs from glibc by an ulp).
+TOLERANCES = {
+    "double": {"tail": 1e-12, "floor_tail": 1e-9, "other": 1e-12, "floor_other": 1e-3},
+    # float32 tail floor 1e-3 rad (0.057 deg; allowance 1e-7 rad below it): alpha_0 = v2 / A where v2 comes from a
+    # cancellation in the law, so tiny alpha_0 carry float32 errors of ~1e-8 rad absolute (docs/embedded.md).
+    "float32": {"tail": 1e-4, "floor_tail": 1e-3, "other": 1e-4, "floor_other": 1e-3},
 }
 
 
@@ -83,27 +95,28 @@ def _c_literal(value: float) -> str:
     return float(value).hex()
 
 
-def _fallback_rules(kind: str) -> dict[str, str]:
+def _derivation_params():
+    """derivation.params (the source of the fallback validity rules), or None when not importable."""
     try:
         from robofish.derivation import params as dp  # type: ignore
     except Exception:  # pragma: no cover - package not importable
         try:
             from derivation import params as dp  # type: ignore
         except Exception:
-            return {}
-    entries = dp.PARAMS if kind == "params" else dp.GAINS
-    return {e.name: e.rule for e in entries}
+            return None
+    return dp
+
+
+def _fallback_rules(kind: str) -> dict[str, str]:
+    dp = _derivation_params()
+    if dp is None:
+        return {}
+    return {e.name: e.rule for e in (dp.PARAMS if kind == "params" else dp.GAINS)}
 
 
 def _fallback_combination_rules() -> list[tuple[str, str]]:
-    try:
-        from robofish.derivation import params as dp  # type: ignore
-    except Exception:  # pragma: no cover
-        try:
-            from derivation import params as dp  # type: ignore
-        except Exception:
-            return []
-    return list(getattr(dp, "PARAM_COMBINATION_RULES", ()))
+    dp = _derivation_params()
+    return list(getattr(dp, "PARAM_COMBINATION_RULES", ())) if dp is not None else []
 
 
 def _macro(name: str) -> str:
@@ -121,7 +134,7 @@ def _entries(kind: str, raw: list[dict[str, Any]], prefix: str, vec: str) -> lis
             raise ValueError(f"duplicate {kind} macro {macro}")
         seen.add(macro)
         rule = e.get("rule", fallback.get(name, "positive" if kind == "gains" else "any"))
-        if rule not in _RULE_C:
+        if rule not in _RULE_CODE:
             raise ValueError(f"unknown rule {rule!r} for {kind} entry {name}")
         out.append(
             {
@@ -133,36 +146,23 @@ def _entries(kind: str, raw: list[dict[str, Any]], prefix: str, vec: str) -> lis
                 "unit": str(e.get("unit", "")),
                 "doc": " ".join(str(e.get("doc", "")).split()).replace("*/", "* /"),
                 "rule": rule,
-                "c_check": (_RULE_C[rule] or "1").format(v=f"{vec}[{macro}]"),
                 "rule_code": _RULE_CODE[rule],
             }
         )
     return out
 
 
-def _combination_rules(ctx: dict[str, Any], params: list[dict[str, Any]]) -> list[dict[str, str]]:
+def _combination_rules(ctx: dict[str, Any], params: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
     rules = ctx.get("param_rules")
     if rules is None:
         rules = _fallback_combination_rules()
-    by_name = {p["name"]: p["macro"] for p in params}
+    names = {p["name"]: p["macro"] for p in params}
     out = []
     for rule in rules:
         expr, msg = (rule["expr"], rule.get("doc", "")) if isinstance(rule, dict) else (rule[0], rule[1])
-        if not re.fullmatch(r"[A-Za-z0-9_ .+\-*/()<>=]+", expr):
-            raise ValueError(f"cannot translate parameter rule {expr!r} to C")
-
-        def sub(m: re.Match[str]) -> str:
-            tok = m.group(0)
-            if tok not in by_name:
-                raise ValueError(f"unknown parameter {tok!r} in rule {expr!r}")
-            return f"p[{by_name[tok]}]"
-
-        c_expr = re.sub(r"(?<![0-9.])\b[A-Za-z_][A-Za-z0-9_]*\b", sub, expr)
-        out.append({"expr": expr, "c_expr": c_expr, "doc": " ".join(str(msg).split())})
+        out.append({"expr": expr, "c_expr": _expr_to_c(expr, names, "p", prefix),
+                    "doc": " ".join(str(msg).split()).replace("*/", "* /")})
     return out
-
-
-_NUM = re.compile(r"(?<![\w.\]])(\d+\.?\d*(?:[eE][+-]?\d+)?)(?![\w.\[])")
 
 
 def _expr_to_c(expr: str, names: dict[str, str], vec: str, prefix: str) -> str:
@@ -225,6 +225,11 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     cfg_names = [c["name"] for c in cfg]
     if cfg_names[:4] != ["dt", "alpha0_min", "alpha0_max", "alpha_a_max"]:
         raise ValueError(f"cfg order {cfg_names} != dt, alpha0_min, alpha0_max, alpha_a_max")
+    by_name = {g["name"]: g["macro"] for g in gains}
+    if any(n not in by_name for n in ZETA_GAINS):
+        raise ValueError(f"gains must include {ZETA_GAINS} (the max(zeta) * dt rule)")
+    zeta = [by_name[n] for n in ZETA_GAINS]
+    zeta_idx = [next(g["index"] for g in gains if g["name"] == n) for n in ZETA_GAINS]
     if sizes["tail"] != 2 or sizes["flags"] != 3 or sizes["lam"] != sizes["lam_next"]:
         raise ValueError("unexpected controller_step output sizes")
     return {
@@ -250,9 +255,13 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         "params": params,
         "gains": gains,
         "cfg": cfg,
-        "param_rules": _combination_rules(ctx, params),
+        "param_rules": _combination_rules(ctx, params, prefix),
         "gain_conditions": _gain_conditions(ctx, gains, prefix),
-        "guards": {"DT_MAX": float(ctx.get("guards", {}).get("DT_MAX", 5.0))},
+        "guards": {n: _c_literal(float((ctx.get("guards") or {}).get(n, GUARD_DEFAULTS[n]))) for n in GUARD_NAMES},
+        "guard_values": {n: float((ctx.get("guards") or {}).get(n, GUARD_DEFAULTS[n])) for n in GUARD_NAMES},
+        "zeta_macros": zeta,
+        "zeta_contiguous": zeta_idx == list(range(zeta_idx[0], zeta_idx[0] + len(zeta_idx))),
+        "tol": TOLERANCES,
     }
 
 

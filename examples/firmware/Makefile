@@ -13,7 +13,9 @@ include $(ROBOFISH_DIR)/robofish.mk
 
 CC := arm-none-eabi-gcc
 SIZE := arm-none-eabi-size
-CFLAGS := $(ROBOFISH_M4F_FLAGS) -std=c99 -Wall -Wextra -Werror -O2 -ffunction-sections -fdata-sections $(ROBOFISH_CFLAGS)
+CFLAGS := $(ROBOFISH_M4F_FLAGS) -std=c99 -Wall -Wextra -Werror -pedantic -O2 -ffunction-sections -fdata-sections $(ROBOFISH_CFLAGS)
+# header dependencies (robofish.h, the CasADi header): -MMD writes build-*/X.d, -MP adds phony targets
+DEPFLAGS := -MMD -MP
 LDFLAGS := $(ROBOFISH_M4F_FLAGS) -T $(ROBOFISH_FW_LDSCRIPT) --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections
 BUILD := build-$(PRECISION)
 OBJS := $(BUILD)/main.o $(BUILD)/startup.o $(BUILD)/robofish.o $(BUILD)/robofish_gen.o
@@ -25,13 +27,13 @@ $(BUILD)/robofish_example.elf: $(OBJS)
 	$(SIZE) $@
 
 $(BUILD)/main.o: main.c | $(BUILD)
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/startup.o: $(ROBOFISH_FW_STARTUP) | $(BUILD)
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/robofish.o: $(ROBOFISH_API_SRC) | $(BUILD)
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/robofish_gen.o: $(ROBOFISH_GEN_SRC) | $(BUILD)
-	$(CC) $(CFLAGS) $(ROBOFISH_GEN_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD):
 	mkdir -p $@
 
@@ -43,3 +45,5 @@ clean:
 	rm -rf build-float32 build-double
 
 .PHONY: all run clean
+
+-include $(OBJS:.o=.d)

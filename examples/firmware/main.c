@@ -3,7 +3,8 @@
  * One call of robofish_step per control period. Sensors and actuators are stubs here: replace
  * read_state()/read_reference()/apply_tail() with your board's code. Built by ./Makefile; also linked by
  * `make embedded` to measure the real footprint (--gc-sections) and run under QEMU (exit code 0 = ok).
- * No heap, no stdio: the controller is a plain struct.
+ * No heap, no stdio: the controller is a plain struct. Constants go through ROBOFISH_R() so that the float32
+ * build stays float32 (no double multiply, no __aeabi_d* helper: checked by `make embedded`).
  */
 #include "robofish.h"
 
@@ -16,18 +17,18 @@ static void read_state(robofish_real x[ROBOFISH_NX], int n)
 {
     int i;
     for (i = 0; i < ROBOFISH_NX; ++i) x[i] = 0;
-    x[ROBOFISH_X_X] = (robofish_real)(0.01 * n);
-    x[ROBOFISH_X_Y] = (robofish_real)-0.1;
-    x[ROBOFISH_X_V_CX] = (robofish_real)0.03;
+    x[ROBOFISH_X_X] = ROBOFISH_R(0.01) * (robofish_real)n; /* float math in the float32 build */
+    x[ROBOFISH_X_Y] = ROBOFISH_R(-0.1);
+    x[ROBOFISH_X_V_CX] = ROBOFISH_R(0.03);
 }
 
 static void read_reference(robofish_real ref[ROBOFISH_NREF], int n)
 {
     int i;
     for (i = 0; i < ROBOFISH_NREF; ++i) ref[i] = 0;
-    ref[ROBOFISH_REF_X_R] = (robofish_real)(0.033 * n); /* straight line, 0.05 m/s, period 0.66 s */
-    ref[ROBOFISH_REF_X_R1] = (robofish_real)0.05;
-    ref[ROBOFISH_REF_U_R] = (robofish_real)0.05;
+    ref[ROBOFISH_REF_X_R] = ROBOFISH_R(0.033) * (robofish_real)n; /* straight line, 0.05 m/s, period 0.66 s */
+    ref[ROBOFISH_REF_X_R1] = ROBOFISH_R(0.05);
+    ref[ROBOFISH_REF_U_R] = ROBOFISH_R(0.05);
 }
 
 static volatile robofish_real actuator[2];

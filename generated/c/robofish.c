@@ -62,6 +62,7 @@ ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_ARG >= ROBOFISH_N_IN, n_in_fits);
 ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_RES >= ROBOFISH_N_OUT, n_out_fits);
 ROBOFISH_STATIC_ASSERT(sizeof(casadi_real) == sizeof(robofish_real), casadi_real_matches_precision);
 ROBOFISH_STATIC_ASSERT(sizeof(casadi_int) == sizeof(int), casadi_int_is_int);
+ROBOFISH_STATIC_ASSERT(ROBOFISH_NFLAGS == 3, three_flags);
 
 #define ROBOFISH_ISFINITE(v) isfinite(v)
 
@@ -167,9 +168,9 @@ int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad)
     if (bad) *bad = -1;
     if (!p) return ROBOFISH_ERR_NULL;
     where = robofish_first_bad(p, robofish_p_rule, ROBOFISH_NP);
-    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AX] > 0)) where = ROBOFISH_NP + 0; /* m_b - m_ax > 0: m1 = m_b - m_ax must be positive */
-    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AY] > 0)) where = ROBOFISH_NP + 1; /* m_b - m_ay > 0: m2 = m_b - m_ay must be positive */
-    if (where < 0 && !(p[ROBOFISH_P_J_BZ] - p[ROBOFISH_P_J_AZ] > 0)) where = ROBOFISH_NP + 2; /* J_bz - J_az > 0: J3 = J_bz - J_az must be positive */
+    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AX] > ROBOFISH_R(0))) where = ROBOFISH_NP + 0; /* m_b - m_ax > 0: m1 = m_b - m_ax must be positive */
+    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AY] > ROBOFISH_R(0))) where = ROBOFISH_NP + 1; /* m_b - m_ay > 0: m2 = m_b - m_ay must be positive */
+    if (where < 0 && !(p[ROBOFISH_P_J_BZ] - p[ROBOFISH_P_J_AZ] > ROBOFISH_R(0))) where = ROBOFISH_NP + 2; /* J_bz - J_az > 0: J3 = J_bz - J_az must be positive */
     if (bad) *bad = where;
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_PARAM;
 }
@@ -203,17 +204,32 @@ int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK])
 
 int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad)
 {
-    int i, where = -1;
-    if (bad) *bad = -1;
-    if (!cfg) return ROBOFISH_ERR_NULL;
-    for (i = 0; i < ROBOFISH_NCFG && where < 0; ++i) {
-        if (!ROBOFISH_ISFINITE(cfg[i])) where = i;
+    int where = -1;
+    if (cfg) {
+        /* The comparisons are false for NaN and fail for +-inf, so they also enforce finiteness. */
+        const robofish_real dt = cfg[ROBOFISH_CFG_DT], lo = cfg[ROBOFISH_CFG_ALPHA0_MIN], hi = cfg[ROBOFISH_CFG_ALPHA0_MAX],
+                            am = cfg[ROBOFISH_CFG_ALPHA_A_MAX];
+        if (!(dt > 0 && dt <= ROBOFISH_DT_MAX)) where = ROBOFISH_CFG_DT;
+        else if (!(lo >= -ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MIN;
+        else if (!(hi > lo && hi <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MAX;
+        else if (!(am > 0 && am <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA_A_MAX;
     }
-    if (where < 0 && !(cfg[ROBOFISH_CFG_DT] > 0 && cfg[ROBOFISH_CFG_DT] <= ROBOFISH_DT_MAX)) where = ROBOFISH_CFG_DT;
-    if (where < 0 && !(cfg[ROBOFISH_CFG_ALPHA0_MIN] <= cfg[ROBOFISH_CFG_ALPHA0_MAX])) where = ROBOFISH_CFG_ALPHA0_MAX;
-    if (where < 0 && !(cfg[ROBOFISH_CFG_ALPHA_A_MAX] > 0)) where = ROBOFISH_CFG_ALPHA_A_MAX;
     if (bad) *bad = where;
-    return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
+    return !cfg ? ROBOFISH_ERR_NULL : where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
+}
+
+/* Per-call dt rule: 0 < dt <= DT_MAX and the cross rule max(zeta_1..zeta_4) * dt <= ZETA_DT_MAX (false for NaN).
+ * Shared by init (cfg[dt], ERR_CFG) and step (ERR_DT); kept out of line: it is smaller than two copies. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int robofish_dt_ok(const robofish_real k[ROBOFISH_NK], robofish_real dt)
+{
+    robofish_real m = k[ROBOFISH_K_ZETA_1];
+    int i;
+    for (i = ROBOFISH_K_ZETA_1 + 1; i <= ROBOFISH_K_ZETA_4; ++i)
+        if (k[i] > m) m = k[i];
+    return dt > ROBOFISH_R(0) && dt <= ROBOFISH_DT_MAX && m * dt <= ROBOFISH_ZETA_DT_MAX;
 }
 
 /* Runtime check of the linked generated code against the fixed buffers and the documented layout. */
@@ -250,6 +266,7 @@ int robofish_init(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const ro
     st |= robofish_check_params(p, 0);
     st |= robofish_check_gains(k, 0);
     st |= robofish_check_cfg(cfg, 0);
+    if (!(st & (ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG)) && !robofish_dt_ok(k, cfg[ROBOFISH_CFG_DT])) st |= ROBOFISH_ERR_CFG;
     st |= robofish_check_generated();
     if (st != ROBOFISH_OK) return st;
     robofish_copy(c->p, p, ROBOFISH_NP);
@@ -296,7 +313,7 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     casadi_int iw[ROBOFISH_BUF_IW];
     robofish_real w[ROBOFISH_BUF_W];
     robofish_real cfg[ROBOFISH_NCFG];
-    robofish_real flags[3];
+    robofish_real flags[ROBOFISH_NFLAGS];
     robofish_real lo0, hi0, hia, a;
     int st = ROBOFISH_OK, initialised, i;
 
@@ -310,9 +327,10 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     }
     if (!robofish_all_finite(x, ROBOFISH_NX)) st |= ROBOFISH_ERR_X;
     if (!robofish_all_finite(ref, ROBOFISH_NREF)) st |= ROBOFISH_ERR_REF;
-    if (!(ROBOFISH_ISFINITE(dt) && dt > ROBOFISH_R(0) && dt <= ROBOFISH_DT_MAX)) st |= ROBOFISH_ERR_DT;
+    if (!robofish_dt_ok(c->k, dt)) st |= ROBOFISH_ERR_DT; /* false for NaN, fails for +-inf */
     if (!robofish_all_finite(c->lam, ROBOFISH_NLAM)) st |= ROBOFISH_ERR_LAM;
-    if (!robofish_all_finite(c->cfg, ROBOFISH_NCFG)) st |= ROBOFISH_ERR_NOT_INIT;
+    /* the cached cfg is re-checked in full (a corrupted struct must not reach the generated code) */
+    if (robofish_check_cfg(c->cfg, 0) != ROBOFISH_OK) st |= ROBOFISH_ERR_NOT_INIT;
     if (st) {
         robofish_safe_output(c, initialised && !(st & ROBOFISH_ERR_NOT_INIT), out, st);
         return st;
@@ -337,15 +355,15 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     if (ROBOFISH_GEN(arg, res, iw, w, 0) != 0) st |= ROBOFISH_ERR_WORK;
     if (!st && !(robofish_all_finite(out->tail, ROBOFISH_NTAIL) && robofish_all_finite(out->u, ROBOFISH_NU) &&
                  robofish_all_finite(out->v, ROBOFISH_NU) && robofish_all_finite(out->lam_next, ROBOFISH_NLAM) &&
-                 robofish_all_finite(flags, 3)))
+                 robofish_all_finite(flags, ROBOFISH_NFLAGS)))
         st |= ROBOFISH_ERR_NUMERIC;
     if (st) {
         robofish_safe_output(c, 1, out, st);
         return st;
     }
-    if (flags[0] > ROBOFISH_R(0.5)) st |= ROBOFISH_SATURATED;
-    if (flags[1] > ROBOFISH_R(0.5)) st |= ROBOFISH_REF_SLOW;
-    if (flags[2] > ROBOFISH_R(0.5)) st |= ROBOFISH_ETA_SINGULAR;
+    if (flags[ROBOFISH_FLAGS_SATURATED] > ROBOFISH_R(0.5)) st |= ROBOFISH_SATURATED;
+    if (flags[ROBOFISH_FLAGS_REF_SLOW] > ROBOFISH_R(0.5)) st |= ROBOFISH_REF_SLOW;
+    if (flags[ROBOFISH_FLAGS_ETA_SINGULAR] > ROBOFISH_R(0.5)) st |= ROBOFISH_ETA_SINGULAR;
     /* Defence in depth: the generated code already saturates; clip again so the limits hold by construction. */
     lo0 = c->cfg[ROBOFISH_CFG_ALPHA0_MIN];
     hi0 = c->cfg[ROBOFISH_CFG_ALPHA0_MAX];

@@ -45,26 +45,20 @@ typedef double robofish_real;
 #endif
 
 /* ---- Dimensions (vector orders are part of the API: docs/interfaces.md; append, never reorder) ---- */
-#define ROBOFISH_N_X 6  /* x [m, m, rad, m/s, m/s, rad/s] */
-#define ROBOFISH_N_LAM 4  /* lam [m, m/s, rad, rad/s] */
-#define ROBOFISH_N_REF 11  /* ref [m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3] */
-#define ROBOFISH_N_P 16  /* p */
-#define ROBOFISH_N_K 10  /* k */
-#define ROBOFISH_N_CFG 4  /* cfg */
-#define ROBOFISH_N_TAIL 2  /* tail [rad, rad] */
-#define ROBOFISH_N_U 2  /* u [1 (rad^2, rad^3)] */
-#define ROBOFISH_N_V 2  /* v [1 (rad^2, rad^3)] */
-#define ROBOFISH_N_LAM_NEXT 4  /* lam_next [m, m/s, rad, rad/s] */
-#define ROBOFISH_N_FLAGS 3  /* flags [0.0/1.0] */
-#define ROBOFISH_NX 6      /* measured state x */
-#define ROBOFISH_NLAM 4    /* auxiliary state lambda */
+#define ROBOFISH_NX 6      /* measured state x [m, m, rad, m/s, m/s, rad/s] */
+#define ROBOFISH_NLAM 4    /* auxiliary state lambda (and lam_next) [m, m/s, rad, rad/s] */
 #define ROBOFISH_NREF 11   /* reference jet */
 #define ROBOFISH_NP 16     /* model parameters */
 #define ROBOFISH_NK 10     /* controller gains */
 #define ROBOFISH_NCFG 4    /* configuration */
-#define ROBOFISH_NTAIL 2   /* tail-beat parameters */
-#define ROBOFISH_DT_MAX ROBOFISH_R(5.0) /* s, longest control period step accepts */
+#define ROBOFISH_NTAIL 2   /* tail-beat parameters [rad] */
 #define ROBOFISH_NU 2      /* implementable inputs u (and nominal v) */
+#define ROBOFISH_NFLAGS 3   /* flags of the generated function (reported as status bits) */
+
+/* ---- Accepted domain (the Python runtime's validate_cfg / check_hold apply the same rules) ---- */
+#define ROBOFISH_DT_MAX ROBOFISH_R(0x1.4000000000000p+2)      /* 5.0 s: longest control period */
+#define ROBOFISH_ZETA_DT_MAX ROBOFISH_R(0x1.0000000000000p+4) /* 16.0: max(zeta_1..zeta_4) * dt bound */
+#define ROBOFISH_HALF_PI ROBOFISH_R(0x1.921fb54442d18p+0)     /* pi/2 rad: tail-limit bound */
 
 /* ---- Array layouts (element index macros) ---- */
 /* x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s) Units: m, m, rad, m/s, m/s, rad/s. */
@@ -141,7 +135,12 @@ typedef double robofish_real;
 #define ROBOFISH_K_K_ZE2 9  /* k_ze2 [s/m^2] correction-angle slope (eq. 25); default 63.3; must be positive */
 
 /* cfg[4]: configuration. cfg[dt] is the default period; robofish_step's dt overrides it per call.
- * Rules: 0 < dt <= ROBOFISH_DT_MAX, alpha0_min <= alpha0_max, alpha_a_max > 0, all finite. */
+ * Rules (all elements finite; compared in robofish_real):
+ *   0 < dt <= ROBOFISH_DT_MAX,  -ROBOFISH_HALF_PI <= alpha0_min < alpha0_max <= ROBOFISH_HALF_PI (strict <),
+ *   0 < alpha_a_max <= ROBOFISH_HALF_PI  (robofish_check_cfg: ERR_CFG);
+ *   cross rule with the gains: max(zeta_1..zeta_4) * dt <= ROBOFISH_ZETA_DT_MAX (the generated auxiliary
+ *   update is exact only there; outside it the generated code clamps dt, which would silently shorten the
+ *   update): robofish_init rejects it for cfg[dt] (ERR_CFG), robofish_step for its dt (ERR_DT). */
 #define ROBOFISH_CFG_DT 0  /* dt [s] hold period over which lambda is advanced; default 0.66 */
 #define ROBOFISH_CFG_ALPHA0_MIN 1  /* alpha0_min [rad] lower tail-bias limit (Sec. IV: -50 deg); default -0.8726646259971648 */
 #define ROBOFISH_CFG_ALPHA0_MAX 2  /* alpha0_max [rad] upper tail-bias limit (Sec. IV: 50 deg); default 0.8726646259971648 */
@@ -156,21 +155,23 @@ typedef double robofish_real;
 #define ROBOFISH_ERR_NULL        0x0010 /* a required pointer argument is NULL */
 #define ROBOFISH_ERR_X           0x0020 /* measured state x has a NaN/inf element */
 #define ROBOFISH_ERR_REF         0x0040 /* reference jet has a NaN/inf element */
-#define ROBOFISH_ERR_DT          0x0080 /* dt is NaN/inf, <= 0 or > ROBOFISH_DT_MAX */
+#define ROBOFISH_ERR_DT          0x0080 /* dt is NaN/inf, <= 0, > ROBOFISH_DT_MAX or max(zeta) * dt > ROBOFISH_ZETA_DT_MAX */
 #define ROBOFISH_ERR_LAM         0x0100 /* lambda in the struct (or passed to reset) is NaN/inf */
-#define ROBOFISH_ERR_NOT_INIT    0x0200 /* struct not initialised by a successful robofish_init */
+#define ROBOFISH_ERR_NOT_INIT    0x0200 /* struct not initialised by a successful init (or its cfg no longer valid) */
 #define ROBOFISH_ERR_PARAM       0x0400 /* init: a parameter is non-finite or violates a physical rule */
 #define ROBOFISH_ERR_GAIN        0x0800 /* init: a gain is non-finite or violates its rule */
-#define ROBOFISH_ERR_CFG         0x1000 /* init: configuration invalid (see cfg rules above) */
+#define ROBOFISH_ERR_CFG         0x1000 /* init: configuration invalid, or max(zeta) * cfg[dt] too large (cfg rules) */
 #define ROBOFISH_ERR_WORK        0x2000 /* generated code's sizes do not fit the fixed buffers */
 #define ROBOFISH_ERR_NUMERIC     0x4000 /* finite inputs, but a result overflowed to NaN/inf */
 #define ROBOFISH_FLAG_MASK       0x000F
 #define ROBOFISH_ERR_MASK        0x7FF0
 #define ROBOFISH_ERR_NONFINITE   (ROBOFISH_ERR_X | ROBOFISH_ERR_REF | ROBOFISH_ERR_DT | ROBOFISH_ERR_LAM)
 
-/* Safe output, written on any error: alpha_0 = 0 clipped into [alpha0_min, alpha0_max] (0 if the struct
- * is not initialised), alpha_a = 0 (no thrust), u = v = 0, lam_next = lambda unchanged (0 if lambda itself
- * is non-finite), flags = 0. lambda in the struct is NOT modified by a rejected step. */
+/* Safe output, written on any error (every field of robofish_output; step writes its tail part):
+ *   tail[0] = alpha_0 = 0 clipped into [alpha0_min, alpha0_max] (0 if the struct is not initialised or its cfg
+ *   is invalid), tail[1] = alpha_a = 0 (no thrust), u = v = 0, and per element lam_next[i] = lambda[i] if that
+ *   element is finite (and the struct initialised), else 0. lambda in the struct is NOT modified by a rejected
+ *   step. The generated function's flags are not reported on error (no SATURATED/REF_SLOW/ETA_SINGULAR bit). */
 
 #ifdef ROBOFISH_FLOAT32
 #define robofish_init robofish_f32_init
@@ -213,7 +214,8 @@ void robofish_default_params(robofish_real p[ROBOFISH_NP]);
 void robofish_default_gains(robofish_real k[ROBOFISH_NK]);
 void robofish_default_cfg(robofish_real cfg[ROBOFISH_NCFG]);
 
-/* Validate without initialising. Return ROBOFISH_OK or the error bit; *bad (if not NULL) receives the
+/* Validate without initialising (check_cfg: the cfg rules above except the cross rule with the gains, which
+ * init checks). Return ROBOFISH_OK or the error bit; *bad (if not NULL) receives the
  * index of the first offending element (or, for parameter combination rules, ROBOFISH_NP + rule index),
  * -1 when valid. Parameter rules: every element finite; m_b positive, J_bz positive, rho positive, S positive, C_D nonnegative, C_L nonnegative, K_D nonnegative, L positive, d positive, c positive, K_f positive, K_m positive, omega_a positive;
  * m_b - m_ax > 0 (m1 = m_b - m_ax must be positive);
@@ -239,7 +241,8 @@ int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad);
  */
 int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK]);
 
-/* Validate p, k, cfg, check the generated code's work sizes, copy them into *c and set lambda = 0.
+/* Validate p, k, cfg and max(zeta) * cfg[dt] <= ZETA_DT_MAX (ERR_CFG), check the generated code's work sizes,
+ * copy them into *c and set lambda = 0.
  * Returns ROBOFISH_OK, or an OR of ERR_NULL / ERR_PARAM / ERR_GAIN / ERR_CFG / ERR_WORK; on error *c is
  * marked uninitialised (every later step returns ERR_NOT_INIT with the safe output). */
 int robofish_init(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const robofish_real k[ROBOFISH_NK],
@@ -251,9 +254,11 @@ int robofish_reset(robofish_ctrl *c, const robofish_real lam0[ROBOFISH_NLAM]);
 /* One control period: law -> inversion of eqs. 22-23 -> saturation -> exact ZOH update of lambda over dt.
  *   x[NX]     measured state X, Y, psi, V_cx, V_cy, omega_z [m, m, rad, m/s, m/s, rad/s]
  *   ref[NREF] reference jet X_r..X_r''', Y_r..Y_r''', u_r, u_r', u_r'' [m, m/s, m/s^2, m/s^3, ...]
- *   dt        hold period until the next call [s], > 0 (overrides cfg[dt])
+ *   dt        hold period until the next call [s]: 0 < dt <= DT_MAX and max(zeta) * dt <= ZETA_DT_MAX (overrides cfg[dt])
  *   tail[2]   out: alpha_0, alpha_a [rad] to apply (always written unless tail == NULL)
- * Returns the status bitmask; on success lambda in *c is advanced. x, ref and tail must not alias *c. */
+ * Returns the status bitmask; on success lambda in *c is advanced. x, ref and tail must not alias *c.
+ * Each call re-validates the cached cfg with robofish_check_cfg (an invalid one: ERR_NOT_INIT) and checks
+ * the cross rule for dt with the cached gains; the cached p and k are not re-validated (init did). */
 int robofish_step(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const robofish_real ref[ROBOFISH_NREF],
                   robofish_real dt, robofish_real tail[ROBOFISH_NTAIL]);
 
@@ -261,7 +266,9 @@ int robofish_step(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const ro
 int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const robofish_real ref[ROBOFISH_NREF],
                        robofish_real dt, robofish_output *out);
 
-/* Name of the most significant bit set in status (a string constant; "ok" for 0). */
+/* Description of one bit set in status (a string constant; "ok" for 0), chosen in this priority order:
+ * ERR_WORK, ERR_NULL, ERR_NOT_INIT, ERR_PARAM, ERR_GAIN, ERR_CFG, ERR_X, ERR_REF, ERR_DT, ERR_LAM,
+ * ERR_NUMERIC, ETA_SINGULAR, REF_SLOW, SATURATED (not the numeric order of the bits). */
 const char *robofish_status_str(int status);
 
 #ifdef __cplusplus

@@ -2,8 +2,8 @@
  * Rendered from templates/c/robofish_fw_main.c.jinja by derivation/codegen/c_api.py (robofish).
  *
  * Test firmware for Cortex-M4F (mps2-an386 under QEMU, semihosting; test code: printf allowed here).
- * Checks the golden vectors compiled in (golden_vectors.c from embedded/golden.py) with the same metric
- * and tolerances as the host harness, measures instructions per step with SysTick (run QEMU with
+ * Checks the golden vectors compiled in (golden_vectors.c from embedded/golden.py) with the same metric,
+ * tolerances and expected init rejections / corrupted-lambda cases as the host harness, measures instructions per step with SysTick (run QEMU with
  * -icount shift=0; calibrated against a loop of known length) and the stack high-water mark of a step
  * (stack painting). Prints FW_* lines parsed by embedded/run_embedded.py; exits non-zero on failure.
  */
@@ -18,23 +18,27 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Tolerances: rendered from derivation/codegen/c_api.py TOLERANCES (the one source, as the host harness). */
 #ifdef ROBOFISH_FLOAT32
 #define FABS(v) fabsf(v)
-#ifndef ROBOFISH_TOL
-#define ROBOFISH_TOL 1e-3f
-#endif
-#ifndef ROBOFISH_TOL_TAIL
-#define ROBOFISH_TOL_TAIL 1e-4f
-#endif
+#define TOL_SET_TAIL 0.0001f
+#define TOL_SET 0.0001f
+#define FLOOR_TAIL 0.001f
+#define FLOOR_OTHER 0.001f
 #else
 #define FABS(v) fabs(v)
+#define TOL_SET_TAIL 1e-12
+#define TOL_SET 1e-12
+#define FLOOR_TAIL 1e-09
+#define FLOOR_OTHER 0.001
+#endif
 #ifndef ROBOFISH_TOL
-#define ROBOFISH_TOL 1e-12
+#define ROBOFISH_TOL TOL_SET
 #endif
 #ifndef ROBOFISH_TOL_TAIL
-#define ROBOFISH_TOL_TAIL 1e-12
+#define ROBOFISH_TOL_TAIL TOL_SET_TAIL
 #endif
-#endif
+#define INIT_ERRORS (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG)
 
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
@@ -45,9 +49,10 @@
 
 typedef robofish_real real;
 
-static real rel_err(real c, real e)
+/* |c - e| / max(|e|, floor): relative, with an absolute floor (same metric as the host harness). */
+static real rel_err(real c, real e, real floor)
 {
-    real s = FABS(e) > 1 ? FABS(e) : 1;
+    real s = FABS(e) > floor ? FABS(e) : floor;
     if (c != c) return (real)INFINITY;
     return FABS(c - e) / s;
 }
@@ -61,6 +66,14 @@ static void split(const gv_case *g, real *x, real *lam, real *ref, real *p, real
     for (j = 0; j < ROBOFISH_NP; ++j) p[j] = g->in[i++];
     for (j = 0; j < ROBOFISH_NK; ++j) k[j] = g->in[i++];
     for (j = 0; j < ROBOFISH_NCFG; ++j) cfg[j] = g->in[i++];
+}
+
+/* lambda of a case: through reset; a case expecting ERR_LAM writes its non-finite lambda into the struct. */
+static void set_lambda(robofish_ctrl *c, const real *lam, int status)
+{
+    int j;
+    if (robofish_reset(c, lam) == ROBOFISH_ERR_LAM && (status & ROBOFISH_ERR_LAM))
+        for (j = 0; j < ROBOFISH_NLAM; ++j) c->lam[j] = lam[j];
 }
 
 static __attribute__((noinline)) void spin(uint32_t n)
@@ -90,7 +103,7 @@ int main(void)
     static robofish_ctrl c;
     real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
     robofish_output o;
-    int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_err_cases = 0;
+    int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_err_cases = 0, n_init_rej = 0;
     real max_tail = 0, max_other = 0;
     uint32_t t0, t1, cal1, cal2, overhead = 0xFFFFFFFFu, stack_max = 0, stack_err = 0;
     uint64_t sum_valid = 0, sum_err = 0;
@@ -114,19 +127,30 @@ int main(void)
     for (ic = 0; ic < GV_N_CASES; ++ic) {
         const gv_case *g = &gv_cases[ic];
         int st, i, j, kk = 0, bad = 0, is_err = (g->status & ROBOFISH_ERR_MASK) != 0;
-        real et = 0, eo = 0;
+        real et = 0, eo = 0, worst = -1, worst_c = 0;
+        int worst_k = 0;
         const real *outs[4];
         int sizes[4];
         split(g, x, lam, ref, p, k, cfg);
-        if (robofish_init(&c, p, k, cfg) != ROBOFISH_OK) {
+        st = robofish_init(&c, p, k, cfg);
+        if (g->status & INIT_ERRORS) { /* expected init rejection; step must then refuse the struct */
+            int st2 = robofish_step_full(&c, x, ref, g->dt, &o);
+            ++n_init_rej;
+            if (st != (g->status & INIT_ERRORS) || st2 != ROBOFISH_ERR_NOT_INIT || o.tail[0] != 0 || o.tail[1] != 0) {
+                printf("FAIL %s: init 0x%x (expected 0x%x), step 0x%x\n", g->name, (unsigned)st,
+                       (unsigned)(g->status & INIT_ERRORS), (unsigned)st2);
+                ++n_fail;
+            }
+            continue;
+        }
+        if (st != ROBOFISH_OK) {
             printf("FAIL %s: init\n", g->name);
             ++n_fail;
             continue;
         }
-        (void)robofish_reset(&c, lam);
         for (r = 0; r < REPEAT; ++r) {
             uint32_t e;
-            (void)robofish_reset(&c, lam);
+            set_lambda(&c, lam, g->status);
             t0 = ticks();
             st = robofish_step_full(&c, x, ref, g->dt, &o);
             t1 = ticks();
@@ -142,7 +166,7 @@ int main(void)
             }
         }
         if (is_err) ++n_err_cases; else ++n_valid;
-        (void)robofish_reset(&c, lam);
+        set_lambda(&c, lam, g->status);
         {
             uint32_t s = stack_probe(&c, x, ref, g->dt, &o);
             if (s > stack_max) stack_max = s;
@@ -163,7 +187,8 @@ int main(void)
         }
         for (i = 0; i < 4; ++i)
             for (j = 0; j < sizes[i]; ++j, ++kk) {
-                real e = rel_err(outs[i][j], g->out[kk]);
+                real e = rel_err(outs[i][j], g->out[kk], i == 0 ? FLOOR_TAIL : FLOOR_OTHER);
+                if (e > worst) { worst = e; worst_k = kk; worst_c = outs[i][j]; }
                 if (i == 0) { if (e > et) et = e; }
                 else if (e > eo) eo = e;
             }
@@ -187,14 +212,19 @@ int main(void)
         if (bad) {
             ++n_fail;
             if (n_fail <= 20)
-                printf("FAIL %s: status 0x%x (expected 0x%x) err tail %.3g other %.3g\n", g->name, (unsigned)st,
-                       (unsigned)g->status, (double)et, (double)eo);
+                printf("FAIL %s: status 0x%x (expected 0x%x) err tail %.3g other %.3g (worst: output element %d = %.17g, "
+                       "expected %.17g)\n", g->name, (unsigned)st, (unsigned)g->status, (double)et, (double)eo, worst_k,
+                       (double)worst_c, (double)g->out[worst_k]);
         }
     }
+    if (n_valid == 0) { /* no instruction count without a valid case: a failure, not a silent 0 */
+        printf("FAIL no valid golden case\n");
+        ++n_fail;
+    }
     printf("FW_GOLDEN precision=%s cases=%d valid=%d rejected=%d failures=%d max_err_tail=%.3g max_err_other=%.3g "
-           "flag_diff=%d ill_conditioned_skipped=%d tol_tail=%.1g tol=%.1g\n",
+           "flag_diff=%d ill_conditioned_skipped=%d init_rejected=%d tol_tail=%.1g tol=%.1g floor_tail=%.1g floor=%.1g\n",
            ROBOFISH_PRECISION, GV_N_CASES, n_valid, n_err_cases, n_fail, (double)max_tail, (double)max_other, n_flag, n_ill,
-           (double)ROBOFISH_TOL_TAIL, (double)ROBOFISH_TOL);
+           n_init_rej, (double)ROBOFISH_TOL_TAIL, (double)ROBOFISH_TOL, (double)FLOOR_TAIL, (double)FLOOR_OTHER);
     printf("FW_CAL ticks_20000=%lu ticks_120000=%lu instr_per_tick=%.4f read_overhead_ticks=%lu\n", (unsigned long)cal1,
            (unsigned long)cal2, ipt, (unsigned long)overhead);
     if (n_valid > 0)

@@ -5,15 +5,21 @@
  *   robofish_test_harness GOLDEN.txt [--bench N]
  * 1. API unit checks (NULL pointers, uninitialised struct, invalid parameters/gains/cfg, reset).
  * 2. Golden vectors written by embedded/golden.py (Python runtime, double): for every case
- *    init(p, k, cfg) -> reset(lam) -> step_full(x, ref, dt) and compare.
- *    Metric per element: err = |c - e| / max(|e|, 1) (relative above 1, absolute below).
- *    double:  err <= ROBOFISH_TOL (1e-12) on every output, status identical.
- *    float32: err <= ROBOFISH_TOL_TAIL (1e-4) on tail, <= ROBOFISH_TOL (1e-3) on u, v, lam_next; error bits
+ *    init(p, k, cfg) -> reset(lam) -> step_full(x, ref, dt) and compare. A case whose expected status has
+ *    ERR_PARAM/ERR_GAIN/ERR_CFG expects init to reject with exactly those bits (then step: ERR_NOT_INIT, safe
+ *    output); a case expecting ERR_LAM writes its non-finite lambda into the struct directly (reset refuses it).
+ *    Metric per element (tolerances rendered from derivation/codegen/c_api.py TOLERANCES, the one source):
+ *    err = |c - e| / max(|e|, floor): relative, with an absolute floor.
+ *    double:  tail err <= 1e-12 (floor 1e-09 rad), u/v/lam_next <= 1e-12 (floor 0.001),
+ *             status identical.
+ *    float32: tail err <= 0.0001 (floor 0.001 rad), u/v/lam_next <= 0.0001 (floor 0.001); error bits
  *             identical; a saturated/ref_slow/eta_singular flag may differ only if the outputs still pass.
  *             Cases marked ill-conditioned by golden.py (0x10000: the double result at float32-rounded inputs
  *             already differs, e.g. at the sign decision of the eta guard) are checked for the invariants only.
  *    Always: outputs finite, tail inside the limits, status == out.status.
  * 3. --bench N: N passes over the valid golden cases; prints ns per step.
+ * With -DROBOFISH_HARNESS_LIB only the golden-file reader (gcase, load, inputs, split) is compiled, for
+ * embedded/fuzz.c (which includes this file) - one parser for both.
  * Exit code 0 iff every check passed.
  */
 #define _POSIX_C_SOURCE 199309L
@@ -26,23 +32,26 @@
 #include <time.h>
 
 #ifdef ROBOFISH_FLOAT32
-#ifndef ROBOFISH_TOL
-#define ROBOFISH_TOL 1e-3
-#endif
-#ifndef ROBOFISH_TOL_TAIL
-#define ROBOFISH_TOL_TAIL 1e-4
-#endif
+#define TOL_SET_TAIL 0.0001
+#define TOL_SET 0.0001
+#define FLOOR_TAIL 0.001
+#define FLOOR_OTHER 0.001
 #else
+#define TOL_SET_TAIL 1e-12
+#define TOL_SET 1e-12
+#define FLOOR_TAIL 1e-09
+#define FLOOR_OTHER 0.001
+#endif
 #ifndef ROBOFISH_TOL
-#define ROBOFISH_TOL 1e-12
+#define ROBOFISH_TOL TOL_SET
 #endif
 #ifndef ROBOFISH_TOL_TAIL
-#define ROBOFISH_TOL_TAIL 1e-12
+#define ROBOFISH_TOL_TAIL TOL_SET_TAIL
 #endif
-#endif
+#define INIT_ERRORS (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG)
 
 #define N_IN (ROBOFISH_NX + ROBOFISH_NLAM + ROBOFISH_NREF + ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)
-#define N_OUT (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM + 3)
+#define N_OUT (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM + ROBOFISH_NFLAGS)
 /* golden.py marks cases whose outputs are not determined to float32 precision (not a status bit) */
 #define GV_ILL_CONDITIONED_F32 0x10000
 
@@ -54,32 +63,20 @@ typedef struct {
     double out[N_OUT];
 } gcase;
 
-static int n_fail = 0;
-
-static void fail(const char *what, const char *name)
-{
-    ++n_fail;
-    if (n_fail <= 50) fprintf(stderr, "FAIL %s: %s\n", name, what);
-}
-
 static void to_real(robofish_real *dst, const double *src, int n)
 {
     int i;
     for (i = 0; i < n; ++i) dst[i] = (robofish_real)src[i];
 }
 
-static double rel_err(double c, double e)
-{
-    double s = fabs(e) > 1.0 ? fabs(e) : 1.0;
-    if (isnan(c) || isnan(e)) return (isnan(c) && isnan(e)) ? 0.0 : HUGE_VAL;
-    return fabs(c - e) / s;
-}
-
-static int load(const char *path, gcase *cases, int max)
+/* Read every case of a golden file (grows the array: no silent limit). Returns the count, -1 on error. */
+static int load(const char *path, gcase **out)
 {
     FILE *f = fopen(path, "r");
     char line[16384];
-    int n = 0;
+    gcase *cases = 0;
+    int n = 0, cap = 0;
+    *out = 0;
     if (!f) {
         perror(path);
         return -1;
@@ -87,32 +84,45 @@ static int load(const char *path, gcase *cases, int max)
     while (fgets(line, sizeof line, f)) {
         char *s = line, *end;
         int i, used = 0;
+        gcase *g;
         if (line[0] == '#' || line[0] == '\n') continue;
-        if (n >= max) break;
-        if (sscanf(s, "%63s %d%n", cases[n].name, &cases[n].status, &used) != 2) {
+        if (strchr(line, '\n') == 0 && !feof(f)) {
+            fprintf(stderr, "%s: line of case %d longer than %d characters\n", path, n + 1, (int)sizeof line);
+            goto error;
+        }
+        if (n == cap) {
+            gcase *bigger = (gcase *)realloc(cases, sizeof(gcase) * (size_t)(cap = cap ? 2 * cap : 256));
+            if (!bigger) goto error;
+            cases = bigger;
+        }
+        g = &cases[n];
+        if (sscanf(s, "%63s %d%n", g->name, &g->status, &used) != 2) {
             fprintf(stderr, "%s: bad line %d\n", path, n + 1);
-            fclose(f);
-            return -1;
+            goto error;
         }
         s += used;
-        cases[n].dt = strtod(s, &end);
+        g->dt = strtod(s, &end);
         if (end == s) goto bad;
         s = end;
         for (i = 0; i < N_IN + N_OUT; ++i) {
             double v = strtod(s, &end);
             if (end == s) goto bad;
             s = end;
-            if (i < N_IN) cases[n].in[i] = v; else cases[n].out[i - N_IN] = v;
+            if (i < N_IN) g->in[i] = v; else g->out[i - N_IN] = v;
         }
         ++n;
         continue;
     bad:
-        fprintf(stderr, "%s: case %s: too few numbers\n", path, cases[n].name);
-        fclose(f);
-        return -1;
+        fprintf(stderr, "%s: case %s: too few numbers\n", path, g->name);
+        goto error;
     }
     fclose(f);
+    *out = cases;
     return n;
+error:
+    fclose(f);
+    free(cases);
+    return -1;
 }
 
 /* Split a case's inputs into the API's arrays. */
@@ -131,6 +141,22 @@ static void split(const gcase *g, inputs *in)
     to_real(in->k, v, ROBOFISH_NK); v += ROBOFISH_NK;
     to_real(in->cfg, v, ROBOFISH_NCFG);
     in->dt = (robofish_real)g->dt;
+}
+
+#ifndef ROBOFISH_HARNESS_LIB
+static int n_fail = 0;
+
+static void fail(const char *what, const char *name)
+{
+    ++n_fail;
+    if (n_fail <= 50) fprintf(stderr, "FAIL %s: %s\n", name, what);
+}
+
+static double rel_err(double c, double e, double floor)
+{
+    double s = fabs(e) > floor ? fabs(e) : floor;
+    if (isnan(c) || isnan(e)) return (isnan(c) && isnan(e)) ? 0.0 : HUGE_VAL;
+    return fabs(c - e) / s;
 }
 
 static void check_invariants(const robofish_ctrl *c, const robofish_output *o, int st, const char *name)
@@ -155,7 +181,7 @@ static void check_invariants(const robofish_ctrl *c, const robofish_output *o, i
     }
 }
 
-static int n_ill = 0;
+static int n_ill = 0, n_init_rejected = 0;
 
 static int run_golden(const gcase *cases, int n, double *max_err_tail, double *max_err_other, int *n_flag_diff)
 {
@@ -173,12 +199,25 @@ static int run_golden(const gcase *cases, int n, double *max_err_tail, double *m
         double worst_tail = 0, worst_other = 0;
         split(g, &in);
         st = robofish_init(&c, in.p, in.k, in.cfg);
+        if (g->status & INIT_ERRORS) { /* expected rejection by init; then step must refuse the struct */
+            ++n_init_rejected;
+            if (st != (g->status & INIT_ERRORS)) {
+                char msg[128];
+                sprintf(msg, "init status 0x%x, expected 0x%x", (unsigned)st, (unsigned)(g->status & INIT_ERRORS));
+                fail(msg, g->name);
+            }
+            st = robofish_step_full(&c, in.x, in.ref, in.dt, &o);
+            if (st != ROBOFISH_ERR_NOT_INIT || o.tail[0] != 0 || o.tail[1] != 0) fail("step after rejected init", g->name);
+            continue;
+        }
         if (st != ROBOFISH_OK) {
             fail("init rejected the golden parameters", g->name);
             continue;
         }
         st = robofish_reset(&c, in.lam);
-        if (st != ROBOFISH_OK && !(g->status & ROBOFISH_ERR_LAM)) {
+        if (st == ROBOFISH_ERR_LAM && (g->status & ROBOFISH_ERR_LAM)) {
+            memcpy(c.lam, in.lam, sizeof c.lam); /* non-finite lambda in the struct (corrupted state) */
+        } else if (st != ROBOFISH_OK) {
             fail("reset rejected lambda", g->name);
             continue;
         }
@@ -202,12 +241,13 @@ static int run_golden(const gcase *cases, int n, double *max_err_tail, double *m
         outs[3] = o.lam_next; sizes[3] = ROBOFISH_NLAM;
         for (i = 0; i < 4; ++i)
             for (j = 0; j < sizes[i]; ++j, ++k) {
-                double e = rel_err((double)outs[i][j], g->out[k]);
+                double e = rel_err((double)outs[i][j], g->out[k], i == 0 ? FLOOR_TAIL : FLOOR_OTHER);
                 if (i == 0) { if (e > worst_tail) worst_tail = e; }
                 else if (e > worst_other) worst_other = e;
             }
         if (worst_tail > *max_err_tail) *max_err_tail = worst_tail;
         if (worst_other > *max_err_other) *max_err_other = worst_other;
+        if (getenv("ROBOFISH_HARNESS_VERBOSE")) printf("case %s err tail %.3g other %.3g\n", g->name, worst_tail, worst_other);
         if (worst_tail > ROBOFISH_TOL_TAIL || worst_other > ROBOFISH_TOL) {
             char msg[160];
             sprintf(msg, "err tail %.3g (tol %.1g), other %.3g (tol %.1g), status 0x%x", worst_tail,
@@ -309,13 +349,42 @@ static void api_checks(void)
         q[i] = (robofish_real)INFINITY;
         EXPECT(robofish_init(&c, p, q, cfg) == ROBOFISH_ERR_GAIN, "init with inf gain");
     }
-    { robofish_real q[ROBOFISH_NCFG]; memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_DT] = 0;
-      EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_ERR_CFG && bad == ROBOFISH_CFG_DT, "cfg dt = 0 rejected");
-      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA0_MIN] = q[ROBOFISH_CFG_ALPHA0_MAX] + 1;
-      EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_ERR_CFG, "cfg alpha0_min > alpha0_max rejected");
-      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA_A_MAX] = 0;
-      EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_ERR_CFG && bad == ROBOFISH_CFG_ALPHA_A_MAX, "cfg alpha_a_max = 0 rejected");
-      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA0_MIN] = 0.1f; q[ROBOFISH_CFG_ALPHA0_MAX] = 0.2f;
+    { robofish_real q[ROBOFISH_NCFG], kz[ROBOFISH_NK];
+#define CFG_REJECT(idx, val, what) do { memcpy(q, cfg, sizeof q); q[idx] = (robofish_real)(val); \
+        EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_ERR_CFG && bad == (idx), what); \
+        EXPECT(robofish_init(&c, p, k, q) == ROBOFISH_ERR_CFG && c.init_key != ROBOFISH_INIT_KEY, what); } while (0)
+      CFG_REJECT(ROBOFISH_CFG_DT, 0, "cfg dt = 0 rejected");
+      CFG_REJECT(ROBOFISH_CFG_DT, NAN, "cfg dt = NaN rejected");
+      CFG_REJECT(ROBOFISH_CFG_DT, ROBOFISH_DT_MAX * ROBOFISH_R(1.001), "cfg dt > DT_MAX rejected");
+      CFG_REJECT(ROBOFISH_CFG_ALPHA0_MIN, -ROBOFISH_HALF_PI * ROBOFISH_R(1.001), "cfg alpha0_min < -pi/2 rejected");
+      CFG_REJECT(ROBOFISH_CFG_ALPHA0_MIN, -INFINITY, "cfg alpha0_min = -inf rejected");
+      CFG_REJECT(ROBOFISH_CFG_ALPHA0_MAX, ROBOFISH_HALF_PI * ROBOFISH_R(1.001), "cfg alpha0_max > pi/2 rejected");
+      CFG_REJECT(ROBOFISH_CFG_ALPHA0_MAX, cfg[ROBOFISH_CFG_ALPHA0_MIN], "cfg alpha0_min == alpha0_max rejected (strict)");
+      CFG_REJECT(ROBOFISH_CFG_ALPHA0_MAX, cfg[ROBOFISH_CFG_ALPHA0_MIN] - 1, "cfg alpha0_min > alpha0_max rejected");
+      CFG_REJECT(ROBOFISH_CFG_ALPHA_A_MAX, 0, "cfg alpha_a_max = 0 rejected");
+      CFG_REJECT(ROBOFISH_CFG_ALPHA_A_MAX, ROBOFISH_HALF_PI * ROBOFISH_R(1.001), "cfg alpha_a_max > pi/2 rejected");
+      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA0_MIN] = -ROBOFISH_HALF_PI; q[ROBOFISH_CFG_ALPHA0_MAX] = ROBOFISH_HALF_PI;
+      q[ROBOFISH_CFG_ALPHA_A_MAX] = ROBOFISH_HALF_PI; q[ROBOFISH_CFG_DT] = ROBOFISH_DT_MAX;
+      EXPECT(robofish_check_cfg(q, &bad) == ROBOFISH_OK && bad == -1, "cfg at the closed bounds accepted");
+      /* cross rule max(zeta) * dt <= ZETA_DT_MAX: init (cfg dt) -> ERR_CFG, step (its dt) -> ERR_DT */
+      memcpy(kz, k, sizeof kz); kz[ROBOFISH_K_ZETA_3] = ROBOFISH_ZETA_DT_MAX / cfg[ROBOFISH_CFG_DT] * ROBOFISH_R(1.01);
+      EXPECT(robofish_check_gains(kz, &bad) == ROBOFISH_OK, "large zeta is a valid gain");
+      EXPECT(robofish_init(&c, p, kz, cfg) == ROBOFISH_ERR_CFG && c.init_key != ROBOFISH_INIT_KEY, "init: max(zeta) * cfg dt > ZETA_DT_MAX rejected");
+      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_DT] = cfg[ROBOFISH_CFG_DT] * ROBOFISH_R(0.5);
+      EXPECT(robofish_init(&c, p, kz, q) == ROBOFISH_OK, "init: shorter cfg dt accepted with the large zeta");
+      st = robofish_step_full(&c, x, ref, cfg[ROBOFISH_CFG_DT], &o);
+      EXPECT(st == ROBOFISH_ERR_DT && o.tail[1] == 0 && c.lam[0] == 0, "step: max(zeta) * dt > ZETA_DT_MAX rejected (ERR_DT)");
+      st = robofish_step_full(&c, x, ref, q[ROBOFISH_CFG_DT], &o);
+      EXPECT(!(st & ROBOFISH_ERR_MASK), "step: max(zeta) * dt inside the bound accepted");
+      st = robofish_step_full(&c, x, ref, ROBOFISH_DT_MAX * ROBOFISH_R(1.001), &o);
+      EXPECT(st & ROBOFISH_ERR_DT, "step: dt > DT_MAX rejected");
+      /* a corrupted cached cfg (passes the finiteness test, fails the rules) is refused by step */
+      EXPECT(robofish_init(&c, p, k, cfg) == ROBOFISH_OK, "init defaults (cfg corruption)");
+      c.cfg[ROBOFISH_CFG_ALPHA0_MAX] = c.cfg[ROBOFISH_CFG_ALPHA0_MIN] - 1;
+      st = robofish_step_full(&c, x, ref, cfg[ROBOFISH_CFG_DT], &o);
+      EXPECT(st == ROBOFISH_ERR_NOT_INIT && o.tail[0] == 0 && o.tail[1] == 0, "step re-checks the cached cfg in full");
+#undef CFG_REJECT
+      memcpy(q, cfg, sizeof q); q[ROBOFISH_CFG_ALPHA0_MIN] = ROBOFISH_R(0.1); q[ROBOFISH_CFG_ALPHA0_MAX] = ROBOFISH_R(0.2);
       EXPECT(robofish_init(&c, p, k, q) == ROBOFISH_OK, "cfg with positive alpha0 range accepted");
       x[0] = (robofish_real)NAN;
       st = robofish_step_full(&c, x, ref, cfg[0], &o);
@@ -337,7 +406,7 @@ static void api_checks(void)
 
 int main(int argc, char **argv)
 {
-    static gcase cases[2048];
+    gcase *cases = 0;
     int n, bench = 0, n_flag_diff, i;
     double et, eo;
     if (argc < 2) {
@@ -347,14 +416,17 @@ int main(int argc, char **argv)
     if (argc >= 4 && strcmp(argv[2], "--bench") == 0) bench = atoi(argv[3]);
     api_checks();
     printf("api checks: %s\n", n_fail ? "FAIL" : "ok");
-    n = load(argv[1], cases, (int)(sizeof cases / sizeof cases[0]));
+    n = load(argv[1], &cases);
     if (n <= 0) {
         fprintf(stderr, "no golden cases loaded\n");
+        free(cases);
         return 1;
     }
     run_golden(cases, n, &et, &eo, &n_flag_diff);
-    printf("golden [%s]: %d cases, max err tail %.3g (tol %.1g), u/v/lam_next %.3g (tol %.1g), flag differences %d, failures %d, ill-conditioned skipped %d\n",
-           ROBOFISH_PRECISION, n, et, (double)ROBOFISH_TOL_TAIL, eo, (double)ROBOFISH_TOL, n_flag_diff, n_fail, n_ill);
+    printf("golden [%s]: %d cases, max err tail %.3g (tol %.1g, floor %.1g), u/v/lam_next %.3g (tol %.1g, floor %.1g), "
+           "flag differences %d, failures %d, ill-conditioned skipped %d, init rejections %d\n",
+           ROBOFISH_PRECISION, n, et, (double)ROBOFISH_TOL_TAIL, (double)FLOOR_TAIL, eo, (double)ROBOFISH_TOL,
+           (double)FLOOR_OTHER, n_flag_diff, n_fail, n_ill, n_init_rejected);
     if (bench > 0) {
         robofish_ctrl c;
         inputs *in = (inputs *)malloc(sizeof(inputs) * (size_t)n);
@@ -362,9 +434,16 @@ int main(int argc, char **argv)
         long n_steps = 0;
         volatile double sink = 0;
         int m = 0, r;
+        if (!in) return 1;
+        /* valid cases with the default-case p/k/cfg of the first valid case (all cases are valid for it) */
         for (i = 0; i < n; ++i)
             if (!(cases[i].status & ROBOFISH_ERR_MASK)) split(&cases[i], &in[m++]);
-        robofish_init(&c, in[0].p, in[0].k, in[0].cfg);
+        if (m == 0 || robofish_init(&c, in[0].p, in[0].k, in[0].cfg) != ROBOFISH_OK) {
+            fprintf(stderr, "bench: no valid golden case\n");
+            free(in);
+            free(cases);
+            return 1;
+        }
         clock_gettime(CLOCK_MONOTONIC, &t0);
         for (r = 0; r < bench; ++r)
             for (i = 0; i < m; ++i) {
@@ -380,6 +459,8 @@ int main(int argc, char **argv)
         free(in);
         (void)sink;
     }
+    free(cases);
     printf("%s\n", n_fail ? "FAILED" : "PASSED");
     return n_fail ? 1 : 0;
 }
+#endif /* ROBOFISH_HARNESS_LIB */
