@@ -231,7 +231,7 @@ FUNCTIONS = {
     },
     "resolved_beat": {
         "c_name": "robofish_resolved_beat",
-        "doc": 'One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) from t0, 64 RK4 steps.',
+        "doc": 'One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) from t0, 64 RK4 steps (a loop in C).',
         "inputs": (
             ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
             ("t0", 1, 1, 'start time of the beat (s)', ['0']),
@@ -244,7 +244,7 @@ FUNCTIONS = {
             ("x_mean", 6, 1, 'beat mean of the state (trapezoid)'),
         ),
         "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2176,
-        "n_instructions": 22, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 152448, "sympy_size": 0, "has_f32": False,
     },
     "resolved_dynamics_tip": {
         "c_name": "robofish_resolved_dynamics_tip",
@@ -278,7 +278,7 @@ FUNCTIONS = {
     },
     "resolved_beat_tip": {
         "c_name": "robofish_resolved_beat_tip",
-        "doc": 'One tail-beat period 2 pi/omega_a (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) from t0, 64 RK4 steps.',
+        "doc": 'One tail-beat period 2 pi/omega_a (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) from t0, 64 RK4 steps (a loop in C).',
         "inputs": (
             ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
             ("t0", 1, 1, 'start time of the beat (s)', ['0']),
@@ -291,7 +291,7 @@ FUNCTIONS = {
             ("x_mean", 6, 1, 'beat mean of the state (trapezoid)'),
         ),
         "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2078,
-        "n_instructions": 22, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 35136, "sympy_size": 0, "has_f32": False,
     },
 }
 
@@ -332,5 +332,5 @@ C_SOURCES_F32 = (
     "robofish_resolved_rk4_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "a763e4844b92e60325dd1d3fff49af9dc30c693696a6e43259958bc1550f275d"
-SOURCE_SHA256_F32 = "bafd56a0f55b867049fdab2824e5c59f9f368901b7bcd49032e8b632440ea0ff"
+SOURCE_SHA256 = "a390a48fecd6ebe69934509a2596090f9ad1c89b452772d48d0f47af2e58e3b6"
+SOURCE_SHA256_F32 = "a198f99900a61c338ad6c885d2807dff4aacb928012e0f4e6343cc0e995791d8"

@@ -74,7 +74,7 @@ def emit(spec: GenSpec, precision: str, banner: jinja2.Template) -> EmittedC:
         precision=precision,
         doc=spec.doc,
         casadi_version=ca.__version__,
-        n_instructions=fn.n_instructions(),
+        n_instructions=spec.op_count,
         n_nodes=fn.n_nodes(),
         sympy_size=spec.sympy_size,
         inputs=spec.inputs,

@@ -68,6 +68,12 @@ class GenSpec:
     outputs: tuple[Port, ...]
     doc: str
     sympy_size: int  # count_ops of the un-shared SymPy expressions it was built from (0 if not SymPy-built)
+    loop_ops: int = 0  # for MX loops (resolved_beat*): SX instructions executed per call (body x iterations)
+
+    @property
+    def op_count(self) -> int:
+        """SX instructions per call (the CasADi instruction count, or loop_ops for MX loops)."""
+        return self.loop_ops or int(self.function.n_instructions())
 
 
 def _vec_doc(names: list[str], unit: str = "") -> str:
@@ -492,5 +498,6 @@ def _resolved_functions(variant: str, suffix: str) -> list[GenSpec]:
     fb = ca.Function(f"robofish_resolved_beat{suffix}", [xm, t0m, tailm, pm], [ca.densify(o[1]) for o in outs], names_in, [o[0] for o in outs])
     ports_in = tuple(Port(n, *inp.sx[n].shape, IN_DOCS[n]) for n in names_in)
     ports_out = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
-    out.append(GenSpec(f"resolved_beat{suffix}", fb, ports_in, ports_out, f"One tail-beat period 2 pi/omega_a ({what}) from t0, {N_SUB_BEAT} RK4 steps.", 0))
+    doc = f"One tail-beat period 2 pi/omega_a ({what}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C)."
+    out.append(GenSpec(f"resolved_beat{suffix}", fb, ports_in, ports_out, doc, 0, N_SUB_BEAT * body.n_instructions()))
     return out

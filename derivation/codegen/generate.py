@@ -79,7 +79,7 @@ def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
         "sz_res": f.sz_res(),
         "sz_iw": f.sz_iw(),
         "sz_w": f.sz_w(),
-        "n_instructions": f.n_instructions(),
+        "n_instructions": spec.op_count,
         "sympy_size": spec.sympy_size,
         "has_f32": spec.name not in NO_F32,
     }
@@ -180,6 +180,7 @@ def generate(out: Path) -> list[Path]:
         ("python/spec.py.jinja", "_spec.py"),
         ("python/backend.py.jinja", "_backend.py"),
         ("python/parameters.py.jinja", "parameters.py"),
+        ("python/README.md.jinja", "README.md"),
     ):
         text = env.get_template(template).render(**ctx, template=template.split("/", 1)[1])
         written.append(_write(out / target, text))

@@ -2,11 +2,11 @@
  * GENERATED FILE -- DO NOT EDIT BY HAND. Regenerate with `make generate`.
  *
  * robofish_resolved_beat_tip (double): One tail-beat period 2 pi/omega_a (Tail-beat-resolved model, Lighthill tip force only (no tail
- * added-mass term)) from t0, 64 RK4 steps.
+ * added-mass term)) from t0, 64 RK4 steps (a loop in C).
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.
- * Op count: 22 CasADi instructions (22 SX nodes); un-shared SymPy source: 0 ops.
+ * Op count: 35136 CasADi instructions per call (22 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)

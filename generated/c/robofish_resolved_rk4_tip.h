@@ -6,7 +6,7 @@
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.
- * Op count: 514 CasADi instructions (508 SX nodes); un-shared SymPy source: 0 ops.
+ * Op count: 514 CasADi instructions per call (508 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)

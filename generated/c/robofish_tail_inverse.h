@@ -12,7 +12,7 @@
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.
- * Op count: 173 CasADi instructions (168 SX nodes); un-shared SymPy source: 0 ops.
+ * Op count: 173 CasADi instructions per call (168 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] v[2]: [v1, v2] nominal inputs of eqs. 58-59

@@ -6,7 +6,7 @@
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja; float32 post-processing by
  * derivation/codegen/emit_c.py (single-precision libm calls, f-suffixed literals).
- * Op count: 25 CasADi instructions (21 SX nodes); un-shared SymPy source: 0 ops.
+ * Op count: 25 CasADi instructions per call (21 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] tail[2]: [alpha_0, alpha_a] tail bias and amplitude (rad)
