@@ -211,7 +211,7 @@ FUNCTIONS = {
             ("xdot", 6, 1, 'state derivative'),
         ),
         "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 77,
-        "n_instructions": 550, "sympy_size": 7732, "has_f32": True,
+        "n_instructions": 550, "sympy_size": 7732, "has_f32": False,
     },
     "resolved_rk4": {
         "c_name": "robofish_resolved_rk4",
@@ -227,7 +227,7 @@ FUNCTIONS = {
             ("x_next", 6, 1, 'state after one RK4 step'),
         ),
         "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 137,
-        "n_instructions": 1918, "sympy_size": 0, "has_f32": True,
+        "n_instructions": 1918, "sympy_size": 0, "has_f32": False,
     },
     "resolved_beat": {
         "c_name": "robofish_resolved_beat",
@@ -328,9 +328,7 @@ C_SOURCES_F32 = (
     "robofish_averaged_dynamics_printed_f32.c",
     "robofish_averaged_rk4_f32.c",
     "robofish_path_speed_jet_f32.c",
-    "robofish_resolved_dynamics_f32.c",
-    "robofish_resolved_rk4_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
 SOURCE_SHA256 = "a390a48fecd6ebe69934509a2596090f9ad1c89b452772d48d0f47af2e58e3b6"
-SOURCE_SHA256_F32 = "a198f99900a61c338ad6c885d2807dff4aacb928012e0f4e6343cc0e995791d8"
+SOURCE_SHA256_F32 = "3a1451e718a2b2233a06b3d52b4b8057c9bcbd42f6dfec9cc3e80e1a0e3c8c1d"

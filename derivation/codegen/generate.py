@@ -32,7 +32,8 @@ from .functions import CFG, DT_MAX, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, 
 PINNED = {"casadi": "3.8.2", "sympy": "1.14.0", "jinja2": "3.1.6"}
 REPO = Path(__file__).resolve().parents[2]
 TEMPLATES = REPO / "templates"
-NO_F32 = {"resolved_beat", "resolved_beat_tip", "resolved_rk4_tip", "resolved_dynamics_tip"}  # host simulation only
+# The tail-beat-resolved model is the host simulator's plant: double only.
+NO_F32 = {"resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip"}
 
 
 def _check_versions() -> None:
