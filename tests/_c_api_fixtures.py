@@ -26,10 +26,11 @@ def make_ctx():
 
 def render_fresh(out: pathlib.Path) -> pathlib.Path:
     """CasADi files from generated/c + templates/c rendered now (the committed API files may be stale)."""
-    from robofish.derivation.codegen.c_api import default_environment, render_c_api
+    from robofish.derivation.codegen.c_api import render_c_api
+    from robofish.derivation.codegen.generate import environment
 
     out.mkdir(parents=True, exist_ok=True)
     for f in CASADI_FILES:
         shutil.copy(GEN_C / f, out / f)
-    render_c_api(default_environment(), make_ctx(), out)
+    render_c_api(environment(), make_ctx(), out)
     return out

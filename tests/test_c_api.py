@@ -16,9 +16,10 @@ pytestmark = pytest.mark.skipif(not have_generated(), reason="generated/c not pr
 
 
 def _render(tmp, ctx):
-    from robofish.derivation.codegen.c_api import default_environment, render_c_api
+    from robofish.derivation.codegen.c_api import render_c_api
+    from robofish.derivation.codegen.generate import environment
 
-    return render_c_api(default_environment(), ctx, tmp)
+    return render_c_api(environment(), ctx, tmp)
 
 
 def test_render_is_deterministic_marked_and_relocatable(tmp_path):

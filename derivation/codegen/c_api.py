@@ -285,13 +285,3 @@ def render_c_api(env: jinja2.Environment, ctx: dict[str, Any], out_dir: pathlib.
         path.write_text(text, encoding="utf-8", newline="\n")
         written.append(path)
     return written
-
-
-def default_environment(templates_root: pathlib.Path | None = None) -> jinja2.Environment:
-    """The environment the generator uses (loader rooted at ``templates/``); for scripts and tests."""
-    root = templates_root or pathlib.Path(__file__).resolve().parents[2] / "templates"
-    return jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(root)),
-        keep_trailing_newline=True,
-        undefined=jinja2.StrictUndefined,
-    )
