@@ -160,11 +160,15 @@ def test_lyapunov_rates_eq44_45_55_60_agree(d, values):
 def test_stability_conditions_equivalent():
     """Printed conditions (below eqs. 45, 60) hold exactly when the derived Q > 0 conditions hold."""
     rng = np.random.default_rng(3)
-    derived = [c.expr for c in gain_conditions()][:4]
+    gains = np.asarray(DEFAULT_GAINS) * rng.uniform(0.1, 3, (4000, len(GAIN_NAMES)))
+    syms = [K[n] for n in GAIN_NAMES]
+    derived = [sp.lambdify(syms, c.expr, "numpy") for c in gain_conditions()[:4]]
+    ok_derived = np.all([f(*gains.T) > 0 for f in derived], axis=0)
+    assert 0.1 < ok_derived.mean() < 0.9, "the sample must contain both outcomes"
     for printed in (pp.stability_conditions_printed(False), pp.stability_conditions_printed(True)):
-        for _ in range(2000):
-            vals = {K[n]: float(v) for n, v in zip(GAIN_NAMES, np.asarray(DEFAULT_GAINS) * rng.uniform(0.1, 3, len(GAIN_NAMES)))}
-            assert all(bool(c.subs(vals)) for c in printed) == all(float(e.subs(vals)) > 0 for e in derived)
+        fs = [sp.lambdify(syms, c, "numpy") for c in printed]
+        ok_printed = np.all([np.broadcast_to(f(*gains.T), (len(gains),)) for f in fs], axis=0)
+        np.testing.assert_array_equal(ok_printed, ok_derived)
 
 
 # ---- disagreements (pinned) ---------------------------------------------------------------------------
