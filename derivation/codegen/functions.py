@@ -290,11 +290,12 @@ def composed_law_outputs(design: BacksteppingDesign) -> list[sp.Expr]:
     return [e.subs(sub) for e in outs]
 
 
-def _rk4(f, x: ca.SX, h: ca.SX, *args: ca.SX) -> ca.SX:  # type: ignore[no-untyped-def]
-    k1 = f(x, *args)
-    k2 = f(x + h / 2 * k1, *args)
-    k3 = f(x + h / 2 * k2, *args)
-    k4 = f(x + h * k3, *args)
+def _rk4(f, x: ca.SX, t: ca.SX, h: ca.SX) -> ca.SX:  # type: ignore[no-untyped-def]
+    """One classical RK4 step of x' = f(x, t) from t over h."""
+    k1 = f(x, t)
+    k2 = f(x + h / 2 * k1, t + h / 2)
+    k3 = f(x + h / 2 * k2, t + h / 2)
+    k4 = f(x + h * k3, t + h)
     return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
@@ -432,7 +433,8 @@ def build_functions() -> tuple[GenSpec, ...]:
     p_exprs = [*printed.kinematics(), pvel[S.Vcx], pvel[S.Vcy], pvel[S.wz]]
     specs.append(_fn("averaged_dynamics_printed", inp_m, ["x", "u", "p"], [("xdot", trm.many(p_exprs), "state derivative, eqs. 2-4, 11-13 exactly as printed")], "Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.", _size(p_exprs)))
     f_avg = ca.Function("f_avg", [inp_m.sx["x"], inp_m.sx["u"], inp_m.sx["p"]], [xdot])
-    x_next = _rk4(f_avg, inp_m.sx["x"], inp_m.sx["h"], inp_m.sx["u"], inp_m.sx["p"])
+    u_m, p_m = inp_m.sx["u"], inp_m.sx["p"]
+    x_next = _rk4(lambda xx, _t: f_avg(xx, u_m, p_m), inp_m.sx["x"], 0, inp_m.sx["h"])
     specs.append(_fn("averaged_rk4", inp_m, ["x", "u", "p", "h"], [("x_next", x_next, "state after one RK4 step")], "One classical RK4 step of the averaged model, u held.", 0))
 
     # --- path speed jet ------------------------------------------------------------------------------
@@ -471,17 +473,11 @@ def _resolved_functions(variant: str, suffix: str) -> list[GenSpec]:
         ph = w * t
         return f_res(x, ca.vertcat(a0 + aa * ca.sin(ph), aa * w * ca.cos(ph), -aa * w * w * ca.sin(ph)), p)
 
-    def rk4_t(x: ca.SX, t: ca.SX, h: ca.SX) -> ca.SX:
-        a0, aa, p = inp.sx["tail"][0], inp.sx["tail"][1], inp.sx["p"]
-        k1 = rhs(x, t, a0, aa, p)
-        k2 = rhs(x + h / 2 * k1, t + h / 2, a0, aa, p)
-        k3 = rhs(x + h / 2 * k2, t + h / 2, a0, aa, p)
-        k4 = rhs(x + h * k3, t + h, a0, aa, p)
-        return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-
+    a0, aa, p = inp.sx["tail"][0], inp.sx["tail"][1], inp.sx["p"]
     x, t, h = inp.sx["x"], inp.sx["t"], inp.sx["h"]
-    out.append(_fn(f"resolved_rk4{suffix}", inp, ["x", "t", "h", "tail", "p"], [("x_next", rk4_t(x, t, h), "state after one RK4 step")], f"One RK4 step ({what}) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).", 0))
-    step = ca.Function("res_step", [x, t, h, inp.sx["tail"], inp.sx["p"]], [rk4_t(x, t, h)])
+    x_next = _rk4(lambda xx, tt: rhs(xx, tt, a0, aa, p), x, t, h)
+    out.append(_fn(f"resolved_rk4{suffix}", inp, ["x", "t", "h", "tail", "p"], [("x_next", x_next, "state after one RK4 step")], f"One RK4 step ({what}) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).", 0))
+    step = ca.Function("res_step", [x, t, h, inp.sx["tail"], inp.sx["p"]], [x_next])
     # One beat as a loop in the generated C (mapaccum over an MX graph), not unrolled.
     xs, ts = ca.SX.sym("xs", 6), ca.SX.sym("ts")
     tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
