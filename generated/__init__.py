@@ -27,7 +27,7 @@ Functions (docs/interfaces.md has the vector orders):
 - ``resolved_beat_tip(x, t0, tail, p)`` -> x_end, x_sub, x_mean
 """
 
-from ._backend import BackendError, GeneratedFunction, Result, casadi_function, library, load
+from ._backend import BackendError, BackendWarning, GeneratedFunction, Result, casadi_function, library, load
 from ._spec import FUNCTIONS
 from .parameters import (
     CFG_NAMES,
@@ -70,7 +70,7 @@ resolved_beat_tip = load("resolved_beat_tip")
 GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'EXPM_DEGREE': 8, 'EXPM_SQUARINGS': 5, 'ZETA_DT_MAX': 16.0, 'DT_MAX': 5.0, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64, 'HALF_PI': 1.5707963267948966}
 
 __all__ = [
-    "BackendError", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",
+    "BackendError", "BackendWarning", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",
     "CFG_NAMES", "DEFAULT_CFG", "DEFAULT_GAINS", "DEFAULT_PARAMS", "GAIN_CONDITIONS", "GAIN_NAMES", "PARAM_NAMES",
     "GainConditionWarning", "check_gains", "check_hold", "make_cfg", "make_gains", "make_params", "validate_cfg", "validate_gains", "validate_params",
     "GUARDS",

@@ -3,14 +3,26 @@
 
 """Python callables for the generated functions: compiled C through ctypes, CasADi VM as fallback.
 
-``load(name)`` returns a ``GeneratedFunction``. Calling it validates every argument (shape, finiteness;
-ValueError naming the argument and element) and returns a result object with the named outputs (copies).
-``controller_step`` and ``tail_inverse`` also check cfg, the gains and max(zeta) dt (the C API's rules).
-``.fast(*arrays)`` skips validation and returns the internal output buffers (valid until the next call;
-not re-entrant: use ``.clone()`` per thread).
+``load(name)`` returns a ``GeneratedFunction``. Calling it validates every argument and returns a result
+object with the named outputs (copies). The validated call follows the C API's rules exactly (the same
+tables, evaluated in the call's precision; docs/contracts.md):
+
+- shape; finiteness of every input after the cast to the call's precision (float32: a finite float64 value
+  that overflows float32 is rejected, naming the argument);
+- the accepted domain, per input port (``_spec.FUNCTIONS[name]["checks"]``): ``p`` the parameter rules,
+  ``k`` the gain rules, ``cfg`` the configuration rules, ``k`` with ``cfg`` the max(zeta) dt rule;
+- numeric failure: finite inputs whose outputs are not all finite (C API: ERR_NUMERIC) raise, naming the
+  output; a validated call never returns NaN or inf.
+
+Every failure is a ValueError naming the function and the cause. Thread safety: the validated call is
+re-entrant (per-thread buffers). ``.fast(*arrays)`` skips every check and returns the internal output
+buffers (valid until the next call on that instance; not re-entrant: use ``.clone()`` per thread, or
+``.for_thread()`` for the calling thread's own clone).
 
 The C library is compiled on first use from generated/c (cc -O2 -std=c99 -fPIC -shared) into a cache keyed
-by the sources' SHA-256: generated/_build/ if writable, else $ROBOFISH_CACHE or ~/.cache/robofish.
+by the sources' SHA-256: $ROBOFISH_CACHE if set, generated/_build/, ~/.cache/robofish (the first that
+works). A cached library that does not load (corrupted, truncated, foreign) is deleted and rebuilt; if no
+library can be built or loaded, ``backend="auto"`` falls back to the CasADi VM with a BackendWarning.
 ROBOFISH_BACKEND=vm forces the CasADi VM (deserialised from generated/casadi/*.casadi).
 """
 
@@ -21,33 +33,38 @@ import os
 import shutil
 import subprocess
 import tempfile
+import threading
+import warnings
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
 from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
-from .parameters import check_hold, validate_cfg, validate_gains
+from .parameters import check_hold, validate_cfg, validate_gains, validate_params
 
 _HERE = Path(__file__).resolve().parent
 _FLAGS = {"ref_slow", "eta_singular", "saturated"}
 _LIBS: dict[str, ctypes.CDLL] = {}
+_LIB_LOCK = threading.Lock()
+_WARNED: set[str] = set()
 
-
-def _controller_step_domain(named: dict[str, np.ndarray]) -> None:
-    cfg = validate_cfg(named["cfg"])
-    check_hold(validate_gains(named["k"], warn=False), cfg[0])
-
-
-# Semantic checks of the validated call (beyond shape and finiteness), the same rules as the C API.
-_DOMAIN = {
-    "controller_step": _controller_step_domain,
-    "tail_inverse": lambda named: validate_cfg(named["cfg"]),
+# Accepted-domain checks by name (the check names of _spec.FUNCTIONS[...]["checks"]); each gets the input
+# arrays in the call's precision and that dtype, and raises ValueError. The C API applies the same rules.
+_CHECKS: dict[str, Callable[..., Any]] = {
+    "params": lambda p, dtype: validate_params(p, dtype=dtype),
+    "gains": lambda k, dtype: validate_gains(k, warn=False, dtype=dtype),
+    "cfg": lambda cfg, dtype: validate_cfg(cfg, dtype=dtype),
+    "hold": lambda k, cfg, dtype: check_hold(k, cfg[0], dtype=dtype),
 }
 
 
 class BackendError(RuntimeError):
     """The compiled backend could not be built or loaded."""
+
+
+class BackendWarning(RuntimeWarning):
+    """The compiled backend is unavailable; the CasADi VM is used instead (same results, slower)."""
 
 
 def _cache_dirs() -> list[Path]:
@@ -59,39 +76,83 @@ def _cache_dirs() -> list[Path]:
     return dirs
 
 
-def _compile(sources: tuple[str, ...], digest: str, tag: str) -> Path:
+def _build(sources: tuple[str, ...], target: Path) -> None:
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
     if not cc:
         raise BackendError("no C compiler found (set CC, or ROBOFISH_BACKEND=vm)")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
+        out = Path(tmp) / target.name
+        cmd = [cc, "-O2", "-std=c99", "-fPIC", "-shared", "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm"]
+        subprocess.run(cmd, check=True, capture_output=True, text=True)
+        os.replace(out, target)
+
+
+def _open(path: Path, symbol: str) -> ctypes.CDLL:
+    """Load ``path``; OSError if it is not a loadable library holding ``symbol`` (corrupted or foreign)."""
+    lib = ctypes.CDLL(str(path))
+    if not hasattr(lib, symbol):
+        raise OSError(f"{path.name} does not define {symbol}")
+    return lib
+
+
+def _load(sources: tuple[str, ...], digest: str, tag: str, symbol: str) -> ctypes.CDLL:
+    """The cached library for these sources; an unusable cached file is deleted and rebuilt."""
     errors = []
     for d in _cache_dirs():
         target = d / f"librobofish_{tag}_{digest[:16]}.so"
-        if target.exists():
-            return target
         try:
-            d.mkdir(parents=True, exist_ok=True)
-            with tempfile.TemporaryDirectory(dir=d) as tmp:
-                out = Path(tmp) / target.name
-                cmd = [cc, "-O2", "-std=c99", "-fPIC", "-shared", "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm"]
-                subprocess.run(cmd, check=True, capture_output=True, text=True)
-                os.replace(out, target)
-            return target
-        except (OSError, subprocess.CalledProcessError) as exc:
+            if target.exists():
+                try:
+                    return _open(target, symbol)
+                except OSError as exc:
+                    errors.append(f"{target}: unusable cached library ({exc}); rebuilt")
+                    target.unlink()
+            _build(sources, target)
+            return _open(target, symbol)
+        except (OSError, subprocess.CalledProcessError, BackendError) as exc:
             errors.append(f"{d}: {getattr(exc, 'stderr', '') or exc}")
-    raise BackendError("could not build the generated C library:\n" + "\n".join(errors))
+    raise BackendError("could not build or load the generated C library:\n" + "\n".join(errors))
 
 
 def library(precision: str = "double") -> ctypes.CDLL:
     """The compiled library of all generated functions in ``precision`` ("double" or "float32")."""
-    if precision not in _LIBS:
-        if precision == "double":
-            path = _compile(C_SOURCES, SOURCE_SHA256, "d")
-        elif precision == "float32":
-            path = _compile(C_SOURCES_F32, SOURCE_SHA256_F32, "f32")
-        else:
-            raise ValueError(f"precision must be 'double' or 'float32', got {precision!r}")
-        _LIBS[precision] = ctypes.CDLL(str(path))
-    return _LIBS[precision]
+    with _LIB_LOCK:
+        if precision not in _LIBS:
+            first = next(iter(FUNCTIONS.values()))["c_name"]
+            if precision == "double":
+                _LIBS[precision] = _load(C_SOURCES, SOURCE_SHA256, "d", first)
+            elif precision == "float32":
+                first = next(f["c_name"] for f in FUNCTIONS.values() if f["has_f32"])
+                _LIBS[precision] = _load(C_SOURCES_F32, SOURCE_SHA256_F32, "f32", first + "_f32")
+            else:
+                raise ValueError(f"precision must be 'double' or 'float32', got {precision!r}")
+        return _LIBS[precision]
+
+
+class _Workspace:
+    """Buffers of one C caller: inputs and outputs (views into one flat array each, so that one finiteness
+    check covers all), the CasADi work arrays and the pointer tables (raw addresses)."""
+
+    __slots__ = ("flat_in", "ins", "flat_out", "out_views", "ptrs", "_keep")
+
+    def __init__(self, spec: dict[str, Any], dtype: type, ctype: type) -> None:
+        sizes_in = [p[1] * p[2] for p in spec["inputs"]]
+        sizes_out = [p[1] * p[2] for p in spec["outputs"]]
+        self.flat_in = np.zeros(sum(sizes_in), dtype=dtype)
+        self.flat_out = np.zeros(sum(sizes_out), dtype=dtype)
+        oi, oo = np.cumsum([0, *sizes_in]), np.cumsum([0, *sizes_out])
+        self.ins = [self.flat_in[a:b] for a, b in zip(oi[:-1], oi[1:])]
+        outs = [self.flat_out[a:b] for a, b in zip(oo[:-1], oo[1:])]
+        self.out_views = tuple(o if p[2] == 1 else o.reshape(p[1], p[2], order="F") for o, p in zip(outs, spec["outputs"]))
+        sz_arg, sz_res = spec["sz_arg"], spec["sz_res"]
+        arg = (ctypes.c_void_p * sz_arg)(*[b.ctypes.data for b in self.ins], *([None] * (sz_arg - len(self.ins))))
+        res = (ctypes.c_void_p * sz_res)(*[b.ctypes.data for b in outs], *([None] * (sz_res - len(outs))))
+        iw = (ctypes.c_int * max(1, spec["sz_iw"]))()
+        w = (ctype * max(1, spec["sz_w"]))()
+        self._keep = (arg, res, iw, w)
+        # raw addresses as Python ints: the cheapest way through ctypes' c_void_p conversion
+        self.ptrs = tuple(ctypes.addressof(b) for b in self._keep)
 
 
 class Result:
@@ -135,8 +196,9 @@ class GeneratedFunction:
         self._outputs = self.spec["outputs"]
         self.input_names = tuple(p[0] for p in self._inputs)
         self.output_names = tuple(p[0] for p in self._outputs)
-        self._shapes_in = [(p[1], p[2]) for p in self._inputs]
         self._sizes_in = [p[1] * p[2] for p in self._inputs]
+        self._checks = self.spec["checks"]
+        self._tls = threading.local()
         chosen = os.environ.get("ROBOFISH_BACKEND", backend)
         if chosen not in ("auto", "c", "vm"):
             raise ValueError(f"backend must be 'auto', 'c' or 'vm', got {chosen!r}")
@@ -147,9 +209,13 @@ class GeneratedFunction:
             try:
                 self._setup_c()
                 self.backend = "c"
-            except BackendError:
+            except BackendError as exc:
                 if chosen == "c" or precision == "float32":
                     raise
+                if precision not in _WARNED:
+                    _WARNED.add(precision)
+                    warnings.warn(f"robofish: compiled C backend unavailable, using the CasADi VM (same results, slower): {exc}",
+                                  BackendWarning, stacklevel=3)
         if self.backend == "vm":
             self._setup_vm()
 
@@ -157,6 +223,8 @@ class GeneratedFunction:
         lines = [self.spec["doc"], "", "Inputs:"]
         lines += [f"  {p[0]} ({p[1] * p[2]}): {p[3]}" for p in self.spec["inputs"]]
         lines += ["Outputs:"] + [f"  {p[0]} ({p[1]}x{p[2]}): {p[3]}" for p in self.spec["outputs"]]
+        if self.spec["checks"]:
+            lines += ["Checks (as the C API): " + ", ".join(c for c, _ in self.spec["checks"]) + "; non-finite outputs raise"]
         return "\n".join(lines)
 
     # ---- backends --------------------------------------------------------------------------------
@@ -170,21 +238,10 @@ class GeneratedFunction:
             raise BackendError(f"{c_name} missing from the compiled library") from exc
         fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
         fn.restype = ctypes.c_int
-        self._dtype = dtype
-        # all inputs are views into one flat buffer: one finiteness check covers every argument
-        self._flat_in = np.zeros(sum(self._sizes_in), dtype=dtype)
-        offsets = np.cumsum([0, *self._sizes_in])
-        self._in = [self._flat_in[a:b] for a, b in zip(offsets[:-1], offsets[1:])]
-        self._out = [np.zeros((p[1], p[2]), dtype=dtype, order="F") for p in self._outputs]
-        sz_arg, sz_res = self.spec["sz_arg"], self.spec["sz_res"]
-        self._arg = (ctypes.c_void_p * sz_arg)(*[b.ctypes.data for b in self._in], *([None] * (sz_arg - len(self._in))))
-        self._res = (ctypes.c_void_p * sz_res)(*[b.ctypes.data for b in self._out], *([None] * (sz_res - len(self._out))))
-        self._iw = (ctypes.c_int * max(1, self.spec["sz_iw"]))()
-        self._w = (ctype * max(1, self.spec["sz_w"]))()
-        self._cfn = fn
-        # raw addresses as Python ints: the cheapest way through ctypes' c_void_p conversion
-        self._ptrs = tuple(ctypes.addressof(b) for b in (self._arg, self._res, self._iw, self._w))
-        self._out_views = tuple(o[:, 0] if o.shape[1] == 1 else o for o in self._out)
+        self._dtype, self._ctype, self._cfn = dtype, ctype, fn
+        ws = _Workspace(self.spec, dtype, ctype)  # the .fast path's own buffers
+        self._in, self._ptrs, self._out_views = ws.ins, ws.ptrs, ws.out_views
+        self._fast_ws = ws
         self.fast = self._fast_c  # type: ignore[method-assign]
 
     def _setup_vm(self) -> None:
@@ -192,18 +249,26 @@ class GeneratedFunction:
 
         text = (_HERE / "casadi" / f"{self.name}.casadi").read_text()
         self._vm = casadi.Function.deserialize(text)
+        self._dtype = np.float64
         self.fast = self._fast_vm  # type: ignore[method-assign]
 
     def _fast_c(self, *args: np.ndarray) -> tuple[np.ndarray, ...]:
         for buf, a in zip(self._in, args):
             buf[:] = a
-        return self._run_c()
+        self._run_c(self._ptrs)
+        return self._out_views
 
-    def _run_c(self) -> tuple[np.ndarray, ...]:
-        a, r, iw, w = self._ptrs
+    def _run_c(self, ptrs: tuple[int, int, int, int]) -> None:
+        a, r, iw, w = ptrs
         if self._cfn(a, r, iw, w, 0):
             raise RuntimeError(f"{self.name}: generated C returned an error")
-        return self._out_views
+
+    def _workspace(self) -> _Workspace:
+        """The calling thread's buffers for the validated call (created on its first call)."""
+        ws = getattr(self._tls, "ws", None)
+        if ws is None:
+            ws = self._tls.ws = _Workspace(self.spec, self._dtype, self._ctype)
+        return ws
 
     def _fast_vm(self, *args: np.ndarray) -> tuple[np.ndarray, ...]:
         res = self._vm.call([np.asarray(a, dtype=np.float64).reshape(-1, 1, order="F") if np.ndim(a) else float(a) for a in args])
@@ -217,11 +282,20 @@ class GeneratedFunction:
         raise NotImplementedError
 
     def clone(self) -> "GeneratedFunction":
-        """An independent instance with its own buffers (for threads)."""
+        """An independent instance with its own ``.fast`` buffers (one per thread)."""
         return GeneratedFunction(self.name, self.backend, self.precision)
 
+    def for_thread(self) -> "GeneratedFunction":
+        """The calling thread's own clone of this function (created on its first use there): its ``.fast`` may
+        run while other threads use theirs. For module-level helpers; objects should own a ``clone()``."""
+        inst = getattr(self._tls, "clone", None)
+        if inst is None:
+            inst = self._tls.clone = self.clone()
+        return inst
+
     # ---- validated call ------------------------------------------------------------------------
-    def _check(self, args: tuple[Any, ...], kwargs: dict[str, Any]) -> list[np.ndarray]:
+    def _parse(self, args: tuple[Any, ...], kwargs: dict[str, Any]) -> list[np.ndarray]:
+        """The arguments as flat float64 arrays in port order (shape-checked)."""
         if len(args) > len(self.input_names):
             raise TypeError(f"{self.name}() takes {len(self.input_names)} arguments {self.input_names}, got {len(args)}")
         named = dict(zip(self.input_names, args))
@@ -247,36 +321,66 @@ class GeneratedFunction:
                     raise ValueError(f"{self.name}: argument '{name}' must have shape {want}: {doc}; got shape {a.shape}")
                 a = a.reshape(-1, order="F")
             out.append(a)
-        domain = _DOMAIN.get(self.name)
-        if domain is not None and all(np.isfinite(a).all() for a in out):
-            try:
-                domain(dict(zip(self.input_names, out)))
-            except ValueError as exc:
-                raise ValueError(f"{self.name}: {exc}") from None
         return out
 
-    def _nonfinite(self, arrays: list[np.ndarray]) -> None:
-        for (name, _r, _c, _doc, elements), flat in zip(self._inputs, arrays):
+    def _nonfinite(self, originals: list[np.ndarray], cast: list[np.ndarray]) -> ValueError:
+        """The error for the first non-finite input element (as the generated code would see it)."""
+        for (name, _r, _c, _doc, elements), a, q in zip(self._inputs, originals, cast):
+            bad = ~np.isfinite(q)
+            if bad.any():
+                i = int(np.argmax(bad))
+                label = elements[i] if i < len(elements) else str(i)
+                if np.isfinite(a[i]):
+                    return ValueError(f"{self.name}: argument '{name}' element {i} ({label}) is {a[i]}, which overflows "
+                                      f"{np.dtype(self._dtype).name} (|value| > {float(np.finfo(self._dtype).max):.4g}); "
+                                      f"all inputs must be finite in that precision")
+                return ValueError(f"{self.name}: argument '{name}' element {i} ({label}) is {a[i]}; all inputs must be finite")
+        return ValueError(f"{self.name}: non-finite input")  # pragma: no cover - callers check first
+
+    def _domain(self, cast: list[np.ndarray]) -> None:
+        named = dict(zip(self.input_names, cast))
+        for check, ports in self._checks:
+            try:
+                _CHECKS[check](*[named[p] for p in ports], dtype=self._dtype)
+            except ValueError as exc:
+                raise ValueError(f"{self.name}: {exc}") from None
+
+    def _numeric(self, raw: tuple[np.ndarray, ...]) -> ValueError:
+        """The error for the first non-finite output (finite inputs: the C API's ERR_NUMERIC)."""
+        for (name, _r, _c, _doc, elements), r in zip(self._outputs, raw):
+            flat = np.asarray(r).reshape(-1, order="F")
             bad = ~np.isfinite(flat)
             if bad.any():
                 i = int(np.argmax(bad))
                 label = elements[i] if i < len(elements) else str(i)
-                raise ValueError(f"{self.name}: argument '{name}' element {i} ({label}) is {flat[i]}; all inputs must be finite")
+                return ValueError(f"{self.name}: numerical overflow: output '{name}' element {i} ({label}) is {flat[i]} "
+                                  "although every input is finite (the C API reports ERR_NUMERIC); the inputs are outside "
+                                  "the range the generated code can evaluate")
+        return ValueError(f"{self.name}: numerical overflow")  # pragma: no cover
 
     def __call__(self, *args: Any, **kwargs: Any) -> Result:
-        arrays = self._check(args, kwargs)
+        arrays = self._parse(args, kwargs)
         if self.backend == "c":
-            for buf, a in zip(self._in, arrays):
-                buf[:] = a
-            if not np.isfinite(self._flat_in).all():
-                self._nonfinite(arrays)
-            raw = self._run_c()
+            ws = self._workspace()
+            with np.errstate(over="ignore", invalid="ignore"):
+                for buf, a in zip(ws.ins, arrays):
+                    buf[:] = a  # cast to the call's precision
+            if not np.isfinite(ws.flat_in).all():
+                raise self._nonfinite(arrays, ws.ins)
+            self._domain(ws.ins)
+            self._run_c(ws.ptrs)
+            raw = ws.out_views
+            finite = bool(np.isfinite(ws.flat_out).all())
         else:
             if not all(np.isfinite(a).all() for a in arrays):
-                self._nonfinite(arrays)
+                raise self._nonfinite(arrays, arrays)
+            self._domain(arrays)
             raw = self.fast(*arrays)
+            finite = all(np.isfinite(r).all() for r in raw)
+        if not finite:
+            raise self._numeric(raw)
         values = []
-        for (name, rows, cols, _doc), r in zip(self._outputs, raw):
+        for (name, rows, cols, _doc, _elements), r in zip(self._outputs, raw):
             if rows * cols == 1:
                 x = float(np.asarray(r).reshape(-1)[0])
                 values.append(bool(x) if name in _FLAGS else x)

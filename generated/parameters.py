@@ -47,12 +47,43 @@ _PARAM_RULES = {
     "K_m": "positive",
     "omega_a": "positive",
 }
-# (condition on the dict `p` of parameter values, message)
+_GAIN_RULES = {
+    "K_Xe": "positive",
+    "K_Ze": "positive",
+    "K_1": "positive",
+    "K_2": "positive",
+    "zeta_1": "positive",
+    "zeta_2": "positive",
+    "zeta_3": "positive",
+    "zeta_4": "positive",
+    "k_ze1": "positive",
+    "k_ze2": "positive",
+}
+# Element rules (robofish_first_bad in the C API); each test is false for NaN.
+_RULE_TESTS = {
+    "any": lambda a: True,
+    "positive": lambda a: a > 0,
+    "nonnegative": lambda a: a >= 0,
+    "negative_or_zero": lambda a: a <= 0,
+    "negative": lambda a: a < 0,
+}
+_RULE_TEXT = {"any": "finite", "positive": "> 0", "nonnegative": ">= 0", "negative_or_zero": "<= 0", "negative": "< 0"}
+# (condition on the dict `p` of parameter values, message); the same expressions as robofish_check_params.
 _PARAM_COMBINATIONS = (
     (lambda p: p['m_b'] - p['m_ax'] > 0, "m1 = m_b - m_ax must be positive"),
     (lambda p: p['m_b'] - p['m_ay'] > 0, "m2 = m_b - m_ay must be positive"),
     (lambda p: p['J_bz'] - p['J_az'] > 0, "J3 = J_bz - J_az must be positive"),
 )
+# (cfg element, comparisons that must all hold, message): derivation/codegen/domain.py, the table
+# robofish_check_cfg is rendered from. Operands: cfg element names, guard names (leading "-": negated), numbers.
+CFG_RULES = (
+    ('dt', (('dt', '>', '0'), ('dt', '<=', 'DT_MAX')), "cfg 'dt' must be in (0, {DT_MAX}] s"),
+    ('alpha0_min', (('alpha0_min', '>=', '-HALF_PI'),), 'cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)'),
+    ('alpha0_max', (('alpha0_max', '>', 'alpha0_min'), ('alpha0_max', '<=', 'HALF_PI')), 'cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)'),
+    ('alpha_a_max', (('alpha_a_max', '>', '0'), ('alpha_a_max', '<=', 'HALF_PI')), "cfg 'alpha_a_max' must be in (0, pi/2] rad"),
+)
+_GUARD_VALUES = {"DT_MAX": DT_MAX, "ZETA_DT_MAX": ZETA_DT_MAX, "HALF_PI": HALF_PI}
+_OPS = {">": np.greater, ">=": np.greater_equal, "<": np.less, "<=": np.less_equal}
 # Each expression of k must be > 0 (derived: derivation/lyapunov.py).
 GAIN_CONDITIONS = (
     ("K_Xe > 0", "V2' < 0 needs the X_e/Z_1 block of Q positive (eq. 45/60)", lambda k: k[0]),
@@ -66,6 +97,25 @@ GAIN_CONDITIONS = (
     ("k_ze1 > 0", 'eq. 25 takes k_ze1 > 0', lambda k: k[8]),
     ("k_ze2 > 0", 'eq. 25 takes k_ze2 > 0', lambda k: k[9]),
 )
+
+
+def _in_precision(v: np.ndarray, names: tuple[str, ...], what: str, dtype: type) -> np.ndarray:
+    """``v`` as the generated code of precision ``dtype`` sees it; ValueError naming non-finite elements
+    (including finite float64 values that overflow ``dtype``)."""
+    with np.errstate(over="ignore"):
+        q = v.astype(dtype)
+    bad = [n for n, x in zip(names, q) if not np.isfinite(x)]
+    if bad:
+        over = [n for n, a, x in zip(names, v, q) if np.isfinite(a) and not np.isfinite(x)]
+        why = f" ({over} overflow {np.dtype(dtype).name})" if over else ""
+        raise ValueError(f"{what} {bad} must be finite{why}")
+    return q
+
+
+def _check_elements(q: np.ndarray, v: np.ndarray, names: tuple[str, ...], rules: dict[str, str], what: str) -> None:
+    for i, n in enumerate(names):
+        if not _RULE_TESTS[rules[n]](q[i]):
+            raise ValueError(f"{what} '{n}' must be {_RULE_TEXT[rules[n]]}, got {v[i]}")
 
 
 def _vector(names: tuple[str, ...], defaults: np.ndarray, overrides: dict[str, float], what: str) -> np.ndarray:
@@ -85,22 +135,21 @@ def _vector(names: tuple[str, ...], defaults: np.ndarray, overrides: dict[str, f
     return out
 
 
-def validate_params(p: np.ndarray) -> np.ndarray:
-    """Check a parameter vector (order PARAM_NAMES); raise ValueError for non-physical values."""
+def validate_params(p: np.ndarray, dtype: type = np.float64) -> np.ndarray:
+    """Check a parameter vector (order PARAM_NAMES); raise ValueError for non-physical values.
+
+    The rules are those of robofish_check_params (element rules, combination rules), evaluated in ``dtype``
+    (np.float32: as the float32 C API compares them)."""
     p = np.asarray(p, dtype=np.float64)
     if p.shape != (len(PARAM_NAMES),):
         raise ValueError(f"parameter vector must have shape ({len(PARAM_NAMES)},) in order {PARAM_NAMES}, got {p.shape}")
-    if not np.all(np.isfinite(p)):
-        raise ValueError(f"parameters {[n for n, x in zip(PARAM_NAMES, p) if not np.isfinite(x)]} must be finite")
-    values = dict(zip(PARAM_NAMES, p))
-    for n, rule in _PARAM_RULES.items():
-        if rule == "positive" and not values[n] > 0:
-            raise ValueError(f"parameter '{n}' must be > 0, got {values[n]}")
-        if rule == "nonnegative" and not values[n] >= 0:
-            raise ValueError(f"parameter '{n}' must be >= 0, got {values[n]}")
-    for cond, msg in _PARAM_COMBINATIONS:
-        if not cond(values):
-            raise ValueError(f"non-physical parameters: {msg}")
+    q = _in_precision(p, PARAM_NAMES, "parameters", dtype)
+    _check_elements(q, p, PARAM_NAMES, _PARAM_RULES, "parameter")
+    values = dict(zip(PARAM_NAMES, q))
+    with np.errstate(all="ignore"):
+        for cond, msg in _PARAM_COMBINATIONS:
+            if not cond(values):
+                raise ValueError(f"non-physical parameters: {msg}")
     return p
 
 
@@ -122,16 +171,14 @@ def check_gains(k: np.ndarray) -> list[str]:
     return out
 
 
-def validate_gains(k: np.ndarray, warn: bool = True) -> np.ndarray:
-    """Check a gain vector: non-finite or non-positive gains raise; Lyapunov violations warn."""
+def validate_gains(k: np.ndarray, warn: bool = True, dtype: type = np.float64) -> np.ndarray:
+    """Check a gain vector: non-finite gains or gains violating their rule (> 0) raise (robofish_check_gains,
+    evaluated in ``dtype``); Lyapunov violations warn."""
     k = np.asarray(k, dtype=np.float64)
     if k.shape != (len(GAIN_NAMES),):
         raise ValueError(f"gain vector must have shape ({len(GAIN_NAMES)},) in order {GAIN_NAMES}, got {k.shape}")
-    if not np.all(np.isfinite(k)):
-        raise ValueError(f"gains {[n for n, x in zip(GAIN_NAMES, k) if not np.isfinite(x)]} must be finite")
-    nonpos = [n for n, x in zip(GAIN_NAMES, k) if not x > 0]
-    if nonpos:
-        raise ValueError(f"gains {nonpos} must be > 0")
+    q = _in_precision(k, GAIN_NAMES, "gains", dtype)
+    _check_elements(q, k, GAIN_NAMES, _GAIN_RULES, "gain")
     if warn:
         for msg in check_gains(k):
             warnings.warn(f"gain condition: {msg}", GainConditionWarning, stacklevel=3)
@@ -143,30 +190,38 @@ def make_gains(warn: bool = True, **overrides: float) -> np.ndarray:
     return validate_gains(_vector(GAIN_NAMES, DEFAULT_GAINS, overrides, "gain"), warn=warn)
 
 
-def validate_cfg(cfg: np.ndarray) -> np.ndarray:
+def validate_cfg(cfg: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     """Check cfg = [dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad): 0 < dt <= DT_MAX,
-    -pi/2 <= alpha0_min < alpha0_max <= pi/2, 0 < alpha_a_max <= pi/2 (the C API applies the same rules)."""
+    -pi/2 <= alpha0_min < alpha0_max <= pi/2, 0 < alpha_a_max <= pi/2 (CFG_RULES, the table robofish_check_cfg
+    is rendered from; evaluated in ``dtype``)."""
     c = np.asarray(cfg, dtype=np.float64)
     if c.shape != (len(CFG_NAMES),):
         raise ValueError(f"cfg must have shape ({len(CFG_NAMES)},) in order {CFG_NAMES}, got {c.shape}")
-    if not np.all(np.isfinite(c)):
-        raise ValueError(f"cfg entries {[n for n, x in zip(CFG_NAMES, c) if not np.isfinite(x)]} must be finite")
-    dt, lo, hi, amax = c
-    if not 0 < dt <= DT_MAX:
-        raise ValueError(f"cfg 'dt' must be in (0, {DT_MAX}] s, got {dt}")
-    if not -HALF_PI <= lo < hi <= HALF_PI:
-        raise ValueError(f"cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad), got [{lo}, {hi}]")
-    if not 0 < amax <= HALF_PI:
-        raise ValueError(f"cfg 'alpha_a_max' must be in (0, pi/2] rad, got {amax}")
+    q = _in_precision(c, CFG_NAMES, "cfg entries", dtype)
+    values = dict(zip(CFG_NAMES, q))
+
+    def operand(tok: str):
+        neg, name = (True, tok[1:]) if tok.startswith("-") else (False, tok)
+        x = values[name] if name in values else dtype(_GUARD_VALUES[name]) if name in _GUARD_VALUES else dtype(float(name))
+        return -x if neg else x
+
+    for element, comparisons, msg in CFG_RULES:
+        if not all(_OPS[op](operand(a), operand(b)) for a, op, b in comparisons):
+            used = dict.fromkeys(t.lstrip("-") for cmp in comparisons for t in (cmp[0], cmp[2]) if t.lstrip("-") in values)
+            got = ", ".join(f"{n} = {c[CFG_NAMES.index(n)]}" for n in used)
+            raise ValueError(f"{msg.format(**_GUARD_VALUES)}, got {got}")
     return c
 
 
-def check_hold(k: np.ndarray, dt: float) -> None:
-    """The auxiliary update is exact only for max(zeta_i) * dt <= ZETA_DT_MAX; raise ValueError otherwise."""
-    zeta_max = float(np.max(np.asarray(k, dtype=np.float64)[list(_ZETA_INDEX)]))
-    if not zeta_max * float(dt) <= ZETA_DT_MAX:
+def check_hold(k: np.ndarray, dt: float, dtype: type = np.float64) -> None:
+    """The auxiliary update is exact only for max(zeta_i) * dt <= ZETA_DT_MAX; raise ValueError otherwise
+    (robofish_dt_ok's cross rule, the product evaluated in ``dtype``)."""
+    zeta_max = np.max(np.asarray(k, dtype=np.float64)[list(_ZETA_INDEX)].astype(dtype))
+    with np.errstate(all="ignore"):
+        ok = zeta_max * dtype(dt) <= dtype(ZETA_DT_MAX)
+    if not ok:
         raise ValueError(
-            f"max(zeta_i) * dt = {zeta_max:g} * {float(dt):g} exceeds {ZETA_DT_MAX:g}: the auxiliary update would not be "
+            f"max(zeta_i) * dt = {float(zeta_max):g} * {float(dt):g} exceeds {ZETA_DT_MAX:g}: the auxiliary update would not be "
             "exact; shorten dt or lower the zeta gains"
         )
 

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import ctypes
 import pathlib
 import shutil
+import subprocess
 import sys
+
+import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GEN_C = ROOT / "generated" / "c"
@@ -34,3 +38,58 @@ def render_fresh(out: pathlib.Path) -> pathlib.Path:
         shutil.copy(GEN_C / f, out / f)
     render_c_api(environment(), make_ctx(), out)
     return out
+
+
+class HostCApi:
+    """The stable C API (generated/c/robofish.c + the CasADi controller_step) built as a host shared library and
+    called through ctypes: init / reset / step_full, as an embedded caller would use it."""
+
+    ERR_MASK = 0x7FF0
+
+    def __init__(self, out: pathlib.Path, precision: str = "double") -> None:
+        f32 = precision == "float32"
+        self.dtype = np.float32 if f32 else np.float64
+        real = ctypes.c_float if f32 else ctypes.c_double
+        out.mkdir(parents=True, exist_ok=True)
+        lib_path = out / f"librobofish_api_{precision}.so"
+        casadi = GEN_C / ("robofish_controller_step_f32.c" if f32 else "robofish_controller_step.c")
+        subprocess.run(["gcc", "-O2", "-std=c99", "-fPIC", "-shared", *(["-DROBOFISH_FLOAT32"] if f32 else []),
+                        f"-I{GEN_C}", "-o", str(lib_path), str(GEN_C / "robofish.c"), str(casadi), "-lm"], check=True)
+        lib = ctypes.CDLL(str(lib_path))
+        pre = "robofish_f32_" if f32 else "robofish_"
+
+        class Output(ctypes.Structure):
+            _fields_ = [("tail", real * 2), ("u", real * 2), ("v", real * 2), ("lam_next", real * 4), ("status", ctypes.c_int)]
+
+        ptr = ctypes.c_void_p
+        self._init, self._reset, self._step = (getattr(lib, pre + n) for n in ("init", "reset", "step_full"))
+        for fn, args in ((self._init, [ptr] * 4), (self._reset, [ptr] * 2), (self._step, [ptr, ptr, ptr, real, ptr])):
+            fn.argtypes, fn.restype = args, ctypes.c_int
+        self._ctrl = ctypes.create_string_buffer(1024)  # robofish_ctrl is plain data, far smaller than this
+        self._out = Output()
+        self._out_ptr = ctypes.addressof(self._out)
+        self._real = real
+        
+    def _arr(self, v):
+        with np.errstate(over="ignore"):
+            a = np.ascontiguousarray(v, dtype=self.dtype)
+        return a, a.ctypes.data
+
+    def run(self, x, lam, ref, p, k, cfg) -> tuple[int, str, dict | None]:
+        """(status bits, stage "init"/"reset"/"step", outputs or None when rejected) for one controller period of
+        length cfg[dt] from lambda = lam."""
+        keep = [self._arr(v) for v in (x, lam, ref, p, k, cfg)]
+        (_, xp), (_, lp), (_, rp), (_, pp), (_, kp), (ca, cp) = keep
+        with np.errstate(over="ignore", invalid="ignore"):
+            st = self._init(self._ctrl, pp, kp, cp)
+            if st:
+                return st, "init", None
+            st = self._reset(self._ctrl, lp)
+            if st:
+                return st, "reset", None
+            st = self._step(self._ctrl, xp, rp, self._real(ca[0]), self._out_ptr)
+        o = self._out
+        if st & self.ERR_MASK:
+            return st, "step", None
+        outs = {n: np.array(getattr(o, n)[:], dtype=np.float64) for n in ("tail", "u", "v", "lam_next")}
+        return st, "step", outs

@@ -19,6 +19,8 @@ parameter combination rules (``m_b - m_ax > 0`` ...) from ``ctx["param_rules"]``
 ``derivation.params.PARAM_COMBINATION_RULES``; both kinds of rule go through ``_expr_to_c`` (numbers as
 ``PREFIX_R(n)``). ``guards`` (the generator's GUARDS) supplies ``DT_MAX``, ``ZETA_DT_MAX`` and ``HALF_PI``, rendered
 as header macros and enforced by init/step together with the gains ``zeta_1..zeta_4`` (max(zeta) * dt rule).
+The cfg rules come from ``ctx["cfg_rules"]`` if present, else ``domain.CFG_RULES`` (the table the Python
+validated call is rendered from too).
 ``TOLERANCES`` is the one definition of the golden-vector tolerances (harness, firmware, embedded/golden.py).
 """
 
@@ -30,6 +32,8 @@ import re
 from typing import Any
 
 import jinja2
+
+from .domain import CFG_RULES, cfg_rule_text, translate
 
 TEMPLATE_DIR = "c"
 # (template, output file) in render order.
@@ -167,21 +171,43 @@ def _combination_rules(ctx: dict[str, Any], params: list[dict[str, Any]], prefix
 
 def _expr_to_c(expr: str, names: dict[str, str], vec: str, prefix: str) -> str:
     """Translate a rule like 'K_1*K_Xe - 1/4 > 0' into C on vec[MACRO], numerals as PREFIX_R(n) (float-safe)."""
-    if not re.fullmatch(r"[A-Za-z0-9_ .+\-*/()<>=]+", expr):
-        raise ValueError(f"cannot translate rule {expr!r} to C")
-    out, pos = [], 0
-    for m in re.finditer(r"[A-Za-z_][A-Za-z0-9_]*|\d+\.?\d*(?:[eE][+-]?\d+)?", expr):
-        out.append(expr[pos:m.start()])
-        tok = m.group(0)
-        if tok[0].isdigit():
-            out.append(f"{prefix.upper()}_R({tok})")
-        elif tok in names:
-            out.append(f"{vec}[{names[tok]}]")
-        else:
+
+    def name(tok: str) -> str:
+        if tok not in names:
             raise ValueError(f"unknown name {tok!r} in rule {expr!r}")
-        pos = m.end()
-    out.append(expr[pos:])
-    return "".join(out)
+        return f"{vec}[{names[tok]}]"
+
+    try:
+        return translate(expr, name, lambda tok: f"{prefix.upper()}_R({tok})")
+    except ValueError as exc:
+        raise ValueError(f"cannot translate rule {expr!r} to C: {exc}") from None
+
+
+def _cfg_rules(ctx: dict[str, Any], cfg: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
+    """The cfg rules (ctx["cfg_rules"], else domain.CFG_RULES) as C conditions on cfg[MACRO] and guard macros."""
+    rules = ctx.get("cfg_rules") or CFG_RULES
+    macros = {c["name"]: c["macro"] for c in cfg}
+    P = prefix.upper()
+
+    def operand(tok: str) -> str:
+        neg, tok = (tok[0] == "-", tok[1:]) if tok.startswith("-") else (False, tok)
+        if tok in macros:
+            text = f"cfg[{macros[tok]}]"
+        elif tok in GUARD_NAMES:
+            text = f"{P}_{tok}"
+        elif re.fullmatch(r"\d+\.?\d*(?:[eE][+-]?\d+)?", tok):
+            text = f"{P}_R({tok})"
+        else:
+            raise ValueError(f"unknown operand {tok!r} in cfg rule")
+        return f"-{text}" if neg else text
+
+    out = []
+    for element, comparisons, _msg in rules:
+        if element not in macros:
+            raise ValueError(f"cfg rule for unknown element {element!r}")
+        c_expr = " && ".join(f"{operand(a)} {op} {operand(b)}" for a, op, b in comparisons)
+        out.append({"element": element, "macro": macros[element], "c_expr": c_expr, "text": cfg_rule_text(comparisons)})
+    return out
 
 
 def _gain_conditions(ctx: dict[str, Any], gains: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
@@ -256,6 +282,7 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         "gains": gains,
         "cfg": cfg,
         "param_rules": _combination_rules(ctx, params, prefix),
+        "cfg_rules": _cfg_rules(ctx, cfg, prefix),
         "gain_conditions": _gain_conditions(ctx, gains, prefix),
         "guards": {n: _c_literal(float((ctx.get("guards") or {}).get(n, GUARD_DEFAULTS[n]))) for n in GUARD_NAMES},
         "guard_values": {n: float((ctx.get("guards") or {}).get(n, GUARD_DEFAULTS[n])) for n in GUARD_NAMES},

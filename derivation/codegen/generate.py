@@ -26,6 +26,7 @@ import sympy as sp
 from ..lyapunov import gain_conditions
 from ..params import GAIN_NAMES, GAINS, PARAM_COMBINATION_RULES, PARAMS
 from .c_api import render_c_api
+from .domain import CFG_RULES, checks_for, translate
 from .emit_c import emit
 from .functions import CFG, DT_MAX, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, ZETA_DT_MAX, build_functions
 
@@ -64,6 +65,9 @@ def _elements(doc: str, n: int) -> list[str]:
     return [str(i) for i in range(n)]
 
 
+_RULE_SIZES = {"p": len(PARAMS), "k": len(GAINS), "cfg": len(CFG)}
+
+
 def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
     """Template context of one generated function: names, ports, CasADi work sizes, op counts."""
     f = spec.function
@@ -75,7 +79,8 @@ def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
         "header_f32": f"{f.name()}_f32.h",
         "doc": spec.doc,
         "inputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc, "elements": _elements(p.doc, p.rows * p.cols)} for p in spec.inputs],
-        "outputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc} for p in spec.outputs],
+        "outputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc, "elements": _elements(p.doc, p.rows * p.cols)} for p in spec.outputs],
+        "checks": checks_for(spec.name, [(p.name, p.rows * p.cols) for p in spec.inputs], _RULE_SIZES),
         "sz_arg": f.sz_arg(),
         "sz_res": f.sz_res(),
         "sz_iw": f.sz_iw(),
@@ -84,6 +89,18 @@ def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
         "sympy_size": spec.sympy_size,
         "has_f32": spec.name not in NO_F32,
     }
+
+
+def _combination_context() -> list[tuple[str, str]]:
+    """Parameter combination rules as Python code over the dict ``p`` (same expressions as the C API)."""
+    names = set(e.name for e in PARAMS)
+
+    def name(tok: str) -> str:
+        if tok not in names:
+            raise ValueError(f"unknown parameter {tok!r} in a combination rule")
+        return f"p[{tok!r}]"
+
+    return [(translate(expr, name, lambda tok: tok), msg) for expr, msg in PARAM_COMBINATION_RULES]
 
 
 def _gain_condition_context() -> list[dict[str, str]]:
@@ -121,6 +138,7 @@ def c_api_context(fn_ctx: list[dict] | None = None, conds: list[dict[str, str]] 
         "gains": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in GAINS],
         "cfg": [{"name": c[0], "default": c[1], "unit": c[2], "doc": c[3]} for c in CFG],
         "guards": GUARDS,
+        "cfg_rules": CFG_RULES,
         "gain_conditions": _gain_condition_context() if conds is None else conds,
     }
 
@@ -172,7 +190,8 @@ def generate(out: Path) -> list[Path]:
         "params": PARAMS,
         "gains": GAINS,
         "cfg": CFG,
-        "param_combinations": PARAM_COMBINATION_RULES,
+        "param_combinations": _combination_context(),
+        "cfg_rules": CFG_RULES,
         "gain_conditions": conds,
         "guards": GUARDS,
     }

@@ -206,13 +206,12 @@ int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad)
 {
     int where = -1;
     if (cfg) {
-        /* The comparisons are false for NaN and fail for +-inf, so they also enforce finiteness. */
-        const robofish_real dt = cfg[ROBOFISH_CFG_DT], lo = cfg[ROBOFISH_CFG_ALPHA0_MIN], hi = cfg[ROBOFISH_CFG_ALPHA0_MAX],
-                            am = cfg[ROBOFISH_CFG_ALPHA_A_MAX];
-        if (!(dt > 0 && dt <= ROBOFISH_DT_MAX)) where = ROBOFISH_CFG_DT;
-        else if (!(lo >= -ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MIN;
-        else if (!(hi > lo && hi <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MAX;
-        else if (!(am > 0 && am <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA_A_MAX;
+        /* Rules of derivation/codegen/domain.py (the Python validated call renders the same table). The
+         * comparisons are false for NaN and fail for +-inf, so they also enforce finiteness. */
+        if (!(cfg[ROBOFISH_CFG_DT] > ROBOFISH_R(0) && cfg[ROBOFISH_CFG_DT] <= ROBOFISH_DT_MAX)) where = ROBOFISH_CFG_DT; /* dt > 0 and dt <= DT_MAX */
+        else if (!(cfg[ROBOFISH_CFG_ALPHA0_MIN] >= -ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MIN; /* alpha0_min >= -HALF_PI */
+        else if (!(cfg[ROBOFISH_CFG_ALPHA0_MAX] > cfg[ROBOFISH_CFG_ALPHA0_MIN] && cfg[ROBOFISH_CFG_ALPHA0_MAX] <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MAX; /* alpha0_max > alpha0_min and alpha0_max <= HALF_PI */
+        else if (!(cfg[ROBOFISH_CFG_ALPHA_A_MAX] > ROBOFISH_R(0) && cfg[ROBOFISH_CFG_ALPHA_A_MAX] <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA_A_MAX; /* alpha_a_max > 0 and alpha_a_max <= HALF_PI */
     }
     if (bad) *bad = where;
     return !cfg ? ROBOFISH_ERR_NULL : where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
