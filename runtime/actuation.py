@@ -57,5 +57,5 @@ class TailCommand:
 
 def tail_inverse(v: np.ndarray, cfg: np.ndarray) -> TailCommand:
     """Map nominal v = (v1, v2) to feasible tail parameters via the generated ``tail_inverse``."""
-    tail, u, sat = G.tail_inverse.fast(np.asarray(v, float), cfg)
+    tail, u, sat = G.tail_inverse.for_thread().fast(np.asarray(v, float), cfg)  # thread-safe: per-thread buffers
     return TailCommand(tail.copy(), u.copy(), bool(np.any(sat > 0.5)))  # copies: .fast returns its buffers

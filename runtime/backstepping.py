@@ -24,7 +24,7 @@ class BacksteppingController:
         self.p = np.ascontiguousarray(p, dtype=float)
         self.k = np.ascontiguousarray(k, dtype=float)
         self.limits = limits
-        self._step = G.controller_step.fast
+        self._step = G.controller_step.clone().fast  # own buffers: controllers may run in parallel threads
         self._cfg_dt = None
         self._cfg = None
         self.lam = np.zeros(4)

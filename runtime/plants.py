@@ -52,7 +52,7 @@ class AveragedPlant:
             raise ValueError(f"averaged plant n_sub must be >= 1, got {n_sub}")
         self.p = np.ascontiguousarray(p, float)
         self.n_sub = int(n_sub)
-        self._rk4 = G.averaged_rk4.fast
+        self._rk4 = G.averaged_rk4.clone().fast  # own buffers: plants may run in parallel threads
 
     def hold_period(self, t_s: float) -> float:
         """The averaged model has no beat phase: the hold period is t_s itself (s)."""
@@ -89,10 +89,10 @@ class ResolvedPlant:
         self.n_sub = int(n_sub)
         self.omega_a = float(self.p[-1])
         self.t_beat = 2 * math.pi / self.omega_a
-        if self.n_sub == N_SUB_BEAT:
-            self._beat = getattr(G, self._beat_name).fast
+        if self.n_sub == N_SUB_BEAT:  # own buffers (clone): plants may run in parallel threads
+            self._beat = getattr(G, self._beat_name).clone().fast
         else:
-            self._rk4 = getattr(G, self._rk4_name).fast
+            self._rk4 = getattr(G, self._rk4_name).clone().fast
 
     def beats_per_hold(self, t_s: float) -> int:
         return max(1, int(round(t_s / self.t_beat)))

@@ -35,7 +35,7 @@ def _path_speed(xy: np.ndarray) -> np.ndarray:
     sample per call; with the Python loop that is ~2 us per sample (measured: 0.9 ms for the 401 samples of
     ``check``, 0.5 ms for the 226 update times of a 150 s run), negligible next to the plant.
     """
-    f = G.path_speed_jet.fast
+    f = G.path_speed_jet.for_thread().fast  # per-thread buffers: trajectories may be evaluated in parallel threads
     n = xy.shape[2]
     out = np.empty((3, n))
     ref = np.zeros(REF_LEN)
