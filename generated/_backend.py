@@ -96,8 +96,22 @@ def _open(path: Path, symbol: str) -> ctypes.CDLL:
     return lib
 
 
-def _load(sources: tuple[str, ...], digest: str, tag: str, symbol: str) -> ctypes.CDLL:
-    """The cached library for these sources; an unusable cached file is deleted and rebuilt."""
+def _open_fresh(path: Path, symbol: str) -> ctypes.CDLL:
+    """Load ``path`` through a uniquely named copy: after a foreign file was loaded under ``path``, the dynamic
+    loader would hand that object back for the same name."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".so", dir=path.parent)
+    os.close(fd)
+    try:
+        shutil.copyfile(path, tmp)
+        return _open(Path(tmp), symbol)
+    finally:
+        os.unlink(tmp)
+
+
+def _load(sources: tuple[str, ...], digest: str, tag: str) -> ctypes.CDLL:
+    """The cached library for these sources; a cached file that does not load or lacks the first source's
+    function (corrupted, truncated, foreign) is deleted and rebuilt. BackendError if no cache dir works."""
+    symbol = Path(sources[0]).stem  # CasADi names each file's function after the file
     errors = []
     for d in _cache_dirs():
         target = d / f"librobofish_{tag}_{digest[:16]}.so"
@@ -106,8 +120,10 @@ def _load(sources: tuple[str, ...], digest: str, tag: str, symbol: str) -> ctype
                 try:
                     return _open(target, symbol)
                 except OSError as exc:
-                    errors.append(f"{target}: unusable cached library ({exc}); rebuilt")
+                    errors.append(f"{target}: unusable cached library ({exc})")
                     target.unlink()
+                    _build(sources, target)
+                    return _open_fresh(target, symbol)
             _build(sources, target)
             return _open(target, symbol)
         except (OSError, subprocess.CalledProcessError, BackendError) as exc:
@@ -119,12 +135,10 @@ def library(precision: str = "double") -> ctypes.CDLL:
     """The compiled library of all generated functions in ``precision`` ("double" or "float32")."""
     with _LIB_LOCK:
         if precision not in _LIBS:
-            first = next(iter(FUNCTIONS.values()))["c_name"]
             if precision == "double":
-                _LIBS[precision] = _load(C_SOURCES, SOURCE_SHA256, "d", first)
+                _LIBS[precision] = _load(C_SOURCES, SOURCE_SHA256, "d")
             elif precision == "float32":
-                first = next(f["c_name"] for f in FUNCTIONS.values() if f["has_f32"])
-                _LIBS[precision] = _load(C_SOURCES_F32, SOURCE_SHA256_F32, "f32", first + "_f32")
+                _LIBS[precision] = _load(C_SOURCES_F32, SOURCE_SHA256_F32, "f32")
             else:
                 raise ValueError(f"precision must be 'double' or 'float32', got {precision!r}")
         return _LIBS[precision]
