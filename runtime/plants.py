@@ -2,8 +2,9 @@
 
 Both advance the state over one hold period with the generated explicit classical RK4 steps:
 
-* ``AveragedPlant``: eqs. 2-13 with constant (u1, u2); ``n_sub`` RK4 steps ``averaged_rk4`` per hold period
-  (default 8 per 0.66 s, h = 0.0825 s; the averaged model is smooth and slow, time constants >= 0.5 s).
+* ``AveragedPlant``: eqs. 2-13 with constant (u1, u2); at least ``n_sub`` RK4 steps ``averaged_rk4`` per hold
+  period (default 8 per 0.66 s, h = 0.0825 s, at the study's speeds), more where the state is stiff (fast
+  speeds or yaw rates: sub-stepping from a stability bound, see the class).
   Its ``x_mean_last_beat`` is the trapezoid mean over the hold period (x(t_k) and the n_sub sub-steps), the
   same rule as the resolved plant's beat mean.
 * ``ResolvedPlant``: the tail-beat-resolved model (derivation/resolved_model.py, default variant
@@ -43,9 +44,19 @@ def trapezoid_mean(x0: np.ndarray, xs: np.ndarray) -> np.ndarray:
 
 
 class AveragedPlant:
-    """Averaged model (eqs. 2-13), constant u over the hold period, ``n_sub`` generated RK4 steps."""
+    """Averaged model (eqs. 2-13), constant u over the hold period, at least ``n_sub`` generated RK4 steps.
+
+    Sub-stepping from a stability bound: a hold uses n = max(n_sub, ceil(period * rho / STIFFNESS_STEP))
+    steps, rho the spectral radius of the velocity block of the generated ``averaged_dynamics_jacobian``
+    (eqs. 2-4; the kinematic rows only add zero eigenvalues) at the start of the hold, and again with rho at
+    its end if that is larger. Quadratic drag makes rho grow with the speed and yaw rate (1 /s at 2 cm/s,
+    up to 220 /s at 2 m/s), so the fixed 8 steps (h = 82.5 ms) left RK4's stability region at accepted
+    starts (docs/runtime.md, "Averaged plant step"). At the study's speeds n stays n_sub (results unchanged).
+    """
 
     name = "averaged"
+    STIFFNESS_STEP = 1.0  # max h * rho per RK4 step (stability region of RK4: |h lambda| < 2.78 on the real axis)
+    MAX_STEPS_PER_HOLD = 4096  # beyond this the state is far outside any accepted limit: the hold is refused
 
     def __init__(self, p: np.ndarray, n_sub: int = 8) -> None:
         if int(n_sub) < 1:
@@ -53,21 +64,44 @@ class AveragedPlant:
         self.p = np.ascontiguousarray(p, float)
         self.n_sub = int(n_sub)
         self._rk4 = G.averaged_rk4.clone().fast  # own buffers: plants may run in parallel threads
+        self._jac = G.averaged_dynamics_jacobian.clone().fast
 
     def hold_period(self, t_s: float) -> float:
         """The averaged model has no beat phase: the hold period is t_s itself (s)."""
         return float(t_s)
 
-    def advance(self, x: np.ndarray, t: float, tail: np.ndarray, u: np.ndarray, period: float) -> Segment:
-        h = period / self.n_sub
-        xs = np.empty((6, self.n_sub))
-        xk = np.ascontiguousarray(x, float)
-        u = np.ascontiguousarray(u, float)
-        for i in range(self.n_sub):
+    def steps_for(self, x: np.ndarray, u: np.ndarray, period: float) -> int:
+        """RK4 steps for a hold of ``period`` s from ``x`` with ``u`` held: h * rho(x) <= STIFFNESS_STEP."""
+        a, _ = self._jac(x, u, self.p)
+        with np.errstate(all="ignore"):
+            rho = float(np.max(np.abs(np.linalg.eigvals(a[3:, 3:])))) if np.all(np.isfinite(a)) else math.inf
+        need = period * rho / self.STIFFNESS_STEP
+        if not need <= self.MAX_STEPS_PER_HOLD:
+            raise ValueError(f"averaged plant: the state (V = ({x[3]:.3g}, {x[4]:.3g}) m/s, omega_z = {x[5]:.3g} rad/s) "
+                             f"needs {need:.3g} RK4 steps per hold (limit {self.MAX_STEPS_PER_HOLD})")
+        return max(self.n_sub, int(math.ceil(need)))
+
+    def _integrate(self, x: np.ndarray, u: np.ndarray, period: float, n: int) -> np.ndarray:
+        h = period / n
+        xs = np.empty((6, n))
+        xk = x
+        for i in range(n):
             (xk,) = self._rk4(xk, u, self.p, h)
             xs[:, i] = xk  # copies out of the generated buffer
             xk = xs[:, i]
-        t_sub = t + h * np.arange(1, self.n_sub + 1)
+        return xs
+
+    def advance(self, x: np.ndarray, t: float, tail: np.ndarray, u: np.ndarray, period: float) -> Segment:
+        xk = np.ascontiguousarray(x, float)
+        u = np.ascontiguousarray(u, float)
+        n = self.steps_for(xk, u, period)
+        xs = self._integrate(xk, u, period, n)
+        if np.all(np.isfinite(xs[:, -1])):
+            n_end = self.steps_for(np.ascontiguousarray(xs[:, -1]), u, period)
+            if n_end > n:  # stiffer at the end of the hold: redo it with the step the end needs
+                n = n_end
+                xs = self._integrate(xk, u, period, n)
+        t_sub = t + (period / n) * np.arange(1, n + 1)
         return Segment(xs[:, -1].copy(), t_sub, xs, trapezoid_mean(np.asarray(x, float), xs))
 
 
