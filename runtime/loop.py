@@ -12,8 +12,14 @@ At each update time t_k = k * T_hold:
 A trial stops and is reported failed (time and cause) when the state, the command, the nominal input v or the
 controller's internal state (lambda, PI integrals) is non-finite, when the controller, the plant or the
 trajectory raises (ValueError, ArithmeticError, RuntimeError: e.g. the generated code rejecting its input),
-or when it diverges: |C - P_r| > ``max_position_error`` (5 m), |V| > ``max_speed`` (2 m/s) or
-|omega_z| > ``max_yaw_rate`` (30 rad/s). Only valid samples are kept: the update times before the failure
+or when it diverges (``DivergenceLimits``, checked at every plant sub-step, whatever the duration):
+|C - P_r| > ``max_position_error`` (5 m), |C - P_r| more than ``max_error_growth`` (1 m) above its initial
+value, |V| > ``max_speed`` (2 m/s), |omega_z| > ``max_yaw_rate`` (30 rad/s), or, for a controller that
+reports eta (eq. 43) as ``info["eta"]``, more than ``max_eta_sign_changes`` (2) sign changes of eta (the law
+crossed its singularity repeatedly; docs/runtime.md has the measurements behind both bounds).
+
+Runs that would exhaust memory or time are refused before anything is allocated (``RunBudget``:
+``check_budget`` raises ValueError stating the estimate). Only valid samples are kept: the update times before the failure
 and, for a failure inside a hold period, the last valid sub-step (``t`` set to its time); the fine series
 end before ``fail_time``.
 """
@@ -39,14 +45,57 @@ class DivergenceLimits:
     max_position_error: float = 5.0  # m
     max_speed: float = 2.0  # m/s
     max_yaw_rate: float = 30.0  # rad/s
+    max_error_growth: float = 1.0  # m above the initial position error
+    max_eta_sign_changes: int = 2  # sign changes of the controller's info["eta"] tolerated
 
 
-def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits) -> tuple[str, int] | None:
-    """(cause, index of the first offending sub-sample) or None."""
+@dataclass(frozen=True)
+class RunBudget:
+    """What one run may allocate and compute; larger runs are refused up front (``check_budget``)."""
+
+    max_bytes: float = 2.0 * 2**30  # bytes of recorded series and per-hold buffers
+    max_steps: float = 5e8  # plant integration (RK4) steps
+
+
+# Fastest plant step measured (resolved_beat, 64 RK4 steps in one C call: ~0.15 us per step incl. its share of
+# the loop; the Python-stepped plants take ~4 us): the time estimate of a refused run is a lower bound.
+_SECONDS_PER_STEP_MIN = 1.5e-7
+
+
+def estimate_run(plant, duration: float, t_s: float, fine_per_hold: int = 8) -> tuple[int, float, float]:
+    """(hold periods, plant RK4 steps, bytes) a run of ``duration`` s would need.
+
+    Bytes: per update the recorded series, the per-hold array objects and the fine samples (twice: the list
+    and its concatenation), ~2.5 kB at 8 fine samples; plus the plant's sub-step buffers of one hold
+    (~240 B per sub-step). Checked against tracemalloc's peak: 75 vs 71 MB for 30 000 updates, 5.9 vs 5.8 MB
+    for a hold of 20 000 sub-steps."""
+    hold = plant.hold_period(t_s)
+    n = math.ceil(duration / hold - 1e-9) if hold > 0 else math.inf
+    m = float(getattr(plant, "steps_per_hold", lambda _t: 1)(t_s))
+    per_update = 8 * (18 + 10 + 4) + 1 + 4 * 112 + 32 + 3 * 8 * 9 * min(fine_per_hold, m)
+    return n, n * m, n * per_update + 3 * 8 * 10 * m
+
+
+def check_budget(plant, duration: float, t_s: float, budget: RunBudget = RunBudget(), fine_per_hold: int = 8) -> None:
+    """Raise ValueError, stating the estimate, if the run would exceed ``budget``."""
+    n, steps, nbytes = estimate_run(plant, duration, t_s, fine_per_hold)
+    what = f"duration {duration:g} s with hold period {plant.hold_period(t_s):.4g} s on the {plant.name} plant"
+    if not nbytes <= budget.max_bytes:
+        raise ValueError(f"run refused: {what} needs ~{nbytes / 2**30:.3g} GiB for {n:.3g} controller updates "
+                         f"and {steps:.3g} plant steps (limit {budget.max_bytes / 2**30:.3g} GiB)")
+    if not steps <= budget.max_steps:
+        raise ValueError(f"run refused: {what} needs {steps:.3g} plant RK4 steps (limit {budget.max_steps:.3g}), "
+                         f"at least {steps * _SECONDS_PER_STEP_MIN:.3g} s of computing")
+
+
+def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits, err0: float) -> tuple[str, int] | None:
+    """(cause, index of the first offending sub-sample) or None; ``err0`` the initial position error (m)."""
     with np.errstate(invalid="ignore"):
         tests = (
             (~np.all(np.isfinite(x_sub), axis=0), "non-finite state"),
             (pos_err > lim.max_position_error, f"diverged: position error > {lim.max_position_error} m"),
+            (pos_err > err0 + lim.max_error_growth,
+             f"diverged: position error grew by more than {lim.max_error_growth} m above its initial {err0:.3g} m"),
             (np.hypot(x_sub[3], x_sub[4]) > lim.max_speed, f"diverged: speed > {lim.max_speed} m/s"),
             (np.abs(x_sub[5]) > lim.max_yaw_rate, f"diverged: |omega_z| > {lim.max_yaw_rate} rad/s"),
         )
@@ -73,8 +122,10 @@ def simulate(
     fine_per_hold: int = 8,
     progress: bool = False,
     config: dict | None = None,
+    budget: RunBudget = RunBudget(),
 ) -> Result:
-    """Run the closed loop from ``x0`` (6) for ``duration`` s; never raises for a failing trial."""
+    """Run the closed loop from ``x0`` (6) for ``duration`` s; never raises for a failing trial (ValueError for
+    invalid arguments and for runs over ``budget``, before anything runs)."""
     x0 = np.asarray(x0, dtype=float)
     if x0.shape != (6,) or not np.all(np.isfinite(x0)):
         raise ValueError(f"initial condition x0 must be 6 finite numbers (X, Y, psi, V_cx, V_cy, omega_z), got {x0}")
@@ -82,6 +133,7 @@ def simulate(
         raise ValueError(f"duration must be positive (s), got {duration!r}")
     if not (math.isfinite(t_s) and t_s > 0):
         raise ValueError(f"sampling interval t_s must be positive (s), got {t_s!r}")
+    check_budget(plant, duration, t_s, budget, fine_per_hold)
     wall0 = time.perf_counter()
     hold = plant.hold_period(t_s)
     n = max(1, int(math.ceil(duration / hold - 1e-9)))
@@ -107,6 +159,8 @@ def simulate(
     X[:, 0] = x0
     x = x0.copy()
     status, fail_time, cause = "ok", None, None
+    err0 = math.inf  # initial position error, set at k = 0
+    eta_sign, eta_changes = 0.0, 0
     it = range(n + 1)
     if progress:
         from tqdm import tqdm
@@ -123,6 +177,7 @@ def simulate(
             break
         n_x = k + 1
         if k == 0:
+            err0 = float(np.hypot(x0[0] - REF[0, 0], x0[1] - REF[4, 0]))
             t_fine.append(np.array([0.0]))
             x_fine.append(x0[:, None])
             r_fine.append(REF[[0, 4], :1])
@@ -141,6 +196,16 @@ def simulate(
         if not (np.all(np.isfinite(out.v)) and np.all(np.isfinite(cs))):
             status, fail_time, cause = "failed", t, "non-finite nominal input / controller state"
             break
+        eta = out.info.get("eta")
+        if eta is not None and math.isfinite(eta) and eta != 0:
+            if eta_sign and math.copysign(1.0, eta) != eta_sign:
+                eta_changes += 1
+            eta_sign = math.copysign(1.0, eta)
+            if eta_changes > limits.max_eta_sign_changes:
+                status, fail_time = "failed", t
+                cause = (f"diverged: eta (eq. 43) changed sign {eta_changes} times (more than "
+                         f"{limits.max_eta_sign_changes}): the law crossed its singularity repeatedly")
+                break
         try:
             seg = plant.advance(x, t, out.tail, out.u, hold)
         except TRIAL_ERRORS as exc:
@@ -155,7 +220,7 @@ def simulate(
         CS.append(cs)
         n_u = k + 1
         err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])
-        bad = _check(seg.x_sub, err_all, limits)
+        bad = _check(seg.x_sub, err_all, limits, err0)
         m = seg.x_sub.shape[1]
         step = max(1, m // fine_per_hold)
         idx = np.arange(step - 1, m, step)

@@ -70,6 +70,10 @@ class AveragedPlant:
         """The averaged model has no beat phase: the hold period is t_s itself (s)."""
         return float(t_s)
 
+    def steps_per_hold(self, t_s: float) -> int:
+        """RK4 steps of one hold at the study's speeds (more where the state is stiff)."""
+        return self.n_sub
+
     def steps_for(self, x: np.ndarray, u: np.ndarray, period: float) -> int:
         """RK4 steps for a hold of ``period`` s from ``x`` with ``u`` held: h * rho(x) <= STIFFNESS_STEP."""
         a, _ = self._jac(x, u, self.p)
@@ -134,6 +138,10 @@ class ResolvedPlant:
     def hold_period(self, t_s: float) -> float:
         """t_s rounded to a whole number of beats (0.66 s -> one beat, 0.6667 s), s."""
         return self.beats_per_hold(t_s) * self.t_beat
+
+    def steps_per_hold(self, t_s: float) -> int:
+        """RK4 steps of one hold: beats per hold x steps per beat."""
+        return self.beats_per_hold(t_s) * self.n_sub
 
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """States after each RK4 step (6, n_sub) and the beat mean (trapezoid over x(t0), x_sub)."""

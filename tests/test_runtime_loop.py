@@ -220,3 +220,69 @@ def test_trajectory_raising_inside_the_run_fails_that_trial_with_time_and_cause(
     assert r.fail_cause.startswith("trajectory error")
     assert r.fail_time == pytest.approx(4.0)  # the hold [4.0, 4.5) needs P_r past 4.2 s
     _only_valid_samples(r)
+
+
+# ---- divergence bounds that do not depend on the duration; refused runs -------------------------------
+def test_error_growing_past_the_bound_is_diverged_before_the_absolute_limit():
+    """The stand-in fish swims at 0.02 m/s behind a 0.05 m/s reference: the error grows 3 cm/s and passes
+    its initial value + 1 m at t = 33.3 s, far below the 5 m limit (before: "ok" at 50 s with 1.5 m)."""
+    r = simulate(_Kinematic(), _Hold(), T.line(speed=0.05), np.zeros(6), 50.0, 0.5)
+    assert r.status == "failed" and r.fail_cause.startswith("diverged: position error grew by more than 1.0 m")
+    assert r.fail_time == pytest.approx(1.0 / 0.03, abs=0.1)
+    assert simulate(_Kinematic(), _Hold(), T.line(speed=0.05), np.zeros(6), 50.0, 0.5,
+                    limits=DivergenceLimits(max_error_growth=2.0)).ok
+
+
+def test_start_ahead_running_away_is_reported_diverged(quiet_warnings):
+    """A start 0.9 m ahead of the line reference facing away whose error grows to 2.4 m at 150 s (was "ok")."""
+    sc = Scenario(trajectory="line", duration=150, seed=25,
+                  initial={"along_min": 0.5, "along_max": 2.0, "lateral": 0.5, "heading_deg": 180})
+    r = sc.run()
+    assert r.status == "failed" and "grew by more than 1.0 m" in r.fail_cause, (r.status, r.fail_cause)
+    e = r.position_error()
+    assert e.max() - e[0] <= 1.0 + 1e-9 and r.fail_time < 150
+
+
+class _EtaController(_Hold):
+    """Reports a scripted eta (eq. 43) in info, as the backstepping controllers do."""
+
+    def __init__(self, etas):
+        super().__init__()
+        self.etas = list(etas)
+        self.k = 0
+
+    def step(self, t, x_hat, ref, dt):
+        out = super().step(t, x_hat, ref, dt)
+        eta = self.etas[min(self.k, len(self.etas) - 1)]
+        self.k += 1
+        return ControlOutput(out.tail, out.u, out.v, out.saturated, {"eta": eta})
+
+
+@pytest.mark.parametrize("etas, changes", [([1.0, -1.0, 1.0, -1.0, 1.0], 3), ([2, 0.0, -1, 0.0, 1, 0.0, -1], 3)])
+def test_eta_changing_sign_repeatedly_is_diverged(etas, changes):
+    r = simulate(_Kinematic(), _EtaController(etas), T.line(), np.zeros(6), 20.0, 0.5)
+    assert r.status == "failed"
+    assert r.fail_cause.startswith(f"diverged: eta (eq. 43) changed sign {changes} times (more than 2)")
+    assert r.fail_time == pytest.approx(0.5 * (len(etas) - 2 if 0.0 not in etas else 6))
+
+
+@pytest.mark.parametrize("etas", [[1.0], [1.0, -1.0], [1.0, -1.0, -2.0, 1.0, 3.0], [float("nan"), 1.0, float("nan"), -1.0]])
+def test_eta_crossing_at_most_twice_or_absent_is_not_diverged(etas):
+    assert simulate(_Kinematic(), _EtaController(etas), T.line(), np.zeros(6), 20.0, 0.5).ok
+    assert simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 20.0, 0.5).ok  # no eta reported
+
+
+def test_runs_over_the_budget_are_refused_up_front_with_the_estimate(quiet_warnings):
+    from robofish.runtime.loop import RunBudget
+
+    with pytest.raises(ValueError, match=r"run refused: .* needs ~.* GiB .*limit 2 GiB"):
+        Scenario(plant="averaged", t_s=1e-9, duration=150).run()  # was a MemoryError (37 GiB)
+    with pytest.raises(ValueError, match=r"run refused: duration 1e\+12 s"):
+        Scenario(duration=1e12).run()
+    with pytest.raises(ValueError, match=r"run refused: .*1.53e\+10 plant steps"):
+        Scenario(params={"omega_a": 1e7}, duration=150).run()  # was > 120 s at 3.3 GB
+    with pytest.raises(ValueError, match=r"needs 1.53e\+09 plant RK4 steps \(limit 5e\+08\), at least"):
+        Scenario(params={"omega_a": 1e5}, duration=1500).run()
+    with pytest.raises(ValueError, match="run refused"):
+        simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 20.0, 0.5, budget=RunBudget(max_steps=10))
+    assert simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 20.0, 0.5, budget=RunBudget(max_steps=40)).ok
