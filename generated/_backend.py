@@ -376,9 +376,13 @@ class GeneratedFunction:
         arrays = self._parse(args, kwargs)
         if self.backend == "c":
             ws = self._workspace()
-            with np.errstate(over="ignore", invalid="ignore"):
+            if self._dtype is np.float64:
                 for buf, a in zip(ws.ins, arrays):
-                    buf[:] = a  # cast to the call's precision
+                    buf[:] = a
+            else:
+                with np.errstate(over="ignore", invalid="ignore"):
+                    for buf, a in zip(ws.ins, arrays):
+                        buf[:] = a  # cast to the call's precision (overflow -> inf, reported below)
             if not np.isfinite(ws.flat_in).all():
                 raise self._nonfinite(arrays, ws.ins)
             self._domain(ws.ins)

@@ -9,6 +9,7 @@ analysis (derivation/lyapunov.py); the paper's own K_2 = 0.2 violates K_2 K_Ze >
 
 from __future__ import annotations
 
+import operator
 import warnings
 
 import numpy as np
@@ -83,7 +84,7 @@ CFG_RULES = (
     ('alpha_a_max', (('alpha_a_max', '>', '0'), ('alpha_a_max', '<=', 'HALF_PI')), "cfg 'alpha_a_max' must be in (0, pi/2] rad"),
 )
 _GUARD_VALUES = {"DT_MAX": DT_MAX, "ZETA_DT_MAX": ZETA_DT_MAX, "HALF_PI": HALF_PI}
-_OPS = {">": np.greater, ">=": np.greater_equal, "<": np.less, "<=": np.less_equal}
+_OPS = {">": operator.gt, ">=": operator.ge, "<": operator.lt, "<=": operator.le}
 # Each expression of k must be > 0 (derived: derivation/lyapunov.py).
 GAIN_CONDITIONS = (
     ("K_Xe > 0", "V2' < 0 needs the X_e/Z_1 block of Q positive (eq. 45/60)", lambda k: k[0]),
@@ -102,8 +103,13 @@ GAIN_CONDITIONS = (
 def _in_precision(v: np.ndarray, names: tuple[str, ...], what: str, dtype: type) -> np.ndarray:
     """``v`` as the generated code of precision ``dtype`` sees it; ValueError naming non-finite elements
     (including finite float64 values that overflow ``dtype``)."""
-    with np.errstate(over="ignore"):
-        q = v.astype(dtype)
+    if dtype is np.float64:
+        q = v
+    else:
+        with np.errstate(over="ignore"):
+            q = v.astype(dtype)
+    if np.isfinite(q).all():
+        return q
     bad = [n for n, x in zip(names, q) if not np.isfinite(x)]
     if bad:
         over = [n for n, a, x in zip(names, v, q) if np.isfinite(a) and not np.isfinite(x)]
@@ -112,7 +118,28 @@ def _in_precision(v: np.ndarray, names: tuple[str, ...], what: str, dtype: type)
     return q
 
 
-def _check_elements(q: np.ndarray, v: np.ndarray, names: tuple[str, ...], rules: dict[str, str], what: str) -> None:
+def _rule_masks(names: tuple[str, ...], rules: dict[str, str]) -> dict[str, np.ndarray]:
+    masks = {r: np.array([rules[n] == r for n in names]) for r in _RULE_TESTS if r != "any"}
+    return {r: m for r, m in masks.items() if m.any()}
+
+
+def _scalars(q: np.ndarray, dtype: type) -> list:
+    """Elements for scalar rules: Python floats in double (no overflow warnings), numpy scalars otherwise."""
+    return q.tolist() if dtype is np.float64 else list(q)
+
+
+def _const(x: float, dtype: type):
+    return float(x) if dtype is np.float64 else dtype(x)
+
+
+_PARAM_MASKS = _rule_masks(PARAM_NAMES, _PARAM_RULES)
+_GAIN_MASKS = _rule_masks(GAIN_NAMES, _GAIN_RULES)
+
+
+def _check_elements(q: np.ndarray, v: np.ndarray, names: tuple[str, ...], rules: dict[str, str],
+                    masks: dict[str, np.ndarray], what: str) -> None:
+    if all(_RULE_TESTS[r](q[m]).all() for r, m in masks.items()):  # vectorised fast path
+        return
     for i, n in enumerate(names):
         if not _RULE_TESTS[rules[n]](q[i]):
             raise ValueError(f"{what} '{n}' must be {_RULE_TEXT[rules[n]]}, got {v[i]}")
@@ -144,9 +171,9 @@ def validate_params(p: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     if p.shape != (len(PARAM_NAMES),):
         raise ValueError(f"parameter vector must have shape ({len(PARAM_NAMES)},) in order {PARAM_NAMES}, got {p.shape}")
     q = _in_precision(p, PARAM_NAMES, "parameters", dtype)
-    _check_elements(q, p, PARAM_NAMES, _PARAM_RULES, "parameter")
-    values = dict(zip(PARAM_NAMES, q))
-    with np.errstate(all="ignore"):
+    _check_elements(q, p, PARAM_NAMES, _PARAM_RULES, _PARAM_MASKS, "parameter")
+    values = dict(zip(PARAM_NAMES, _scalars(q, dtype)))
+    with np.errstate(all="ignore"):  # float32 scalars may overflow (then compared as the C API does)
         for cond, msg in _PARAM_COMBINATIONS:
             if not cond(values):
                 raise ValueError(f"non-physical parameters: {msg}")
@@ -178,7 +205,7 @@ def validate_gains(k: np.ndarray, warn: bool = True, dtype: type = np.float64) -
     if k.shape != (len(GAIN_NAMES),):
         raise ValueError(f"gain vector must have shape ({len(GAIN_NAMES)},) in order {GAIN_NAMES}, got {k.shape}")
     q = _in_precision(k, GAIN_NAMES, "gains", dtype)
-    _check_elements(q, k, GAIN_NAMES, _GAIN_RULES, "gain")
+    _check_elements(q, k, GAIN_NAMES, _GAIN_RULES, _GAIN_MASKS, "gain")
     if warn:
         for msg in check_gains(k):
             warnings.warn(f"gain condition: {msg}", GainConditionWarning, stacklevel=3)
@@ -197,32 +224,51 @@ def validate_cfg(cfg: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     c = np.asarray(cfg, dtype=np.float64)
     if c.shape != (len(CFG_NAMES),):
         raise ValueError(f"cfg must have shape ({len(CFG_NAMES)},) in order {CFG_NAMES}, got {c.shape}")
-    q = _in_precision(c, CFG_NAMES, "cfg entries", dtype)
-    values = dict(zip(CFG_NAMES, q))
-
-    def operand(tok: str):
-        neg, name = (True, tok[1:]) if tok.startswith("-") else (False, tok)
-        x = values[name] if name in values else dtype(_GUARD_VALUES[name]) if name in _GUARD_VALUES else dtype(float(name))
-        return -x if neg else x
-
-    for element, comparisons, msg in CFG_RULES:
-        if not all(_OPS[op](operand(a), operand(b)) for a, op, b in comparisons):
-            used = dict.fromkeys(t.lstrip("-") for cmp in comparisons for t in (cmp[0], cmp[2]) if t.lstrip("-") in values)
+    q = _scalars(_in_precision(c, CFG_NAMES, "cfg entries", dtype), dtype)
+    for comparisons, msg, used in _cfg_rules(dtype):
+        if not all(op(q[a] if ca else a, q[b] if cb else b) for ca, a, op, cb, b in comparisons):
             got = ", ".join(f"{n} = {c[CFG_NAMES.index(n)]}" for n in used)
             raise ValueError(f"{msg.format(**_GUARD_VALUES)}, got {got}")
     return c
 
 
+_CFG_COMPILED: dict[type, list] = {}
+
+
+def _cfg_rules(dtype: type) -> list:
+    """CFG_RULES with each operand resolved once per precision: (is_cfg_index, index or constant) pairs."""
+    if dtype not in _CFG_COMPILED:
+
+        def operand(tok: str) -> tuple[bool, object]:
+            neg, name = (tok[0] == "-", tok.lstrip("-"))
+            if name in CFG_NAMES:
+                if neg:
+                    raise ValueError(f"negated cfg operand {tok!r} is not supported")
+                return True, CFG_NAMES.index(name)
+            x = _const(_GUARD_VALUES[name] if name in _GUARD_VALUES else float(name), dtype)
+            return False, -x if neg else x
+
+        compiled = []
+        for _element, comparisons, msg in CFG_RULES:
+            cmps = [(*operand(a), _OPS[op], *operand(b)) for a, op, b in comparisons]
+            used = tuple(dict.fromkeys(t for cmp in comparisons for t in (cmp[0], cmp[2]) if t in CFG_NAMES))
+            compiled.append((cmps, msg, used))
+        _CFG_COMPILED[dtype] = compiled
+    return _CFG_COMPILED[dtype]
+
+
 def check_hold(k: np.ndarray, dt: float, dtype: type = np.float64) -> None:
     """The auxiliary update is exact only for max(zeta_i) * dt <= ZETA_DT_MAX; raise ValueError otherwise
     (robofish_dt_ok's cross rule, the product evaluated in ``dtype``)."""
-    zeta_max = np.max(np.asarray(k, dtype=np.float64)[list(_ZETA_INDEX)].astype(dtype))
-    with np.errstate(all="ignore"):
-        ok = zeta_max * dtype(dt) <= dtype(ZETA_DT_MAX)
+    zetas = _scalars(np.asarray(k, dtype=np.float64)[list(_ZETA_INDEX)].astype(dtype), dtype)
+    zeta_max = max(zetas)
+    with np.errstate(all="ignore"):  # float32 product may overflow (then compared as the C API does)
+        ok = zeta_max * _const(dt, dtype) <= _const(ZETA_DT_MAX, dtype)
     if not ok:
+        name = GAIN_NAMES[_ZETA_INDEX[zetas.index(zeta_max)]]
         raise ValueError(
-            f"max(zeta_i) * dt = {float(zeta_max):g} * {float(dt):g} exceeds {ZETA_DT_MAX:g}: the auxiliary update would not be "
-            "exact; shorten dt or lower the zeta gains"
+            f"max(zeta_i) * dt = {name} * dt = {float(zeta_max):g} * {float(dt):g} exceeds {ZETA_DT_MAX:g}: the auxiliary "
+            "update would not be exact; shorten dt or lower the zeta gains"
         )
 
 

@@ -26,8 +26,8 @@ class TailLimits:
 
     def __post_init__(self) -> None:
         for name, val in asdict(self).items():
-            if not math.isfinite(val):
-                raise ValueError(f"tail limit {name} must be finite, got {val!r}")
+            if not isinstance(val, (int, float)) or isinstance(val, bool) or not math.isfinite(val):
+                raise ValueError(f"tail limit {name} must be a finite number (deg), got {val!r}")
         if not self.alpha0_min_deg < self.alpha0_max_deg:
             raise ValueError(
                 f"tail limits: alpha0_min_deg ({self.alpha0_min_deg}) must be < alpha0_max_deg ({self.alpha0_max_deg})"

@@ -2,7 +2,8 @@
 
 An interrupted run therefore leaves either the previous file or the complete new one, never half a file.
 The file gets the usual mode of a new file, 0o666 & ~umask (``mkstemp`` creates 0o600, which ``os.replace``
-would otherwise keep, leaving result files unreadable to others).
+would otherwise keep, leaving result files unreadable to others). ``check_writable_dir`` and
+``check_output_file`` check a target before a run, so that a bad path fails before any work is done.
 """
 
 from __future__ import annotations
@@ -14,15 +15,45 @@ from pathlib import Path
 from typing import Callable
 
 
+def umask() -> int:
+    """The process umask (reading it means setting it; restored at once)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def _target_mode() -> int:
     """Permission bits of a newly created file: 0o666 minus the process umask.
 
     Used for replaced files too (not their old mode), so that files written with mkstemp's 0o600 by an
     earlier version become readable again on the next run.
     """
-    umask = os.umask(0)  # reading the umask means setting it; restore at once
-    os.umask(umask)
-    return 0o666 & ~umask
+    return 0o666 & ~umask()
+
+
+def check_writable_dir(folder: str | os.PathLike, what: str) -> Path:
+    """Raise ValueError (naming ``what``) unless files can be created in ``folder`` or, if it does not exist
+    yet, in its nearest existing ancestor (a file there, or no write access, is an error). Probed by creating
+    and removing a temporary folder: root ignores permission bits, a read-only file system does not."""
+    folder = Path(folder)
+    anc = folder
+    while not anc.exists() and anc != anc.parent:
+        anc = anc.parent
+    if not anc.is_dir():
+        raise ValueError(f"{what}: {anc} is a file, not a folder")
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix=".robofish-probe-", dir=anc))
+    except OSError as exc:
+        raise ValueError(f"{what}: cannot write in {anc} ({exc.strerror or exc})") from None
+    return folder
+
+
+def check_output_file(path: str | os.PathLike, what: str) -> Path:
+    """Raise ValueError unless ``path`` can be written as a file: not an existing folder, writable parent."""
+    path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"{what} {path} is a folder; give a file name")
+    return check_writable_dir(path.parent, f"{what} {path}") / path.name
 
 
 def _write_atomic(path: str | os.PathLike, write: Callable[[io.BufferedWriter], None]) -> Path:

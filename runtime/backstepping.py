@@ -35,12 +35,17 @@ class BacksteppingController:
     def internal_state(self) -> np.ndarray:
         return self.lam.copy()
 
-    def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
-        """Generated controller_step at t_k; lambda advances to t_k + dt."""
+    def configure(self, dt: float) -> np.ndarray:
+        """cfg for the hold period ``dt`` (s); ValueError if dt is outside the accepted domain (the C API's rules)."""
         if dt != self._cfg_dt:
             cfg = G.validate_cfg(self.limits.cfg(dt))
             G.check_hold(self.k, dt)  # the generated auxiliary update is exact only for max(zeta) dt <= 16
             self._cfg, self._cfg_dt = cfg, dt
+        return self._cfg
+
+    def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
+        """Generated controller_step at t_k; lambda advances to t_k + dt."""
+        self.configure(dt)
         tail, u, v, lam_next, flags = self._step(x_hat, self.lam, ref, self.p, self.k, self._cfg)
         self.lam = lam_next.copy()  # copies: .fast returns its internal buffers
         return ControlOutput(

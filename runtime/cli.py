@@ -1,15 +1,19 @@
 """Command line: ``robofish reproduce`` (the paper's study) and ``robofish simulate`` (one run).
 
     robofish reproduce [--out DIR] [--config STUDY.toml] [--trials N] [--duration S] [--seed N]
-                       [--plant resolved|resolved_tip|averaged]
+                       [--plant resolved|resolved_tip|averaged] [--no-figures]
     robofish simulate [--config FILE.toml] [--trajectory NAME] [--traj-opt KEY=VALUE ...]
                       [--controller backstepping|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
                       [--param NAME=VALUE ...] [--x0 X Y PSI VX VY WZ] [--duration S] [--seed N]
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
 
 Flags override the TOML file, whose keys are the ``Scenario`` fields (tables ``gains``, ``params``,
-``trajectory_options``, ``limits``, ``initial``) plus ``output`` / ``npz``. Invalid input exits with status 2
-and a message naming the offending flag or key.
+``trajectory_options``, ``limits``, ``initial``) plus ``output`` / ``npz``.
+
+Exit status (docs/contracts.md): 0 done (``simulate``: the run ended ok); 1 ``simulate``: the run failed
+(diverged, ...), ``reproduce``: a trial raised an unexpected error, or an output could not be written; 2
+invalid flags, keys, values or output paths, refused before anything runs, with one line naming the flag or
+key; 130 interrupted (Ctrl-C), with one line, the output folder left as it was.
 """
 
 from __future__ import annotations
@@ -21,6 +25,8 @@ import tomllib
 from pathlib import Path
 
 EXIT_USAGE = 2
+EXIT_FAILED = 1
+EXIT_INTERRUPTED = 130
 
 
 class UsageError(ValueError):
@@ -57,6 +63,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"), default=None)
     r.add_argument("--config", type=Path, help="TOML file with StudyConfig keys (flags override it)")
     r.add_argument("--no-progress", action="store_true")
+    r.add_argument("--no-figures", action="store_true", help="write the tables, time series and config only")
     s = sub.add_parser("simulate", help="one closed-loop run")
     s.add_argument("--config", type=Path, help="TOML scenario file")
     s.add_argument("--trajectory", choices=("line", "circle", "lemniscate", "waypoints"))
@@ -111,11 +118,31 @@ def scenario_dict(args: argparse.Namespace) -> tuple[dict, dict]:
     return d, outputs
 
 
+def _check_outputs(outputs: dict) -> None:
+    """Output paths of ``simulate``, before the run: a known figure format, not a folder, a writable parent."""
+    from . import atomic
+
+    if "output" in outputs:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        formats = sorted(FigureCanvasAgg.get_supported_filetypes())
+        if not isinstance(outputs["output"], str) or Path(outputs["output"]).suffix.lstrip(".").lower() not in formats:
+            raise UsageError(f"--output {outputs['output']!r}: give a figure file ending in one of "
+                             f"{', '.join('.' + f for f in formats)}")
+        atomic.check_output_file(outputs["output"], "--output")
+    if "npz" in outputs:
+        if not isinstance(outputs["npz"], str) or not outputs["npz"]:
+            raise UsageError(f"--npz must be a file name, got {outputs['npz']!r}")
+        atomic.check_output_file(outputs["npz"], "--npz")
+
+
 def _simulate(args: argparse.Namespace) -> int:
     from .scenario import Scenario
 
     d, outputs = scenario_dict(args)
     sc = Scenario.from_dict(d)
+    _check_outputs(outputs)
+    sc.build()  # every setting, incl. the run budget, before the run (progress bar) starts
     res = sc.run(progress=not args.no_progress)
     m = res.metrics()
     status = "ok" if res.ok else f"FAILED at t = {res.fail_time:.2f} s: {res.fail_cause}"
@@ -136,11 +163,11 @@ def _simulate(args: argparse.Namespace) -> int:
     if "npz" in outputs:
         atomic.save_npz(outputs["npz"], **res.arrays())
         print(f"  time series: {outputs['npz']}")
-    return 0 if res.ok else 1
+    return 0 if res.ok else EXIT_FAILED
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    from .experiments import StudyConfig, run_study, summary_markdown, write_outputs
+    from .experiments import StudyConfig, check_output_dir, run_study, summary_markdown, write_outputs
 
     import dataclasses
 
@@ -160,13 +187,16 @@ def _reproduce(args: argparse.Namespace) -> int:
         v = getattr(args, k)
         if v is not None:
             setattr(cfg, "n_trials" if k == "trials" else k, v)
-    if not isinstance(cfg.duration, (int, float)) or cfg.duration <= 0:
-        raise UsageError(f"duration must be a positive number of seconds, got {cfg.duration!r}")
-    cfg.validate()
+    cfg.validate()  # every key and value, and each case's Scenario (the checks of simulate), before running
+    check_output_dir(args.out)
     study = run_study(cfg, progress=not args.no_progress)
-    paths = write_outputs(study, args.out)
+    paths = write_outputs(study, args.out, figures=not args.no_figures)
     print(summary_markdown(study))
     print(f"wrote {len(paths)} files to {args.out}")
+    unexpected = [r for r in study.rows() if r["status"] != "ok" and r["fail_time"] is None]
+    if unexpected:
+        print(f"robofish reproduce: {len(unexpected)} trial(s) raised an unexpected error (see summary.md)", file=sys.stderr)
+        return EXIT_FAILED
     return 0
 
 
@@ -181,6 +211,13 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:  # includes UsageError
         print(f"robofish {args.cmd}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except KeyboardInterrupt:
+        where = f"; {args.out} left as it was" if args.cmd == "reproduce" else ""
+        print(f"robofish {args.cmd}: interrupted{where}", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except OSError as exc:
+        print(f"robofish {args.cmd}: error: {exc}", file=sys.stderr)
+        return EXIT_FAILED
 
 
 if __name__ == "__main__":  # pragma: no cover

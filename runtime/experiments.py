@@ -12,15 +12,23 @@ atomically into one folder (``write_outputs``):
 * ``trials.csv``: the same per trial (status, failure time and cause);
 * ``timeseries.npz``: every trial's time series (keys ``<traj>/<controller>/<trial>/<series>``);
 * ``config.json``: the exact study configuration, parameters and gains used.
+
+The study is written into a temporary sibling folder that replaces ``out_dir`` only when complete, so an
+interrupted or killed run leaves the previous study (or nothing), never a mix of two; stale temporaries of
+killed runs are removed (and a study lost between the two renames of the swap restored) by the next run.
 """
 
 from __future__ import annotations
 
 import csv
 import dataclasses
+import glob
 import io
 import json
 import math
+import os
+import shutil
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from . import atomic
+from . import trajectories as trj
 from .result import Result
 from .scenario import InitialConditionSpec, Scenario
 
@@ -38,6 +47,14 @@ CONTROLLER_PRESETS: dict[str, tuple[str, dict]] = {
     "pi": ("pi", {}),
     "pi_tail": ("pi", {"outputs": "tail", "guidance": "path", "lookahead": 0.2}),
 }
+
+MAX_TRIALS = 100_000
+STUDY_MARKER = ".robofish-study"  # in every study folder: marks it as one write_outputs may replace
+
+
+def _is_int(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
 
 FIG_NAMES = {"line": ("fig2_line_trajectories.png", "fig4_line_error.png"),
              "circle": ("fig3_circle_trajectories.png", "fig5_circle_error.png")}
@@ -61,31 +78,65 @@ class StudyConfig:
     gains: dict = field(default_factory=dict)  # {"backstepping": {...}, "pi": {...}}
 
     def validate(self) -> None:
-        if not isinstance(self.n_trials, int) or self.n_trials < 1:
-            raise ValueError(f"n_trials must be a positive integer, got {self.n_trials!r}")
-        for name in ("band", "band2"):
+        """Raise ValueError naming the first invalid setting. Beyond the study's own keys, the first trial of
+        every (trajectory, controller) case is built (``Scenario.build``: the checks of ``robofish simulate``,
+        incl. the run budget) without running; the other trials differ only in the seed."""
+        for key in ("trajectories", "controllers"):
+            val = getattr(self, key)
+            if isinstance(val, str) or not isinstance(val, (list, tuple)) or not val or not all(isinstance(v, str) for v in val):
+                raise ValueError(f"{key} must be a non-empty list of names, got {val!r}")
+            if len(set(val)) != len(val):
+                raise ValueError(f"{key} lists a name twice: {list(val)}")
+        if not _is_int(self.n_trials) or not 1 <= self.n_trials <= MAX_TRIALS:
+            raise ValueError(f"n_trials must be an integer in [1, {MAX_TRIALS}], got {self.n_trials!r}")
+        if not _is_int(self.seed) or self.seed < 0:
+            raise ValueError(f"seed must be a non-negative integer, got {self.seed!r}")
+        for name, unit in (("duration", "s"), ("t_s", "s"), ("band", "m"), ("band2", "m")):
             val = getattr(self, name)
-            if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
-                raise ValueError(f"{name} must be a positive distance in m, got {val!r}")
+            if not (isinstance(val, (int, float)) and not isinstance(val, bool) and math.isfinite(val) and val > 0):
+                raise ValueError(f"{name} must be a positive finite number ({unit}), got {val!r}")
+        if not isinstance(self.plant, str):
+            raise ValueError(f"plant must be a name, got {self.plant!r}")
+        for name in ("initial", "params", "gains"):
+            if not isinstance(getattr(self, name), dict):
+                raise ValueError(f"{name} must be a table, got {getattr(self, name)!r}")
         unknown = sorted(set(self.controllers) - set(CONTROLLER_PRESETS))
         if unknown:
-            raise ValueError(f"unknown study controller(s) {unknown}; expected some of {sorted(CONTROLLER_PRESETS)}")
+            raise ValueError(f"controllers: unknown study controller(s) {unknown}; expected some of {sorted(CONTROLLER_PRESETS)}")
+        unknown = sorted(set(self.trajectories) - set(trj.BUILTIN))
+        if unknown:
+            raise ValueError(f"trajectories: unknown trajectory name(s) {unknown}; expected some of {sorted(trj.BUILTIN)}")
         unknown = sorted(set(self.gains) - set(self.controllers))
         if unknown:
-            raise ValueError(f"gains given for controller(s) not in the study: {unknown}")
+            raise ValueError(f"gains given for controller(s) not in the study's controllers {list(self.controllers)}: {unknown}")
+        for ctrl, g in self.gains.items():
+            if not isinstance(g, dict):
+                raise ValueError(f"gains.{ctrl} must be a table of NAME = value, got {g!r}")
+        for tr in self.trajectories:
+            for ctrl in self.controllers:
+                try:
+                    self.scenario(tr, ctrl, 0).build()
+                except ValueError as exc:
+                    raise ValueError(f"study case {tr}/{ctrl}: {exc}") from None
+                except Exception as exc:  # noqa: BLE001 -- e.g. a user trajectory raising in its pre-check
+                    raise ValueError(f"study case {tr}/{ctrl}: {type(exc).__name__}: {exc}") from None
+
+    def scenario(self, tr: str, ctrl: str, i: int) -> Scenario:
+        """Trial ``i`` of trajectory ``tr`` with the study controller ``ctrl``."""
+        kind, preset = CONTROLLER_PRESETS[ctrl]
+        return Scenario(
+            trajectory=tr, controller=kind, plant=self.plant,
+            gains={**preset, **self.gains.get(ctrl, {})},
+            params=dict(self.params), seed=self.seed + i, duration=self.duration, t_s=self.t_s,
+            initial=dict(self.initial), title=f"{ctrl} / {tr} / trial {i}",
+        )
 
     def scenarios(self):
         """(trajectory, controller, trial, Scenario) for every trial."""
         for tr in self.trajectories:
             for ctrl in self.controllers:
-                kind, preset = CONTROLLER_PRESETS[ctrl]
                 for i in range(self.n_trials):
-                    yield tr, ctrl, i, Scenario(
-                        trajectory=tr, controller=kind, plant=self.plant,
-                        gains={**preset, **self.gains.get(ctrl, {})},
-                        params=dict(self.params), seed=self.seed + i, duration=self.duration, t_s=self.t_s,
-                        initial=dict(self.initial), title=f"{ctrl} / {tr} / trial {i}",
-                    )
+                    yield tr, ctrl, i, self.scenario(tr, ctrl, i)
 
 
 @dataclass
@@ -281,11 +332,94 @@ def _figures(study: StudyResult, out: Path) -> list[Path]:
     return written
 
 
-def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True) -> list[Path]:
-    """Write every output file atomically into ``out_dir``; returns the paths written."""
+def study_files(config: StudyConfig) -> set[str]:
+    """Names of the files a study writes (figures included)."""
+    names = {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json", STUDY_MARKER}
+    for tr in config.trajectories:
+        names.update(FIG_NAMES.get(tr, (f"fig_{tr}_trajectories.png", f"fig_{tr}_error.png")))
+    return names
+
+
+def _replaceable(out: Path) -> bool:
+    """An existing ``out`` may be replaced: empty, a study folder (marker), or only files a study writes."""
+    if not out.is_dir():
+        return False
+    names = {p.name for p in out.iterdir()}
+    known = {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json", STUDY_MARKER}
+    return not names or STUDY_MARKER in names or all(n in known or n.startswith("fig") or n.startswith(".") for n in names)
+
+
+def check_output_dir(out_dir: str | os.PathLike) -> Path:
+    """Raise ValueError unless the study can be written to ``out_dir`` (checked before a study runs): not a
+    file, no file among its ancestors, a writable parent, and not a folder holding other files."""
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"output folder {out} exists and is not a folder")
+    if out.exists() and not _replaceable(out):
+        raise ValueError(f"output folder {out} holds files that are not a robofish study; choose a new or empty folder")
+    atomic.check_writable_dir(out.parent, f"output folder {out}")
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def clean_stale(out: Path) -> None:
+    """Remove the temporaries that killed runs left beside ``out`` (``.NAME.tmp-PID-*``, ``.NAME.old-PID-*`` of
+    processes no longer running); if ``out`` itself is missing, a stale ``.old`` (a complete earlier study,
+    moved away by a swap that was killed halfway) is put back."""
+    if not out.parent.is_dir():
+        return
+    for p in sorted(out.parent.glob(f".{glob.escape(out.name)}.*-*-*")):
+        kind, _, rest = p.name[len(out.name) + 2:].partition("-")
+        pid = rest.split("-", 1)[0]
+        if kind not in ("tmp", "old") or not pid.isdigit() or int(pid) == os.getpid() or _alive(int(pid)):
+            continue
+        if kind == "old" and not out.exists():
+            os.rename(p, out)
+        else:
+            shutil.rmtree(p, ignore_errors=True)
+
+
+def _swap_in(tmp: Path, out: Path) -> None:
+    """Replace ``out`` by the complete folder ``tmp`` (two renames; clean_stale repairs a kill in between)."""
+    if out.exists():
+        old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-{os.getpid()}-", dir=out.parent))
+        os.rename(out, old)  # onto the empty folder just made: a unique name, taken atomically
+        os.rename(tmp, out)
+        shutil.rmtree(old, ignore_errors=True)
+    else:
+        os.rename(tmp, out)
+
+
+def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True) -> list[Path]:
+    """Write every output file into ``out_dir``, atomically as a whole (see the module docstring); returns the
+    paths written. ValueError (before writing) if ``out_dir`` cannot take a study (``check_output_dir``)."""
+    out = Path(out_dir)
+    clean_stale(out)
+    check_output_dir(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-{os.getpid()}-", dir=out.parent))
+    try:
+        os.chmod(tmp, 0o777 & ~atomic.umask())
+        written = _write_files(study, tmp, figures)
+        _swap_in(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return [out / p.name for p in written]
+
+
+def _write_files(study: StudyResult, out: Path, figures: bool) -> list[Path]:
     written = [
+        atomic.write_text(out / STUDY_MARKER, "robofish study output folder (replaced as a whole by the next run)\n"),
         atomic.write_text(out / "summary.csv", _csv(study.summary())),
         atomic.write_text(out / "summary.md", summary_markdown(study)),
         atomic.write_text(out / "trials.csv", _csv(study.rows())),

@@ -79,13 +79,16 @@ def estimate_run(plant, duration: float, t_s: float, fine_per_hold: int = 8) -> 
 def check_budget(plant, duration: float, t_s: float, budget: RunBudget = RunBudget(), fine_per_hold: int = 8) -> None:
     """Raise ValueError, stating the estimate, if the run would exceed ``budget``."""
     n, steps, nbytes = estimate_run(plant, duration, t_s, fine_per_hold)
-    what = f"duration {duration:g} s with hold period {plant.hold_period(t_s):.4g} s on the {plant.name} plant"
+    what = f"duration {duration:g} s, t_s = {t_s:g} s (hold period {plant.hold_period(t_s):.4g} s), {plant.name} plant"
+    detail = getattr(plant, "work_detail", None)
+    if detail is not None:
+        what += f": {detail(t_s)}"
     if not nbytes <= budget.max_bytes:
-        raise ValueError(f"run refused: {what} needs ~{nbytes / 2**30:.3g} GiB for {n:.3g} controller updates "
-                         f"and {steps:.3g} plant steps (limit {budget.max_bytes / 2**30:.3g} GiB)")
+        raise ValueError(f"run refused: it needs ~{nbytes / 2**30:.3g} GiB (limit {budget.max_bytes / 2**30:.3g} GiB) "
+                         f"for {n:.3g} controller updates and {steps:.3g} plant steps; {what}")
     if not steps <= budget.max_steps:
-        raise ValueError(f"run refused: {what} needs {steps:.3g} plant RK4 steps (limit {budget.max_steps:.3g}), "
-                         f"at least {steps * _SECONDS_PER_STEP_MIN:.3g} s of computing")
+        raise ValueError(f"run refused: it needs {steps:.3g} plant RK4 steps (limit {budget.max_steps:.3g}), at least "
+                         f"{steps * _SECONDS_PER_STEP_MIN:.3g} s of computing; {what}")
 
 
 def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits, err0: float) -> tuple[str, int] | None:

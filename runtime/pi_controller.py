@@ -55,13 +55,15 @@ class PIGains:
     def __post_init__(self) -> None:
         for name, val in asdict(self).items():
             if name == "feedforward":
+                if not isinstance(val, bool):
+                    raise ValueError(f"PI option feedforward must be true or false, got {val!r}")
                 continue
             if name in ("outputs", "guidance"):
                 allowed = ("tail", "u") if name == "outputs" else ("path", "point")
                 if val not in allowed:
                     raise ValueError(f"PI option {name} must be one of {allowed}, got {val!r}")
                 continue
-            if not (isinstance(val, (int, float)) and math.isfinite(val) and val >= 0):
+            if not (isinstance(val, (int, float)) and not isinstance(val, bool) and math.isfinite(val) and val >= 0):
                 raise ValueError(f"PI gain {name} must be a finite number >= 0, got {val!r}")
         if self.lookahead <= 0:
             raise ValueError(f"PI gain lookahead must be > 0 m, got {self.lookahead!r}")
@@ -80,7 +82,9 @@ def thrust_feedforward_gain(p: np.ndarray) -> float:
     d1 = f(x, np.array([1.0, 0.0]), p).xdot
     b1 = d1[3] - d0[3]  # K_f c7 w_a^2
     if not b1 > 0:
-        raise ValueError("averaged model has no positive thrust gain K_f c7 w_a^2; check the parameters")
+        used = ", ".join(f"{n} = {p[G.PARAM_NAMES.index(n)]:g}" for n in ("K_f", "rho", "d", "L", "m_b", "m_ax", "omega_a"))
+        raise ValueError("averaged model has no positive thrust gain K_f c7 omega_a^2, c7 = (pi/4) rho d^2 L^2 / "
+                         f"(12 (m_b - m_ax)), for {used}: the PI feed-forward needs one")
     return float(-d0[3] / b1)
 
 

@@ -143,6 +143,11 @@ class ResolvedPlant:
         """RK4 steps of one hold: beats per hold x steps per beat."""
         return self.beats_per_hold(t_s) * self.n_sub
 
+    def work_detail(self, t_s: float) -> str:
+        """Where the steps per hold come from (for the run-budget message)."""
+        return (f"{self.beats_per_hold(t_s):.3g} tail beats of 2 pi/omega_a = {self.t_beat:.3g} s "
+                f"(omega_a = {self.omega_a:.4g} rad/s) x {self.n_sub} RK4 steps per hold")
+
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """States after each RK4 step (6, n_sub) and the beat mean (trapezoid over x(t0), x_sub)."""
         if self.n_sub == N_SUB_BEAT:

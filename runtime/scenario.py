@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,7 +22,7 @@ from robofish import generated as G
 from . import trajectories as trj
 from .actuation import TailLimits
 from .estimator import StateEstimator, resolve_mode
-from .loop import DivergenceLimits, simulate
+from .loop import DivergenceLimits, check_budget, simulate
 from .pi_controller import PIController, PIGains
 from .plants import make_plant
 from .result import Result
@@ -45,10 +46,38 @@ class InitialConditionSpec:
 
     def __post_init__(self) -> None:
         for k, v in dataclasses.asdict(self).items():
-            if not math.isfinite(v):
-                raise ValueError(f"initial-condition spec {k} must be finite, got {v!r}")
-        if self.along_min > self.along_max or self.lateral < 0 or self.heading_deg < 0:
-            raise ValueError("initial-condition spec: need along_min <= along_max, lateral >= 0, heading_deg >= 0")
+            if not _is_number(v) or not math.isfinite(v):
+                raise ValueError(f"initial-condition spec {k} must be a finite number, got {v!r}")
+        if self.along_min > self.along_max:
+            raise ValueError(f"initial-condition spec: need along_min <= along_max, got {self.along_min} > {self.along_max}")
+        for k in ("lateral", "heading_deg"):
+            if getattr(self, k) < 0:
+                raise ValueError(f"initial-condition spec {k} must be >= 0, got {getattr(self, k)!r}")
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_))
+
+
+def _options(cls, d, what: str):
+    """``cls(**d)`` for a dataclass of options, with ValueErrors naming unknown keys."""
+    if not isinstance(d, dict):
+        raise ValueError(f"{what} must be a table of options, got {d!r}")
+    unknown = sorted(set(d) - {f.name for f in dataclasses.fields(cls)})
+    if unknown:
+        raise ValueError(f"unknown {what} key(s) {unknown}; valid keys: {[f.name for f in dataclasses.fields(cls)]}")
+    return cls(**d)
+
+
+def _check_start(x0: np.ndarray, ref0: np.ndarray, lim: DivergenceLimits, source: str) -> None:
+    """A start already beyond the divergence limits is a setting error (of ``source``: x0 or the spec)."""
+    err = float(np.hypot(x0[0] - ref0[0], x0[1] - ref0[4]))
+    for value, bound, what in ((err, lim.max_position_error, "m from the reference point"),
+                               (float(np.hypot(x0[3], x0[4])), lim.max_speed, "m/s speed"),
+                               (abs(float(x0[5])), lim.max_yaw_rate, "rad/s yaw rate")):
+        if not value <= bound:
+            raise ValueError(f"{source}: the start {x0.tolist()} has {value:.4g} {what}, beyond the divergence limit "
+                             f"{bound:g}")
 
 
 def random_initial_condition(trajectory: trj.Trajectory, seed: int, spec: InitialConditionSpec = InitialConditionSpec()) -> np.ndarray:
@@ -68,6 +97,9 @@ def _vector(maker, names, overrides: dict, what: str) -> np.ndarray:
     unknown = sorted(set(overrides) - set(names))
     if unknown:
         raise ValueError(f"unknown {what} {unknown}; valid names: {list(names)}")
+    for k, v in overrides.items():
+        if not _is_number(v):
+            raise ValueError(f"invalid {what}: '{k}' must be a number, got {v!r}")
     try:
         return np.asarray(maker(**{k: float(v) for k, v in overrides.items()}), dtype=float)
     except (TypeError, ValueError) as exc:
@@ -110,8 +142,12 @@ class Scenario:
             raise ValueError(f"unknown plant {self.plant!r}; expected one of {PLANTS}")
         for name in ("duration", "t_s"):
             val = getattr(self, name)
-            if not isinstance(val, (int, float)) or not math.isfinite(val) or val <= 0:
+            if not _is_number(val) or not math.isfinite(val) or val <= 0:
                 raise ValueError(f"{name} must be a positive number of seconds, got {val!r}")
+        for name in ("gains", "params", "plant_params", "trajectory_options", "limits", "initial"):
+            val = getattr(self, name)
+            if not isinstance(val, dict) or not all(isinstance(k, str) for k in val):
+                raise ValueError(f"{name} must be a table of NAME = value, got {val!r}")
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
             raise ValueError(f"seed must be a non-negative integer, got {self.seed!r}")
         resolve_mode(self.estimator, self.plant)
@@ -121,13 +157,10 @@ class Scenario:
             x0 = np.asarray(self.x0, dtype=float)
             if x0.shape != (6,) or not np.all(np.isfinite(x0)):
                 raise ValueError(f"x0 must be 6 finite numbers [X, Y, psi, V_cx, V_cy, omega_z], got {self.x0!r}")
-        try:
-            TailLimits(**self.limits)
-            InitialConditionSpec(**self.initial)
-            if self.controller == "pi":
-                PIGains(**self.gains)
-        except TypeError as exc:
-            raise ValueError(f"unknown option: {exc}") from exc
+        _options(TailLimits, self.limits, "tail limits")
+        _options(InitialConditionSpec, self.initial, "initial-condition")
+        if self.controller == "pi":
+            _options(PIGains, self.gains, "PI gain")
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -148,6 +181,14 @@ class Scenario:
 
     def run(self, progress: bool = False, divergence: DivergenceLimits = DivergenceLimits()) -> Result:
         """Build plant, controller, trajectory and estimator and run the loop."""
+        plant, ctrl, traj, x0, est, config = self.build()
+        return simulate(plant, ctrl, traj, x0, self.duration, self.t_s, est, divergence, progress=progress,
+                        config=config)
+
+    def build(self) -> tuple:
+        """(plant, controller, trajectory, x0, estimator, config) of ``run``, nothing simulated: raises
+        ValueError naming the first invalid setting (incl. a hold period the controller rejects and a start
+        outside the default divergence limits), or stating the estimate of a run over the budget."""
         self.validate()
         traj = self.build_trajectory()
         traj.check(self.duration)
@@ -179,5 +220,15 @@ class Scenario:
             estimator_used=est.mode,
             title=self.title or f"{self.controller} / {traj.name} / {self.plant}",
         )
-        return simulate(plant, ctrl, traj, x0, self.duration, self.t_s, est, divergence, progress=progress,
-                        config=config)
+        configure = getattr(ctrl, "configure", None)  # controllers that validate their hold period
+        if configure is not None:
+            try:
+                configure(config["hold_period"])
+            except ValueError as exc:
+                detail = getattr(plant, "work_detail", None)
+                why = f" = {detail(self.t_s)}" if detail is not None else ""
+                raise ValueError(f"t_s = {self.t_s:g} s (hold period {config['hold_period']:.4g} s{why}): {exc}") from None
+        _check_start(x0, traj.jet(0.0), DivergenceLimits(),
+                     "x0" if self.x0 is not None else f"initial-condition spec {InitialConditionSpec(**self.initial)}")
+        check_budget(plant, self.duration, self.t_s)
+        return plant, ctrl, traj, x0, est, config

@@ -77,7 +77,7 @@ def test_reproduce_small_study_writes_everything(tmp_path, capsys):
     assert code == 0
     names = {p.name for p in out.iterdir()}
     assert {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json",
-            "fig3_circle_trajectories.png", "fig5_circle_error.png"} == names
+            "fig3_circle_trajectories.png", "fig5_circle_error.png", ".robofish-study"} == names
     assert "| circle | backstepping | 2/2 |" in (out / "summary.md").read_text()
 
 

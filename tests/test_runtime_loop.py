@@ -275,13 +275,13 @@ def test_eta_crossing_at_most_twice_or_absent_is_not_diverged(etas):
 def test_runs_over_the_budget_are_refused_up_front_with_the_estimate(quiet_warnings):
     from robofish.runtime.loop import RunBudget
 
-    with pytest.raises(ValueError, match=r"run refused: .* needs ~.* GiB .*limit 2 GiB"):
+    with pytest.raises(ValueError, match=r"run refused: it needs ~.* GiB \(limit 2 GiB\).*t_s = 1e-09 s"):
         Scenario(plant="averaged", t_s=1e-9, duration=150).run()  # was a MemoryError (37 GiB)
-    with pytest.raises(ValueError, match=r"run refused: duration 1e\+12 s"):
+    with pytest.raises(ValueError, match=r"run refused: it needs .* GiB .*duration 1e\+12 s"):
         Scenario(duration=1e12).run()
-    with pytest.raises(ValueError, match=r"run refused: .*1.53e\+10 plant steps"):
+    with pytest.raises(ValueError, match=r"run refused: .*1.53e\+10 plant steps.*omega_a = 1e\+07 rad/s"):
         Scenario(params={"omega_a": 1e7}, duration=150).run()  # was > 120 s at 3.3 GB
-    with pytest.raises(ValueError, match=r"needs 1.53e\+09 plant RK4 steps \(limit 5e\+08\), at least"):
+    with pytest.raises(ValueError, match=r"needs 1.53e\+09 plant RK4 steps \(limit 5e\+08\), at least 229 s"):
         Scenario(params={"omega_a": 1e5}, duration=1500).run()
     with pytest.raises(ValueError, match="run refused"):
         simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 20.0, 0.5, budget=RunBudget(max_steps=10))

@@ -100,19 +100,32 @@ def test_trial_raising_inside_the_run_fails_with_time_others_written(tmp_path, m
 
 
 def test_trial_failing_before_the_loop_is_recorded(tmp_path, monkeypatch):
-    """An exception outside the loop (here: the trajectory pre-check) fails that trial only."""
+    """An exception outside the loop in one trial (here: raised by its set-up) fails that trial only."""
+    real_run = Scenario.run
 
+    def run(self, progress=False, divergence=DivergenceLimits()):
+        if self.seed == 1 and self.trajectory == "line":
+            raise KeyError("no such reference")
+        return real_run(self, progress, divergence)
+
+    monkeypatch.setattr(Scenario, "run", run)
+    cfg = experiments.StudyConfig(trajectories=("circle", "line"), controllers=("pi",), n_trials=2, duration=6.0, seed=0)
+    study = experiments.run_study(cfg, progress=False)
+    experiments.write_outputs(study, tmp_path)
+    rows = {(r["trajectory"], r["trial"]): r for r in csv.DictReader(open(tmp_path / "trials.csv"))}
+    assert rows[("line", "0")]["status"] == "ok" and rows[("circle", "1")]["status"] == "ok"
+    assert rows[("line", "1")]["status"] == "failed" and "KeyError" in rows[("line", "1")]["fail_cause"]
+    assert "(time unknown)" in (tmp_path / "summary.md").read_text()
+
+
+def test_broken_trajectory_is_refused_before_the_study_runs(monkeypatch):
     def fn(t):
         raise KeyError("no such reference")
 
     monkeypatch.setitem(T.BUILTIN, "broken", lambda: T.from_callable(fn, name="broken"))
-    cfg = experiments.StudyConfig(trajectories=("broken", "line"), controllers=("pi",), n_trials=1, duration=6.0)
-    study = experiments.run_study(cfg, progress=False)
-    experiments.write_outputs(study, tmp_path)
-    rows = {r["trajectory"]: r for r in csv.DictReader(open(tmp_path / "trials.csv"))}
-    assert rows["line"]["status"] == "ok"
-    assert rows["broken"]["status"] == "failed" and "KeyError" in rows["broken"]["fail_cause"]
-    assert "(time unknown)" in (tmp_path / "summary.md").read_text()
+    cfg = experiments.StudyConfig(trajectories=("line", "broken"), controllers=("pi",), n_trials=1, duration=6.0)
+    with pytest.raises(ValueError, match="study case broken/pi: KeyError"):
+        experiments.run_study(cfg, progress=False)
 
 
 def test_error_figure_leaves_failed_trials_out():
