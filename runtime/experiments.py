@@ -276,17 +276,15 @@ def _error_matrix(rs: list[Result]) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _figures(study: StudyResult, out: Path) -> list[Path]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # no pyplot: figures of studies in parallel threads do not share state
 
     written = []
     colors = {"backstepping": "tab:blue", "pi": "tab:red", "pi_tail": "tab:orange"}
     for tr in study.config.trajectories:
         names = FIG_NAMES.get(tr, (f"fig_{tr}_trajectories.png", f"fig_{tr}_error.png"))
         ctrls = [c for c in study.config.controllers if (tr, c) in study.results]
-        fig, axes = plt.subplots(1, len(ctrls), figsize=(6 * len(ctrls), 5), squeeze=False)
+        fig = Figure(figsize=(6 * len(ctrls), 5))
+        axes = fig.subplots(1, len(ctrls), squeeze=False)
         for ax, ctrl in zip(axes[0], ctrls):
             rs = study.results[(tr, ctrl)]
             ref = max(rs, key=lambda r: r.t_fine.size)
@@ -306,9 +304,9 @@ def _figures(study: StudyResult, out: Path) -> list[Path]:
             ax.legend(fontsize=8, loc="best")
         fig.tight_layout()
         written.append(atomic.save_figure(out / names[0], fig, dpi=120))
-        plt.close(fig)
 
-        fig, ax = plt.subplots(figsize=(8, 4.5))
+        fig = Figure(figsize=(8, 4.5))
+        ax = fig.subplots()
         for ctrl in ctrls:
             rs = study.results[(tr, ctrl)]
             t, E = _error_matrix(rs)
@@ -328,7 +326,6 @@ def _figures(study: StudyResult, out: Path) -> list[Path]:
         ax.legend(fontsize=8)
         fig.tight_layout()
         written.append(atomic.save_figure(out / names[1], fig, dpi=120))
-        plt.close(fig)
     return written
 
 

@@ -103,3 +103,22 @@ def test_scenarios_in_8_threads_equal_sequential_runs():
     p = subprocess.run([sys.executable, "-c", SCENARIO_SCRIPT], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stdout + p.stderr[-2000:]
     assert "differing []" in p.stdout and "status ['ok']" in p.stdout, p.stdout
+
+
+def test_studies_written_from_two_threads_equal_sequential(tmp_path, quiet_warnings):
+    """run_study + write_outputs (tables, NPZ, and in the threads the figures, drawn without pyplot)."""
+    from robofish.runtime import experiments
+
+    def study(seed, out, figures):
+        cfg = experiments.StudyConfig(trajectories=("line",), controllers=("backstepping", "pi"), n_trials=2,
+                                      duration=4.0, seed=seed)
+        experiments.write_outputs(experiments.run_study(cfg, progress=False), out, figures=figures)
+        return (out / "trials.csv").read_text()
+
+    seq = [study(s, tmp_path / f"seq{s}", False) for s in (1, 2)]
+    with ThreadPoolExecutor(2) as ex:
+        par = list(ex.map(lambda s: study(s, tmp_path / f"par{s}", True), (1, 2)))
+    assert par == seq
+    for s in (1, 2):
+        for name in experiments.FIG_NAMES["line"]:
+            assert (tmp_path / f"par{s}" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
