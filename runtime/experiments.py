@@ -349,7 +349,7 @@ def _replaceable(out: Path) -> bool:
 def check_output_dir(out_dir: str | os.PathLike) -> Path:
     """Raise ValueError unless the study can be written to ``out_dir`` (checked before a study runs): not a
     file, no file among its ancestors, a writable parent, and not a folder holding other files."""
-    out = Path(out_dir)
+    out = Path(out_dir).absolute()
     if out.exists() and not out.is_dir():
         raise ValueError(f"output folder {out} exists and is not a folder")
     if out.exists() and not _replaceable(out):
@@ -399,7 +399,7 @@ def _swap_in(tmp: Path, out: Path) -> None:
 def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True) -> list[Path]:
     """Write every output file into ``out_dir``, atomically as a whole (see the module docstring); returns the
     paths written. ValueError (before writing) if ``out_dir`` cannot take a study (``check_output_dir``)."""
-    out = Path(out_dir)
+    out = Path(out_dir).absolute()  # "." and "dir/" have a name and a parent
     clean_stale(out)
     check_output_dir(out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -411,7 +411,7 @@ def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    return [out / p.name for p in written]
+    return [Path(out_dir) / p.name for p in written]
 
 
 def _write_files(study: StudyResult, out: Path, figures: bool) -> list[Path]:

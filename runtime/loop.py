@@ -16,12 +16,12 @@ or when it diverges (``DivergenceLimits``, checked at every plant sub-step, what
 |C - P_r| > ``max_position_error`` (5 m), |C - P_r| more than ``max_error_growth`` (1 m) above its initial
 value, |V| > ``max_speed`` (2 m/s), |omega_z| > ``max_yaw_rate`` (30 rad/s), or, for a controller that
 reports eta (eq. 43) as ``info["eta"]``, more than ``max_eta_sign_changes`` (2) sign changes of eta (the law
-crossed its singularity repeatedly; docs/runtime.md has the measurements behind both bounds).
+crossed its singularity repeatedly; docs/runtime.md has the measurements behind both bounds). Only valid
+samples are kept: the update times before the failure and, for a failure inside a hold period, the last valid
+sub-step (``t`` set to its time); the fine series end before ``fail_time``.
 
 Runs that would exhaust memory or time are refused before anything is allocated (``RunBudget``:
-``check_budget`` raises ValueError stating the estimate). Only valid samples are kept: the update times before the failure
-and, for a failure inside a hold period, the last valid sub-step (``t`` set to its time); the fine series
-end before ``fail_time``.
+``check_budget`` raises ValueError stating the estimate).
 """
 
 from __future__ import annotations

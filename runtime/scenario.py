@@ -69,15 +69,21 @@ def _options(cls, d, what: str):
     return cls(**d)
 
 
-def _check_start(x0: np.ndarray, ref0: np.ndarray, lim: DivergenceLimits, source: str) -> None:
-    """A start already beyond the divergence limits is a setting error (of ``source``: x0 or the spec)."""
+def _check_start(x0: np.ndarray, ref0: np.ndarray, lim: DivergenceLimits, spec: InitialConditionSpec | None) -> None:
+    """A start already beyond the divergence limits is a setting error: of ``x0``, or of the initial-condition
+    ``spec`` it was drawn from (then its farthest start counts, whatever the seed)."""
+    if spec is not None:
+        far = math.hypot(max(abs(spec.along_min), abs(spec.along_max)), spec.lateral)
+        if not far <= lim.max_position_error:
+            raise ValueError(f"initial-condition spec {spec}: starts up to {far:.4g} m from the path start, beyond the "
+                             f"divergence limit {lim.max_position_error:g} m")
+        return
     err = float(np.hypot(x0[0] - ref0[0], x0[1] - ref0[4]))
     for value, bound, what in ((err, lim.max_position_error, "m from the reference point"),
                                (float(np.hypot(x0[3], x0[4])), lim.max_speed, "m/s speed"),
                                (abs(float(x0[5])), lim.max_yaw_rate, "rad/s yaw rate")):
         if not value <= bound:
-            raise ValueError(f"{source}: the start {x0.tolist()} has {value:.4g} {what}, beyond the divergence limit "
-                             f"{bound:g}")
+            raise ValueError(f"x0: the start {x0.tolist()} has {value:.4g} {what}, beyond the divergence limit {bound:g}")
 
 
 def random_initial_condition(trajectory: trj.Trajectory, seed: int, spec: InitialConditionSpec = InitialConditionSpec()) -> np.ndarray:
@@ -228,7 +234,6 @@ class Scenario:
                 detail = getattr(plant, "work_detail", None)
                 why = f" = {detail(self.t_s)}" if detail is not None else ""
                 raise ValueError(f"t_s = {self.t_s:g} s (hold period {config['hold_period']:.4g} s{why}): {exc}") from None
-        _check_start(x0, traj.jet(0.0), DivergenceLimits(),
-                     "x0" if self.x0 is not None else f"initial-condition spec {InitialConditionSpec(**self.initial)}")
+        _check_start(x0, traj.jet(0.0), DivergenceLimits(), None if self.x0 is not None else InitialConditionSpec(**self.initial))
         check_budget(plant, self.duration, self.t_s)
         return plant, ctrl, traj, x0, est, config
