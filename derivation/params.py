@@ -58,8 +58,40 @@ GAINS: tuple[Entry, ...] = (
     Entry("k_ze2", 63.3, "s/m^2", "correction-angle slope (eq. 25)", "positive"),
 )
 
+# Gains of the "integral" law variant (derivation/tracking.py, docs/derivation.md): the integral weights of
+# the augmented errors E_x = X_e + k_ix xi_x, Z_e = psi_bar_e + phi + k_iy xi_y, and the integration bands b of
+# the integrands g(e; b) = e / (1 + (e/b)^2) (~ e near the path, -> 0 far from it: no wind-up far away).
+INTEGRAL_GAINS: tuple[Entry, ...] = (
+    Entry("k_ix", 0.09, "1/s", "along-track integral weight (E_x = X_e + k_ix xi_x)", "positive"),
+    Entry("k_iy", 0.23, "rad/(m s)", "lateral integral weight (Z_e = psi_bar_e + phi + k_iy xi_y)", "positive"),
+    Entry("band_x", 0.05, "m", "along-track integration band (xi_x' = g(X_e; band_x))", "positive"),
+    Entry("band_y", 0.05, "m", "lateral integration band (xi_y' = g(Y_e; band_y))", "positive"),
+    Entry("angle_max", 0.5, "rad", "bound of the integral heading correction |k_iy xi_y| (and |k_ix xi_x| <= band_x)", "positive"),
+)
+
+# Desired-surge governor (derivation/codegen/functions.py ``reference_governor``, docs/derivation.md): u_r (and
+# its derivatives) of the reference jet are scaled by the largest g in [g_min, 1] for which
+# rho(g) = eta(X_e, Y_e, g u_r) / eta|_{u_r = 0} >= rho_min, keeping eta (eq. 43) away from its zero.
+GOVERNOR: tuple[Entry, ...] = (
+    Entry("rho_min", 0.4, "1", "least admitted eta / eta(u_r = 0) (eta = 0 at rho = 0)", "positive"),
+    Entry("g_min", 0.05, "1", "least scale of the desired surge u_r", "positive"),
+)
+
+# Named gain sets (k). "paper": Sec. IV. "sampled_data": the integral law's default, chosen on the sampled-data
+# map (docs/derivation.md, studies/tune_integral_gains.py): spectral radius of the one-hold map < 0.99 on the
+# line at 0.015-0.03 m/s and on the paper's circle (resolved plant, beat-mean estimate, t_s = one beat), then the
+# best tracking; it meets K_2 K_Ze > 1/4 but not K_1 K_Xe > 1/4 (no searched set met both and the sampled check).
+GAIN_PRESETS: dict[str, dict[str, float]] = {
+    "paper": {},
+    "sampled_data": {"K_Xe": 0.37, "K_1": 0.15, "K_Ze": 0.56, "K_2": 0.46, "k_ze1": 4.2, "k_ze2": 100.0},
+}
+
 PARAM_NAMES: tuple[str, ...] = tuple(e.name for e in PARAMS)
 GAIN_NAMES: tuple[str, ...] = tuple(e.name for e in GAINS)
+GOVERNOR_NAMES: tuple[str, ...] = tuple(e.name for e in GOVERNOR)
+DEFAULT_GOVERNOR: tuple[float, ...] = tuple(e.default for e in GOVERNOR)
+INTEGRAL_GAIN_NAMES: tuple[str, ...] = tuple(e.name for e in INTEGRAL_GAINS)
+DEFAULT_INTEGRAL_GAINS: tuple[float, ...] = tuple(e.default for e in INTEGRAL_GAINS)
 DEFAULT_PARAMS: tuple[float, ...] = tuple(e.default for e in PARAMS)
 DEFAULT_GAINS: tuple[float, ...] = tuple(e.default for e in GAINS)
 
@@ -79,6 +111,8 @@ P: dict[str, sp.Symbol] = _symbols(PARAMS)
 K: dict[str, sp.Symbol] = _symbols(GAINS)
 P_VECTOR: list[sp.Symbol] = [P[n] for n in PARAM_NAMES]
 K_VECTOR: list[sp.Symbol] = [K[n] for n in GAIN_NAMES]
+KI: dict[str, sp.Symbol] = _symbols(INTEGRAL_GAINS)
+KI_VECTOR: list[sp.Symbol] = [KI[n] for n in INTEGRAL_GAIN_NAMES]
 
 
 @dataclass(frozen=True)

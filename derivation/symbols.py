@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .params import K, K_VECTOR, P, P_VECTOR  # noqa: F401  (re-exported)
+from .params import K, K_VECTOR, KI, KI_VECTOR, P, P_VECTOR  # noqa: F401  (re-exported)
 
 
 def _real(names: str) -> tuple[sp.Symbol, ...]:
@@ -45,6 +45,11 @@ TAIL = [alpha0, alpha_a]
 # Instantaneous tail angle jet for the tail-beat-resolved model: [alpha, alpha', alpha''].
 alpha, alpha_d, alpha_dd = _real("alpha alpha_dot alpha_ddot")
 ALPHA_JET = [alpha, alpha_d, alpha_dd]
+
+# Integral states of the "integral" law variant (derivation/tracking.py): xi = [xi_x, xi_y] (m s) with
+# xi_x' = g(X_e; band_x), xi_y' = g(Y_e; band_y), g(e; b) = e / (1 + (e/b)^2).
+xi_x, xi_y = _real("xi_x xi_y")
+XI = [xi_x, xi_y]
 
 # Error coordinates (eq. 16 with psi_bar_e = psi - psi_bar_r): the law is derived in these, and the
 # generated code computes them from x and ref by eq. 16.

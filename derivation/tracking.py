@@ -15,6 +15,18 @@ Steps (equation numbers of the paper):
    B itself, which is what makes u cancel (the printed lambda_4' has the opposite sign: docs/errata.md).
 5. The law v is *solved* from the second-stage conditions Zbar_1' = -K_1 Zbar_1, Zbar_2' = -K_2 Zbar_2
    (which give eqs. 44/57): B v = Gamma. With lambda = 0 this is the unconstrained law of eq. 46.
+
+Law variants (``law``):
+
+- ``"paper"``: the design above, exactly as the paper poses it.
+- ``"integral"`` (beyond the paper, docs/derivation.md): integral states xi_x' = g(X_e; band_x) and
+  xi_y' = g(Y_e; band_y), with the smooth bounded integrand g(e; b) = e / (1 + (e/b)^2) (``integrand``: ~e
+  near the path, -> 0 far from it, so no wind-up during large transients), enter the errors the design stabilises,
+  E_x = X_e + k_ix xi_x in place of X_e and Z_e = psi_bar_e + phi + k_iy xi_y in place of eq. 24. Steps 2-5
+  are the same operations on these errors: the chain rule differentiates xi along its known rate, and
+  alpha_d, the auxiliary system and the law come out re-derived. On E_x = Z_e = 0 a steady state needs
+  xi' = 0, i.e. X_e = Y_e = 0 whatever constant disturbance (sideslip, model mismatch) holds Z_e's other
+  terms away from zero; ``zero_dynamics`` gives the linearised dynamics of (X_e, xi_x) and (Y_e, xi_y) there.
 """
 
 from __future__ import annotations
@@ -27,11 +39,12 @@ import sympy as sp
 from .chain_rule import TimeDerivative
 from .functions import wrap_angle
 from .model import AveragedModel, averaged_model
-from .params import K, K_VECTOR, P_VECTOR
+from .params import K, K_VECTOR, KI, KI_VECTOR, P_VECTOR
 from .reference import reference_rates
 from .symbols import (
     LAM,
     Vcx,
+    Vcy,
     Vr,
     X,
     Xe,
@@ -55,11 +68,29 @@ from .symbols import (
     v2,
     wr,
     wz,
+    xi_x,
+    xi_y,
 )
+
+LAWS: tuple[str, ...] = ("paper", "integral")
+
+
+def integrand(e: sp.Expr, band: sp.Expr) -> sp.Expr:
+    """Integrand of the integral states: g(e; b) = e / (1 + (e/b)^2); g ~ e for |e| << b, |g| <= b/2."""
+    return e / (1 + (e / band) ** 2)
 
 
 class DerivationError(RuntimeError):
     """A structural property the derivation relies on did not hold."""
+
+
+def _solve_affine(eq: sp.Eq, unknown: sp.Symbol) -> sp.Expr:
+    """Solve ``eq`` for ``unknown`` in which it must be affine (checked), keeping the expression's structure."""
+    f = eq.lhs - eq.rhs
+    coef = sp.diff(f, unknown)
+    if sp.diff(coef, unknown) != 0 or coef == 0:
+        raise DerivationError(f"condition is not affine in {unknown}")
+    return sp.expand(-f.subs(unknown, 0) / coef)
 
 
 def error_definitions() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
@@ -100,10 +131,12 @@ class BacksteppingDesign:
     """
 
     model: AveragedModel
+    law: str  # "paper" or "integral"
     dt: TimeDerivative  # chain rule incl. the auxiliary system (rates of lambda_2, lambda_4 contain u - v)
     error_rates: dict[sp.Symbol, sp.Expr]  # eq. 21, rows 1-3 (derived)
     phi: sp.Expr  # eq. 25
-    Ze: sp.Expr  # eq. 24
+    Ex: sp.Expr  # along-track error the design stabilises: X_e (paper), X_e + k_ix xi_x (integral)
+    Ze: sp.Expr  # eq. 24 (integral variant: + k_iy xi_y)
     Ze_rate: sp.Expr
     mu: sp.Expr  # eq. 31 (derived)
     tau: sp.Expr  # eq. 30 (derived)
@@ -127,22 +160,29 @@ class BacksteppingDesign:
     lam_rates: dict[sp.Symbol, sp.Expr]  # auxiliary system (derived input terms)
     V1: sp.Expr  # eq. 52 (eq. 26 at lambda = 0)
     V2: sp.Expr  # eq. 56 (eq. 36 at lambda = 0)
+    xi_rates: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)  # integral states (empty for "paper")
     v_solution: tuple[sp.Expr, sp.Expr] = field(default=(sp.Integer(0), sp.Integer(0)))
 
 
-@lru_cache(maxsize=4)
-def derive(variant: str = "consistent") -> BacksteppingDesign:
-    """Derive the constrained backstepping law for the averaged model ``variant``."""
+@lru_cache(maxsize=8)
+def derive(variant: str = "consistent", law: str = "paper") -> BacksteppingDesign:
+    """Derive the constrained backstepping law ``law`` (LAWS) for the averaged model ``variant``."""
+    if law not in LAWS:
+        raise ValueError(f"unknown law {law!r}; expected one of {LAWS}")
     model = averaged_model(variant)
     err_rates = _error_rates(model)
-    base_rates = {**err_rates, **model.velocity_rates, **reference_rates(), ur: ur1, ur1: ur2}
+    integral = law == "integral"
+    xi_rates = {xi_x: integrand(Xe, KI["band_x"]), xi_y: integrand(Ye, KI["band_y"])} if integral else {}
+    constants = [*P_VECTOR, *K_VECTOR, *(KI_VECTOR if integral else [])]
+    base_rates = {**err_rates, **model.velocity_rates, **reference_rates(), ur: ur1, ur1: ur2, **xi_rates}
     aux_first = {lam1: -K["zeta_1"] * lam1 + lam2, lam3: -K["zeta_3"] * lam3 + lam4}
-    dt1 = TimeDerivative({**base_rates, **aux_first}, constants=[*P_VECTOR, *K_VECTOR])
+    dt1 = TimeDerivative({**base_rates, **aux_first}, constants=constants)
 
     # Z_e and the split of its rate into mu omega_z - omega_bar_r + tau (eq. 29).
     kz1, kz2 = K["k_ze1"], K["k_ze2"]
     phi = kz1 * sp.atan(kz2 * ur * Ye)
-    Ze = psie + phi
+    Ex = Xe + KI["k_ix"] * xi_x if integral else Xe
+    Ze = psie + phi + (KI["k_iy"] * xi_y if integral else 0)
     Ze_rate = dt1(Ze)
     mu = sp.diff(Ze_rate, wz)
     if sp.diff(mu, wz) != 0:
@@ -150,13 +190,13 @@ def derive(variant: str = "consistent") -> BacksteppingDesign:
     tau = Ze_rate.subs(wz, 0) + wr
 
     # First stage: solve alpha_d from the closed-loop conditions on Xbar_e, Zbar_e.
-    Xe_bar, Ze_bar = Xe - lam1, Ze - lam3
+    Xe_bar, Ze_bar = Ex - lam1, Ze - lam3
     alpha1, alpha2 = Vcx, mu * wz
     ad1, ad2 = sp.symbols("alpha_d1 alpha_d2", real=True)
     cond1 = sp.Eq(dt1(Xe_bar), (alpha1 - ad1 - lam2) - K["K_Xe"] * Xe_bar)
     cond2 = sp.Eq(dt1(Ze_bar), (alpha2 - ad2 - lam4) - K["K_Ze"] * Ze_bar)
-    alpha_d1 = sp.solve(cond1, ad1, dict=True)[0][ad1]
-    alpha_d2 = sp.solve(cond2, ad2, dict=True)[0][ad2]
+    alpha_d1 = _solve_affine(cond1, ad1)
+    alpha_d2 = _solve_affine(cond2, ad2)
 
     # Second stage: the virtual errors' rates are affine in u.
     W = sp.Matrix([dt1(alpha1 - alpha_d1), dt1(alpha2 - alpha_d2)])
@@ -176,7 +216,7 @@ def derive(variant: str = "consistent") -> BacksteppingDesign:
         lam3: aux_first[lam3],
         lam4: -K["zeta_4"] * lam4 + (B[1, :] * du)[0],
     }
-    dt = TimeDerivative({**base_rates, **lam_rates}, constants=[*P_VECTOR, *K_VECTOR])
+    dt = TimeDerivative({**base_rates, **lam_rates}, constants=constants)
 
     Z1 = alpha1 - alpha_d1 - lam2
     Z2 = alpha2 - alpha_d2 - lam4
@@ -203,9 +243,11 @@ def derive(variant: str = "consistent") -> BacksteppingDesign:
     V2 = V1 + (Z1**2 + Z2**2) / 2
     return BacksteppingDesign(
         model=model,
+        law=law,
         dt=dt,
         error_rates=err_rates,
         phi=phi,
+        Ex=Ex,
         Ze=Ze,
         Ze_rate=Ze_rate,
         mu=mu,
@@ -230,6 +272,7 @@ def derive(variant: str = "consistent") -> BacksteppingDesign:
         lam_rates=lam_rates,
         V1=V1,
         V2=V2,
+        xi_rates=xi_rates,
         v_solution=(v1_sol, v2_sol),
     )
 

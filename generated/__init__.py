@@ -13,7 +13,7 @@ Functions (docs/interfaces.md has the vector orders):
 - ``tail_map(tail)`` -> u
 - ``tail_map_jacobian(tail)`` -> J
 - ``tail_inverse(v, cfg)`` -> tail, u, saturated
-- ``controller_step(x, lam, ref, p, k, cfg)`` -> tail, u, v, lam_next, flags
+- ``controller_step(x, lam, ref, p, k, cfg)`` -> tail, u, v, lam_next, flags, eta
 - ``averaged_dynamics(x, u, p)`` -> xdot
 - ``averaged_dynamics_jacobian(x, u, p)`` -> A, B
 - ``averaged_dynamics_printed(x, u, p)`` -> xdot
@@ -22,9 +22,17 @@ Functions (docs/interfaces.md has the vector orders):
 - ``resolved_dynamics(x, alpha_jet, p)`` -> xdot
 - ``resolved_rk4(x, t, h, tail, p)`` -> x_next
 - ``resolved_beat(x, t0, tail, p)`` -> x_end, x_sub, x_mean
+- ``resolved_beat_sensitivity(x, t0, tail, p)`` -> x_end, x_mean, J_end, J_mean
 - ``resolved_dynamics_tip(x, alpha_jet, p)`` -> xdot
 - ``resolved_rk4_tip(x, t, h, tail, p)`` -> x_next
 - ``resolved_beat_tip(x, t0, tail, p)`` -> x_end, x_sub, x_mean
+- ``backstepping_law_integral(x, lam, xi, ref, p, k, ki)`` -> v, Xe, Ye, psie, Ex, Ze, mu, tau, eta, delta, Z1, Z2, V2, xi_dot, ref_slow, eta_singular
+- ``law_rates_integral(x, lam, xi, ref, u, v, p, k, ki)`` -> rates
+- ``controller_step_integral(x, lam, xi, ref, p, k, ki, cfg)`` -> tail, u, v, lam_next, xi_next, flags, eta
+- ``reference_governor(x, ref, p, k, gov)`` -> ref_gov, g, rho, rho_nominal, governed
+- ``controller_step_jacobian(x, lam, ref, p, k, cfg)`` -> J
+- ``averaged_rk4_jacobian(x, u, p, h)`` -> J
+- ``controller_step_integral_jacobian(x, lam, xi, ref, p, k, ki, cfg)`` -> J
 """
 
 from ._backend import BackendError, GeneratedFunction, Result, casadi_function, library, load
@@ -33,18 +41,27 @@ from .parameters import (
     CFG_NAMES,
     DEFAULT_CFG,
     DEFAULT_GAINS,
+    DEFAULT_GOVERNOR,
+    DEFAULT_INTEGRAL_GAINS,
     DEFAULT_PARAMS,
     GAIN_CONDITIONS,
     GAIN_NAMES,
+    GAIN_PRESETS,
+    GOVERNOR_NAMES,
+    INTEGRAL_GAIN_NAMES,
     PARAM_NAMES,
     GainConditionWarning,
     check_gains,
     check_hold,
     make_cfg,
     make_gains,
+    make_governor,
+    make_integral_gains,
     make_params,
     validate_cfg,
     validate_gains,
+    validate_governor,
+    validate_integral_gains,
     validate_params,
 )
 
@@ -63,16 +80,25 @@ path_speed_jet = load("path_speed_jet")
 resolved_dynamics = load("resolved_dynamics")
 resolved_rk4 = load("resolved_rk4")
 resolved_beat = load("resolved_beat")
+resolved_beat_sensitivity = load("resolved_beat_sensitivity")
 resolved_dynamics_tip = load("resolved_dynamics_tip")
 resolved_rk4_tip = load("resolved_rk4_tip")
 resolved_beat_tip = load("resolved_beat_tip")
+backstepping_law_integral = load("backstepping_law_integral")
+law_rates_integral = load("law_rates_integral")
+controller_step_integral = load("controller_step_integral")
+reference_governor = load("reference_governor")
+controller_step_jacobian = load("controller_step_jacobian")
+averaged_rk4_jacobian = load("averaged_rk4_jacobian")
+controller_step_integral_jacobian = load("controller_step_integral_jacobian")
 
-GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'EXPM_DEGREE': 8, 'EXPM_SQUARINGS': 5, 'ZETA_DT_MAX': 16.0, 'DT_MAX': 5.0, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64, 'HALF_PI': 1.5707963267948966}
+GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'GOVERNOR_BISECTIONS': 10, 'EXPM_DEGREE': 8, 'EXPM_SQUARINGS': 5, 'ZETA_DT_MAX': 16.0, 'DT_MAX': 5.0, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64, 'HALF_PI': 1.5707963267948966}
 
 __all__ = [
     "BackendError", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",
-    "CFG_NAMES", "DEFAULT_CFG", "DEFAULT_GAINS", "DEFAULT_PARAMS", "GAIN_CONDITIONS", "GAIN_NAMES", "PARAM_NAMES",
-    "GainConditionWarning", "check_gains", "check_hold", "make_cfg", "make_gains", "make_params", "validate_cfg", "validate_gains", "validate_params",
+    "CFG_NAMES", "DEFAULT_CFG", "DEFAULT_GAINS", "DEFAULT_GOVERNOR", "DEFAULT_INTEGRAL_GAINS", "DEFAULT_PARAMS", "GAIN_CONDITIONS", "GAIN_NAMES", "GAIN_PRESETS",
+    "GOVERNOR_NAMES", "INTEGRAL_GAIN_NAMES", "PARAM_NAMES", "GainConditionWarning", "check_gains", "check_hold", "make_cfg", "make_gains",
+    "make_governor", "make_integral_gains", "make_params", "validate_cfg", "validate_gains", "validate_governor", "validate_integral_gains", "validate_params",
     "GUARDS",
     "backstepping_law",
     "aux_rhs",
@@ -89,7 +115,15 @@ __all__ = [
     "resolved_dynamics",
     "resolved_rk4",
     "resolved_beat",
+    "resolved_beat_sensitivity",
     "resolved_dynamics_tip",
     "resolved_rk4_tip",
     "resolved_beat_tip",
+    "backstepping_law_integral",
+    "law_rates_integral",
+    "controller_step_integral",
+    "reference_governor",
+    "controller_step_jacobian",
+    "averaged_rk4_jacobian",
+    "controller_step_integral_jacobian",
 ]

@@ -27,10 +27,10 @@ from typing import Any
 import numpy as np
 
 from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
-from .parameters import check_hold, validate_cfg, validate_gains
+from .parameters import check_hold, validate_cfg, validate_gains, validate_governor, validate_integral_gains
 
 _HERE = Path(__file__).resolve().parent
-_FLAGS = {"ref_slow", "eta_singular", "saturated"}
+_FLAGS = {"ref_slow", "eta_singular", "saturated", "governed"}
 _LIBS: dict[str, ctypes.CDLL] = {}
 
 
@@ -39,10 +39,17 @@ def _controller_step_domain(named: dict[str, np.ndarray]) -> None:
     check_hold(validate_gains(named["k"], warn=False), cfg[0])
 
 
+def _controller_step_integral_domain(named: dict[str, np.ndarray]) -> None:
+    _controller_step_domain(named)
+    validate_integral_gains(named["ki"])
+
+
 # Semantic checks of the validated call (beyond shape and finiteness), the same rules as the C API.
 _DOMAIN = {
     "controller_step": _controller_step_domain,
+    "controller_step_integral": _controller_step_integral_domain,
     "tail_inverse": lambda named: validate_cfg(named["cfg"]),
+    "reference_governor": lambda named: validate_governor(named["gov"]),
 }
 
 

@@ -19,6 +19,18 @@ DEFAULT_PARAMS = np.array([0.725, -0.217, -0.7888, 0.00266, -0.000793, 1000.0, 0
 GAIN_NAMES = ("K_Xe", "K_Ze", "K_1", "K_2", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "k_ze1", "k_ze2", )
 GAIN_UNITS = ("1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1", "s/m^2", )
 DEFAULT_GAINS = np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ])
+# Named gain sets: the paper's (Sec. IV) and the integral law's default (docs/derivation.md, "sampled-data map").
+GAIN_PRESETS = {
+    "paper": np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ]),
+    "sampled_data": np.array([0.37, 0.56, 0.15, 0.46, 0.4, 0.8, 0.9, 0.9, 4.2, 100.0, ]),
+}
+# Gains of the integral law variant (controller_step_integral's ki; docs/derivation.md).
+INTEGRAL_GAIN_NAMES = ("k_ix", "k_iy", "band_x", "band_y", "angle_max", )
+INTEGRAL_GAIN_UNITS = ("1/s", "rad/(m s)", "m", "m", "rad", )
+DEFAULT_INTEGRAL_GAINS = np.array([0.09, 0.23, 0.05, 0.05, 0.5, ])
+# Desired-surge governor (reference_governor's gov; docs/derivation.md).
+GOVERNOR_NAMES = ("rho_min", "g_min", )
+DEFAULT_GOVERNOR = np.array([0.4, 0.05, ])
 DT_MAX = 5.0  # s, longest hold period accepted (cfg dt)
 ZETA_DT_MAX = 16.0  # max(zeta_i) * dt for which the auxiliary update is exact
 HALF_PI = 1.5707963267948966
@@ -26,7 +38,7 @@ CFG_NAMES = ("dt", "alpha0_min", "alpha0_max", "alpha_a_max", )
 CFG_UNITS = ("s", "rad", "rad", "rad", )
 DEFAULT_CFG = np.array([0.66, -0.8726646259971648, 0.8726646259971648, 0.5235987755982988, ])
 _ZETA_INDEX = tuple(GAIN_NAMES.index(n) for n in ("zeta_1", "zeta_2", "zeta_3", "zeta_4"))
-for _a in (DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_CFG):
+for _a in (DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_INTEGRAL_GAINS, DEFAULT_GOVERNOR, DEFAULT_CFG, *GAIN_PRESETS.values()):
     _a.flags.writeable = False
 
 _PARAM_RULES = {
@@ -138,9 +150,45 @@ def validate_gains(k: np.ndarray, warn: bool = True) -> np.ndarray:
     return k
 
 
-def make_gains(warn: bool = True, **overrides: float) -> np.ndarray:
-    """Gain vector k: the paper's gains with named overrides; warns for violated stability conditions."""
-    return validate_gains(_vector(GAIN_NAMES, DEFAULT_GAINS, overrides, "gain"), warn=warn)
+def make_gains(warn: bool = True, preset: str = "paper", **overrides: float) -> np.ndarray:
+    """Gain vector k: the named ``preset`` (GAIN_PRESETS) with named overrides; warns for violated conditions."""
+    if preset not in GAIN_PRESETS:
+        raise ValueError(f"unknown gain preset {preset!r}; expected one of {sorted(GAIN_PRESETS)}")
+    return validate_gains(_vector(GAIN_NAMES, GAIN_PRESETS[preset], overrides, "gain"), warn=warn)
+
+
+def validate_integral_gains(ki: np.ndarray) -> np.ndarray:
+    """Check the integral law's gains ki (order INTEGRAL_GAIN_NAMES): finite and > 0, else ValueError."""
+    ki = np.asarray(ki, dtype=np.float64)
+    if ki.shape != (len(INTEGRAL_GAIN_NAMES),):
+        raise ValueError(f"integral gain vector must have shape ({len(INTEGRAL_GAIN_NAMES)},) in order {INTEGRAL_GAIN_NAMES}, got {ki.shape}")
+    bad = [n for n, x in zip(INTEGRAL_GAIN_NAMES, ki) if not (np.isfinite(x) and x > 0)]
+    if bad:
+        raise ValueError(f"integral gains {bad} must be finite and > 0")
+    return ki
+
+
+def make_integral_gains(**overrides: float) -> np.ndarray:
+    """Integral-law gain vector ki: the defaults with named overrides, validated."""
+    return validate_integral_gains(_vector(INTEGRAL_GAIN_NAMES, DEFAULT_INTEGRAL_GAINS, overrides, "integral gain"))
+
+
+def validate_governor(gov: np.ndarray) -> np.ndarray:
+    """Check the governor settings [rho_min, g_min]: 0 < rho_min < 1, 0 < g_min <= 1, else ValueError."""
+    gov = np.asarray(gov, dtype=np.float64)
+    if gov.shape != (len(GOVERNOR_NAMES),):
+        raise ValueError(f"governor vector must have shape ({len(GOVERNOR_NAMES)},) in order {GOVERNOR_NAMES}, got {gov.shape}")
+    rho_min, g_min = gov
+    if not 0 < rho_min < 1:
+        raise ValueError(f"governor 'rho_min' must be in (0, 1), got {rho_min}")
+    if not 0 < g_min <= 1:
+        raise ValueError(f"governor 'g_min' must be in (0, 1], got {g_min}")
+    return gov
+
+
+def make_governor(**overrides: float) -> np.ndarray:
+    """Governor settings [rho_min, g_min]: the defaults with named overrides, validated."""
+    return validate_governor(_vector(GOVERNOR_NAMES, DEFAULT_GOVERNOR, overrides, "governor setting"))
 
 
 def validate_cfg(cfg: np.ndarray) -> np.ndarray:

@@ -3,7 +3,7 @@
     robofish reproduce [--out DIR] [--config STUDY.toml] [--trials N] [--duration S] [--seed N]
                        [--plant resolved|resolved_tip|averaged]
     robofish simulate [--config FILE.toml] [--trajectory NAME] [--traj-opt KEY=VALUE ...]
-                      [--controller backstepping|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
+                      [--controller backstepping|backstepping_integral|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
                       [--param NAME=VALUE ...] [--x0 X Y PSI VX VY WZ] [--duration S] [--seed N]
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
 
@@ -62,7 +62,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--trajectory", choices=("line", "circle", "lemniscate", "waypoints"))
     s.add_argument("--traj-opt", action="append", default=[], metavar="KEY=VALUE",
                    help="trajectory option, e.g. radius=0.3 or points=[[0,0],[1,0.2]]")
-    s.add_argument("--controller", choices=("backstepping", "pi"))
+    s.add_argument("--controller", choices=("backstepping", "backstepping_integral", "pi"))
     s.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"))
     s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
@@ -149,7 +149,7 @@ def _reproduce(args: argparse.Namespace) -> int:
     unknown = sorted(set(d) - valid)
     if unknown:
         raise UsageError(f"--config {args.config}: unknown study key(s) {unknown}; valid keys: {sorted(valid)}")
-    for key in ("trajectories", "controllers"):
+    for key in ("trajectories", "controllers", "ahead_controllers"):
         if key in d:
             if not isinstance(d[key], list) or not all(isinstance(v, str) for v in d[key]):
                 raise UsageError(f"--config {args.config}: {key} must be a list of names, e.g. {key} = "

@@ -13,7 +13,10 @@ state (trapezoid rule over the beat, from the generated ``resolved_beat``):
   pose the intra-beat sway, which depends on the alpha_0 just applied, feeds back into the next update and
   the line run settles into a period-2 oscillation of alpha_0 (|delta alpha_0| ~ 20-30 deg per beat); the
   beat mean removes it. Its cost is a lag of half a beat (0.33 s, ~7 mm at 0.02 m/s); a half-beat
-  kinematic extrapolation brought the oscillation back, so none is applied.
+  kinematic extrapolation brought the oscillation back, so none is applied. Instead the estimate carries its
+  time (``estimate_time``: the middle of the beat) and a controller may ask for the reference at that time
+  (``ref_at_estimate_time``, docs/runtime.md), which removes the lag from the comparison without feeding
+  the intra-beat sway back.
 
 Mode ``latest`` passes the raw sample (exact on the averaged plant; aliased on the resolved one).
 Mode ``auto`` picks ``beat_mean`` for the resolved plant and ``latest`` for the averaged one.
@@ -45,15 +48,27 @@ class StateEstimator:
             raise ValueError(f"estimator mode must be 'beat_mean' or 'latest', got {mode!r}")
         self.mode = mode
         self._x_hat: np.ndarray | None = None
+        self._t_hat = 0.0
 
-    def reset(self, x0: np.ndarray) -> None:
-        """Before the first beat the initial state is known exactly."""
+    def reset(self, x0: np.ndarray, t0: float = 0.0) -> None:
+        """Before the first beat the initial state is known exactly (at t0, s)."""
         self._x_hat = np.array(x0, dtype=float)
+        self._t_hat = float(t0)
 
     def update(self, seg: Segment) -> None:
         """Take in the plant output of the last hold period."""
-        src = seg.x_mean_last_beat if self.mode == "beat_mean" else seg.x_end
-        self._x_hat = np.array(src, dtype=float)
+        if self.mode == "beat_mean":
+            self._x_hat, self._t_hat = np.array(seg.x_mean_last_beat, dtype=float), seg.mean_time()
+        else:
+            self._x_hat, self._t_hat = np.array(seg.x_end, dtype=float), float(seg.t_sub[-1])
+
+    def lag(self, plant, period: float) -> float:
+        """How far the estimate's time lies before the update time once the first segment is in (s)."""
+        return plant.mean_lag(period) if self.mode == "beat_mean" else 0.0
+
+    def estimate_time(self) -> float:
+        """The time (s) the current estimate describes: the beat's middle (beat_mean) or its end (latest)."""
+        return self._t_hat
 
     def estimate(self) -> np.ndarray:
         if self._x_hat is None:

@@ -93,6 +93,15 @@ def simulate(
         refs = trajectory.jets(t_grid)
     except TRIAL_ERRORS:
         refs = None
+    # the reference at the estimate's time (update time minus the estimator's lag; x0 is exact at t = 0)
+    lag = estimator.lag(plant, hold) if getattr(controller, "ref_at_estimate_time", False) else 0.0
+    t_ctrl = np.concatenate([[0.0], t_grid[1:] - lag])
+    refs_ctrl = refs
+    if lag and refs is not None:
+        try:
+            refs_ctrl = trajectory.jets(t_ctrl)
+        except TRIAL_ERRORS:
+            refs_ctrl = None
 
     T = t_grid.copy()
     X = np.full((6, n + 1), np.nan)
@@ -102,6 +111,7 @@ def simulate(
     U = np.full((2, n), np.nan)
     V = np.full((2, n), np.nan)
     SAT = np.zeros(n, dtype=bool)
+    DIAG: dict[str, np.ndarray] = {}
     CS = [controller.internal_state()]
     t_fine, x_fine, r_fine = [], [], []
     X[:, 0] = x0
@@ -130,7 +140,8 @@ def simulate(
             break
         x_hat = estimator.estimate()
         try:
-            out = controller.step(t, x_hat, REF[:, k], hold)
+            ref_k = REF[:, k] if not lag else (trajectory.jet(float(t_ctrl[k])) if refs_ctrl is None else refs_ctrl[:, k])
+            out = controller.step(t, x_hat, ref_k, hold)
         except TRIAL_ERRORS as exc:
             status, fail_time, cause = "failed", t, f"controller error: {exc}"
             break
@@ -152,6 +163,8 @@ def simulate(
             status, fail_time, cause = "failed", t, f"trajectory error: {exc}"
             break
         XH[:, k], TAIL[:, k], U[:, k], V[:, k], SAT[k] = x_hat, out.tail, out.u, out.v, out.saturated
+        for name, val in out.info.items():
+            DIAG.setdefault(name, np.full(n, np.nan))[k] = val
         CS.append(cs)
         n_u = k + 1
         err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])
@@ -192,6 +205,7 @@ def simulate(
         v=V[:, :n_u],
         saturated=SAT[:n_u],
         ctrl_state=np.array(CS).T,
+        diagnostics={name: vals[:n_u] for name, vals in DIAG.items()},
         t_fine=np.concatenate(t_fine) if t_fine else empty[0],
         x_fine=np.concatenate(x_fine, axis=1) if x_fine else empty[1],
         ref_fine=np.concatenate(r_fine, axis=1) if r_fine else empty[2],

@@ -29,12 +29,24 @@ N_SUB_BEAT = 64  # RK4 steps per beat inside the generated resolved_beat
 
 @dataclass(frozen=True)
 class Segment:
-    """Plant output over one hold period: end state, sub-step times (n,) and states (6, n), beat mean."""
+    """Plant output over one hold period: end state, sub-step times (n,) and states (6, n), beat mean.
+
+    ``t_mean`` is the time the beat mean describes: the middle of the averaging window (s); None means the
+    window is the whole segment, whose middle is (t_start + t_sub[-1]) / 2 with t_start = t_sub[0] - step.
+    """
 
     x_end: np.ndarray
     t_sub: np.ndarray
     x_sub: np.ndarray
     x_mean_last_beat: np.ndarray
+    t_mean: float | None = None
+
+    def mean_time(self) -> float:
+        """Time at the middle of the beat-mean window (s)."""
+        if self.t_mean is not None:
+            return float(self.t_mean)
+        h = self.t_sub[1] - self.t_sub[0] if self.t_sub.size > 1 else 0.0
+        return float((self.t_sub[0] - h + self.t_sub[-1]) / 2)
 
 
 def trapezoid_mean(x0: np.ndarray, xs: np.ndarray) -> np.ndarray:
@@ -57,6 +69,10 @@ class AveragedPlant:
     def hold_period(self, t_s: float) -> float:
         """The averaged model has no beat phase: the hold period is t_s itself (s)."""
         return float(t_s)
+
+    def mean_lag(self, period: float) -> float:
+        """How far the middle of the segment-mean window lies before the segment's end (s)."""
+        return float(period) / 2
 
     def advance(self, x: np.ndarray, t: float, tail: np.ndarray, u: np.ndarray, period: float) -> Segment:
         h = period / self.n_sub
@@ -101,6 +117,10 @@ class ResolvedPlant:
         """t_s rounded to a whole number of beats (0.66 s -> one beat, 0.6667 s), s."""
         return self.beats_per_hold(t_s) * self.t_beat
 
+    def mean_lag(self, period: float) -> float:
+        """How far the middle of the last beat (the beat mean's time) lies before the segment's end (s)."""
+        return self.t_beat / 2
+
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """States after each RK4 step (6, n_sub) and the beat mean (trapezoid over x(t0), x_sub)."""
         if self.n_sub == N_SUB_BEAT:
@@ -128,7 +148,7 @@ class ResolvedPlant:
         x_sub = chunks[0] if nb == 1 else np.concatenate(chunks, axis=1)
         h = self.t_beat / self.n_sub
         t_sub = t + h * np.arange(1, nb * self.n_sub + 1)
-        return Segment(xk.copy(), t_sub, x_sub, x_mean)
+        return Segment(xk.copy(), t_sub, x_sub, x_mean, t + (nb - 0.5) * self.t_beat)
 
 
 def make_plant(name: str, p: np.ndarray, n_sub: int | None = None):

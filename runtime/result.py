@@ -15,7 +15,8 @@ class Result:
     controller update k (n = m - 1 for a complete run): ``x_hat`` state seen by the controller (6, n),
     ``tail`` (alpha_0, alpha_a) (2, n), ``u``/``v`` implementable/nominal inputs (2, n) (for the PI with
     ``outputs="tail"``, ``v`` is its nominal channel outputs (alpha_a, alpha_0) in rad), ``saturated`` (n,),
-    ``ctrl_state`` lambda or PI integrals before the first and after each update (q, n + 1).
+    ``ctrl_state`` lambda or PI integrals before the first and after each update (q, n + 1), ``diagnostics``
+    the controller's scalar diagnostics per update (name -> (n,), e.g. ``eta``, ``rho``, ``g`` of backstepping).
     Fine grid (``t_fine``, ``x_fine`` (6, N), ``ref_fine`` (2, N)): plant states inside the hold periods.
     ``status`` is ``"ok"`` or ``"failed"`` (then ``fail_time`` s, None if unknown, and ``fail_cause``). A
     failed run holds only valid samples (loop.py): its last ``t``/``x`` column may be the last valid
@@ -35,6 +36,7 @@ class Result:
     t_fine: np.ndarray
     x_fine: np.ndarray
     ref_fine: np.ndarray
+    diagnostics: dict = field(default_factory=dict)
     status: str = "ok"
     fail_time: float | None = None
     fail_cause: str | None = None
@@ -79,7 +81,9 @@ class Result:
     def arrays(self, prefix: str = "") -> dict[str, np.ndarray]:
         """All time series as a flat dict of arrays (for NPZ)."""
         names = ("t", "x", "x_hat", "ref", "tail", "u", "v", "saturated", "ctrl_state", "t_fine", "x_fine", "ref_fine")
-        return {prefix + n: np.asarray(getattr(self, n)) for n in names}
+        out = {prefix + n: np.asarray(getattr(self, n)) for n in names}
+        out.update({f"{prefix}diagnostics/{k}": np.asarray(v) for k, v in self.diagnostics.items()})
+        return out
 
     def plot(self, axes=None, title: str | None = None):
         """Path vs reference, position error, tail parameters. Returns the matplotlib figure."""

@@ -26,7 +26,7 @@ from .pi_controller import PIController, PIGains
 from .plants import make_plant
 from .result import Result
 
-CONTROLLERS = ("backstepping", "pi")
+CONTROLLERS = ("backstepping", "backstepping_integral", "pi")
 PLANTS = ("resolved", "resolved_tip", "averaged")
 
 
@@ -82,7 +82,7 @@ class Scenario:
     trajectory_options: dict = field(default_factory=dict)
     controller: str = "backstepping"
     plant: str = "resolved"
-    gains: dict = field(default_factory=dict)  # backstepping: GAIN_NAMES; pi: PIGains fields
+    gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields
     params: dict = field(default_factory=dict)  # PARAM_NAMES overrides (plant and controller model)
     plant_params: dict = field(default_factory=dict)  # further overrides for the plant only (model mismatch)
     x0: list | None = None
@@ -153,12 +153,10 @@ class Scenario:
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
         limits = TailLimits(**self.limits)
-        if self.controller == "backstepping":
-            k = _vector(G.make_gains, G.GAIN_NAMES, self.gains, "backstepping gain(s)")
-            from .backstepping import BacksteppingController
+        if self.controller.startswith("backstepping"):
+            from .backstepping import build_backstepping
 
-            ctrl = BacksteppingController(p, k, limits)
-            gains_rec = dict(zip(G.GAIN_NAMES, k.tolist()))
+            ctrl, gains_rec = build_backstepping(self.controller, p, dict(self.gains), limits)
         else:
             g = PIGains(**self.gains)
             ctrl = PIController(p, g, limits)

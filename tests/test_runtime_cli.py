@@ -19,7 +19,7 @@ def _err(capsys, argv):
 @pytest.mark.parametrize(
     "argv, needle",
     [
-        (["simulate", "--gain", "K_Q=1"], "unknown backstepping gain(s) ['K_Q']"),
+        (["simulate", "--gain", "K_Q=1"], "unknown backstepping option(s) ['K_Q']"),
         (["simulate", "--gain", "K_Xe"], "--gain expects NAME=VALUE"),
         (["simulate", "--param", "m_b=-1"], "m_b"),
         (["simulate", "--duration", "-5"], "duration must be a positive"),
@@ -71,14 +71,17 @@ def test_simulate_from_toml_with_flag_override(tmp_path, capsys):
 
 def test_reproduce_small_study_writes_everything(tmp_path, capsys):
     cfg = tmp_path / "study.toml"
-    cfg.write_text('trajectories = ["circle"]\ncontrollers = ["backstepping", "pi"]\nduration = 6.0\n')
+    cfg.write_text('trajectories = ["circle"]\ncontrollers = ["backstepping", "pi"]\nduration = 6.0\n'
+                   'ahead_controllers = ["backstepping_integral"]\nahead_trials = 1\n')
     out = tmp_path / "out"
     code = main(["reproduce", "--config", str(cfg), "--trials", "2", "--out", str(out), "--no-progress"])
     assert code == 0
     names = {p.name for p in out.iterdir()}
     assert {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json",
-            "fig3_circle_trajectories.png", "fig5_circle_error.png"} == names
-    assert "| circle | backstepping | 2/2 |" in (out / "summary.md").read_text()
+            "fig3_circle_trajectories.png", "fig5_circle_error.png", "fig7_circle_ahead_error.png"} == names
+    md = (out / "summary.md").read_text()
+    assert "| circle | backstepping | 2/2 |" in md and "| circle | backstepping_integral | 1/1 |" in md
+    assert "circle: backstepping vs pi:" in md
 
 
 def test_reproduce_bad_config_key(tmp_path, capsys):

@@ -40,7 +40,7 @@ def test_study_config_validation():
 
 def test_failed_trials_reported_others_complete_and_written(tmp_path, monkeypatch):
     cfg = experiments.StudyConfig(trajectories=("line",), controllers=("backstepping", "pi"), n_trials=3,
-                                  duration=12.0, seed=100)
+                                  duration=12.0, seed=100, ahead_trials=0)
     real_run = Scenario.run
 
     def run(self, progress=False, divergence=DivergenceLimits()):

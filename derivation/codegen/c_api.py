@@ -45,7 +45,7 @@ TEMPLATES: tuple[tuple[str, str], ...] = (
 
 # Expected order of the controller_step arguments/results (docs/interfaces.md); checked against ctx.
 STEP_INPUTS = ("x", "lam", "ref", "p", "k", "cfg")
-STEP_OUTPUTS = ("tail", "u", "v", "lam_next", "flags")
+STEP_OUTPUTS = ("tail", "u", "v", "lam_next", "flags", "eta")
 # Per-element names for the vectors whose names are not in ctx (docs/interfaces.md).
 ELEMENT_NAMES = {
     "x": ("X", "Y", "psi", "V_cx", "V_cy", "omega_z"),

@@ -24,7 +24,7 @@ import sympy as sp
 
 from .. import symbols as S
 from ..model import averaged_model
-from ..params import GAINS, PARAMS, derived_constants
+from ..params import GAINS, GOVERNOR, INTEGRAL_GAINS, PARAMS, derived_constants
 from ..reference import path_quantities, path_speed_jet
 from ..tracking import BacksteppingDesign, aux_rhs_expressions, derive, error_definitions
 from .translate import Translator
@@ -32,6 +32,7 @@ from .translate import Translator
 V_MIN = 1e-4  # m/s, slowest reference speed the law uses as is
 ETA_FLOOR_REL = 1e-3  # eta floor relative to omega_a^2 |K_m c9| (i.e. mu-equivalent 1e-3)
 NEWTON_ITERATIONS = 6
+GOVERNOR_BISECTIONS = 10  # bisection steps of the desired-surge governor: g resolved to (1 - g_min) / 2^10
 EXPM_DEGREE = 8  # Taylor degree of the auxiliary system's matrix exponential
 EXPM_SQUARINGS = 5
 ZETA_DT_MAX = 16.0  # max zeta_i * dt of the auxiliary update: ||M / 2^5|| <= 0.5 (Taylor-8 error < 1e-7 there)
@@ -86,6 +87,9 @@ IN_DOCS = {
     "ref": _vec_doc(["X_r", "X_r'", "X_r''", "X_r'''", "Y_r", "Y_r'", "Y_r''", "Y_r'''", "u_r", "u_r'", "u_r''"], "m, m/s, ..."),
     "p": _vec_doc([e.name for e in PARAMS], "Table I; omega_a in rad/s"),
     "k": _vec_doc([e.name for e in GAINS], "Sec. IV"),
+    "xi": _vec_doc(["xi_x", "xi_y"], "integral states of the integral law variant, m s"),
+    "ki": _vec_doc([e.name for e in INTEGRAL_GAINS], "integral law variant: 1/s, rad/(m s), m, m, rad"),
+    "gov": _vec_doc([e.name for e in GOVERNOR], "desired-surge governor: 1, 1"),
     "cfg": _vec_doc([c[0] for c in CFG], "s, rad, rad, rad"),
     "u": "[u1, u2] implementable inputs of eqs. 22-23",
     "v": "[v1, v2] nominal inputs of eqs. 58-59",
@@ -107,6 +111,9 @@ class _Inputs:
             "ref": ca.SX.sym("ref", 11),
             "p": ca.SX.sym("p", len(PARAMS)),
             "k": ca.SX.sym("k", len(GAINS)),
+            "xi": ca.SX.sym("xi", 2),
+            "ki": ca.SX.sym("ki", len(INTEGRAL_GAINS)),
+            "gov": ca.SX.sym("gov", len(GOVERNOR)),
             "cfg": ca.SX.sym("cfg", len(CFG)),
             "u": ca.SX.sym("u", 2),
             "v": ca.SX.sym("v", 2),
@@ -125,6 +132,8 @@ class _Inputs:
         m.update({sym: s["ref"][i] for i, sym in enumerate(S.REF)})
         m.update({sym: s["p"][i] for i, sym in enumerate(S.P_VECTOR)})
         m.update({sym: s["k"][i] for i, sym in enumerate(S.K_VECTOR)})
+        m.update({sym: s["xi"][i] for i, sym in enumerate(S.XI)})
+        m.update({sym: s["ki"][i] for i, sym in enumerate(S.KI_VECTOR)})
         m.update({sym: s["u"][i] for i, sym in enumerate(S.U)})
         m.update({sym: s["v"][i] for i, sym in enumerate(S.V)})
         m.update({sym: s["tail"][i] for i, sym in enumerate(S.TAIL)})
@@ -160,8 +169,11 @@ class _LawGraph:
         law_map.update(path_vals)
         law_map.update(err_vals)
         tr = Translator(law_map)
+        self.symbol_map = law_map  # SymPy symbol -> SX of the law's inputs, path quantities and errors
         self.tr = tr
         self.errors = [err_vals[S.Xe], err_vals[S.Ye], err_vals[S.psie]]
+        self.Ex = tr(design.Ex)
+        self.xi_rates = [tr(design.xi_rates[s_]) for s_ in S.XI] if design.xi_rates else []
         self.Ze = tr(design.Ze)
         self.mu = tr(design.mu)
         self.tau = tr(design.tau)
@@ -182,6 +194,57 @@ class _LawGraph:
         v1 = (gamma[0] - self.B[0][1] * v2) / self.B[0][0]
         self.v = ca.vertcat(v1, v2)
         self.aux = tr.many(aux_rhs_expressions(design))
+
+
+def _governor(design: BacksteppingDesign) -> GenSpec:
+    """Desired-surge governor: the reference jet with u_r, u_r', u_r'' scaled by g (docs/derivation.md).
+
+    eta (eq. 43) vanishes on a parabola X_e = 1/(k_ze1 k_ze2 u_r) + K_f c8/(K_m c9) + (k_ze2 u_r/k_ze1) Y_e^2 inside
+    the operating range (fish ahead of its reference); beyond it eta changes sign and the law turns the fish
+    the wrong way. u_r enters the law only through phi, mu, tau (eqs. 25, 30-31) and eta; a smaller u_r moves the
+    parabola away (~1/u_r). g is the largest value in [g_min, 1] with rho(g) = eta(X_e, Y_e, g u_r) / eta(u_r = 0)
+    >= rho_min, found by bisection (eta(u_r = 0) = K_m c9 omega_a^2 < 0); g = 1 (the jet unchanged) whenever
+    rho(1) >= rho_min. The law itself is untouched; the path X_r, Y_r and its timing are unchanged.
+    """
+    inp = _Inputs()
+    law = _LawGraph(inp, design)
+    s = inp.sx
+    g = ca.SX.sym("g")
+    gs = sp.Symbol("_g", positive=True)
+    eta_g = design.eta.subs(S.ur, gs * S.ur)
+    tr = Translator({**law.symbol_map, gs: g})
+    eta_rest = tr(eta_g.subs(S.ur, 0))
+    rho_fn = ca.Function("rho", [g, *[s[n] for n in ("x", "ref", "p", "k")]], [tr(eta_g) / eta_rest])
+    args = [s[n] for n in ("x", "ref", "p", "k")]
+    names = [e.name for e in GOVERNOR]
+    rho_min, g_min = s["gov"][names.index("rho_min")], s["gov"][names.index("g_min")]
+
+    def admissible(gg: ca.SX) -> ca.SX:
+        return rho_fn(gg, *args) >= rho_min
+
+    lo, hi = g_min, ca.SX(1.0)
+    for _ in range(GOVERNOR_BISECTIONS):  # invariant (when rho(g_min) >= rho_min): rho(lo) >= rho_min
+        mid = (lo + hi) / 2
+        good = admissible(mid)
+        lo, hi = ca.if_else(good, mid, lo, True), ca.if_else(good, hi, mid, True)
+    g_out = ca.if_else(admissible(ca.SX(1.0)), 1.0, lo, True)
+    jet = ca.SX(s["ref"])
+    for i in (8, 9, 10):
+        jet[i] = g_out * s["ref"][i]
+    return _fn(
+        "reference_governor",
+        inp,
+        ["x", "ref", "p", "k", "gov"],
+        [
+            ("ref_gov", jet, "the reference jet with [u_r, u_r', u_r''] scaled by g (same order as ref)"),
+            ("g", g_out, "scale of the desired surge u_r (1: unchanged)"),
+            ("rho", rho_fn(g_out, *args), "eta(X_e, Y_e, g u_r) / eta(u_r = 0) at the chosen g (eta = 0 at rho = 0)"),
+            ("rho_nominal", rho_fn(ca.SX(1.0), *args), "the same at g = 1 (the jet as given)"),
+            ("governed", g_out < 1, "1 if g < 1"),
+        ],
+        _governor.__doc__ or "",
+        0,
+    )
 
 
 def _u_of_tail(alpha0: ca.SX, alpha_a: ca.SX) -> ca.SX:
@@ -299,45 +362,50 @@ def _rk4(f, x: ca.SX, t: ca.SX, h: ca.SX) -> ca.SX:  # type: ignore[no-untyped-d
     return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
-@lru_cache(maxsize=1)
-def build_functions() -> tuple[GenSpec, ...]:
-    """All generated functions, in generation order."""
-    design = derive("consistent")
-    model = design.model
-    specs: list[GenSpec] = []
+_LAW_DOC = {
+    "paper": "Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of eq. 46.",
+    "integral": "Integral backstepping law (beyond the paper, docs/derivation.md): the design of eqs. 48-59 on "
+    "E_x = X_e + k_ix xi_x and Z_e = psi_bar_e + phi + k_iy xi_y, xi' = g(e; band), re-derived.",
+}
 
-    # --- backstepping_law ---------------------------------------------------------------------------
+
+def _law_specs(design: BacksteppingDesign) -> dict[str, GenSpec]:
+    """backstepping_law, law_rates, controller_step (suffix ``_integral`` for that law) and aux_rhs."""
+    integral = design.law == "integral"
+    sfx = "_integral" if integral else ""
     inp = _Inputs()
     law = _LawGraph(inp, design)
+    s = inp.sx
+    state_in = ["x", "lam", "xi"] if integral else ["x", "lam"]
+    gain_in = ["p", "k", "ki"] if integral else ["p", "k"]
     diag = [
         ("Xe", law.errors[0], "X_e (m), eq. 16"),
         ("Ye", law.errors[1], "Y_e (m), eq. 16"),
         ("psie", law.errors[2], "psi_bar_e (rad) wrapped to (-pi, pi]"),
-        ("Ze", law.Ze, "Z_e (rad), eq. 24"),
+        *([("Ex", law.Ex, "E_x = X_e + k_ix xi_x (m)")] if integral else []),
+        ("Ze", law.Ze, "Z_e (rad), eq. 24" + (" + k_iy xi_y" if integral else "")),
         ("mu", law.mu, "mu, eq. 31"),
-        ("tau", law.tau, "tau (1/s), eq. 30"),
+        ("tau", law.tau, "tau (1/s), eq. 30" + (" + k_iy xi_y'" if integral else "")),
         ("eta", law.eta, "eta, eq. 43 incl. omega_a^2 (true value, before the floor)"),
         ("delta", law.delta, "delta (1/s^2), eq. 40 (corrected G)"),
         ("Z1", law.Z1, "Zbar_1 (m/s), eq. 50"),
         ("Z2", law.Z2, "Zbar_2 (rad/s), eq. 51"),
         ("V2", law.V2, "Vbar_2, eq. 56"),
+        *([("xi_dot", ca.vertcat(*law.xi_rates), "[xi_x', xi_y'] = [g(X_e; band_x), g(Y_e; band_y)] (m)")] if integral else []),
     ]
     flags = [("ref_slow", law.ref_slow, "1 if V_r < V_MIN (reference lifted)"), ("eta_singular", law.eta_singular, "1 if |eta| below its floor")]
     law_size = _size(composed_law_outputs(design))
-    specs.append(
-        _fn(
-            "backstepping_law",
-            inp,
-            ["x", "lam", "ref", "p", "k"],
-            [("v", law.v, "[v1, v2] nominal inputs, eqs. 58-59 (eq. 46 at lam = 0)"), *diag, *flags],
-            "Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of eq. 46.",
-            law_size,
-        )
+    out: dict[str, GenSpec] = {}
+    out["backstepping_law"] = _fn(
+        f"backstepping_law{sfx}",
+        inp,
+        [*state_in, "ref", *gain_in],
+        [("v", law.v, "[v1, v2] nominal inputs, eqs. 58-59 (eq. 46 at lam = 0)"), *diag, *flags],
+        _LAW_DOC[design.law],
+        law_size,
     )
-
-    # --- aux_rhs ------------------------------------------------------------------------------------
-    specs.append(
-        _fn(
+    if not integral:  # the input matrix B, hence the auxiliary system, is the same for both laws (tested)
+        out["aux_rhs"] = _fn(
             "aux_rhs",
             inp,
             ["x", "lam", "ref", "u", "v", "p", "k"],
@@ -345,9 +413,8 @@ def build_functions() -> tuple[GenSpec, ...]:
             "Auxiliary system right-hand side (second eq. 38, corrected).",
             _size(aux_rhs_expressions(design)),
         )
-    )
 
-    # --- law_rates: the time derivatives the law relies on (for finite-difference verification) -----
+    # the time derivatives the law relies on (for finite-difference verification)
     rate_exprs = [
         design.error_rates[S.Xe],
         design.error_rates[S.Ye],
@@ -358,17 +425,82 @@ def build_functions() -> tuple[GenSpec, ...]:
         design.dt(design.Z1),
         design.dt(design.Z2),
         design.dt(design.V2),
+        *([design.dt(design.Ex)] if integral else []),
     ]
-    specs.append(
-        _fn(
-            "law_rates",
-            inp,
-            ["x", "lam", "ref", "u", "v", "p", "k"],
-            [("rates", law.tr.many(rate_exprs), "[X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] along the averaged model with inputs u, nominal v")],
-            "Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).",
-            _size(rate_exprs),
-        )
+    names = "X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'" + (", E_x'" if integral else "")
+    out["law_rates"] = _fn(
+        f"law_rates{sfx}",
+        inp,
+        [*state_in, "ref", "u", "v", *gain_in],
+        [("rates", law.tr.many(rate_exprs), f"[{names}] along the averaged model with inputs u, nominal v")],
+        "Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).",
+        _size(rate_exprs),
     )
+
+    tail_c, u_c, sat_c = _tail_inverse(law.v, s["cfg"])
+    held = ca.substitute(law.aux, ca.vertcat(s["lam"], s["u"], s["v"]), ca.vertcat(ca.SX.zeros(4), u_c, law.v))
+    zeta = s["k"][[e.name for e in GAINS].index("zeta_1") + np.arange(4)]
+    lam_next = _aux_zoh(s["lam"], held[1], held[3], zeta, s["cfg"][0])
+    outs = [
+        ("tail", tail_c, "[alpha_0, alpha_a] to apply over the next period (rad)"),
+        ("u", u_c, "[u1, u2] implementable inputs"),
+        ("v", law.v, "[v1, v2] nominal inputs"),
+        ("lam_next", lam_next, "lambda after dt (exact zero-order-hold discretisation, x and u - v held)"),
+    ]
+    if integral:
+        outs.append(("xi_next", _xi_update(s["xi"], law.xi_rates, sat_c, s["ki"], s["cfg"][0]), XI_UPDATE_DOC))
+    outs += [
+        ("flags", ca.vertcat(sat_c, law.ref_slow, law.eta_singular), "[saturated, ref_slow, eta_singular] (0/1)"),
+        ("eta", law.eta, "eta, eq. 43 incl. omega_a^2 (true value, before the floor)"),
+    ]
+    what = "law (eqs. 48-59)" if not integral else "integral law"
+    moving = [s[n] for n in state_in]
+    step_state = ca.vertcat(tail_c, u_c, *[o[1] for o in outs[3:-2]])  # tail, u, lam_next[, xi_next]
+    out["controller_step_jacobian"] = _fn(
+        f"controller_step{sfx}_jacobian",
+        inp,
+        [*state_in, "ref", *gain_in, "cfg"],
+        [("J", ca.jacobian(step_state, ca.vertcat(*moving)),
+          f"d(tail, u, lam_next{', xi_next' if integral else ''}) / d({', '.join(state_in)}) "
+          f"({step_state.shape[0]} x {sum(m.shape[0] for m in moving)}; x is the state the controller sees)")],
+        f"Jacobian of controller_step{sfx} (sampled-data linearisation, robofish.runtime.sampled_data).",
+        0,
+    )
+    out["controller_step"] = _fn(
+        f"controller_step{sfx}",
+        inp,
+        [*state_in, "ref", *gain_in, "cfg"],
+        outs,
+        f"One controller period: {what} -> inversion of eqs. 22-23 -> saturation -> auxiliary update"
+        + (" -> integral update." if integral else "."),
+        law_size,
+    )
+    return out
+
+
+XI_UPDATE_DOC = (
+    "xi after dt: xi + dt g(e) (rectangle rule), frozen while saturated, clamped to |k_ix xi_x| <= band_x, "
+    "|k_iy xi_y| <= angle_max"
+)
+
+
+def _xi_update(xi: ca.SX, rates: list[ca.SX], saturated: ca.SX, ki: ca.SX, dt: ca.SX) -> ca.SX:
+    """Integral states after one hold: conditional (no integration while saturated), clamped (anti-windup)."""
+    names = [e.name for e in INTEGRAL_GAINS]
+    k_ix, k_iy, band_x, angle_max = (ki[names.index(n)] for n in ("k_ix", "k_iy", "band_x", "angle_max"))
+    run = 1 - saturated
+    bounds = (band_x / k_ix, angle_max / k_iy)
+    nxt = [ca.fmin(ca.fmax(xi[i] + dt * run * rates[i], -bounds[i]), bounds[i]) for i in range(2)]
+    return ca.vertcat(*nxt)
+
+
+@lru_cache(maxsize=1)
+def build_functions() -> tuple[GenSpec, ...]:
+    """All generated functions, in generation order (the order of the generated library's sources)."""
+    design = derive("consistent")
+    model = design.model
+    paper = _law_specs(design)
+    specs: list[GenSpec] = [paper["backstepping_law"], paper["aux_rhs"], paper["law_rates"]]
 
     # --- tail map / inverse --------------------------------------------------------------------------
     inp_t = _Inputs()
@@ -386,29 +518,8 @@ def build_functions() -> tuple[GenSpec, ...]:
             0,
         )
     )
-
-    # --- controller_step -----------------------------------------------------------------------------
-    s = inp.sx
-    tail_c, u_c, sat_c = _tail_inverse(law.v, s["cfg"])
-    held = ca.substitute(law.aux, ca.vertcat(s["lam"], s["u"], s["v"]), ca.vertcat(ca.SX.zeros(4), u_c, law.v))
-    zeta = s["k"][[e.name for e in GAINS].index("zeta_1") + np.arange(4)]
-    lam_next = _aux_zoh(s["lam"], held[1], held[3], zeta, s["cfg"][0])
-    specs.append(
-        _fn(
-            "controller_step",
-            inp,
-            ["x", "lam", "ref", "p", "k", "cfg"],
-            [
-                ("tail", tail_c, "[alpha_0, alpha_a] to apply over the next period (rad)"),
-                ("u", u_c, "[u1, u2] implementable inputs"),
-                ("v", law.v, "[v1, v2] nominal inputs"),
-                ("lam_next", lam_next, "lambda after dt (exact zero-order-hold discretisation, x and u - v held)"),
-                ("flags", ca.vertcat(sat_c, law.ref_slow, law.eta_singular), "[saturated, ref_slow, eta_singular] (0/1)"),
-            ],
-            "One controller period: law (eqs. 48-59) -> inversion of eqs. 22-23 -> saturation -> auxiliary update.",
-            law_size,
-        )
-    )
+    specs.append(paper["controller_step"])
+    jacobians = [paper["controller_step_jacobian"]]
 
     # --- averaged dynamics ---------------------------------------------------------------------------
     inp_m = _Inputs()
@@ -436,6 +547,16 @@ def build_functions() -> tuple[GenSpec, ...]:
     u_m, p_m = inp_m.sx["u"], inp_m.sx["p"]
     x_next = _rk4(lambda xx, _t: f_avg(xx, u_m, p_m), inp_m.sx["x"], 0, inp_m.sx["h"])
     specs.append(_fn("averaged_rk4", inp_m, ["x", "u", "p", "h"], [("x_next", x_next, "state after one RK4 step")], "One classical RK4 step of the averaged model, u held.", 0))
+    jacobians.append(
+        _fn(
+            "averaged_rk4_jacobian",
+            inp_m,
+            ["x", "u", "p", "h"],
+            [("J", ca.jacobian(x_next, ca.vertcat(inp_m.sx["x"], u_m)), "d x_next / d(x, u) (6 x 8)")],
+            "Jacobian of one averaged_rk4 step (sampled-data linearisation).",
+            0,
+        )
+    )
 
     # --- path speed jet ------------------------------------------------------------------------------
     inp_r = _Inputs()
@@ -445,9 +566,12 @@ def build_functions() -> tuple[GenSpec, ...]:
     psj = path_speed_jet()
     specs.append(_fn("path_speed_jet", inp_r, ["ref"], [("ur", Translator(jm).many(psj), "[V_r, V_r', V_r''] (m/s, m/s^2, m/s^3)")], "Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).", _size(psj)))
 
-    specs.extend(_resolved_functions("added_mass", ""))
+    specs.extend(_resolved_functions("added_mass", "", sensitivity=True))
     specs.extend(_resolved_functions("tip", "_tip"))
-    return tuple(specs)
+    integral = _law_specs(derive("consistent", "integral"))
+    specs += [integral["backstepping_law"], integral["law_rates"], integral["controller_step"], _governor(design)]
+    jacobians.append(integral["controller_step_jacobian"])
+    return tuple(specs + jacobians)
 
 
 _RESOLVED_DOC = {
@@ -456,8 +580,9 @@ _RESOLVED_DOC = {
 }
 
 
-def _resolved_functions(variant: str, suffix: str) -> list[GenSpec]:
-    """Tail-beat-resolved model ``variant`` (derivation/resolved_model.py): dynamics, RK4 step, one beat."""
+def _resolved_functions(variant: str, suffix: str, sensitivity: bool = False) -> list[GenSpec]:
+    """Tail-beat-resolved model ``variant`` (derivation/resolved_model.py): dynamics, RK4 step, one beat, and
+    (``sensitivity``) one beat with the exact Jacobians of its end state and beat mean (``_beat_sensitivity``)."""
     from ..resolved_model import resolved_dynamics
 
     inp = _Inputs()
@@ -496,4 +621,42 @@ def _resolved_functions(variant: str, suffix: str) -> list[GenSpec]:
     ports_out = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
     doc = f"One tail-beat period 2 pi/omega_a ({what}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C)."
     out.append(GenSpec(f"resolved_beat{suffix}", fb, ports_in, ports_out, doc, 0, N_SUB_BEAT * body.n_instructions()))
+    if sensitivity:
+        out.append(_beat_sensitivity(step, suffix, what, ports_in))
     return out
+
+
+def _beat_sensitivity(step: ca.Function, suffix: str, what: str, ports_in: tuple[Port, ...]) -> GenSpec:
+    """One beat of ``step`` (RK4 of the resolved model) with its variational equations.
+
+    Along the N_SUB_BEAT steps x_{i+1} = F(x_i, tail) the sensitivity S_i = d x_i / d(x_0, tail) (6 x 8) obeys
+    S_{i+1} = F_x S_i + [0 | F_tail], S_0 = [I | 0]: the exact Jacobian of the discrete beat map (what the
+    sampled-data analysis linearises), not a finite-difference estimate. The beat mean's Jacobian is the same
+    trapezoid over the S_i.
+    """
+    xs, ts = ca.SX.sym("xs", 6), ca.SX.sym("ts")
+    sv = ca.SX.sym("S", 48)
+    tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
+    hb = 2 * ca.pi / p_s[_OMEGA_INDEX] / N_SUB_BEAT
+    xn = step(xs, ts, hb, tail_s, p_s)
+    S = ca.reshape(sv, 6, 8)
+    s_next = ca.mtimes(ca.jacobian(xn, xs), S) + ca.horzcat(ca.SX.zeros(6, 6), ca.jacobian(xn, tail_s))
+    body = ca.Function(f"robofish_beat_sens_body{suffix}", [xs, sv, ts, tail_s, p_s], [xn, ca.reshape(s_next, 48, 1), ts + hb])
+    acc = body.mapaccum(f"robofish_beat_sens_loop{suffix}", N_SUB_BEAT, [0, 1, 2], [0, 1, 2])
+    xm, t0m, tailm, pm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS))
+    s0 = ca.reshape(ca.horzcat(ca.MX.eye(6), ca.MX.zeros(6, 2)), 48, 1)
+    x_sub, s_sub, _ = acc(xm, s0, t0m, tailm, pm)
+    x_end, s_end = x_sub[:, N_SUB_BEAT - 1], s_sub[:, N_SUB_BEAT - 1]
+    x_mean = (ca.sum2(x_sub) - x_end / 2 + xm / 2) / N_SUB_BEAT
+    s_mean = (ca.sum2(s_sub) - s_end / 2 + s0 / 2) / N_SUB_BEAT
+    outs = [
+        ("x_end", x_end, "state after one beat"),
+        ("x_mean", x_mean, "beat mean of the state (trapezoid)"),
+        ("J_end", ca.reshape(s_end, 6, 8), "d x_end / d(x, tail) (6 x 8: columns X..omega_z, alpha_0, alpha_a)"),
+        ("J_mean", ca.reshape(s_mean, 6, 8), "d x_mean / d(x, tail) (6 x 8)"),
+    ]
+    names_in = [q.name for q in ports_in]
+    fb = ca.Function(f"robofish_resolved_beat_sensitivity{suffix}", [xm, t0m, tailm, pm], [ca.densify(o[1]) for o in outs], names_in, [o[0] for o in outs])
+    ports_out = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
+    doc = f"One beat ({what}) as resolved_beat{suffix}, with the exact Jacobians of x_end and x_mean (variational RK4)."
+    return GenSpec(f"resolved_beat_sensitivity{suffix}", fb, ports_in, ports_out, doc, 0, N_SUB_BEAT * body.n_instructions())

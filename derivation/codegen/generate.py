@@ -24,16 +24,18 @@ import jinja2
 import sympy as sp
 
 from ..lyapunov import gain_conditions
-from ..params import GAIN_NAMES, GAINS, PARAM_COMBINATION_RULES, PARAMS
+from ..params import GAIN_NAMES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAM_COMBINATION_RULES, PARAMS
 from .c_api import render_c_api
 from .emit_c import emit
-from .functions import CFG, DT_MAX, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, ZETA_DT_MAX, build_functions
+from .functions import CFG, DT_MAX, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, GOVERNOR_BISECTIONS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, ZETA_DT_MAX, build_functions
 
 PINNED = {"casadi": "3.8.2", "sympy": "1.14.0", "jinja2": "3.1.6"}
 REPO = Path(__file__).resolve().parents[2]
 TEMPLATES = REPO / "templates"
 # The tail-beat-resolved model is the host simulator's plant: double only.
-NO_F32 = {"resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip"}
+# So are the Jacobians of the sampled-data linearisation (host analysis).
+NO_F32 = {"resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip",
+          "resolved_beat_sensitivity", "controller_step_jacobian", "controller_step_integral_jacobian", "averaged_rk4_jacobian"}
 
 
 def _check_versions() -> None:
@@ -99,6 +101,7 @@ GUARDS = {
     "V_MIN": V_MIN,
     "ETA_FLOOR_REL": ETA_FLOOR_REL,
     "NEWTON_ITERATIONS": NEWTON_ITERATIONS,
+    "GOVERNOR_BISECTIONS": GOVERNOR_BISECTIONS,
     "EXPM_DEGREE": EXPM_DEGREE,
     "EXPM_SQUARINGS": EXPM_SQUARINGS,
     "ZETA_DT_MAX": ZETA_DT_MAX,
@@ -171,6 +174,9 @@ def generate(out: Path) -> list[Path]:
         "source_sha256_f32": digest(c_sources_f32),
         "params": PARAMS,
         "gains": GAINS,
+        "integral_gains": INTEGRAL_GAINS,
+        "governor": GOVERNOR,
+        "gain_presets": GAIN_PRESETS,
         "cfg": CFG,
         "param_combinations": PARAM_COMBINATION_RULES,
         "gain_conditions": conds,

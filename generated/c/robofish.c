@@ -37,11 +37,11 @@
 #endif
 
 /* Fixed work buffers. Generation-time bounds from CasADi's Function (sz_arg, sz_res, sz_iw, sz_w of the SX
- * function: 6, 5, 0, 59); the buffers take the exact need of the generated C
+ * function: 6, 6, 0, 59); the buffers take the exact need of the generated C
  * (its header's *_SZ_* macros: CasADi's C keeps SX temporaries in locals, so it may need less), at least 1
  * element (C99 has no empty arrays). Static asserts: need <= bound; runtime (init): *_work() <= buffer. */
 #define ROBOFISH_SZ_ARG_BOUND 6
-#define ROBOFISH_SZ_RES_BOUND 5
+#define ROBOFISH_SZ_RES_BOUND 6
 #define ROBOFISH_SZ_IW_BOUND 1
 #define ROBOFISH_SZ_W_BOUND 59
 #define ROBOFISH_AT_LEAST_1(n) ((n) > 0 ? (n) : 1)
@@ -50,7 +50,7 @@
 #define ROBOFISH_BUF_IW ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_IW)
 #define ROBOFISH_BUF_W ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_W)
 #define ROBOFISH_N_IN 6
-#define ROBOFISH_N_OUT 5
+#define ROBOFISH_N_OUT 6
 
 /* C99 static assertion: a negative array size is a compile error. */
 #define ROBOFISH_STATIC_ASSERT(cond, tag) typedef char robofish_static_assert_##tag[(cond) ? 1 : -1]
@@ -104,7 +104,7 @@ static const robofish_real robofish_cfg_default[ROBOFISH_NCFG] = {
 };
 #ifdef ROBOFISH_CHECK_LAYOUT
 static const int robofish_in_size[ROBOFISH_N_IN] = { 6, 4, 11, 16, 10, 4 };
-static const int robofish_out_size[ROBOFISH_N_OUT] = { 2, 2, 2, 4, 3 };
+static const int robofish_out_size[ROBOFISH_N_OUT] = { 2, 2, 2, 4, 3, 1 };
 #endif
 
 static void robofish_copy(robofish_real *dst, const robofish_real *src, int n)
