@@ -24,10 +24,12 @@ $(VENV)/.installed: pyproject.toml
 	$(VENV)/bin/pip install -q -e ".[test]"
 	touch $@
 
-# Debian packages for the embedded build (ARM cross compiler, newlib, QEMU): installed when missing and
-# we are root with apt-get; otherwise the embedded tests skip and say why.
+# Debian packages for the embedded build (Arm and RISC-V cross compilers, newlib, picolibc, QEMU, newlib's
+# source for the host build of the targets' libm): installed when missing and we are root with apt-get;
+# otherwise the embedded tests skip and say why.
+SYSTEM_TOOLS := arm-none-eabi-gcc qemu-system-arm riscv64-unknown-elf-gcc qemu-system-riscv32 /usr/src/newlib
 setup-system:
-	@missing=""; for t in arm-none-eabi-gcc qemu-system-arm; do command -v $$t >/dev/null || missing="$$missing $$t"; done; \
+	@missing=""; for t in $(SYSTEM_TOOLS); do command -v $$t >/dev/null || [ -e $$t ] || missing="$$missing $$t"; done; \
 	if [ -n "$$missing" ] && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
 	  echo "installing Debian packages: $(APT_PACKAGES)"; \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $(APT_PACKAGES) >/dev/null; \
@@ -52,4 +54,4 @@ clean:
 
 # targets of the sub-makefiles also set up first
 reproduce bench-runtime test-runtime: setup-python
-c-test embedded fuzz embedded-all: setup
+c-test embedded pil fuzz embedded-all: setup

@@ -1,19 +1,22 @@
-"""``make embedded``: cross-compile the controller for Cortex-M4F, run the golden vectors under QEMU, report.
+"""``make embedded [TARGET=m4f|m3|rv32|all]``: cross-compile the controller, run the golden vectors under QEMU, report.
 
-Steps (double and float32):
+Targets (embedded/targets.py): m4f (Cortex-M4F, mps2-an386, the default), m3 (Cortex-M3 without FPU, mps2-an385),
+rv32 (RISC-V rv32imafc, virt). Steps per target (double and float32):
 1. golden vectors from the Python runtime (embedded/golden.py) -> build/embedded/golden_vectors.c;
-2. controller objects (robofish.c + the CasADi file) with arm-none-eabi-gcc, hard float, -O2, strict
+2. controller objects (robofish.c + the CasADi file) with the target's gcc, -O2 and -Os, strict
    warnings (-Wdouble-promotion for float32), -fstack-usage and -fcallgraph-info=su;
 3. static checks on the controller objects: no heap/stdio/thread symbols, no mutable globals
-   (data = bss = 0), float32 objects reference no __aeabi_d* / *2d (software double) helper and no double libm
-   function (the same check on the example's main.o and linked ELF);
-4. test firmware (robofish_fw_main.c + startup + linker script, newlib rdimon semihosting) run under
-   ``qemu-system-arm -M mps2-an386 -icount shift=0``: golden check, SysTick instruction counts, stack
-   high-water mark;
-5. footprint of the minimal firmware (examples/firmware/main.c, nano + nosys, --gc-sections), which is also run;
-6. report (stdout, build/embedded/report.txt, report.json) and targets: float32 step <= 8000 instructions
-   (max over the golden cases), controller text <= 8 KiB, stack <= 1 KiB (max of the measured high-water mark,
-   which includes libm, and the static chain, which excludes libm), zero heap. Tool versions come from --version.
+   (data = bss = 0), float32 objects reference no software-double helper (Arm __aeabi_d* / *2d, RISC-V __*df*)
+   and no double libm function (the same check on the example's main.o and linked ELF);
+4. test firmware (robofish_fw_main.c; Arm: generated startup + linker script, newlib rdimon; RISC-V: picolibc
+   crt0-semihost) run under QEMU ``-icount shift=0``: golden check, instruction counts (SysTick / minstret),
+   stack high-water mark;
+5. footprint of the minimal firmware (examples/firmware/main.c, no stdio, --gc-sections), which is also run;
+6. report (stdout, build/embedded/report_<target>.txt, report_<target>.json) and targets: stack <= 1 KiB (max of
+   the measured high-water mark, which includes libm, and the static chain, which excludes libm) and zero heap
+   on every target; on m4f also float32 step <= 8000 instructions (max over the golden cases) and controller
+   text <= 8 KiB; on m3 the float32 step within 10 ms at 48 MHz at an assumed 3 cycles per instruction (QEMU
+   counts instructions, not cycles). Tool versions come from --version.
 Exit status non-zero when any check or target fails.
 """
 
@@ -26,26 +29,22 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, M4F, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, need_tool, run  # noqa: E402
+import targets as T  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, need_tool, run  # noqa: E402
 
-CC, NM, SIZE, QEMU = "arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm"
 SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
 OPT_LEVELS = ("-O2", "-Os")
-QEMU_ARGS = ["-M", "mps2-an386", "-nographic", "-monitor", "none", "-serial", "none",
-             "-semihosting-config", "enable=on,target=native", "-icount", "shift=0"]
 FORBIDDEN = re.compile(r"^(malloc|calloc|realloc|free|_sbrk|_sbrk_r|_malloc_r|_free_r|printf|sprintf|snprintf|puts|"
                        r"fopen|fwrite|fputs|putchar|pthread_\w+|abort|exit|__errno|errno)$")
-# Software-double helpers of the ARM EABI (__aeabi_dadd, __aeabi_i2d, __aeabi_d2f, ...).
-SOFT_DOUBLE = re.compile(r"^__aeabi_(d\w+|\w+2d)$")
 # math.h functions: in a float32 object only the f-suffixed forms are allowed (no double / long double libm).
 LIBM = frozenset("""acos acosh asin asinh atan atan2 atanh cbrt ceil copysign cos cosh erf erfc exp exp2 expm1 fabs fdim
 floor fma fmax fmin fmod frexp hypot ilogb ldexp lgamma llrint llround log log10 log1p log2 logb lrint lround modf nan
 nearbyint nextafter pow remainder remquo rint round scalbln scalbn sin sinh sqrt tan tanh tgamma trunc""".split())
 
 
-def double_symbols(symbols) -> list[str]:
-    """Symbols that mean double arithmetic: __aeabi_d* / *2d helpers and libm functions without the f suffix."""
-    return sorted(s for s in symbols if SOFT_DOUBLE.match(s) or s in LIBM or (s.endswith("l") and s[:-1] in LIBM))
+def double_symbols(symbols, soft_double: re.Pattern = T.ARM_SOFT_DOUBLE) -> list[str]:
+    """Symbols that mean double arithmetic: software-double helpers and libm functions without the f suffix."""
+    return sorted(s for s in symbols if soft_double.match(s) or s in LIBM or (s.endswith("l") and s[:-1] in LIBM))
 
 
 def tool_version(tool: str) -> str:
@@ -56,12 +55,12 @@ def tool_version(tool: str) -> str:
         return f"{tool}: version unknown ({exc})"
 
 
-TARGETS = {"f32_instr_per_step": 8000, "controller_text_bytes": 8192, "stack_bytes": 1024, "heap_bytes": 0}
+CPI_ASSUMED = 3  # cycles per instruction assumed for the cycle budget of the soft-float core (not measured)
 EXAMPLE = ROOT / "examples" / "firmware"
 
 
-def sizes(objs) -> dict:
-    out = run([SIZE, "-B", "-t", *objs]).stdout.strip().splitlines()
+def sizes(tg: T.Target, objs) -> dict:
+    out = run([tg.size, "-B", "-t", *objs]).stdout.strip().splitlines()
     per = {}
     for line in out[1:]:
         f = line.split()
@@ -69,13 +68,13 @@ def sizes(objs) -> dict:
     return per
 
 
-def undefined_symbols(objs) -> list[str]:
-    p = run([NM, "-u", *objs])
+def undefined_symbols(tg: T.Target, objs) -> list[str]:
+    p = run([tg.nm, "-u", *objs])
     return sorted({ln.split()[-1] for ln in p.stdout.splitlines() if ln.strip() and not ln.endswith(":")})
 
 
-def defined_data_symbols(objs) -> list[str]:
-    p = run([NM, *objs])
+def defined_data_symbols(tg: T.Target, objs) -> list[str]:
+    p = run([tg.nm, *objs])
     bad = []
     for ln in p.stdout.splitlines():
         f = ln.split()
@@ -152,21 +151,21 @@ def worst_chain(nodes, edges, root: str) -> tuple[int, list[str], list[str]]:
     return total, chain, sorted(externals)
 
 
-def compile_controller(gen, out, v, opt) -> list[pathlib.Path]:
-    flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}"]
+def compile_controller(tg: T.Target, gen, out, v, opt) -> list[pathlib.Path]:
+    flags = [*tg.arch, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}"]
     objs = []
     for src in (gen / "robofish.c", gen / v.casadi):
         obj = out / f"{src.stem}.o"
-        run([CC, *flags, "-fstack-usage", "-fcallgraph-info=su", "-c", src, "-o", obj], cwd=out)
+        run([tg.cc, *flags, "-fstack-usage", "-fcallgraph-info=su", "-c", src, "-o", obj], cwd=out)
         objs.append(obj)
     return objs
 
 
-def qemu(elf, timeout) -> tuple[int, str]:
+def qemu(tg: T.Target, elf, timeout) -> tuple[int, str]:
     import subprocess
 
     try:
-        p = run([QEMU, *QEMU_ARGS, "-kernel", elf], check=False, timeout=timeout)
+        p = run(tg.qemu_cmd(elf), check=False, timeout=timeout)
     except subprocess.TimeoutExpired as e:
         out = e.stdout.decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
         return 124, out + f"\nQEMU timeout after {timeout} s (hang: fault loop, missing semihosting?)"
@@ -184,23 +183,23 @@ def parse_fw(text: str) -> dict:
     return out
 
 
-def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:
-    out = build / f"m4f_{v.tag}_{opt.lstrip('-')}"
+def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target = T.TARGETS["m4f"]) -> dict:
+    out = build / f"{tg.name}_{v.tag}_{opt.lstrip('-')}"
     out.mkdir(parents=True, exist_ok=True)
-    res: dict = {"precision": v.name, "opt": opt, "checks": {}}
-    objs = compile_controller(gen, out, v, opt)
-    res["objects"] = sizes(objs)
-    und = undefined_symbols(objs)
+    res: dict = {"target": tg.name, "precision": v.name, "opt": opt, "checks": {}}
+    objs = compile_controller(tg, gen, out, v, opt)
+    res["objects"] = sizes(tg, objs)
+    und = undefined_symbols(tg, objs)
     res["undefined"] = und
     forbidden = [s for s in und if FORBIDDEN.match(s)]
     res["checks"]["no heap/stdio/threads/exit in controller objects"] = (not forbidden, ", ".join(forbidden) or "none")
-    gl = defined_data_symbols(objs)
+    gl = defined_data_symbols(tg, objs)
     tot = res["objects"]["total"]
     res["checks"]["no mutable globals (data = bss = 0)"] = (tot["data"] == 0 and tot["bss"] == 0 and not gl,
                                                           f"data {tot['data']} bss {tot['bss']} {' '.join(gl)}")
     if v.f32:
-        dbl = double_symbols(und)
-        res["checks"]["float32 controller objects: no __aeabi_d*/*2d helper, no double libm"] = (not dbl, ", ".join(dbl) or "none")
+        dbl = double_symbols(und, tg.soft_double)
+        res["checks"]["float32 controller objects: no software-double helper, no double libm"] = (not dbl, ", ".join(dbl) or "none")
     nodes, edges = parse_ci(sorted(out.glob("*.ci")))
     root = "robofish_f32_step" if v.f32 else "robofish_step"
     total, chain, ext = worst_chain(nodes, edges, root)
@@ -208,24 +207,21 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:
     # high-water mark includes them, and the stack target uses max(measured, static)
     res["stack_static"] = {"bytes": total, "chain": chain, "external": ext, "excludes": "libm and other external callees"}
     # test firmware
-    fw_flags = [*M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
+    fw_flags = [*tg.arch, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
     # the test firmware links its own robofish.o with the optional layout check enabled
     api_chk = out / "robofish_layoutcheck.o"
-    run([CC, *M4F, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", "-DROBOFISH_CHECK_LAYOUT", "-c", gen / "robofish.c",
-         "-o", api_chk])
+    run([tg.cc, *tg.arch, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", "-DROBOFISH_CHECK_LAYOUT", "-c",
+         gen / "robofish.c", "-o", api_chk])
     fobjs = [api_chk, objs[1]]
     for src in (gen / "robofish_fw_main.c", gv_dir / "golden_vectors.c"):
         o = out / f"{src.stem}.o"
-        run([CC, *fw_flags, "-c", src, "-o", o])
+        run([tg.cc, *fw_flags, "-c", src, "-o", o])
         fobjs.append(o)
-    st = out / "startup_crt0.o"
-    run([CC, *M4F, "-std=c99", "-Wall", "-Wextra", "-Werror", opt, "-DROBOFISH_FW_NEWLIB_CRT0", "-c",
-         gen / "robofish_startup.c", "-o", st])
+    st = tg.startup_objects(run, gen, out, opt, stdio=True)
     elf = out / f"robofish_test_{v.tag}.elf"
-    run([CC, *M4F, "-T", gen / "robofish_mps2_an386.ld", "--specs=rdimon.specs", "-Wl,--gc-sections",
-         *fobjs, st, "-lm", "-o", elf])
+    run([tg.cc, *tg.link_flags(gen, stdio=True), *fobjs, *st, "-lm", "-o", elf])
     with Timer() as t:
-        rc, text = qemu(elf, timeout)
+        rc, text = qemu(tg, elf, timeout)
     (out / "qemu.log").write_text(text)
     fw = parse_fw(text)
     res["qemu"] = {"rc": rc, "seconds": round(t.s, 2), **fw}
@@ -239,54 +235,59 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=()) -> dict:
     ex.mkdir(exist_ok=True)
     ex_objs = list(objs)
     o = ex / "main.o"
-    run([CC, *fw_flags, "-c", EXAMPLE / "main.c", "-o", o])
+    run([tg.cc, *fw_flags, "-c", EXAMPLE / "main.c", "-o", o])
     ex_objs.append(o)
-    o = ex / "startup.o"
-    run([CC, *M4F, "-std=c99", "-Wall", "-Wextra", "-Werror", opt, "-ffunction-sections", "-c",
-         gen / "robofish_startup.c", "-o", o])
-    ex_objs.append(o)
+    ex_objs += tg.startup_objects(run, gen, ex, opt, stdio=False)
     ex_elf = ex / f"example_{v.tag}.elf"
-    run([CC, *M4F, "-T", gen / "robofish_mps2_an386.ld", "--specs=nano.specs", "--specs=nosys.specs",
-         "-Wl,--gc-sections", f"-Wl,-Map={ex / 'example.map'}", *ex_objs, "-lm", "-o", ex_elf])
-    fp = sizes([ex_elf])[ex_elf.name]
-    elf_syms = {ln.split()[-1] for ln in run([NM, ex_elf]).stdout.splitlines() if ln.strip()}
-    heap = bool(elf_syms & {"_sbrk", "_sbrk_r", "malloc", "_malloc_r"})
+    run([tg.cc, *tg.link_flags(gen, stdio=False), f"-Wl,-Map={ex / 'example.map'}", *ex_objs, "-lm", "-o", ex_elf])
+    fp = sizes(tg, [ex_elf])[ex_elf.name]
+    elf_syms = {ln.split()[-1] for ln in run([tg.nm, ex_elf]).stdout.splitlines() if ln.strip()}
+    heap = bool(elf_syms & T.HEAP_SYMBOLS)
     res["footprint"] = {**fp, "heap_linked": heap}
     if v.f32:  # the example itself must be float32 too (ROBOFISH_R(0.01) * (robofish_real)n, not 0.01 * n)
-        dbl_main = double_symbols(undefined_symbols([ex / "main.o"]))
-        dbl_elf = double_symbols(elf_syms)
-        res["checks"]["float32 example: main.o and ELF free of __aeabi_d*/*2d and double libm"] = (
+        dbl_main = double_symbols(undefined_symbols(tg, [ex / "main.o"]), tg.soft_double)
+        dbl_elf = double_symbols(elf_syms, tg.soft_double)
+        res["checks"]["float32 example: main.o and ELF free of software double and double libm"] = (
             not dbl_main and not dbl_elf, f"main.o: {', '.join(dbl_main) or 'none'}; ELF: {', '.join(dbl_elf) or 'none'}")
     res["linked_controller"] = map_contribution(ex / "example.map", {o.name for o in objs})
-    rc2, text2 = qemu(ex_elf, timeout)
+    rc2, text2 = qemu(tg, ex_elf, timeout)
     res["checks"]["example firmware runs (semihosting exit 0)"] = (rc2 == 0, f"rc {rc2} {text2.strip()[:120]}")
     res["checks"]["zero heap (no malloc/_sbrk linked in the example)"] = (not heap, "malloc/_sbrk present" if heap else "none")
     return res
 
 
-def check_targets(results) -> dict:
-    """Targets on the float32 build: instructions at both levels, text/stack of the -Os (size) build."""
+def check_targets(results, tg: T.Target = T.TARGETS["m4f"]) -> dict:
+    """Targets on the float32 build (tg.limits): stack and zero heap everywhere; m4f: instructions at both levels and
+    text of the -Os (size) build; m3: the 10 ms / 48 MHz budget at CPI_ASSUMED cycles per instruction."""
+    lim = tg.limits
     t = {}
     for opt in OPT_LEVELS:
         st = results[f"float32 {opt}"]["qemu"].get("FW_STEP", {})
         mx = st.get("max_instr")
-        t[f"float32 {opt} step <= 8000 instructions (max over golden cases)"] = (
-            mx is not None and mx <= TARGETS["f32_instr_per_step"], f"max {mx}, mean {st.get('mean_instr')}")
-    r = results["float32 -Os"]
-    lk = r["linked_controller"]["text"]
-    t["float32 -Os controller text <= 8 KiB (linked into the minimal firmware, --gc-sections)"] = (
-        lk <= TARGETS["controller_text_bytes"], f"{lk} B linked; object files {r['objects']['total']['text']} B")
+        if "f32_instr_per_step" in lim:
+            t[f"float32 {opt} step <= {lim['f32_instr_per_step']} instructions (max over golden cases)"] = (
+                mx is not None and mx <= lim["f32_instr_per_step"], f"max {mx}, mean {st.get('mean_instr')}")
+        if "budget_cycles" in lim:
+            t[f"float32 {opt} step within 10 ms at 48 MHz ({lim['budget_cycles']} cycles) at {CPI_ASSUMED} cycles/instruction"] = (
+                mx is not None and mx * CPI_ASSUMED <= lim["budget_cycles"],
+                f"max {mx} instructions: fits while CPI <= {lim['budget_cycles'] / mx:.1f}" if mx else "no count")
+    if "controller_text_bytes" in lim:
+        r = results["float32 -Os"]
+        lk = r["linked_controller"]["text"]
+        t[f"float32 -Os controller text <= {lim['controller_text_bytes']} B (linked into the minimal firmware, --gc-sections)"] = (
+            lk <= lim["controller_text_bytes"], f"{lk} B linked; object files {r['objects']['total']['text']} B")
     for opt in OPT_LEVELS:
         r = results[f"float32 {opt}"]
         stk = max(r["qemu"].get("FW_STACK", {}).get("step_full_max_bytes", 10**9), r["stack_static"]["bytes"])
-        t[f"float32 {opt} stack <= 1 KiB (max of measured incl. libm and static excl. libm)"] = (stk <= TARGETS["stack_bytes"], f"{stk} B")
+        t[f"float32 {opt} stack <= {lim['stack_bytes']} B (max of measured incl. libm and static excl. libm)"] = (
+            stk <= lim["stack_bytes"], f"{stk} B")
     heap = any(r["footprint"]["heap_linked"] for r in results.values())
-    t["zero heap"] = (not heap, "no malloc/_sbrk in the minimal firmware" if not heap else "heap linked")
+    t["zero heap"] = (not heap, "no malloc/sbrk in the minimal firmware" if not heap else "heap linked")
     return t
 
 
-def report(results, targets, seconds, versions) -> str:
-    L = ["robofish embedded report (Cortex-M4F, mps2-an386 under QEMU, -mfloat-abi=hard)",
+def report(results, targets, seconds, versions, tg: T.Target = T.TARGETS["m4f"]) -> str:
+    L = [f"robofish embedded report: {tg.title} under QEMU ({' '.join(tg.qemu[:3])}, -icount shift=0)",
          f"  {versions['qemu']}", f"  {versions['gcc']}", ""]
     for key, r in results.items():
         o = r["objects"]
@@ -300,9 +301,10 @@ def report(results, targets, seconds, versions) -> str:
         lk = r["linked_controller"]
         L.append(f"  controller linked into the minimal firmware (--gc-sections): text {lk['text']} data {lk['data']} bss {lk['bss']}")
         fp = r["footprint"]
-        L.append(f"  minimal firmware total (examples/firmware, nano+nosys, incl. libm + startup): text {fp['text']} "
+        L.append(f"  minimal firmware total (examples/firmware, no stdio, incl. libm + startup): text {fp['text']} "
                  f"data {fp['data']} bss {fp['bss']}")
-        L.append(f"  instructions/step (SysTick, -icount shift=0, {q.get('FW_CAL', {}).get('instr_per_tick')} instr/tick): "
+        cal = q.get("FW_CAL", {})
+        L.append(f"  instructions/step ({cal.get('counter')}, -icount shift=0, {cal.get('instr_per_tick')} instr/tick): "
                  f"mean {st.get('mean_instr')} min {st.get('min_instr')} max {st.get('max_instr')} over {st.get('calls')} calls;"
                  f" rejected-input path mean {rj.get('mean_instr')}")
         L.append(f"  stack: measured high-water {q.get('FW_STACK', {}).get('step_full_max_bytes')} B (painting, incl. libm); "
@@ -321,23 +323,16 @@ def report(results, targets, seconds, versions) -> str:
     return "\n".join(L)
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
-    ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
-    ap.add_argument("--timeout", type=float, default=120.0, help="seconds per QEMU run")
-    ap.add_argument("--no-targets", action="store_true", help="report the performance targets but do not fail on them")
-    a = ap.parse_args(argv)
-    for tool, pkg in ((CC, "gcc-arm-none-eabi libnewlib-arm-none-eabi"), (QEMU, "qemu-system-arm")):
+def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, timeout: float) -> dict:
+    """Every build of one target; writes report_<target>.txt/.json into build; returns the report dict."""
+    for tool, pkg in tg.tools():
         need_tool(tool, pkg)
-    gen, build = a.gen.resolve(), a.build.resolve()
-    check_generated(gen)
     with Timer() as t:
         gv = golden(build)
-        results = {f"{v.name} {opt}": build_variant(gen, build, gv, v, a.timeout, opt) for v in VARIANTS for opt in OPT_LEVELS}
-        targets = check_targets(results)
-    versions = {"qemu": tool_version(QEMU), "gcc": tool_version(CC)}
-    text = report(results, targets, t.s, versions)
+        results = {f"{v.name} {opt}": build_variant(gen, build, gv, v, timeout, opt, tg=tg) for v in VARIANTS for opt in OPT_LEVELS}
+        targets = check_targets(results, tg)
+    versions = {"qemu": tool_version(tg.qemu[0]), "gcc": tool_version(tg.cc)}
+    text = report(results, targets, t.s, versions, tg)
     extra = []
     for name, label in (("c_test.json", "host C (make c-test)"), ("fuzz.json", "fuzz (make fuzz)")):
         f = build / name
@@ -353,12 +348,35 @@ def main(argv=None) -> int:
     if extra:
         text += "\n\nfrom earlier runs in this build directory:\n" + "\n".join(extra)
     log(text)
-    (build / "report.txt").write_text(text + "\n")
-    (build / "report.json").write_text(json.dumps({"results": results, "targets": targets, "versions": versions}, indent=1, sort_keys=True, default=str) + "\n")
-    checks_ok = all(ok for r in results.values() for ok, _ in r["checks"].values())
-    targets_ok = all(ok for ok, _ in targets.values())
-    log(f"embedded: checks {'PASSED' if checks_ok else 'FAILED'}, targets {'PASSED' if targets_ok else 'FAILED'}")
-    return 0 if checks_ok and (targets_ok or a.no_targets) else 1
+    rep = {"target": tg.name, "title": tg.title, "results": results, "targets": targets, "versions": versions}
+    (build / f"report_{tg.name}.txt").write_text(text + "\n")
+    (build / f"report_{tg.name}.json").write_text(json.dumps(rep, indent=1, sort_keys=True, default=str) + "\n")
+    return rep
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
+    ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
+    ap.add_argument("--target", default="m4f", help=f"one of {', '.join(T.TARGETS)}, or all (then also the cross-target table)")
+    ap.add_argument("--timeout", type=float, default=120.0, help="seconds per QEMU run")
+    ap.add_argument("--no-targets", action="store_true", help="report the performance targets but do not fail on them")
+    a = ap.parse_args(argv)
+    names = list(T.TARGETS) if a.target == "all" else [T.get(a.target).name]
+    gen, build = a.gen.resolve(), a.build.resolve()
+    check_generated(gen)
+    ok = True
+    for name in names:
+        rep = run_target(T.TARGETS[name], gen, build, a.timeout)
+        checks_ok = all(ok for r in rep["results"].values() for ok, _ in r["checks"].values())
+        targets_ok = all(ok for ok, _ in rep["targets"].values())
+        log(f"embedded [{name}]: checks {'PASSED' if checks_ok else 'FAILED'}, targets {'PASSED' if targets_ok else 'FAILED'}")
+        ok &= checks_ok and (targets_ok or a.no_targets)
+    if a.target == "all":
+        import cross_target
+
+        log(cross_target.write_table(build))
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
-"""Cortex-M4F build under QEMU (skipped when the Debian toolchain from .ci/apt-packages.txt is missing)."""
+"""Embedded builds under QEMU: Cortex-M4F, Cortex-M3 (soft float), RISC-V rv32imafc (each skipped when its Debian
+toolchain from .ci/apt-packages.txt is missing)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import pytest
 from _c_api_fixtures import ROOT, have_generated, render_fresh
 
 TOOLS = ("arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm")
+RV_TOOLS = ("riscv64-unknown-elf-gcc", "riscv64-unknown-elf-nm", "riscv64-unknown-elf-size", "qemu-system-riscv32")
 pytestmark = [
     pytest.mark.skipif(not have_generated(), reason="generated/c not present (make generate)"),
     pytest.mark.skipif(any(shutil.which(t) is None for t in TOOLS), reason="ARM toolchain / QEMU not installed"),
@@ -38,7 +40,7 @@ def test_make_embedded_report(tmp_path):
     p = subprocess.run([sys.executable, str(ROOT / "embedded" / "run_embedded.py"), "--gen", str(gen), "--build",
                         str(build)], capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout[-4000:] + p.stderr[-2000:]
-    rep = json.loads((build / "report.json").read_text())
+    rep = json.loads((build / "report_m4f.json").read_text())
     for key, r in rep["results"].items():
         assert r["qemu"]["FW_RESULT"] == "PASS", key
         assert all(ok for ok, _ in r["checks"].values()), (key, r["checks"])
@@ -49,7 +51,7 @@ def test_make_embedded_report(tmp_path):
         checks = rep["results"][f"float32 {opt}"]["checks"]
         assert any(k.startswith("float32 example: main.o and ELF") and ok for k, (ok, _) in checks.items()), checks
     assert f32["qemu"]["FW_STEP"]["max_instr"] <= 8000
-    text = (build / "report.txt").read_text()
+    text = (build / "report_m4f.txt").read_text()
     assert "instructions/step" in text and "static (excluding libm)" in text
     assert "QEMU emulator version" in text and rep["versions"]["qemu"].startswith("QEMU")
 
@@ -67,3 +69,49 @@ def test_firmware_failure_propagates_to_exit_code(tmp_path):
     r = re_.build_variant(gen, build, gv, v, 60, "-O2", fw_extra=("-DROBOFISH_TOL_TAIL=-1.0f",))
     assert r["qemu"]["rc"] != 0 and r["qemu"]["FW_RESULT"] == "FAIL"
     assert not r["checks"]["QEMU golden vectors"][0]
+
+
+@pytest.mark.parametrize("target", ["m3", "rv32"])
+def test_other_targets_report(tmp_path, target):
+    """Cortex-M3 (software float) and RISC-V: golden vectors in both precisions, footprint, stack, instructions."""
+    if target == "rv32" and any(shutil.which(t) is None for t in RV_TOOLS):
+        pytest.skip("RISC-V toolchain / QEMU not installed")
+    sys.path.insert(0, str(ROOT / "embedded"))
+    import run_embedded as re_
+    import targets as T
+
+    gen = render_fresh(tmp_path / "gen")
+    build = tmp_path / "build"
+    p = subprocess.run([sys.executable, str(ROOT / "embedded" / "run_embedded.py"), "--gen", str(gen), "--build",
+                        str(build), "--target", target], capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout[-4000:] + p.stderr[-2000:]
+    rep = json.loads((build / f"report_{target}.json").read_text())
+    assert set(rep["results"]) == {"float32 -O2", "float32 -Os", "double -O2", "double -Os"}
+    for key, r in rep["results"].items():
+        assert r["target"] == target
+        assert r["qemu"]["FW_RESULT"] == "PASS" and r["qemu"]["FW_GOLDEN"]["failures"] == 0, key
+        assert all(ok for ok, _ in r["checks"].values()), (key, r["checks"])
+        assert r["objects"]["total"]["data"] == 0 and r["objects"]["total"]["bss"] == 0
+        assert not r["footprint"]["heap_linked"]
+        assert 0 < r["qemu"]["FW_STACK"]["step_full_max_bytes"] < 2048
+    f32 = rep["results"]["float32 -O2"]
+    assert not re_.double_symbols(f32["undefined"], T.TARGETS[target].soft_double)
+    cal = f32["qemu"]["FW_CAL"]
+    if target == "rv32":  # minstret under -icount shift=0 counts instructions: exactly 1 per tick
+        assert cal["counter"] == "minstret" and cal["instr_per_tick"] == 1.0
+        assert f32["qemu"]["FW_STEP"]["max_instr"] < 8000  # hardware float32, like the M4F
+    else:  # software float32: an order of magnitude more instructions than the M4F, but within 10 ms at 48 MHz
+        assert cal["counter"] == "SysTick"
+        assert 8000 < f32["qemu"]["FW_STEP"]["max_instr"] * 3 <= 480_000
+        assert any("10 ms at 48 MHz" in k and ok for k, (ok, _) in rep["targets"].items()), rep["targets"]
+
+
+def test_riscv_soft_double_detector():
+    sys.path.insert(0, str(ROOT / "embedded"))
+    import run_embedded as re_
+    import targets as T
+
+    syms = ["__adddf3", "__extendsfdf2", "__truncdfsf2", "__floatsidf", "__fixunsdfsi", "__ltdf2", "__math_invalidf",
+            "__addsf3", "__issignalingf", "sinf", "atan2"]
+    assert re_.double_symbols(syms, T.RISCV_SOFT_DOUBLE) == sorted(
+        ["__adddf3", "__extendsfdf2", "__truncdfsf2", "__floatsidf", "__fixunsdfsi", "__ltdf2", "atan2"])

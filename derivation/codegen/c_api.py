@@ -6,8 +6,11 @@ It renders, deterministically (no timestamps, no absolute paths):
 - ``robofish.h`` / ``robofish.c``: the allocation-free, name-prefixed C99 API wrapping the CasADi
   function ``controller_step`` (double, or float32 with ``-DROBOFISH_FLOAT32``);
 - ``robofish_test_harness.c``: host golden-vector harness (reads a text file, may use stdio);
-- ``robofish_fw_main.c``, ``robofish_startup.c``, ``robofish_mps2_an386.ld``: the Cortex-M4F test firmware
-  (mps2-an386 under QEMU, semihosting) that checks golden vectors compiled in as a C array;
+- ``robofish_fw_main.c``, ``robofish_startup.c``, ``robofish_mps2_an386.ld``: the test firmware (QEMU,
+  semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385, RISC-V virt) that checks golden vectors compiled in
+  as a C array; ``robofish_fw_port.h``: its per-architecture instruction counter and semihosting call;
+- ``robofish_pil_main.c``: the processor-in-the-loop firmware (robofish_init / robofish_step_full per frame
+  received over semihosting from robofish.runtime.pil);
 - ``robofish.mk``: a Makefile fragment listing sources and flags for firmware projects.
 
 Context keys read (others are ignored): ``prefix``, ``casadi_version``,
@@ -37,7 +40,9 @@ TEMPLATES: tuple[tuple[str, str], ...] = (
     ("robofish.h.jinja", "{prefix}.h"),
     ("robofish.c.jinja", "{prefix}.c"),
     ("robofish_test_harness.c.jinja", "{prefix}_test_harness.c"),
+    ("robofish_fw_port.h.jinja", "{prefix}_fw_port.h"),
     ("robofish_fw_main.c.jinja", "{prefix}_fw_main.c"),
+    ("robofish_pil_main.c.jinja", "{prefix}_pil_main.c"),
     ("robofish_startup.c.jinja", "{prefix}_startup.c"),
     ("robofish_mps2_an386.ld.jinja", "{prefix}_mps2_an386.ld"),
     ("robofish.mk.jinja", "{prefix}.mk"),

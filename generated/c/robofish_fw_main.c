@@ -1,13 +1,15 @@
 /* GENERATED FILE - DO NOT EDIT.
  * Rendered from templates/c/robofish_fw_main.c.jinja by derivation/codegen/c_api.py (robofish).
  *
- * Test firmware for Cortex-M4F (mps2-an386 under QEMU, semihosting; test code: printf allowed here).
- * Checks the golden vectors compiled in (golden_vectors.c from embedded/golden.py) with the same metric,
- * tolerances and expected init rejections / corrupted-lambda cases as the host harness, measures instructions per step with SysTick (run QEMU with
- * -icount shift=0; calibrated against a loop of known length) and the stack high-water mark of a step
- * (stack painting). Prints FW_* lines parsed by embedded/run_embedded.py; exits non-zero on failure.
+ * Test firmware for the embedded targets (QEMU with semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385,
+ * RISC-V rv32 virt; test code: printf allowed here). Checks the golden vectors compiled in (golden_vectors.c
+ * from embedded/golden.py) with the same metric, tolerances and expected init rejections / corrupted-lambda
+ * cases as the host harness, measures instructions per step (SysTick on Arm, minstret on RISC-V: robofish_fw_port.h;
+ * run QEMU with -icount shift=0; calibrated against a loop of known length) and the stack high-water mark of a
+ * step (stack painting). Prints FW_* lines parsed by embedded/run_embedded.py; exits non-zero on failure.
  */
 #include "robofish.h"
+#include "robofish_fw_port.h"
 
 #ifdef ROBOFISH_FLOAT32
 #define GV_FLOAT32 1
@@ -40,9 +42,6 @@
 #endif
 #define INIT_ERRORS (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG)
 
-#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
-#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
-#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
 #define PAINT_BYTES 8192u
 #define PAINT_WORD 0xDEADBEEFu
 #define REPEAT 3
@@ -76,21 +75,12 @@ static void set_lambda(robofish_ctrl *c, const real *lam, int status)
         for (j = 0; j < ROBOFISH_NLAM; ++j) c->lam[j] = lam[j];
 }
 
-static __attribute__((noinline)) void spin(uint32_t n)
-{
-    __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-}
-
-static uint32_t ticks(void) { return SYST_CVR; }
-static uint32_t elapsed(uint32_t t0, uint32_t t1) { return (t0 - t1) & 0xFFFFFFu; }
-
 /* Stack bytes used below this function's SP by one step_full call (painted region, high-water mark). */
 static __attribute__((noinline)) uint32_t stack_probe(robofish_ctrl *c, const real *x, const real *ref, real dt,
                                                       robofish_output *o)
 {
-    uint32_t sp;
+    uint32_t sp = fw_sp();
     volatile uint32_t *w;
-    __asm__ volatile("mov %0, sp" : "=r"(sp));
     for (w = (volatile uint32_t *)(sp - PAINT_BYTES); w < (volatile uint32_t *)sp; ++w) *w = PAINT_WORD;
     (void)robofish_step_full(c, x, ref, dt, o);
     for (w = (volatile uint32_t *)(sp - PAINT_BYTES); w < (volatile uint32_t *)sp && *w == PAINT_WORD; ++w) {
@@ -105,24 +95,16 @@ int main(void)
     robofish_output o;
     int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_err_cases = 0, n_init_rej = 0;
     real max_tail = 0, max_other = 0;
-    uint32_t t0, t1, cal1, cal2, overhead = 0xFFFFFFFFu, stack_max = 0, stack_err = 0;
+    uint32_t t0, t1, overhead, stack_max = 0, stack_err = 0;
+    fw_calibration cal;
     uint64_t sum_valid = 0, sum_err = 0;
     uint32_t min_valid = 0xFFFFFFFFu, max_valid = 0, max_err_path = 0;
     double ipt;
 
-    SYST_RVR = 0xFFFFFFu;
-    SYST_CVR = 0u;
-    SYST_CSR = 0x5u; /* enable, processor clock, no interrupt */
-
     /* calibration: a loop of 2 instructions per iteration, two lengths (call overhead cancels) */
-    t0 = ticks(); spin(20000u); t1 = ticks(); cal1 = elapsed(t0, t1);
-    t0 = ticks(); spin(120000u); t1 = ticks(); cal2 = elapsed(t0, t1);
-    ipt = 200000.0 / (double)(cal2 - cal1);
-    for (r = 0; r < 16; ++r) {
-        uint32_t e;
-        t0 = ticks(); t1 = ticks(); e = elapsed(t0, t1);
-        if (e < overhead) overhead = e;
-    }
+    fw_calibrate(&cal);
+    ipt = (double)cal.num / (double)cal.den;
+    overhead = cal.read_overhead;
 
     for (ic = 0; ic < GV_N_CASES; ++ic) {
         const gv_case *g = &gv_cases[ic];
@@ -151,10 +133,10 @@ int main(void)
         for (r = 0; r < REPEAT; ++r) {
             uint32_t e;
             set_lambda(&c, lam, g->status);
-            t0 = ticks();
+            t0 = fw_ticks();
             st = robofish_step_full(&c, x, ref, g->dt, &o);
-            t1 = ticks();
-            e = elapsed(t0, t1);
+            t1 = fw_ticks();
+            e = fw_elapsed(t0, t1);
             e = e > overhead ? e - overhead : 0u;
             if (is_err) {
                 sum_err += e;
@@ -225,8 +207,8 @@ int main(void)
            "flag_diff=%d ill_conditioned_skipped=%d init_rejected=%d tol_tail=%.1g tol=%.1g floor_tail=%.1g floor=%.1g\n",
            ROBOFISH_PRECISION, GV_N_CASES, n_valid, n_err_cases, n_fail, (double)max_tail, (double)max_other, n_flag, n_ill,
            n_init_rej, (double)ROBOFISH_TOL_TAIL, (double)ROBOFISH_TOL, (double)FLOOR_TAIL, (double)FLOOR_OTHER);
-    printf("FW_CAL ticks_20000=%lu ticks_120000=%lu instr_per_tick=%.4f read_overhead_ticks=%lu\n", (unsigned long)cal1,
-           (unsigned long)cal2, ipt, (unsigned long)overhead);
+    printf("FW_CAL counter=%s ticks_20000=%lu ticks_120000=%lu instr_per_tick=%.4f read_overhead_ticks=%lu\n", FW_COUNTER,
+           (unsigned long)cal.ticks_short, (unsigned long)cal.ticks_long, ipt, (unsigned long)overhead);
     if (n_valid > 0)
         printf("FW_STEP calls=%d mean_instr=%.0f min_instr=%.0f max_instr=%.0f\n", n_valid * REPEAT,
                ipt * (double)sum_valid / (double)(n_valid * REPEAT), ipt * (double)min_valid, ipt * (double)max_valid);

@@ -1,9 +1,9 @@
 /* GENERATED FILE - DO NOT EDIT.
  * Rendered from templates/c/robofish_startup.c.jinja by derivation/codegen/c_api.py (robofish).
  *
- * Minimal Cortex-M4F startup for the test firmware (mps2-an386 under QEMU; any Cortex-M4F with the
- * matching linker script): vector table, FPU enable (CPACR) before any float instruction, .data copy,
- * .bss clear, then main. Faults and the exit code are reported through Arm semihosting (bkpt 0xAB).
+ * Minimal Cortex-M startup for the test firmware (mps2-an386 Cortex-M4F and mps2-an385 Cortex-M3 under QEMU;
+ * any Cortex-M with the matching linker script): vector table, FPU enable (CPACR, only when compiled for an
+ * FPU: __ARM_FP) before any float instruction, .data copy, .bss clear, then main. Faults and the exit code are reported through Arm semihosting (bkpt 0xAB).
  *   -DROBOFISH_FW_NEWLIB_CRT0: hand over to newlib's _start (rdimon.specs: printf over semihosting).
  *   otherwise: call main() directly and exit through semihosting with its return value.
  */
@@ -47,9 +47,11 @@ void robofish_fault_handler(void)
 void Reset_Handler(void)
 {
     uint32_t *src, *dst;
+#if defined(__ARM_FP)
     /* CP10/CP11 full access: enable the single-precision FPU. */
     *(volatile uint32_t *)0xE000ED88u |= 0xFu << 20;
     __asm__ volatile("dsb\n\tisb" : : : "memory");
+#endif
     for (src = &_sidata, dst = &_sdata; dst < &_edata;) *dst++ = *src++;
     for (dst = &_sbss; dst < &_ebss;) *dst++ = 0u;
 #ifdef ROBOFISH_FW_NEWLIB_CRT0
