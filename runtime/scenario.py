@@ -146,9 +146,16 @@ class Scenario:
         s.validate()
         return s
 
-    def run(self, progress: bool = False, divergence: DivergenceLimits = DivergenceLimits()) -> Result:
-        """Build plant, controller, trajectory and estimator and run the loop."""
+    def run(self, progress: bool = False, divergence: DivergenceLimits = DivergenceLimits(),
+            make_controller=None) -> Result:
+        """Build plant, controller, trajectory and estimator and run the loop.
+
+        ``make_controller(p, k, limits)`` (backstepping only) replaces the host ``BacksteppingController``, e.g. by
+        a processor-in-the-loop controller (runtime/pil.py) fed with the same parameters, gains and limits.
+        """
         self.validate()
+        if make_controller is not None and self.controller != "backstepping":
+            raise ValueError(f"make_controller replaces the backstepping controller, not {self.controller!r}")
         traj = self.build_trajectory()
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
@@ -157,7 +164,7 @@ class Scenario:
             k = _vector(G.make_gains, G.GAIN_NAMES, self.gains, "backstepping gain(s)")
             from .backstepping import BacksteppingController
 
-            ctrl = BacksteppingController(p, k, limits)
+            ctrl = (make_controller or BacksteppingController)(p, k, limits)
             gains_rec = dict(zip(G.GAIN_NAMES, k.tolist()))
         else:
             g = PIGains(**self.gains)

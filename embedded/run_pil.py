@@ -1,0 +1,287 @@
+"""``make pil [TARGET=m4f|m3|rv32|all] [PIL_TRIALS=2]``: the paper's line and circle with the controller on the target.
+
+For each trial (study seeds 2019, 2020, ...; resolved plant, 150 s, beat-mean estimator: ``Scenario`` defaults of
+the study) five closed loops run on the host plant (runtime/loop.py ``simulate``):
+
+- ``host``: the host-C loop users run (``BacksteppingController``: the generated controller_step, glibc libm);
+- ``capi_glibc``: the stable C API (robofish.c) built for the host, glibc: must equal ``host`` bit for bit;
+- ``capi_newlib``: the same with the targets' libm (newlib fdlibm, embedded/host_libm.py);
+- ``pil_double`` / ``pil_float32``: the PIL firmware under QEMU (robofish.runtime.pil).
+
+Checks (exit status 1 on any failure): pil_double bit-identical to capi_newlib (every recorded series); no PIL
+trial fails that succeeds on the host; float32: |final error(pil_float32) - final error(host)| <= the bound derived
+per trial by ``float32_bound`` (first order, below). Reported: the double PIL's distance from ``host`` (the libm
+ulps), instructions and stack per step measured inside the loop. Writes build/embedded/pil_<target>.txt/.json.
+
+float32 bound (first order): the float32 controller is the double one plus a per-step error of each output within
+the golden float32 specification (derivation/codegen/c_api.py TOLERANCES, checked on every target by ``make
+embedded``): |d tail_i| <= tol * max(|tail_i|, floor_tail), |d lambda_i| <= tol * max(|lambda_i|, floor_other),
+inputs rounded to float32 included. To first order the final-error change is sum_k g_k . d_k with the
+sensitivities g_k of the final error to the outputs of hold k. The host loop measures, per output channel c
+(alpha_0, alpha_a, lambda_1..4) and per block b of holds (BLOCKS equal blocks), the final-error change D(c, b, s)
+when that channel is perturbed by s * its bound (s = +1, -1) over that block; the bound is
+sum_{c,b} max_s |D(c, b, s)|: exact to first order when g_k keeps its sign within each block (an assumption,
+not checked per hold), summed over channels and blocks with the triangle inequality.
+"""
+
+from __future__ import annotations
+
+import argparse
+import warnings
+import json
+import pathlib
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import targets as T  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, STRICT, VARIANTS, Timer, check_generated, log, need_tool, run  # noqa: E402
+
+from robofish import generated as G  # noqa: E402
+from robofish.derivation.codegen.c_api import TOLERANCES  # noqa: E402
+from robofish.runtime import pil  # noqa: E402
+from robofish.runtime.backstepping import BacksteppingController  # noqa: E402
+from robofish.runtime.control import ControlOutput  # noqa: E402
+from robofish.runtime.experiments import StudyConfig  # noqa: E402
+
+OPT = "-O2"
+BLOCKS = 4
+SERIES = ("t", "x", "x_hat", "ref", "tail", "u", "v", "saturated", "ctrl_state", "t_fine", "x_fine", "ref_fine")
+
+
+def build_firmware(tg: T.Target, precision: str, gen: pathlib.Path = DEFAULT_GEN, build: pathlib.Path | None = None,
+                   opt: str = OPT) -> pathlib.Path:
+    """Cross-compile robofish_pil_main.c + the C API for ``tg`` and ``precision``; return the ELF."""
+    for tool, pkg in tg.tools():
+        need_tool(tool, pkg)
+    v = next(v for v in VARIANTS if v.name == precision)
+    gen = pathlib.Path(gen).resolve()
+    out = pathlib.Path(build or DEFAULT_BUILD).resolve() / f"pil_{tg.name}_{v.tag}"
+    out.mkdir(parents=True, exist_ok=True)
+    flags = [*tg.arch, *STRICT, *v.defs, opt, "-ffunction-sections", "-fdata-sections", "-fno-math-errno", f"-I{gen}"]
+    objs = []
+    for src in (gen / "robofish.c", gen / v.casadi, gen / "robofish_pil_main.c"):
+        o = out / f"{src.stem}.o"
+        run([tg.cc, *flags, "-c", src, "-o", o])
+        objs.append(o)
+    objs += tg.startup_objects(run, gen, out, opt, stdio=False)
+    elf = out / f"robofish_pil_{v.tag}.elf"
+    run([tg.cc, *tg.link_flags(gen, stdio=False), *objs, "-lm", "-o", elf])
+    return elf
+
+
+def firmware_command(target: str, precision: str, build: pathlib.Path | None = None,
+                     gen: pathlib.Path = DEFAULT_GEN) -> list[str]:
+    tg = T.get(target)
+    return tg.qemu_cmd(build_firmware(tg, precision, gen, build))
+
+
+class PerturbedController:
+    """Wraps a controller: over holds [k0, k1) adds ``sign`` times the float32 output bound to one channel
+    (0: alpha_0, 1: alpha_a, 2..5: lambda_1..4 after the step). For ``float32_bound``; resolved plant (tail only)."""
+
+    def __init__(self, inner, channel: int, sign: float, k0: int, k1: int) -> None:
+        self.inner, self.channel, self.sign, self.k0, self.k1 = inner, channel, sign, k0, k1
+        self.name, self.n = inner.name, 0
+        t32 = TOLERANCES["float32"]
+        self.tol, self.floor_tail, self.floor_other = t32["tail"], t32["floor_tail"], t32["floor_other"]
+
+    def reset(self) -> None:
+        self.inner.reset()
+        self.n = 0
+
+    def internal_state(self) -> np.ndarray:
+        return self.inner.internal_state()
+
+    def step(self, t, x_hat, ref, dt) -> ControlOutput:
+        out = self.inner.step(t, x_hat, ref, dt)
+        k, self.n = self.n, self.n + 1
+        if not self.k0 <= k < self.k1:
+            return out
+        if self.channel < 2:
+            tail = out.tail.copy()
+            tail[self.channel] += self.sign * self.tol * max(abs(tail[self.channel]), self.floor_tail)
+            return ControlOutput(tail=tail, u=out.u, v=out.v, saturated=out.saturated, info=out.info)
+        i = self.channel - 2
+        self.inner.lam[i] += self.sign * self.tol * max(abs(self.inner.lam[i]), self.floor_other)
+        return out
+
+
+def final_error(res) -> float:
+    return float(res.metrics()["final_error"]) if res.ok else float("nan")
+
+
+def float32_bound(sc, host_res) -> dict:
+    """First-order bound on |final error(float32 controller) - final error(double)| for scenario ``sc`` (module doc)."""
+    e0 = final_error(host_res)
+    n = host_res.tail.shape[1]
+    edges = np.linspace(0, n, BLOCKS + 1).round().astype(int)
+    total, worst = 0.0, {}
+    for ch, label in enumerate(("alpha_0", "alpha_a", "lambda_1", "lambda_2", "lambda_3", "lambda_4")):
+        contrib = 0.0
+        for b in range(BLOCKS):
+            d = max(abs(final_error(run_scenario(sc, lambda p, k, lim: PerturbedController(
+                BacksteppingController(p, k, lim), ch, s, edges[b], edges[b + 1]))) - e0) for s in (1.0, -1.0))
+            contrib += d
+        worst[label] = contrib
+        total += contrib
+    return {"bound": total, "per_channel": worst, "blocks": BLOCKS}
+
+
+def run_scenario(sc, make_controller=None):
+    return sc.run(make_controller=make_controller)
+
+
+def scenarios(trials: int, duration: float | None = None):
+    """(trajectory, trial, Scenario) of the study's backstepping cases, first ``trials`` seeds."""
+    cfg = StudyConfig(controllers=("backstepping",), n_trials=trials)
+    if duration is not None:
+        cfg.duration = duration
+    for tr, _, i, sc in cfg.scenarios():
+        yield tr, i, sc
+
+
+def compare(a, b) -> dict:
+    """Bit-identity and max |a - b| over the recorded series of two Results."""
+    ident, dmax = a.status == b.status, 0.0
+    for s in SERIES:
+        x, y = np.asarray(getattr(a, s)), np.asarray(getattr(b, s))
+        if x.shape != y.shape:
+            return {"identical": False, "max_abs_diff": float("inf"), "differs": s}
+        if x.dtype == bool:
+            same = bool(np.array_equal(x, y))
+        else:
+            same = x.tobytes() == y.tobytes()
+            if x.size:
+                dmax = max(dmax, float(np.nanmax(np.abs(x - y))))
+        ident &= same
+    return {"identical": bool(ident), "max_abs_diff": dmax}
+
+
+def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, trials: int, duration: float | None = None,
+               timeout: float = 120.0) -> dict:
+    import host_libm
+
+    elfs = {v.name: build_firmware(tg, v.name, gen, build) for v in VARIANTS}
+    host_capi = {lm: host_libm.HostCApi(lm, gen, build / "host_capi") for lm in ("glibc", "newlib")}
+    trials_out, checks = [], {}
+    instr = {"float32": [], "double": []}
+    stack = {"float32": 0, "double": 0}
+    for tr, i, sc in scenarios(trials, duration):
+        row = {"trajectory": tr, "trial": i, "seed": sc.seed}
+        with Timer() as t_host:
+            host = run_scenario(sc)
+        row["host"] = {"status": host.status, "final_error": final_error(host), "seconds": round(t_host.s, 2)}
+        ref = {}
+        for lm, api in host_capi.items():
+            ref[lm] = run_scenario(sc, lambda p, k, lim, api=api: pil.CApiController(api, p, k, lim, name="C API (host)"))
+        row["capi_glibc_vs_host"] = compare(ref["glibc"], host)
+        row["capi_newlib_vs_host"] = compare(ref["newlib"], host)
+        for prec, elf in elfs.items():
+            with Timer() as t_pil, pil.PILLink(tg.qemu_cmd(elf), timeout=timeout) as link:
+                ctrl_box = []
+
+                def make(p, k, lim, link=link, box=ctrl_box):
+                    c = pil.CApiController(link, p, k, lim, name=f"backstepping (PIL {tg.name} {prec})")
+                    box.append(c)
+                    return c
+
+                res = run_scenario(sc, make)
+            c = ctrl_box[0]
+            ins = np.array(c.instructions, dtype=float)
+            instr[prec] += c.instructions
+            stack[prec] = max(stack[prec], max(c.stack, default=0))
+            r = {"status": res.status, "fail_cause": res.fail_cause, "final_error": final_error(res),
+                 "seconds": round(t_pil.s, 2), "steps": len(c.instructions),
+                 "instructions_mean": float(ins.mean()) if ins.size else None,
+                 "instructions_max": int(ins.max()) if ins.size else None,
+                 "vs_host": compare(res, host)}
+            if prec == "double":
+                r["vs_capi_newlib"] = compare(res, ref["newlib"])
+            else:
+                r["final_error_diff"] = abs(r["final_error"] - row["host"]["final_error"])
+            row[f"pil_{prec}"] = r
+        if host.ok:
+            row["float32_bound"] = float32_bound(sc, host)
+        trials_out.append(row)
+        log(f"  {tr} trial {i}: host e_f {row['host']['final_error'] * 100:.4f} cm; PIL double "
+            f"{'bit-identical' if row['pil_double']['vs_capi_newlib']['identical'] else 'DIFFERS'} to the newlib-libm host "
+            f"C loop (max |d| to the glibc host loop {row['pil_double']['vs_host']['max_abs_diff']:.2g}); float32 |d e_f| "
+            f"{row['pil_float32'].get('final_error_diff', float('nan')):.3g} m, bound "
+            f"{row.get('float32_bound', {}).get('bound', float('nan')):.3g} m")
+    for row in trials_out:
+        key = f"{row['trajectory']} trial {row['trial']}"
+        checks[f"{key}: host C API (glibc) == host loop, bit for bit"] = (row["capi_glibc_vs_host"]["identical"], "")
+        checks[f"{key}: PIL double == host C loop with the targets' libm (newlib), bit for bit"] = (
+            row["pil_double"]["vs_capi_newlib"]["identical"],
+            f"max |d| {row['pil_double']['vs_capi_newlib']['max_abs_diff']:.3g}")
+        for prec in ("double", "float32"):
+            p_ok, h_ok = row[f"pil_{prec}"]["status"] == "ok", row["host"]["status"] == "ok"
+            checks[f"{key}: PIL {prec} does not fail where the host succeeds"] = (
+                p_ok or not h_ok, f"host {row['host']['status']}, PIL {row[f'pil_{prec}']['status']} "
+                                  f"{row[f'pil_{prec}']['fail_cause'] or ''}")
+        if "float32_bound" in row:
+            d, b = row["pil_float32"]["final_error_diff"], row["float32_bound"]["bound"]
+            checks[f"{key}: float32 |final error - host| <= derived bound"] = (bool(d <= b), f"{d:.3g} <= {b:.3g} m")
+    summary = {}
+    for prec in ("float32", "double"):
+        a = np.array(instr[prec], dtype=float)
+        summary[prec] = {"instructions": {"mean": float(a.mean()) if a.size else None,
+                                          "max": int(a.max()) if a.size else None, "steps": int(a.size)},
+                         "stack_max_bytes": stack[prec]}
+    return {"target": tg.name, "title": tg.title, "opt": OPT, "trials": trials_out, "checks": checks,
+            "precisions": summary}
+
+
+def report(rep: dict) -> str:
+    L = [f"robofish PIL report: {rep['title']}, {rep['opt']}; controller on the target, resolved plant on the host", ""]
+    for prec, s in rep["precisions"].items():
+        ins = s["instructions"]
+        L.append(f"  {prec}: instructions per step inside the loop mean {ins['mean']:.0f} max {ins['max']} over "
+                 f"{ins['steps']} steps; stack high-water {s['stack_max_bytes']} B")
+    L.append("")
+    L.append("  trial | host e_f (cm) | PIL double vs newlib host C | PIL double max |d| vs glibc host | "
+             "float32 e_f (cm) | |d e_f| (m) | bound (m)")
+    for r in rep["trials"]:
+        pd, pf = r["pil_double"], r["pil_float32"]
+        L.append(f"  {r['trajectory']} {r['trial']} | {r['host']['final_error'] * 100:.4f} | "
+                 f"{'identical' if pd['vs_capi_newlib']['identical'] else 'DIFFERS'} | {pd['vs_host']['max_abs_diff']:.3g} | "
+                 f"{pf['final_error'] * 100:.4f} | {pf.get('final_error_diff', float('nan')):.3g} | "
+                 f"{r.get('float32_bound', {}).get('bound', float('nan')):.3g}")
+    L.append("")
+    for k, (ok, d) in rep["checks"].items():
+        L.append(f"  {'PASS' if ok else 'FAIL'}  {k}{': ' + d if d else ''}")
+    return "\n".join(L)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
+    ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
+    ap.add_argument("--target", default="m4f", help=f"one of {', '.join(T.TARGETS)}, or all")
+    ap.add_argument("--trials", type=int, default=2, help="trials per trajectory (study seeds 2019, 2020, ...)")
+    ap.add_argument("--duration", type=float, default=None, help="seconds per trial (default: the study's 150 s)")
+    a = ap.parse_args(argv)
+    if a.trials < 1:
+        raise SystemExit("--trials must be >= 1")
+    gen, build = a.gen.resolve(), a.build.resolve()
+    check_generated(gen)
+    warnings.simplefilter("once", G.GainConditionWarning)  # the paper's gains violate K_2 K_Ze > 1/4: said once
+    ok = True
+    for name in (list(T.TARGETS) if a.target == "all" else [T.get(a.target).name]):
+        with Timer() as t:
+            rep = run_target(T.TARGETS[name], gen, build, a.trials, a.duration)
+        rep["seconds"] = round(t.s, 1)
+        text = report(rep) + f"\n\nwall time {t.s:.1f} s"
+        log(text)
+        (build / f"pil_{name}.txt").write_text(text + "\n")
+        (build / f"pil_{name}.json").write_text(json.dumps(rep, indent=1, sort_keys=True, default=str) + "\n")
+        passed = all(ok_ for ok_, _ in rep["checks"].values())
+        log(f"pil [{name}]: {'PASSED' if passed else 'FAILED'}")
+        ok &= passed
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
