@@ -2,7 +2,8 @@
 
 ``HostCApi(libm="glibc")``: the API compiled with the host's gcc -O2 and linked against glibc's libm.
 ``HostCApi(libm="newlib")``: the same, but its sin/cos/atan/atan2 (every libm function the controller calls
-besides the correctly rounded sqrt, fabs, fmin, fmax) come from newlib 3.3.0's fdlibm sources, compiled for the
+besides the correctly rounded sqrt and the exact fabs/fmin/fmax, which glibc and newlib also agree on for signed
+zeros) come from newlib 3.3.0's fdlibm sources, compiled for the
 host from Debian's ``newlib-source`` (/usr/src/newlib/newlib-*.tar.xz, the source package of the Arm targets'
 libnewlib-arm-none-eabi). The renaming is done on the objects (objcopy --redefine-sym), so glibc's own math
 stays untouched. Why: newlib's fdlibm and glibc differ by an ulp in a few per cent of calls (measured: 3-16 % of
@@ -31,7 +32,8 @@ NEWLIB_SRC_DIR = pathlib.Path("/usr/src/newlib")
 FDLIBM_FILES = ("math/s_sin.c", "math/s_cos.c", "math/k_sin.c", "math/k_cos.c", "math/e_rem_pio2.c", "math/k_rem_pio2.c",
                 "math/s_atan.c", "math/e_atan2.c", "math/w_atan2.c", "common/s_scalbn.c", "math/s_floor.c",
                 "math/s_fabs.c", "common/fdlibm.h")
-# Defined by those objects (and called by the controller for the first four): renamed to rfnl_* everywhere.
+# Defined by those objects (the controller calls the first four): renamed to rfnl_* in every object, so the
+# library's own calls bind to them.
 RENAMED = ("sin", "cos", "atan", "atan2", "scalbn", "floor", "fabs", "__ieee754_atan2", "__ieee754_rem_pio2",
            "__kernel_cos", "__kernel_rem_pio2", "__kernel_sin")
 

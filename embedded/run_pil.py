@@ -47,6 +47,9 @@ from robofish.runtime.experiments import StudyConfig  # noqa: E402
 
 OPT = "-O2"
 BLOCKS = 4
+# Largest |PIL double - host| accepted on a target whose double subtraction the probe found non-IEEE (the Arm ones:
+# 1 ulp off at exponent difference 33); the trajectories' scale is 1-10 m, 1e-12 is ~1e4 ulps of it.
+DOUBLE_NON_IEEE_TOL = 1e-12
 SERIES = ("t", "x", "x_hat", "ref", "tail", "u", "v", "saturated", "ctrl_state", "t_fine", "x_fine", "ref_fine")
 
 
@@ -69,6 +72,58 @@ def build_firmware(tg: T.Target, precision: str, gen: pathlib.Path = DEFAULT_GEN
     elf = out / f"robofish_pil_{v.tag}.elf"
     run([tg.cc, *tg.link_flags(gen, stdio=False), *objs, "-lm", "-o", elf])
     return elf
+
+
+# Soft-double probe: 1.0 - b for 2000 pseudo-random b per exponent difference e = 1..63 (b in [2^-e, 2^(1-e))),
+# hashed per e on the target and on the host (IEEE binary64 in hardware). Exit status 0; one line "e hash" per e.
+PROBE_C = r"""
+#include <stdio.h>
+#include <string.h>
+#include <stdint.h>
+static uint64_t s = 88172645463325252ull;
+static uint64_t rnd(void) { s ^= s << 13; s ^= s >> 7; s ^= s << 17; return s; }
+int main(void)
+{
+    int i, e;
+    for (e = 1; e < 64; ++e) {
+        uint64_t h = 1469598103934665603ull;
+        for (i = 0; i < 2000; ++i) {
+            uint64_t u = ((uint64_t)(1023 - e) << 52) | (rnd() & 0xFFFFFFFFFFFFFull), r;
+            volatile double one = 1.0, b;
+            double d;
+            memcpy((void *)&b, &u, 8);
+            d = one - b;
+            memcpy(&r, &d, 8);
+            h = (h ^ r) * 1099511628211ull;
+        }
+        printf("%d %08lx%08lx\n", e, (unsigned long)(h >> 32), (unsigned long)(h & 0xFFFFFFFFu));
+    }
+    return 0;
+}
+"""
+
+
+def softdouble_probe(tg: T.Target, gen: pathlib.Path, build: pathlib.Path) -> list[int]:
+    """Exponent differences e at which the target's double subtraction 1.0 - b differs from the host's (IEEE)."""
+    import shutil
+    import subprocess
+
+    out = pathlib.Path(build).resolve() / f"probe_{tg.name}"
+    out.mkdir(parents=True, exist_ok=True)
+    src = out / "probe_softdouble.c"
+    src.write_text(PROBE_C)
+    host = out / "probe_host"
+    run([shutil.which("gcc") or "cc", "-O2", src, "-o", host])
+    o = out / "probe.o"
+    run([tg.cc, *tg.arch, "-O2", "-c", src, "-o", o])
+    elf = out / "probe.elf"
+    run([tg.cc, *tg.link_flags(gen, stdio=True), o, *tg.startup_objects(run, gen, out, "-O2", stdio=True), "-o", elf])
+    want = dict(ln.split() for ln in run([host]).stdout.splitlines())
+    p = subprocess.run(tg.qemu_cmd(elf), capture_output=True, text=True, timeout=60)
+    got = dict(ln.split() for ln in (p.stdout + p.stderr).splitlines() if len(ln.split()) == 2)  # picolibc: stderr
+    if p.returncode != 0 or set(got) != set(want):
+        raise RuntimeError(f"soft-double probe on {tg.name} failed (status {p.returncode}): {p.stdout[-300:]}{p.stderr[-300:]}")
+    return sorted(int(e) for e in want if got[e] != want[e])
 
 
 def firmware_command(target: str, precision: str, build: pathlib.Path | None = None,
@@ -164,6 +219,7 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, trials: int
     import host_libm
 
     elfs = {v.name: build_firmware(tg, v.name, gen, build) for v in VARIANTS}
+    probe = softdouble_probe(tg, gen, build)
     host_capi = {lm: host_libm.HostCApi(lm, gen, build / "host_capi") for lm in ("glibc", "newlib")}
     trials_out, checks = [], {}
     instr = {"float32": [], "double": []}
@@ -213,9 +269,14 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, trials: int
     for row in trials_out:
         key = f"{row['trajectory']} trial {row['trial']}"
         checks[f"{key}: host C API (glibc) == host loop, bit for bit"] = (row["capi_glibc_vs_host"]["identical"], "")
-        checks[f"{key}: PIL double == host C loop with the targets' libm (newlib), bit for bit"] = (
-            row["pil_double"]["vs_capi_newlib"]["identical"],
-            f"max |d| {row['pil_double']['vs_capi_newlib']['max_abs_diff']:.3g}")
+        ident, dmax = row["pil_double"]["vs_capi_newlib"]["identical"], row["pil_double"]["vs_capi_newlib"]["max_abs_diff"]
+        if not probe:  # the target's double arithmetic is IEEE on the probe: nothing but bit identity is acceptable
+            checks[f"{key}: PIL double == host C loop with the targets' libm (newlib), bit for bit"] = (
+                ident, f"max |d| {dmax:.3g}")
+        else:  # the probe found non-IEEE subtractions on the target: identical, or as close as a few ulps allow
+            checks[f"{key}: PIL double == host C loop with the targets' libm, bit for bit or within "
+                   f"{DOUBLE_NON_IEEE_TOL:g} (target's soft double differs from IEEE at exponent difference {probe})"] = (
+                ident or dmax <= DOUBLE_NON_IEEE_TOL, "identical" if ident else f"max |d| {dmax:.3g}")
         for prec in ("double", "float32"):
             p_ok, h_ok = row[f"pil_{prec}"]["status"] == "ok", row["host"]["status"] == "ok"
             checks[f"{key}: PIL {prec} does not fail where the host succeeds"] = (
@@ -231,11 +292,14 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, trials: int
                                           "max": int(a.max()) if a.size else None, "steps": int(a.size)},
                          "stack_max_bytes": stack[prec]}
     return {"target": tg.name, "title": tg.title, "opt": OPT, "trials": trials_out, "checks": checks,
-            "precisions": summary}
+            "precisions": summary, "softdouble_probe_exponent_differences": probe}
 
 
 def report(rep: dict) -> str:
-    L = [f"robofish PIL report: {rep['title']}, {rep['opt']}; controller on the target, resolved plant on the host", ""]
+    pr = rep["softdouble_probe_exponent_differences"]
+    L = [f"robofish PIL report: {rep['title']}, {rep['opt']}; controller on the target, resolved plant on the host",
+         f"  soft-double probe (1.0 - b, 2000 b per exponent difference 1..63, vs the host's IEEE binary64): "
+         f"{'identical' if not pr else f'differs at exponent difference {pr}'}", ""]
     for prec, s in rep["precisions"].items():
         ins = s["instructions"]
         L.append(f"  {prec}: instructions per step inside the loop mean {ins['mean']:.0f} max {ins['max']} over "

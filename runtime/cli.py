@@ -6,6 +6,10 @@
                       [--controller backstepping|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
                       [--param NAME=VALUE ...] [--x0 X Y PSI VX VY WZ] [--duration S] [--seed N]
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
+                      [--pil m4f|m3|rv32] [--pil-precision float32|double]
+
+``--pil TARGET`` runs the backstepping controller on the emulated target (processor in the loop, runtime/pil.py;
+needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
 
 Flags override the TOML file, whose keys are the ``Scenario`` fields (tables ``gains``, ``params``,
 ``trajectory_options``, ``limits``, ``initial``) plus ``output`` / ``npz``. Invalid input exits with status 2
@@ -74,6 +78,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--output", help="figure file (png/pdf/svg)")
     s.add_argument("--npz", help="write the time series to this NPZ file")
     s.add_argument("--no-progress", action="store_true")
+    s.add_argument("--pil", choices=("m4f", "m3", "rv32"), help="run the controller on this emulated target (QEMU)")
+    s.add_argument("--pil-precision", choices=("float32", "double"), default="float32",
+                   help="precision of the PIL firmware (default float32)")
     return ap
 
 
@@ -116,11 +123,16 @@ def _simulate(args: argparse.Namespace) -> int:
 
     d, outputs = scenario_dict(args)
     sc = Scenario.from_dict(d)
-    res = sc.run(progress=not args.no_progress)
+    if args.pil:
+        res, pil_note = _simulate_pil(sc, args)
+    else:
+        res, pil_note = sc.run(progress=not args.no_progress), None
     m = res.metrics()
     status = "ok" if res.ok else f"FAILED at t = {res.fail_time:.2f} s: {res.fail_cause}"
     print(f"{sc.controller} / {res.config.get('trajectory')} / {sc.plant}: {status}")
     print("  " + ", ".join(f"{k} = {v:.4g}" for k, v in m.items()))
+    if pil_note:
+        print("  " + pil_note)
     from . import atomic
 
     if "output" in outputs:
@@ -137,6 +149,33 @@ def _simulate(args: argparse.Namespace) -> int:
         atomic.save_npz(outputs["npz"], **res.arrays())
         print(f"  time series: {outputs['npz']}")
     return 0 if res.ok else 1
+
+
+def _simulate_pil(sc, args: argparse.Namespace):
+    """The scenario with its backstepping controller on the emulated target; (Result, one-line PIL summary)."""
+    from . import pil
+
+    if sc.controller != "backstepping":
+        raise UsageError(f"--pil runs the backstepping controller on the target, not {sc.controller!r}")
+    try:
+        cmd = pil.firmware_command(args.pil, args.pil_precision)
+    except (RuntimeError, SystemExit) as exc:  # missing toolchain or failed cross build
+        raise UsageError(f"--pil {args.pil}: cannot build the PIL firmware: {exc}") from None
+    box = []
+
+    def make(p, k, limits):
+        box.append(pil.CApiController(link, p, k, limits, name=f"backstepping (PIL {args.pil} {args.pil_precision})"))
+        return box[-1]
+
+    try:
+        with pil.PILLink(cmd) as link:
+            res = sc.run(progress=not args.no_progress, make_controller=make)
+    except pil.PILError as exc:
+        raise UsageError(f"--pil {args.pil}: {exc}") from None
+    ins = box[0].instructions if box else []
+    note = (f"PIL {args.pil} {args.pil_precision}: {len(ins)} steps on the target, instructions per step mean "
+            f"{sum(ins) / len(ins):.0f} max {max(ins)}" if ins else f"PIL {args.pil}: no step ran")
+    return res, note
 
 
 def _reproduce(args: argparse.Namespace) -> int:
