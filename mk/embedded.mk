@@ -23,7 +23,7 @@ embedded:
 	$(PYTHON) embedded/run_embedded.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD) --target $(TARGET)
 
 pil:
-	$(PYTHON) embedded/pil.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD) --target $(TARGET) --trials $(PIL_TRIALS)
+	$(PYTHON) embedded/run_pil.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD) --target $(TARGET) --trials $(PIL_TRIALS)
 
 fuzz:
 	$(PYTHON) embedded/fuzz.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD) -n $(FUZZ_N)

@@ -50,7 +50,9 @@ def test_render_tolerates_extra_keys_and_missing_rules(tmp_path):
 
     m = re.search(r"robofish_p_rule\[ROBOFISH_NP\] = \{ ([0-9, ]+) \}", h)
     assert m and m.group(1).split(", ")[0] == "1"  # m_b positive: rule recovered from derivation.params
-    assert len(paths) == 7
+    from robofish.derivation.codegen.c_api import TEMPLATES
+
+    assert len(paths) == len(TEMPLATES) == 9
 
 
 def test_render_rejects_reordered_interface(tmp_path):

@@ -115,3 +115,14 @@ def test_riscv_soft_double_detector():
             "__addsf3", "__issignalingf", "sinf", "atan2"]
     assert re_.double_symbols(syms, T.RISCV_SOFT_DOUBLE) == sorted(
         ["__adddf3", "__extendsfdf2", "__truncdfsf2", "__floatsidf", "__fixunsdfsi", "__ltdf2", "atan2"])
+
+
+@pytest.mark.parametrize("target", ["m4f", "m3", "rv32"])
+def test_firmware_example_builds_and_runs_per_target(tmp_path, target):
+    """examples/firmware: one variable (TARGET) selects the core; the float32 build runs under QEMU (exit 0)."""
+    if any(shutil.which(t) is None for t in (RV_TOOLS if target == "rv32" else TOOLS)):
+        pytest.skip("toolchain / QEMU not installed")
+    p = subprocess.run(["make", "-s", "-C", str(ROOT / "examples" / "firmware"), f"TARGET={target}", f"BUILD={tmp_path}",
+                        "run"], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert (tmp_path / "robofish_example.elf").exists() and "robofish_example.elf" in p.stdout  # size output
