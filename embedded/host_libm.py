@@ -117,7 +117,10 @@ class HostCApi:
     precision = "double"
 
     def __init__(self, libm: str = "glibc", gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None = None) -> None:
-        if expected_dims() != (6, 4, 11, 16, 10, 4, 2, 2) or ctypes.sizeof(_Output) != 88:
+        nx, nlam, nref, n_p, nk, ncfg, ntail, nu = expected_dims()
+        # _Output mirrors robofish_output for NTAIL = NU = 2, NLAM = 4; the struct buffer below holds any
+        # robofish_ctrl up to 120 doubles (p, k, cfg, lambda + init key)
+        if (ntail, nu, nlam) != (2, 2, 4) or n_p + nk + ncfg + nlam + 1 > 120:
             raise RuntimeError("HostCApi's ctypes layout needs updating for the generated dimensions")
         self.libm = libm
         self.lib = ctypes.CDLL(str(build(libm, gen, out)))

@@ -99,7 +99,7 @@ class PILLink:
         while len(buf) < n:
             ready, _, _ = select.select([fd], [], [], self.timeout)
             if not ready:
-                self.close()
+                self.close(wait=0.0)
                 raise PILError(f"PIL firmware: no answer within {self.timeout} s")
             chunk = os.read(fd, n - len(buf))
             if not chunk:
@@ -143,8 +143,8 @@ class PILLink:
         return StepReply(status, instr, stack, vals[:ntail], vals[ntail:ntail + nu], vals[ntail + nu:ntail + 2 * nu],
                          vals[ntail + 2 * nu:])
 
-    def close(self) -> int | None:
-        """Send 'Q' and wait for QEMU (killed after 5 s); returns its exit status."""
+    def close(self, wait: float = 5.0) -> int | None:
+        """Send 'Q' and wait for QEMU (killed after ``wait`` s); returns its exit status."""
         if self.proc.poll() is None:
             try:
                 self.proc.stdin.write(b"Q")
@@ -152,7 +152,7 @@ class PILLink:
             except (BrokenPipeError, ValueError, OSError):
                 pass
             try:
-                self.proc.wait(timeout=5)
+                self.proc.wait(timeout=wait)
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
