@@ -27,10 +27,10 @@ not checked per hold), summed over channels and blocks with the triangle inequal
 from __future__ import annotations
 
 import argparse
-import warnings
 import json
 import pathlib
 import sys
+import warnings
 
 import numpy as np
 
