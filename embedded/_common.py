@@ -15,7 +15,6 @@ DEFAULT_BUILD = ROOT / "build" / "embedded"
 
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-g"]
-M4F = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
 
 
 class Variant:
@@ -65,7 +64,8 @@ def need_tool(name: str, package: str) -> str:
 
 def check_generated(gen: pathlib.Path) -> None:
     needed = ["robofish.h", "robofish.c", "robofish_controller_step.c", "robofish_controller_step_f32.c",
-              "robofish_test_harness.c", "robofish_fw_main.c", "robofish_startup.c", "robofish_mps2_an386.ld"]
+              "robofish_test_harness.c", "robofish_fw_main.c", "robofish_fw_port.h", "robofish_pil_main.c",
+              "robofish_startup.c", "robofish_mps2_an386.ld"]
     missing = [n for n in needed if not (gen / n).exists()]
     if missing:
         raise SystemExit(f"{gen}: missing {', '.join(missing)}; run `make generate` first")

@@ -146,9 +146,16 @@ class Scenario:
         s.validate()
         return s
 
-    def run(self, progress: bool = False, divergence: DivergenceLimits = DivergenceLimits()) -> Result:
-        """Build plant, controller, trajectory and estimator and run the loop."""
+    def run(self, progress: bool = False, divergence: DivergenceLimits = DivergenceLimits(),
+            make_controller=None) -> Result:
+        """Build plant, controller, trajectory and estimator and run the loop.
+
+        ``make_controller(p, k, limits)`` (backstepping only) replaces the host ``BacksteppingController``, e.g. by
+        a processor-in-the-loop controller (runtime/pil.py) fed with the same parameters, gains and limits.
+        """
         self.validate()
+        if make_controller is not None and self.controller != "backstepping":
+            raise ValueError(f"make_controller replaces the backstepping controller, not {self.controller!r}")
         traj = self.build_trajectory()
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
@@ -157,6 +164,11 @@ class Scenario:
             from .backstepping import build_backstepping
 
             ctrl, gains_rec = build_backstepping(self.controller, p, dict(self.gains), limits)
+            if make_controller is not None:
+                if ctrl.governor is not None or ctrl.ref_at_estimate_time:
+                    raise ValueError("make_controller (e.g. PIL) runs the C API's law: the governor and "
+                                     "ref_at_estimate_time options are not available there")
+                ctrl = make_controller(p, ctrl.k, limits)
         else:
             g = PIGains(**self.gains)
             ctrl = PIController(p, g, limits)
