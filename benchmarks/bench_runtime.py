@@ -172,7 +172,7 @@ def main(argv=None) -> int:
 
     Scenario(duration=2).run()
     cfg, study, wall = _fast_study()
-    n_trials = sum(len(r) for r in study.results.values())
+    n_trials = sum(len(r) for _case, res in study.cases() for r in res.values())
     rtf, rt_wall = _realtime_factor()
 
     base = _Baseline()
@@ -180,8 +180,9 @@ def main(argv=None) -> int:
     n_base = 0
     sim_base = 0.0
     check = []
-    for tr, ctrl, i, sc in cfg.scenarios():
-        if i >= args.baseline_trials:
+    for case, tr, ctrl, i, sc in cfg.scenarios():
+        # the baseline re-implements the paper's law and the PI only (not the integral variant)
+        if i >= args.baseline_trials or case != "paper" or sc.controller not in ("backstepping", "pi"):
             continue
         sc.duration = args.baseline_duration
         r = base.run(sc)

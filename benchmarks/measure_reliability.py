@@ -7,7 +7,7 @@
    sub-stepping (h * rho <= 1); finiteness, steps per hold, and the error against 512 steps per hold.
 2. Divergence bounds: over the paper's study set-up (starts behind the reference) and over starts ahead of it,
    the growth of the position error above its initial value and the number of sign changes of eta (eq. 43,
-   from the generated backstepping_law at the controller's inputs), per plant and controller.
+   as the backstepping controllers report it), per plant and controller.
 """
 
 from __future__ import annotations
@@ -64,21 +64,20 @@ def averaged_step() -> None:
 
 
 def _eta_sign_changes(r) -> int:
-    p = np.array(list(r.config["params_used"].values()))
-    k = np.array(list(r.config["gains_used"].values()))
-    etas = np.array([G.backstepping_law(r.x_hat[:, i], r.ctrl_state[:, i], r.ref[:, i], p, k).eta for i in range(r.x_hat.shape[1])])
-    s = np.sign(etas[etas != 0])
+    """Sign changes of eta (eq. 43) as the controller reported it (``info["eta"]``; 0 for controllers without)."""
+    etas = np.asarray(r.diagnostics.get("eta", []), dtype=float)
+    s = np.sign(etas[np.isfinite(etas) & (etas != 0)])
     return int(np.sum(s[1:] != s[:-1]))
 
 
 def divergence_bounds(seeds: int) -> None:
     print(f"[divergence bounds] {seeds} seeds per case, 150 s; growth = max(|C - P_r|) - |C - P_r|(0)")
     for plant in ("resolved", "averaged"):
-        cfg = experiments.StudyConfig(n_trials=seeds, plant=plant)
+        cfg = experiments.StudyConfig(n_trials=seeds, plant=plant, ahead_trials=0)
         study = experiments.run_study(cfg, progress=False)
         for (tr, ctrl), rs in study.results.items():
             growth = [r.position_error().max() - r.position_error()[0] for r in rs if r.ok]
-            eta = [_eta_sign_changes(r) for r in rs if r.ok] if ctrl == "backstepping" else [0]
+            eta = [_eta_sign_changes(r) for r in rs if r.ok]
             print(f"  study start (behind), {plant:8s} {tr:6s} {ctrl:12s}: ok {len(growth)}/{len(rs)}, max growth "
                   f"{max(growth):.3f} m, max eta sign changes {max(eta)}")
     ahead = {"along_min": 0.0, "along_max": 0.6}

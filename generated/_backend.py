@@ -41,21 +41,24 @@ from typing import Any, Callable
 import numpy as np
 
 from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
-from .parameters import check_hold, validate_cfg, validate_gains, validate_params
+from .parameters import check_hold, validate_cfg, validate_gains, validate_governor, validate_integral_gains, validate_params
 
 _HERE = Path(__file__).resolve().parent
-_FLAGS = {"ref_slow", "eta_singular", "saturated"}
+_FLAGS = {"ref_slow", "eta_singular", "saturated", "governed"}
 _LIBS: dict[str, ctypes.CDLL] = {}
 _LIB_LOCK = threading.Lock()
 _WARNED: set[str] = set()
 
 # Accepted-domain checks by name (the check names of _spec.FUNCTIONS[...]["checks"]); each gets the input
-# arrays in the call's precision and that dtype, and raises ValueError. The C API applies the same rules.
+# arrays in the call's precision and that dtype, and raises ValueError. params/gains/cfg/hold are the C API's
+# rules; integral_gains and governor belong to functions the C API does not wrap (Python rules only).
 _CHECKS: dict[str, Callable[..., Any]] = {
     "params": lambda p, dtype: validate_params(p, dtype=dtype),
     "gains": lambda k, dtype: validate_gains(k, warn=False, dtype=dtype),
     "cfg": lambda cfg, dtype: validate_cfg(cfg, dtype=dtype),
     "hold": lambda k, cfg, dtype: check_hold(k, cfg[0], dtype=dtype),
+    "integral_gains": lambda ki, dtype: validate_integral_gains(ki, dtype=dtype),
+    "governor": lambda gov, dtype: validate_governor(gov, dtype=dtype),
 }
 
 

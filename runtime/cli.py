@@ -3,9 +3,13 @@
     robofish reproduce [--out DIR] [--config STUDY.toml] [--trials N] [--duration S] [--seed N]
                        [--plant resolved|resolved_tip|averaged] [--no-figures]
     robofish simulate [--config FILE.toml] [--trajectory NAME] [--traj-opt KEY=VALUE ...]
-                      [--controller backstepping|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
+                      [--controller backstepping|backstepping_integral|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
                       [--param NAME=VALUE ...] [--x0 X Y PSI VX VY WZ] [--duration S] [--seed N]
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
+                      [--pil m4f|m3|rv32] [--pil-precision float32|double]
+
+``--pil TARGET`` runs the backstepping controller on the emulated target (processor in the loop, runtime/pil.py;
+needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
 
 Flags override the TOML file, whose keys are the ``Scenario`` fields (tables ``gains``, ``params``,
 ``trajectory_options``, ``limits``, ``initial``) plus ``output`` / ``npz``.
@@ -69,7 +73,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--trajectory", choices=("line", "circle", "lemniscate", "waypoints"))
     s.add_argument("--traj-opt", action="append", default=[], metavar="KEY=VALUE",
                    help="trajectory option, e.g. radius=0.3 or points=[[0,0],[1,0.2]]")
-    s.add_argument("--controller", choices=("backstepping", "pi"))
+    s.add_argument("--controller", choices=("backstepping", "backstepping_integral", "pi"))
     s.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"))
     s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
@@ -81,6 +85,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--output", help="figure file (png/pdf/svg)")
     s.add_argument("--npz", help="write the time series to this NPZ file")
     s.add_argument("--no-progress", action="store_true")
+    s.add_argument("--pil", choices=("m4f", "m3", "rv32"), help="run the controller on this emulated target (QEMU)")
+    s.add_argument("--pil-precision", choices=("float32", "double"), default="float32",
+                   help="precision of the PIL firmware (default float32)")
     return ap
 
 
@@ -142,12 +149,17 @@ def _simulate(args: argparse.Namespace) -> int:
     d, outputs = scenario_dict(args)
     sc = Scenario.from_dict(d)
     _check_outputs(outputs)
-    sc.build()  # every setting, incl. the run budget, before the run (progress bar) starts
-    res = sc.run(progress=not args.no_progress)
+    if args.pil:
+        res, pil_note = _simulate_pil(sc, args)
+    else:
+        sc.build()  # every setting, incl. the run budget, before the run (progress bar) starts
+        res, pil_note = sc.run(progress=not args.no_progress), None
     m = res.metrics()
     status = "ok" if res.ok else f"FAILED at t = {res.fail_time:.2f} s: {res.fail_cause}"
     print(f"{sc.controller} / {res.config.get('trajectory')} / {sc.plant}: {status}")
     print("  " + ", ".join(f"{k} = {v:.4g}" for k, v in m.items()))
+    if pil_note:
+        print("  " + pil_note)
     from . import atomic
 
     if "output" in outputs:
@@ -166,6 +178,33 @@ def _simulate(args: argparse.Namespace) -> int:
     return 0 if res.ok else EXIT_FAILED
 
 
+def _simulate_pil(sc, args: argparse.Namespace):
+    """The scenario with its backstepping controller on the emulated target; (Result, one-line PIL summary)."""
+    from . import pil
+
+    if sc.controller != "backstepping":
+        raise UsageError(f"--pil runs the backstepping controller on the target, not {sc.controller!r}")
+    try:
+        cmd = pil.firmware_command(args.pil, args.pil_precision)
+    except (RuntimeError, SystemExit) as exc:  # missing toolchain or failed cross build
+        raise UsageError(f"--pil {args.pil}: cannot build the PIL firmware: {exc}") from None
+    box = []
+
+    def make(p, k, limits):
+        box.append(pil.CApiController(link, p, k, limits, name=f"backstepping (PIL {args.pil} {args.pil_precision})"))
+        return box[-1]
+
+    try:
+        with pil.PILLink(cmd) as link:
+            res = sc.run(progress=not args.no_progress, make_controller=make)
+    except pil.PILError as exc:
+        raise UsageError(f"--pil {args.pil}: {exc}") from None
+    ins = box[0].instructions if box else []
+    note = (f"PIL {args.pil} {args.pil_precision}: {len(ins)} steps on the target, instructions per step mean "
+            f"{sum(ins) / len(ins):.0f} max {max(ins)}" if ins else f"PIL {args.pil}: no step ran")
+    return res, note
+
+
 def _reproduce(args: argparse.Namespace) -> int:
     from .experiments import StudyConfig, check_output_dir, run_study, summary_markdown, write_outputs
 
@@ -176,7 +215,7 @@ def _reproduce(args: argparse.Namespace) -> int:
     unknown = sorted(set(d) - valid)
     if unknown:
         raise UsageError(f"--config {args.config}: unknown study key(s) {unknown}; valid keys: {sorted(valid)}")
-    for key in ("trajectories", "controllers"):
+    for key in ("trajectories", "controllers", "ahead_controllers"):
         if key in d:
             if not isinstance(d[key], list) or not all(isinstance(v, str) for v in d[key]):
                 raise UsageError(f"--config {args.config}: {key} must be a list of names, e.g. {key} = "

@@ -27,7 +27,7 @@ from .pi_controller import PIController, PIGains
 from .plants import make_plant
 from .result import Result
 
-CONTROLLERS = ("backstepping", "pi")
+CONTROLLERS = ("backstepping", "backstepping_integral", "pi")
 PLANTS = ("resolved", "resolved_tip", "averaged")
 
 
@@ -120,7 +120,7 @@ class Scenario:
     trajectory_options: dict = field(default_factory=dict)
     controller: str = "backstepping"
     plant: str = "resolved"
-    gains: dict = field(default_factory=dict)  # backstepping: GAIN_NAMES; pi: PIGains fields
+    gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields
     params: dict = field(default_factory=dict)  # PARAM_NAMES overrides (plant and controller model)
     plant_params: dict = field(default_factory=dict)  # further overrides for the plant only (model mismatch)
     x0: list | None = None
@@ -185,27 +185,37 @@ class Scenario:
         s.validate()
         return s
 
-    def run(self, progress: bool = False, divergence: DivergenceLimits = DivergenceLimits()) -> Result:
-        """Build plant, controller, trajectory and estimator and run the loop."""
-        plant, ctrl, traj, x0, est, config = self.build()
+    def run(self, progress: bool = False, divergence: DivergenceLimits = DivergenceLimits(),
+            make_controller=None) -> Result:
+        """Build plant, controller, trajectory and estimator and run the loop.
+
+        ``make_controller(p, k, limits)`` (backstepping only) replaces the host ``BacksteppingController``, e.g. by
+        a processor-in-the-loop controller (runtime/pil.py) fed with the same parameters, gains and limits.
+        """
+        plant, ctrl, traj, x0, est, config = self.build(make_controller)
         return simulate(plant, ctrl, traj, x0, self.duration, self.t_s, est, divergence, progress=progress,
                         config=config)
 
-    def build(self) -> tuple:
+    def build(self, make_controller=None) -> tuple:
         """(plant, controller, trajectory, x0, estimator, config) of ``run``, nothing simulated: raises
         ValueError naming the first invalid setting (incl. a hold period the controller rejects and a start
         outside the default divergence limits), or stating the estimate of a run over the budget."""
         self.validate()
+        if make_controller is not None and self.controller != "backstepping":
+            raise ValueError(f"make_controller replaces the backstepping controller, not {self.controller!r}")
         traj = self.build_trajectory()
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
         limits = TailLimits(**self.limits)
-        if self.controller == "backstepping":
-            k = _vector(G.make_gains, G.GAIN_NAMES, self.gains, "backstepping gain(s)")
-            from .backstepping import BacksteppingController
+        if self.controller.startswith("backstepping"):
+            from .backstepping import build_backstepping
 
-            ctrl = BacksteppingController(p, k, limits)
-            gains_rec = dict(zip(G.GAIN_NAMES, k.tolist()))
+            ctrl, gains_rec = build_backstepping(self.controller, p, dict(self.gains), limits)
+            if make_controller is not None:
+                if ctrl.governor is not None or ctrl.ref_at_estimate_time:
+                    raise ValueError("make_controller (e.g. PIL) runs the C API's law: the governor and "
+                                     "ref_at_estimate_time options are not available there")
+                ctrl = make_controller(p, ctrl.k, limits)
         else:
             g = PIGains(**self.gains)
             ctrl = PIController(p, g, limits)

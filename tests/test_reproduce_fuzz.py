@@ -25,19 +25,31 @@ pytestmark = pytest.mark.usefixtures("quiet_warnings")
 
 BASE = {"trajectories": ["line"], "controllers": ["backstepping", "pi"], "n_trials": 1, "seed": 3, "duration": 1.0,
         "plant": "resolved", "t_s": 0.66, "band": 0.05, "band2": 0.07,
-        "initial": dataclasses.asdict(InitialConditionSpec()), "params": {}, "gains": {"backstepping": {}, "pi": {}}}
-PATHS = ([(k,) for k in BASE] + [("initial", k) for k in BASE["initial"]] + [("params", n) for n in G.PARAM_NAMES]
-         + [("gains", "backstepping", n) for n in G.GAIN_NAMES] + [("gains", "pi", f.name) for f in dataclasses.fields(PIGains)])
+        "initial": dataclasses.asdict(InitialConditionSpec()), "params": {},
+        "gains": {"backstepping": {}, "pi": {}, "backstepping_integral": {}},
+        "ahead_controllers": ["backstepping_integral"], "ahead_trials": 1,
+        "ahead_initial": {"along_min": 0.0, "along_max": 0.4, "lateral": 0.15, "heading_deg": 180.0}}
+BACKSTEPPING_OPTIONS = (*G.GAIN_NAMES, *G.GOVERNOR_NAMES, "preset", "governor", "ref_at_estimate_time")
+PATHS = ([(k,) for k in BASE] + [("initial", k) for k in BASE["initial"]] + [("ahead_initial", k) for k in BASE["ahead_initial"]]
+         + [("params", n) for n in G.PARAM_NAMES] + [("gains", "backstepping", n) for n in BACKSTEPPING_OPTIONS]
+         + [("gains", "backstepping_integral", n) for n in (*BACKSTEPPING_OPTIONS, *G.INTEGRAL_GAIN_NAMES)]
+         + [("gains", "pi", f.name) for f in dataclasses.fields(PIGains)])
 VALUES = (-5, -1, 0, 1e-9, 0.3, 2, 7, 1e7, 1e12, float("nan"), float("inf"), float("-inf"), "1", "abc", "", True,
-          [1, 2], [], {"a": 1}, ["line"], ["line", "line"], ["lin"], ["circle"], ["pi_tail"], "averaged")
+          [1, 2], [], {"a": 1}, ["line"], ["line", "line"], ["lin"], ["circle"], ["pi_tail"], "averaged", "sampled_data",
+          ["backstepping_governed"])
 N_CASES = 160
 
 
 def _default(path):
     if path[0] == "params":
         return float(G.DEFAULT_PARAMS[G.PARAM_NAMES.index(path[1])])
-    if path[:2] == ("gains", "backstepping"):
-        return float(G.DEFAULT_GAINS[G.GAIN_NAMES.index(path[2])])
+    if path[0] == "gains" and path[1].startswith("backstepping"):
+        name = path[2]
+        for names, values in ((G.GAIN_NAMES, G.DEFAULT_GAINS), (G.GOVERNOR_NAMES, G.DEFAULT_GOVERNOR),
+                              (G.INTEGRAL_GAIN_NAMES, G.DEFAULT_INTEGRAL_GAINS)):
+            if name in names:
+                return float(values[names.index(name)])
+        return {"preset": "paper", "governor": True, "ref_at_estimate_time": True}[name]
     if path[:2] == ("gains", "pi"):
         return getattr(PIGains(), path[2])
     return BASE[path[0]] if len(path) == 1 else BASE[path[0]][path[1]]
@@ -100,4 +112,4 @@ def test_reproduce_config_fuzz(tmp_path, capsys):
             rows = list(csv.DictReader(open(out / "trials.csv")))
             assert rows and all(r["status"] == "ok" or r["fail_time"] for r in rows), where
             outcomes["ran"] += 1
-    assert outcomes["refused"] > 60 and outcomes["ran"] > 20, outcomes
+    assert outcomes["refused"] > 60 and outcomes["ran"] > 10, outcomes

@@ -18,7 +18,7 @@ from toml_helpers import dumps
 
 pytestmark = pytest.mark.usefixtures("quiet_warnings")
 
-SMALL = {"trajectories": ["line"], "controllers": ["backstepping"], "n_trials": 1, "duration": 2.0}
+SMALL = {"trajectories": ["line"], "controllers": ["backstepping"], "n_trials": 1, "duration": 2.0, "ahead_trials": 0}
 
 
 def _reproduce(tmp_path, capsys, cfg: dict, *flags, out=None):
@@ -103,7 +103,7 @@ def test_simulate_output_paths_checked_before_running(tmp_path, capsys, flags, n
 
 def _study(tmp_path, seed: int, duration: float = 2.0):
     cfg = experiments.StudyConfig(trajectories=("line",), controllers=("backstepping",), n_trials=1, seed=seed,
-                                  duration=duration)
+                                  duration=duration, ahead_trials=0)
     return experiments.run_study(cfg, progress=False)
 
 
@@ -150,7 +150,7 @@ def test_ctrl_c_exits_130_with_one_line_and_keeps_the_previous_study(tmp_path):
     experiments.write_outputs(_study(tmp_path, 1), out)
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     cfg = tmp_path / "long.toml"
-    cfg.write_text(dumps({"trajectories": ["line", "circle"], "n_trials": 50, "duration": 150.0}))
+    cfg.write_text(dumps({"trajectories": ["line", "circle"], "n_trials": 50, "duration": 150.0, "ahead_trials": 0}))
     env = dict(os.environ, PYTHONWARNINGS="ignore::UserWarning")  # the paper's gains warn (GainConditionWarning)
     p = subprocess.Popen([sys.executable, "-m", "robofish.runtime.cli", "reproduce", "--config", str(cfg), "--out", str(out),
                           "--no-progress"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)

@@ -40,7 +40,7 @@ def test_study_config_validation():
 
 def test_failed_trials_reported_others_complete_and_written(tmp_path, monkeypatch):
     cfg = experiments.StudyConfig(trajectories=("line",), controllers=("backstepping", "pi"), n_trials=3,
-                                  duration=12.0, seed=100)
+                                  duration=12.0, seed=100, ahead_trials=0)
     real_run = Scenario.run
 
     def run(self, progress=False, divergence=DivergenceLimits()):
@@ -109,7 +109,8 @@ def test_trial_failing_before_the_loop_is_recorded(tmp_path, monkeypatch):
         return real_run(self, progress, divergence)
 
     monkeypatch.setattr(Scenario, "run", run)
-    cfg = experiments.StudyConfig(trajectories=("circle", "line"), controllers=("pi",), n_trials=2, duration=6.0, seed=0)
+    cfg = experiments.StudyConfig(trajectories=("circle", "line"), controllers=("pi",), n_trials=2, duration=6.0, seed=0,
+                                  ahead_trials=0)
     study = experiments.run_study(cfg, progress=False)
     experiments.write_outputs(study, tmp_path)
     rows = {(r["trajectory"], r["trial"]): r for r in csv.DictReader(open(tmp_path / "trials.csv"))}
@@ -123,8 +124,9 @@ def test_broken_trajectory_is_refused_before_the_study_runs(monkeypatch):
         raise KeyError("no such reference")
 
     monkeypatch.setitem(T.BUILTIN, "broken", lambda: T.from_callable(fn, name="broken"))
-    cfg = experiments.StudyConfig(trajectories=("line", "broken"), controllers=("pi",), n_trials=1, duration=6.0)
-    with pytest.raises(ValueError, match="study case broken/pi: KeyError"):
+    cfg = experiments.StudyConfig(trajectories=("line", "broken"), controllers=("pi",), n_trials=1, duration=6.0,
+                                  ahead_trials=0)
+    with pytest.raises(ValueError, match="study case paper broken/pi: KeyError"):
         experiments.run_study(cfg, progress=False)
 
 

@@ -111,7 +111,7 @@ def test_studies_written_from_two_threads_equal_sequential(tmp_path, quiet_warni
 
     def study(seed, out, figures):
         cfg = experiments.StudyConfig(trajectories=("line",), controllers=("backstepping", "pi"), n_trials=2,
-                                      duration=4.0, seed=seed)
+                                      duration=4.0, seed=seed, ahead_trials=0)
         experiments.write_outputs(experiments.run_study(cfg, progress=False), out, figures=figures)
         return (out / "trials.csv").read_text()
 
@@ -120,5 +120,5 @@ def test_studies_written_from_two_threads_equal_sequential(tmp_path, quiet_warni
         par = list(ex.map(lambda s: study(s, tmp_path / f"par{s}", True), (1, 2)))
     assert par == seq
     for s in (1, 2):
-        for name in experiments.FIG_NAMES["line"]:
+        for name in experiments.FIG_NAMES["line"][:2]:  # no starts-ahead case here
             assert (tmp_path / f"par{s}" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -30,15 +30,17 @@ CFG_RULES: tuple[tuple[str, tuple[tuple[str, str, str], ...], str], ...] = (
 )
 HOLD_RULE = "0 < dt <= DT_MAX and max(zeta_1..zeta_4) * dt <= ZETA_DT_MAX"
 
-# Input port name -> (check, what the C API reports for it). Sizes must match the vectors of the rules.
-INPUT_CHECKS = {"p": ("params", "ERR_PARAM"), "k": ("gains", "ERR_GAIN"), "cfg": ("cfg", "ERR_CFG")}
+# Input port name -> (check, what the C API reports for it; None: no C API function takes this input, the
+# rule is the Python runtime's). Sizes must match the vectors of the rules.
+INPUT_CHECKS = {"p": ("params", "ERR_PARAM"), "k": ("gains", "ERR_GAIN"), "cfg": ("cfg", "ERR_CFG"),
+                "ki": ("integral_gains", None), "gov": ("governor", None)}
 HOLD_CHECK = ("hold", "ERR_CFG")  # needs both k and cfg
 
 
 def checks_for(name: str, inputs: Iterable[tuple[str, int]], sizes: dict[str, int]) -> tuple[tuple[str, tuple[str, ...]], ...]:
     """Checks of function ``name`` with input ports ``(port, size)``: ``((check, (ports...)), ...)``.
 
-    ``sizes`` maps ``p``/``k``/``cfg`` to the lengths the rules are written for; a port of that name with
+    ``sizes`` maps each port of INPUT_CHECKS to the lengths the rules are written for; a port of that name with
     another size is a generation error (the rules would not fit it), never a silently unchecked input.
     """
     ports = dict(inputs)
