@@ -67,7 +67,7 @@ def estimate_run(plant, duration: float, t_s: float, fine_per_hold: int = 8) -> 
 
     Bytes: per update the recorded series, the per-hold array objects and the fine samples (twice: the list
     and its concatenation), ~2.5 kB at 8 fine samples; plus the plant's sub-step buffers of one hold
-    (~240 B per sub-step). Checked against tracemalloc's peak: 75 vs 71 MB for 30 000 updates, 5.9 vs 5.8 MB
+    (~240 B per sub-step). Checked against tracemalloc's peak: 80 vs 72 MB for 30 000 updates, 6.0 vs 5.8 MB
     for a hold of 20 000 sub-steps."""
     hold = plant.hold_period(t_s)
     n = math.ceil(duration / hold - 1e-9) if hold > 0 else math.inf
