@@ -82,7 +82,8 @@ SCENARIO_SCRIPT = textwrap.dedent(
 
     CASES = [dict(trajectory=t, controller=c, plant=pl, duration=60, seed=s)
              for s, (t, c, pl) in enumerate([("line", "backstepping", "resolved"), ("circle", "pi", "resolved"),
-                                             ("line", "pi", "averaged"), ("circle", "backstepping", "resolved_tip")] * 4)]
+                                             ("line", "pi", "averaged"), ("circle", "backstepping", "resolved_tip"),
+                                             ("circle", "backstepping_integral", "resolved")] * 4)]
 
     def run(kw):
         r = Scenario(**kw).run()
@@ -99,7 +100,8 @@ SCENARIO_SCRIPT = textwrap.dedent(
 
 
 def test_scenarios_in_8_threads_equal_sequential_runs():
-    """Run in a subprocess: before the fix this crashed the interpreter (segfault in the shared buffers)."""
+    """20 runs (both backstepping laws, PI, three plants) on 8 threads, in a subprocess: before the fix this
+    crashed the interpreter (segfault in the shared buffers)."""
     p = subprocess.run([sys.executable, "-c", SCENARIO_SCRIPT], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stdout + p.stderr[-2000:]
     assert "differing []" in p.stdout and "status ['ok']" in p.stdout, p.stdout
