@@ -62,3 +62,41 @@ def gain_conditions() -> list[GainCondition]:
     out.append(GainCondition(K["k_ze1"], "eq. 25 takes k_ze1 > 0"))
     out.append(GainCondition(K["k_ze2"], "eq. 25 takes k_ze2 > 0"))
     return out
+
+
+def integral_zero_dynamics() -> dict[str, sp.Matrix]:
+    """Linearised dynamics of the integral law's errors on the manifold its design stabilises (law "integral").
+
+    With E_x = X_e + k_ix xi_x = 0, Z_e = psi_bar_e + phi + k_iy xi_y = 0 and lambda = 0 (the compensated errors
+    decayed), on a straight reference at rest in sway and yaw (V_cy = omega_z = 0, omega_bar_r = 0, u_r = V_r > 0,
+    u_r' = 0), what remains are (X_e, xi_x) with X_e = -k_ix xi_x and (Y_e, xi_y) with psi_bar_e = -phi - k_iy xi_y.
+    Returns the Jacobians at the origin of xi_x' (in xi_x) and of (Y_e', xi_y') (in (Y_e, xi_y)), from the
+    derived error rates and integrands (nothing typed in). This is a reduced analysis: the sway and yaw
+    dynamics are held at rest; the sampled-data map (robofish.runtime.sampled_data) checks the full loop.
+    """
+    from .symbols import Vcy, Vr, Xe, Ye, psie, ur, ur1, wr, wz, xi_x, xi_y
+
+    d = derive("consistent", "integral")
+    straight = {Vcy: 0, wz: 0, wr: 0, ur1: 0}
+    xe_on = sp.solve(sp.Eq(d.Ex, 0), Xe)[0]
+    psie_on = sp.solve(sp.Eq(d.Ze, 0), psie)[0]
+    xi_x_rate = d.xi_rates[xi_x].subs(Xe, xe_on)
+    ye_rate = d.error_rates[Ye].subs(straight).subs({psie: psie_on, Xe: 0}).subs(ur, Vr)
+    xi_y_rate = d.xi_rates[xi_y]
+    at0 = {xi_x: 0, xi_y: 0, Ye: 0}
+    jx = sp.Matrix([[sp.diff(xi_x_rate, xi_x)]]).subs(at0)
+    jy = sp.Matrix([ye_rate.subs(ur, Vr), xi_y_rate]).jacobian([Ye, xi_y]).subs(at0)
+    return {"along": sp.simplify(jx), "lateral": sp.simplify(jy)}
+
+
+def integral_gain_conditions() -> list[GainCondition]:
+    """Routh-Hurwitz conditions of ``integral_zero_dynamics`` (each expression > 0), for V_r > 0."""
+    from .symbols import Vr
+
+    zd = integral_zero_dynamics()
+    pos = sp.Symbol("V_r_pos", positive=True)
+    out = [GainCondition(sp.simplify(-zd["along"][0, 0]), "along-track integral (X_e, xi_x) decays on E_x = 0")]
+    jy = zd["lateral"].subs(Vr, pos)
+    out.append(GainCondition(sp.simplify(-jy.trace() / pos**2), "lateral (Y_e, xi_y) on Z_e = 0: trace < 0 (per unit V_r^2)"))
+    out.append(GainCondition(sp.simplify(jy.det() / pos), "lateral (Y_e, xi_y) on Z_e = 0: det > 0 (per unit V_r)"))
+    return out

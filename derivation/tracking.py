@@ -26,7 +26,11 @@ Law variants (``law``):
   are the same operations on these errors: the chain rule differentiates xi along its known rate, and
   alpha_d, the auxiliary system and the law come out re-derived. On E_x = Z_e = 0 a steady state needs
   xi' = 0, i.e. X_e = Y_e = 0 whatever constant disturbance (sideslip, model mismatch) holds Z_e's other
-  terms away from zero; ``zero_dynamics`` gives the linearised dynamics of (X_e, xi_x) and (Y_e, xi_y) there.
+  terms away from zero; ``lyapunov.integral_zero_dynamics`` gives their linearised dynamics there.
+- ``"integral_channel"`` (the candidate it was compared with and kept out of the generated code; studies/):
+  integral backstepping on the first stage, xi_x' = Xbar_e, xi_y' = Zbar_e, the conditions Xbar_e' = Zbar_1 -
+  K_Xe Xbar_e - k_ix xi_x, Zbar_e' = Zbar_2 - K_Ze Zbar_e - k_iy xi_y and V1 + (k_ix xi_x^2 + k_iy xi_y^2)/2,
+  so that V2' is unchanged. It removes a constant offset of Z_e, not one of Y_e under sideslip.
 """
 
 from __future__ import annotations
@@ -72,7 +76,7 @@ from .symbols import (
     xi_y,
 )
 
-LAWS: tuple[str, ...] = ("paper", "integral")
+LAWS: tuple[str, ...] = ("paper", "integral", "integral_channel")
 
 
 def integrand(e: sp.Expr, band: sp.Expr) -> sp.Expr:
@@ -172,17 +176,23 @@ def derive(variant: str = "consistent", law: str = "paper") -> BacksteppingDesig
     model = averaged_model(variant)
     err_rates = _error_rates(model)
     integral = law == "integral"
-    xi_rates = {xi_x: integrand(Xe, KI["band_x"]), xi_y: integrand(Ye, KI["band_y"])} if integral else {}
-    constants = [*P_VECTOR, *K_VECTOR, *(KI_VECTOR if integral else [])]
+    channel = law == "integral_channel"
+    kz1, kz2 = K["k_ze1"], K["k_ze2"]
+    phi = kz1 * sp.atan(kz2 * ur * Ye)
+    Ex = Xe + KI["k_ix"] * xi_x if integral else Xe
+    Ze = psie + phi + (KI["k_iy"] * xi_y if integral else 0)
+    if integral:
+        xi_rates = {xi_x: integrand(Xe, KI["band_x"]), xi_y: integrand(Ye, KI["band_y"])}
+    elif channel:  # integral of the compensated first-stage errors
+        xi_rates = {xi_x: Ex - lam1, xi_y: Ze - lam3}
+    else:
+        xi_rates = {}
+    constants = [*P_VECTOR, *K_VECTOR, *(KI_VECTOR if xi_rates else [])]
     base_rates = {**err_rates, **model.velocity_rates, **reference_rates(), ur: ur1, ur1: ur2, **xi_rates}
     aux_first = {lam1: -K["zeta_1"] * lam1 + lam2, lam3: -K["zeta_3"] * lam3 + lam4}
     dt1 = TimeDerivative({**base_rates, **aux_first}, constants=constants)
 
     # Z_e and the split of its rate into mu omega_z - omega_bar_r + tau (eq. 29).
-    kz1, kz2 = K["k_ze1"], K["k_ze2"]
-    phi = kz1 * sp.atan(kz2 * ur * Ye)
-    Ex = Xe + KI["k_ix"] * xi_x if integral else Xe
-    Ze = psie + phi + (KI["k_iy"] * xi_y if integral else 0)
     Ze_rate = dt1(Ze)
     mu = sp.diff(Ze_rate, wz)
     if sp.diff(mu, wz) != 0:
@@ -193,8 +203,10 @@ def derive(variant: str = "consistent", law: str = "paper") -> BacksteppingDesig
     Xe_bar, Ze_bar = Ex - lam1, Ze - lam3
     alpha1, alpha2 = Vcx, mu * wz
     ad1, ad2 = sp.symbols("alpha_d1 alpha_d2", real=True)
-    cond1 = sp.Eq(dt1(Xe_bar), (alpha1 - ad1 - lam2) - K["K_Xe"] * Xe_bar)
-    cond2 = sp.Eq(dt1(Ze_bar), (alpha2 - ad2 - lam4) - K["K_Ze"] * Ze_bar)
+    # "integral_channel": the first-stage conditions carry -k_i xi (integral backstepping); V1 gains (k_i/2) xi^2
+    i1, i2 = (KI["k_ix"] * xi_x, KI["k_iy"] * xi_y) if channel else (0, 0)
+    cond1 = sp.Eq(dt1(Xe_bar), (alpha1 - ad1 - lam2) - K["K_Xe"] * Xe_bar - i1)
+    cond2 = sp.Eq(dt1(Ze_bar), (alpha2 - ad2 - lam4) - K["K_Ze"] * Ze_bar - i2)
     alpha_d1 = _solve_affine(cond1, ad1)
     alpha_d2 = _solve_affine(cond2, ad2)
 
@@ -239,7 +251,7 @@ def derive(variant: str = "consistent", law: str = "paper") -> BacksteppingDesig
     F = dt1(N_tau).subs({u1: 0, u2: 0})
     G = N_tau * dt1(D_phi)
 
-    V1 = (Xe_bar**2 + Ze_bar**2) / 2
+    V1 = (Xe_bar**2 + Ze_bar**2 + (KI["k_ix"] * xi_x**2 + KI["k_iy"] * xi_y**2 if channel else 0)) / 2
     V2 = V1 + (Z1**2 + Z2**2) / 2
     return BacksteppingDesign(
         model=model,

@@ -78,6 +78,13 @@ GAIN_CONDITIONS = (
     ("k_ze1 > 0", 'eq. 25 takes k_ze1 > 0', lambda k: k[8]),
     ("k_ze2 > 0", 'eq. 25 takes k_ze2 > 0', lambda k: k[9]),
 )
+# Further conditions of the integral law (derivation/lyapunov.py integral_gain_conditions: the linearised zero
+# dynamics of its integral states), on k and ki.
+INTEGRAL_GAIN_CONDITIONS = (
+    ("k_ix > 0", 'along-track integral (X_e, xi_x) decays on E_x = 0', lambda k, ki: ki[0]),
+    ("k_ze1*k_ze2 > 0", 'lateral (Y_e, xi_y) on Z_e = 0: trace < 0 (per unit V_r^2)', lambda k, ki: k[8]*k[9]),
+    ("k_iy > 0", 'lateral (Y_e, xi_y) on Z_e = 0: det > 0 (per unit V_r)', lambda k, ki: ki[1]),
+)
 
 
 def _vector(names: tuple[str, ...], defaults: np.ndarray, overrides: dict[str, float], what: str) -> np.ndarray:
@@ -121,8 +128,9 @@ def make_params(**overrides: float) -> np.ndarray:
     return validate_params(_vector(PARAM_NAMES, DEFAULT_PARAMS, overrides, "parameter"))
 
 
-def check_gains(k: np.ndarray) -> list[str]:
-    """Violated gain conditions of the Lyapunov analysis and auxiliary system (empty list: all hold)."""
+def check_gains(k: np.ndarray, ki: np.ndarray | None = None) -> list[str]:
+    """Violated continuous-time gain conditions (empty list: all hold): the Lyapunov analysis and auxiliary
+    system, and with ``ki`` also the integral law's. The sampled-data margin is robofish.runtime.sampled_data."""
     k = np.asarray(k, dtype=np.float64)
     if k.shape != (len(GAIN_NAMES),):
         raise ValueError(f"gain vector must have shape ({len(GAIN_NAMES)},) in order {GAIN_NAMES}, got {k.shape}")
@@ -131,6 +139,12 @@ def check_gains(k: np.ndarray) -> list[str]:
         value = float(fn(k))
         if not value > 0:
             out.append(f"{text} violated (value {value:.6g}): {why}")
+    if ki is not None:
+        ki = np.asarray(ki, dtype=np.float64)
+        for text, why, fn2 in INTEGRAL_GAIN_CONDITIONS:
+            value = float(fn2(k, ki))
+            if not value > 0:
+                out.append(f"{text} violated (value {value:.6g}): {why}")
     return out
 
 

@@ -81,6 +81,12 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--pil", choices=("m4f", "m3", "rv32"), help="run the controller on this emulated target (QEMU)")
     s.add_argument("--pil-precision", choices=("float32", "double"), default="float32",
                    help="precision of the PIL firmware (default float32)")
+    g = sub.add_parser("gains", help="check a backstepping gain set: continuous-time conditions and sampled-data margin")
+    g.add_argument("--controller", choices=("backstepping", "backstepping_integral"), default="backstepping")
+    g.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE",
+                   help="gain, integral gain, governor setting or preset=NAME (as in simulate)")
+    g.add_argument("--plant", choices=("resolved", "averaged"), default="resolved")
+    g.add_argument("--path", action="append", choices=("line", "circle"), help="paths (default: line and circle)")
     return ap
 
 
@@ -209,6 +215,15 @@ def _reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def _gains(args: argparse.Namespace) -> int:
+    from .sampled_data import gain_report
+
+    rep = gain_report(args.controller, dict(_kv(t, "--gain") for t in args.gain), tuple(args.path or ("line", "circle")),
+                      args.plant)
+    print(rep)
+    return 0 if rep.sampled_stable else 1
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``robofish`` command."""
     ap = _parser()
@@ -216,6 +231,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.cmd == "simulate":
             return _simulate(args)
+        if args.cmd == "gains":
+            return _gains(args)
         return _reproduce(args)
     except ValueError as exc:  # includes UsageError
         print(f"robofish {args.cmd}: error: {exc}", file=sys.stderr)

@@ -270,3 +270,106 @@ def spectral_radius(
         tail=info["tail"],
         alternation=alternation,
     )
+
+
+@dataclass(frozen=True)
+class GainReport:
+    """Continuous-time conditions (violated ones, ``robofish.generated.check_gains``) beside the sampled-data
+    margin (spectral radius of the one-hold map per path) of one controller."""
+
+    controller: str
+    continuous_violations: tuple[str, ...]
+    sampled: dict[str, SampledDataMargin]
+
+    @property
+    def sampled_stable(self) -> bool:
+        """Every path's fixed point found, unsaturated, and its spectral radius < 1."""
+        return all(m.converged and not m.saturated and m.spectral_radius < 1 for m in self.sampled.values())
+
+    def __str__(self) -> str:
+        lines = [f"gain check of {self.controller}:"]
+        if self.continuous_violations:
+            lines += ["  continuous-time conditions (Lyapunov, eqs. 45/60) violated:"]
+            lines += [f"    {v}" for v in self.continuous_violations]
+        else:
+            lines += ["  continuous-time conditions (Lyapunov, eqs. 45/60): all hold"]
+        lines += ["  sampled-data margin (spectral radius of the one-hold map; < 1: locally stable):"]
+        for path, m in self.sampled.items():
+            notes = [w for w, on in (("fixed point not converged", not m.converged), ("saturated at the steady state", m.saturated),
+                                     ("governed at the steady state", m.governed)) if on]
+            verdict = "stable" if m.spectral_radius < 1 and not notes else "NOT stable" if m.spectral_radius >= 1 else "unclear"
+            lines.append(f"    {path}: {m.spectral_radius:.4f} ({verdict}; steady alpha_0 = {math.degrees(m.tail[0]):.1f} deg, "
+                         f"alpha_a = {math.degrees(m.tail[1]):.1f} deg)" + (f" [{', '.join(notes)}]" if notes else ""))
+        return "\n".join(lines)
+
+
+def gain_report(
+    name: str, options: dict | None = None, paths: tuple[str, ...] = ("line", "circle"), plant: str = "resolved",
+    p: np.ndarray | None = None, t_s: float = 0.66,
+) -> GainReport:
+    """The gain check of the backstepping controller ``name`` with ``options`` (as in the Scenario API)."""
+    import warnings
+
+    from .backstepping import build_backstepping
+
+    p = G.DEFAULT_PARAMS if p is None else np.asarray(p, float)
+    with warnings.catch_warnings():  # the continuous conditions are reported below, not warned about
+        warnings.simplefilter("ignore", G.GainConditionWarning)
+        ctrl, _ = build_backstepping(name, p, dict(options or {}))
+    sampled = {path: spectral_radius(ctrl, path, plant, p, t_s) for path in paths}
+    return GainReport(name, tuple(G.check_gains(ctrl.k, ctrl.ki)), sampled)
+
+
+def gain_map(
+    name: str, x_gain: str, x_values: np.ndarray, y_gain: str, y_values: np.ndarray, options: dict | None = None,
+    paths: tuple[str, ...] = ("line", "circle"), plant: str = "resolved", settle: float = 200.0,
+) -> np.ndarray:
+    """Largest spectral radius over ``paths`` on the grid (len(y_values), len(x_values)); NaN where the closed
+    loop fails or its steady state is saturated (no meaningful linearisation)."""
+    import warnings
+
+    from .backstepping import build_backstepping
+
+    out = np.full((len(y_values), len(x_values)), np.nan)
+    for i, yv in enumerate(y_values):
+        for j, xv in enumerate(x_values):
+            opts = {**(options or {}), x_gain: float(xv), y_gain: float(yv)}
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", G.GainConditionWarning)
+                ctrl, _ = build_backstepping(name, G.DEFAULT_PARAMS, opts)
+            try:
+                ms = [spectral_radius(ctrl, path, plant, settle=settle) for path in paths]
+            except ValueError:
+                continue
+            if all(m.converged and not m.saturated for m in ms):
+                out[i, j] = max(m.spectral_radius for m in ms)
+    return out
+
+
+def plot_gain_map(
+    rho: np.ndarray, x_gain: str, x_values: np.ndarray, y_gain: str, y_values: np.ndarray, title: str,
+    markers: dict[str, tuple[float, float]] | None = None, condition: float | None = 0.25,
+):
+    """Figure of a ``gain_map``: spectral radius (colour), its level 1 (solid), the continuous-time condition
+    ``x * y = condition`` (dashed; None: not drawn), and labelled points ``markers`` {label: (x, y)}."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 5.5))
+    mesh = ax.pcolormesh(x_values, y_values, np.ma.masked_invalid(rho), shading="nearest", cmap="coolwarm", vmin=0.85, vmax=1.15)
+    fig.colorbar(mesh, ax=ax, label="spectral radius of the one-hold map (max over paths)")
+    if np.isfinite(rho).sum() > 3:
+        ax.contour(x_values, y_values, np.ma.masked_invalid(rho), levels=[1.0], colors="k", linewidths=1.5)
+    ax.plot([], [], "k-", label="spectral radius = 1 (sampled-data stability boundary)")
+    if condition is not None:
+        xs = np.linspace(min(x_values), max(x_values), 200)
+        ax.plot(xs, condition / xs, "k--", lw=1, label=f"{x_gain} {y_gain} = {condition:g} (continuous-time condition)")
+    for (label, (xv, yv)), mk in zip((markers or {}).items(), ("*", "X", "o", "s", "^")):
+        ax.plot(xv, yv, mk, ms=12, mec="k", mfc="w", label=label)
+    ax.set_xlim(min(x_values), max(x_values))
+    ax.set_ylim(min(y_values), max(y_values))
+    ax.set_xlabel(f"{x_gain} (1/s)")
+    ax.set_ylabel(f"{y_gain} (1/s)")
+    ax.set_title(title + "\n(white: the steady state is saturated or the loop fails: no linearisation)", fontsize=9)
+    ax.legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
+    return fig

@@ -14,7 +14,7 @@ import sympy as sp
 
 from robofish.derivation import symbols as S
 from robofish.derivation.functions import NUMPY_FUNCTIONS
-from robofish.derivation.params import DEFAULT_GAINS, DEFAULT_PARAMS
+from robofish.derivation.params import DEFAULT_GAINS, DEFAULT_INTEGRAL_GAINS, DEFAULT_PARAMS
 from robofish.derivation.reference import path_quantities
 from robofish.derivation.tracking import derive, error_definitions
 
@@ -37,9 +37,15 @@ class Points:
     k: np.ndarray
     u: np.ndarray
     v: np.ndarray
+    xi: np.ndarray  # integral states (integral law)
+    ki: np.ndarray  # integral gains (integral law)
 
     def row(self, i: int) -> tuple[np.ndarray, ...]:
         return self.x[i], self.lam[i], self.ref[i], self.p[i], self.k[i]
+
+    def row_integral(self, i: int) -> tuple[np.ndarray, ...]:
+        """Arguments of backstepping_law_integral: x, lam, xi, ref, p, k, ki."""
+        return self.x[i], self.lam[i], self.xi[i], self.ref[i], self.p[i], self.k[i], self.ki[i]
 
 
 def random_points(n: int, seed: int = 0) -> Points:
@@ -62,25 +68,35 @@ def random_points(n: int, seed: int = 0) -> Points:
     k = np.asarray(DEFAULT_GAINS) * rng.uniform(0.5, 2.0, (n, len(DEFAULT_GAINS)))
     u = np.column_stack([rng.uniform(0, 0.8, n), rng.uniform(-0.2, 0.2, n)])
     v = u + rng.normal(0, 0.1, (n, 2))
-    return Points(x, lam, ref, p, k, u, v)
+    xi = rng.normal(0, [0.2, 0.3], (n, 2))
+    ki = np.asarray(DEFAULT_INTEGRAL_GAINS) * rng.uniform(0.5, 2.0, (n, len(DEFAULT_INTEGRAL_GAINS)))
+    return Points(x, lam, ref, p, k, u, v, xi, ki)
 
 
 class SympyLaw:
     """Extended-precision evaluation of the derived law, diagnostics and rates."""
 
-    def __init__(self, variant: str = "consistent") -> None:
-        d = derive(variant)
+    def __init__(self, variant: str = "consistent", law: str = "paper") -> None:
+        d = derive(variant, law)
         self.design = d
+        self.integral = bool(d.xi_rates)
         pq = path_quantities()
         self._path = _lamb(S.REF, [pq[s] for s in S.PATH])
         errs = [e.subs(S.psir, pq[S.psir]) for e in error_definitions()]
         self._err = _lamb([*S.STATE, *S.REF], errs)
         law_args = [*S.ERROR, S.Vcx, S.Vcy, S.wz, *S.LAM, *S.PATH, S.ur, S.ur1, S.ur2, *S.P_VECTOR, *S.K_VECTOR]
+        if self.integral:
+            law_args += [*S.XI, *S.KI_VECTOR]
         self._law_args = law_args
         self.names = ["v1", "v2", "Ze", "mu", "tau", "eta", "delta", "Z1", "Z2", "V2"]
         exprs = [*d.v_solution, d.Ze, d.mu, d.tau, d.eta, d.delta, d.Z1, d.Z2, d.V2]
+        if self.integral:
+            self.names += ["Ex", "xi_dot_x", "xi_dot_y"]
+            exprs += [d.Ex, d.xi_rates[S.XI[0]], d.xi_rates[S.XI[1]]]
         self._law = _lamb(law_args, exprs)
         rates = [d.error_rates[S.Xe], d.error_rates[S.Ye], d.error_rates[S.psie], d.Ze_rate, d.dt(d.mu), d.dt(d.tau), d.dt(d.Z1), d.dt(d.Z2), d.dt(d.V2)]
+        if self.integral:
+            rates.append(d.dt(d.Ex))
         self._rates = _lamb([*law_args, *S.U, *S.V], rates)
         self._aux = _lamb([*law_args, *S.U, *S.V], [d.lam_rates[s] for s in S.LAM])
 
@@ -88,7 +104,10 @@ class SympyLaw:
         x, ref = pts.x.astype(LD), pts.ref.astype(LD)
         path = self._path(*ref.T)
         err = self._err(*x.T, *ref.T)
-        return [*err, *x[:, 3:].T, *pts.lam.astype(LD).T, *path, *ref[:, 8:].T, *pts.p.astype(LD).T, *pts.k.astype(LD).T]
+        args = [*err, *x[:, 3:].T, *pts.lam.astype(LD).T, *path, *ref[:, 8:].T, *pts.p.astype(LD).T, *pts.k.astype(LD).T]
+        if self.integral:
+            args += [*pts.xi.astype(LD).T, *pts.ki.astype(LD).T]
+        return args
 
     def law(self, pts: Points) -> dict[str, np.ndarray]:
         """v1, v2 and diagnostics, plus Xe, Ye, psie, at every point."""
@@ -98,7 +117,7 @@ class SympyLaw:
         return out
 
     def rates(self, pts: Points) -> np.ndarray:
-        """[X_e', Y_e', psi_bar_e', Z_e', mu', tau', Z1', Z2', V2'] (n x 9)."""
+        """[X_e', Y_e', psi_bar_e', Z_e', mu', tau', Z1', Z2', V2'(, E_x')] (n x 9, or 10 for the integral law)."""
         args = self._args(pts)
         return np.column_stack(self._rates(*args, *pts.u.astype(LD).T, *pts.v.astype(LD).T))
 
@@ -108,10 +127,10 @@ class SympyLaw:
         return np.column_stack(self._aux(*args, *pts.u.astype(LD).T, *pts.v.astype(LD).T))
 
 
-@lru_cache(maxsize=2)
-def sympy_law(variant: str = "consistent") -> SympyLaw:
+@lru_cache(maxsize=4)
+def sympy_law(variant: str = "consistent", law: str = "paper") -> SympyLaw:
     """Cached reference evaluator."""
-    return SympyLaw(variant)
+    return SympyLaw(variant, law)
 
 
 def assert_close(actual: np.ndarray, expected: np.ndarray, rtol: float, what: str) -> None:

@@ -366,13 +366,16 @@ _LAW_DOC = {
     "paper": "Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of eq. 46.",
     "integral": "Integral backstepping law (beyond the paper, docs/derivation.md): the design of eqs. 48-59 on "
     "E_x = X_e + k_ix xi_x and Z_e = psi_bar_e + phi + k_iy xi_y, xi' = g(e; band), re-derived.",
+    "integral_channel": "Integral backstepping on the first stage (the compared candidate, not generated): "
+    "xi' = (Xbar_e, Zbar_e), -k_i xi in the first-stage conditions.",
 }
 
 
 def _law_specs(design: BacksteppingDesign) -> dict[str, GenSpec]:
-    """backstepping_law, law_rates, controller_step (suffix ``_integral`` for that law) and aux_rhs."""
-    integral = design.law == "integral"
-    sfx = "_integral" if integral else ""
+    """backstepping_law, law_rates, controller_step[_jacobian] (suffix ``_<law>`` for laws other than the
+    paper's) and, for the paper's law, aux_rhs."""
+    integral = bool(design.xi_rates)  # a law with integral states (xi, ki inputs; xi_next output)
+    sfx = "" if design.law == "paper" else f"_{design.law}"
     inp = _Inputs()
     law = _LawGraph(inp, design)
     s = inp.sx
@@ -404,7 +407,7 @@ def _law_specs(design: BacksteppingDesign) -> dict[str, GenSpec]:
         _LAW_DOC[design.law],
         law_size,
     )
-    if not integral:  # the input matrix B, hence the auxiliary system, is the same for both laws (tested)
+    if design.law == "paper":  # the input matrix B, hence the auxiliary system, is the same for every law (tested)
         out["aux_rhs"] = _fn(
             "aux_rhs",
             inp,

@@ -23,7 +23,7 @@ import casadi as ca
 import jinja2
 import sympy as sp
 
-from ..lyapunov import gain_conditions
+from ..lyapunov import gain_conditions, integral_gain_conditions
 from ..params import GAIN_NAMES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAM_COMBINATION_RULES, PARAMS
 from .c_api import render_c_api
 from .emit_c import emit
@@ -88,12 +88,13 @@ def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
     }
 
 
-def _gain_condition_context() -> list[dict[str, str]]:
-    """Derived gain conditions as text, Python code over k[i], and the reason."""
+def _gain_condition_context(conditions=None) -> list[dict[str, str]]:  # type: ignore[no-untyped-def]
+    """Derived gain conditions as text, Python code over k[i] (and ki[i]), and the reason."""
     out = []
-    for c in gain_conditions():
-        code = str(c.expr.subs({sp.Symbol(n, real=True): sp.Symbol(f"k[{i}]") for i, n in enumerate(GAIN_NAMES)}))
-        out.append({"text": str(c.expr), "why": c.why, "code": code})
+    sub = {sp.Symbol(n, real=True): sp.Symbol(f"k[{i}]") for i, n in enumerate(GAIN_NAMES)}
+    sub.update({sp.Symbol(e.name, real=True): sp.Symbol(f"ki[{i}]") for i, e in enumerate(INTEGRAL_GAINS)})
+    for c in gain_conditions() if conditions is None else conditions:
+        out.append({"text": str(c.expr), "why": c.why, "code": str(c.expr.subs(sub))})
     return out
 
 
@@ -180,6 +181,7 @@ def generate(out: Path) -> list[Path]:
         "cfg": CFG,
         "param_combinations": PARAM_COMBINATION_RULES,
         "gain_conditions": conds,
+        "integral_gain_conditions": _gain_condition_context(integral_gain_conditions()),
         "guards": GUARDS,
     }
     for template, target in (
