@@ -53,5 +53,5 @@ clean:
 -include mk/*.mk
 
 # targets of the sub-makefiles also set up first
-reproduce bench-runtime test-runtime: setup-python
+reproduce bench-runtime test-runtime gain-map: setup-python
 c-test embedded pil fuzz embedded-all: setup

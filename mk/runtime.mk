@@ -1,7 +1,7 @@
 # Runtime targets (included by the top Makefile): the paper's study and the runtime benchmark.
 REPRODUCE_OUT ?= results/reproduce
 
-.PHONY: reproduce bench-runtime test-runtime
+.PHONY: reproduce bench-runtime test-runtime gain-map
 reproduce:
 	$(PYTHON) -m robofish.runtime.cli reproduce --out $(REPRODUCE_OUT)
 
@@ -10,3 +10,7 @@ bench-runtime:
 
 test-runtime:
 	$(PYTHON) -m pytest -q tests/test_resolved_model.py tests/test_runtime_*.py
+
+# The sampled-data gain maps of docs/derivation.md (docs/figures/gain_map_*.png), about 90 s.
+gain-map:
+	$(PYTHON) studies/gain_maps.py --out docs/figures
