@@ -24,9 +24,10 @@ from robofish.runtime.loop import DivergenceLimits, simulate
 from robofish.runtime.plants import make_plant
 from robofish.runtime.scenario import InitialConditionSpec, random_initial_condition
 
-# The transients are measured to the end: without the loop's eta bound (more than 2 sign changes of eta count as
-# divergence there, docs/runtime.md), which would stop the ungoverned runs from starts ahead.
-NO_ETA_BOUND = DivergenceLimits(max_eta_sign_changes=10**9)
+# The transients are measured to the end: without the loop's eta and error-growth bounds (more than 2 sign
+# changes of eta, or the error 1 m above its start, count as divergence there: docs/runtime.md), which would stop
+# some of the runs from starts ahead.
+TO_THE_END = DivergenceLimits(max_error_growth=float("inf"), max_eta_sign_changes=10**9)
 
 P = G.DEFAULT_PARAMS
 
@@ -88,7 +89,7 @@ def main() -> int:
                     if gov == "reference time":
                         ctrl = TimeGoverned(ctrl, tr)
                     r = simulate(make_plant("resolved", P), ctrl, tr, random_initial_condition(tr, 100 + i, spec), 150.0, 0.66,
-                                 StateEstimator("beat_mean"), limits=NO_ETA_BOUND)
+                                 StateEstimator("beat_mean"), limits=TO_THE_END)
                     tm = transient_metrics(r, 0.05, float(G.DEFAULT_GOVERNOR[0]))
                     rows.append((tm["last_away"], tm["last_saturated"], r.metrics()["final_error"]))
                 a = np.array(rows)

@@ -18,9 +18,10 @@ from robofish.runtime.experiments import transient_metrics
 from robofish.runtime.loop import DivergenceLimits
 from robofish.runtime.scenario import Scenario
 
-# The transients are measured to the end: without the loop's eta bound (more than 2 sign changes of eta count as
-# divergence there, docs/runtime.md), which would stop the ungoverned runs from starts ahead.
-NO_ETA_BOUND = DivergenceLimits(max_eta_sign_changes=10**9)
+# The transients are measured to the end: without the loop's eta and error-growth bounds (more than 2 sign
+# changes of eta, or the error 1 m above its start, count as divergence there: docs/runtime.md), which would stop
+# some of the runs from starts ahead.
+TO_THE_END = DivergenceLimits(max_error_growth=float("inf"), max_eta_sign_changes=10**9)
 
 AHEAD = {"along_min": 0.0, "along_max": 0.4, "lateral": 0.15, "heading_deg": 180.0}
 ROWS = (
@@ -39,7 +40,7 @@ def run(controller: str, options: dict, traj: str, initial: dict | None, n: int 
     fe, tc, away, sat = [], [], [], []
     for i in range(n):
         r = Scenario(trajectory=traj, controller=controller, gains=dict(options), duration=150.0, seed=2019 + i,
-                     initial=dict(initial or {})).run(divergence=NO_ETA_BOUND)
+                     initial=dict(initial or {})).run(divergence=TO_THE_END)
         if not r.ok:
             return {"ok": False}
         m = r.metrics()
