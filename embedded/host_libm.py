@@ -25,6 +25,7 @@ import tarfile
 import numpy as np
 
 from _common import DEFAULT_GEN, ROOT, run
+from capi_layout import output_struct
 from robofish.runtime.pil import StepReply, expected_dims
 
 NEWLIB_SRC_DIR = pathlib.Path("/usr/src/newlib")
@@ -106,9 +107,7 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
     return lib
 
 
-class _Output(ctypes.Structure):
-    _fields_ = [("tail", ctypes.c_double * 2), ("u", ctypes.c_double * 2), ("v", ctypes.c_double * 2),
-                ("lam_next", ctypes.c_double * 4), ("status", ctypes.c_int)]
+_Output = output_struct(ctypes.c_double)
 
 
 class HostCApi:

@@ -27,7 +27,7 @@ from .actuation import TailLimits
 from .control import ControlOutput
 
 MAGIC, VERSION = 0x4C495046, 1
-ERR_MASK, SATURATED, REF_SLOW, ETA_SINGULAR = 0x7FF0, 0x1, 0x2, 0x4
+ERR_MASK, SATURATED, REF_SLOW, ETA_SINGULAR = 0xFFF0, 0x1, 0x2, 0x4  # robofish.h status bits
 _DIM_NAMES = ("x", "lam", "ref", "p", "k", "cfg", "tail", "u")
 
 

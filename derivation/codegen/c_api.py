@@ -230,6 +230,31 @@ def _gain_conditions(ctx: dict[str, Any], gains: list[dict[str, Any]], prefix: s
     return out
 
 
+# The integral law and the governor behind robofish_init_integral / robofish_set_governor (compiled in with
+# -DROBOFISH_WITH_INTEGRAL): their generated functions' argument / result orders, checked against ctx.
+INTEGRAL_STEP_INPUTS = ("x", "lam", "xi", "ref", "p", "k", "ki", "cfg")
+INTEGRAL_STEP_OUTPUTS = ("tail", "u", "v", "lam_next", "xi_next", "flags", "eta")
+GOVERNOR_INPUTS = ("x", "ref", "p", "k", "gov")
+GOVERNOR_OUTPUTS = ("ref_gov", "g", "rho", "rho_nominal", "governed")
+
+
+def _function_binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: tuple[str, ...]) -> dict[str, Any] | None:
+    """C names and work sizes of the generated function ``name`` (None if the generator did not make it)."""
+    fn = (ctx.get("functions") or {}).get(name)
+    if fn is None:
+        return None
+    got_in, got_out = tuple(i["name"] for i in fn["inputs"]), tuple(o["name"] for o in fn["outputs"])
+    if got_in != inputs or got_out != outputs:
+        raise ValueError(f"{name}: ports {got_in} -> {got_out} differ from the C API's {inputs} -> {outputs}")
+    return {
+        "c_name": fn["c_name"], "c_name_f32": fn["c_name_f32"],
+        "header": fn.get("header", fn["c_name"] + ".h"), "header_f32": fn.get("header_f32", fn["c_name_f32"] + ".h"),
+        "source": fn.get("source", fn["c_name"] + ".c"), "source_f32": fn.get("source_f32", fn["c_name_f32"] + ".c"),
+        "sz_arg": int(fn["sz_arg"]), "sz_res": int(fn["sz_res"]), "sz_iw": int(fn["sz_iw"]), "sz_w": int(fn["sz_w"]),
+        "n_in": len(inputs), "n_out": len(outputs), "sizes": {p["name"]: int(p["size"]) for p in (*fn["inputs"], *fn["outputs"])},
+    }
+
+
 def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     """Normalise the generator's ctx into the template context (pure function of ctx)."""
     prefix = str(ctx.get("prefix", "robofish"))
@@ -263,6 +288,20 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     zeta_idx = [next(g["index"] for g in gains if g["name"] == n) for n in ZETA_GAINS]
     if sizes["tail"] != 2 or sizes["flags"] != 3 or sizes["lam"] != sizes["lam_next"]:
         raise ValueError("unexpected controller_step output sizes")
+    step_int = _function_binding(ctx, "controller_step_integral", INTEGRAL_STEP_INPUTS, INTEGRAL_STEP_OUTPUTS)
+    governor = _function_binding(ctx, "reference_governor", GOVERNOR_INPUTS, GOVERNOR_OUTPUTS)
+    integral = None
+    if step_int is not None and governor is not None:
+        ki = _entries("integral_gains", ctx["integral_gains"], prefix, "ki")
+        gov = _entries("governor", ctx["governor"], prefix, "gov")
+        if step_int["sizes"]["ki"] != len(ki) or governor["sizes"]["gov"] != len(gov) or step_int["sizes"]["xi"] != 2:
+            raise ValueError("integral-law port sizes differ from the ki / governor entries")
+        preset = (ctx.get("gain_presets") or {}).get("sampled_data", {})
+        integral = {
+            "step": step_int, "governor": governor, "ki": ki, "gov": gov,
+            "sampled_data_gains": [{"name": g["name"], "literal": _c_literal(float(preset.get(g["name"], g["default"])))} for g in gains],
+            "n_xi": step_int["sizes"]["xi"],
+        }
     return {
         "prefix": prefix,
         "PREFIX": prefix.upper(),
@@ -294,6 +333,7 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         "zeta_macros": zeta,
         "zeta_contiguous": zeta_idx == list(range(zeta_idx[0], zeta_idx[0] + len(zeta_idx))),
         "tol": TOLERANCES,
+        "integral": integral,
     }
 
 

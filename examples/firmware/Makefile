@@ -37,7 +37,9 @@ CFLAGS := $(ARCH) -std=c99 -Wall -Wextra -Werror -pedantic -O2 -ffunction-sectio
 # header dependencies (robofish.h, the CasADi header): -MMD writes build-*/X.d, -MP adds phony targets
 DEPFLAGS := -MMD -MP
 BUILD := build-$(TARGET)-$(PRECISION)
-OBJS := $(BUILD)/main.o $(BUILD)/robofish.o $(BUILD)/robofish_gen.o
+# one object per source of robofish.mk's ROBOFISH_SRCS (the API and the generated functions it calls)
+ROBOFISH_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(notdir $(ROBOFISH_SRCS)))
+OBJS := $(BUILD)/main.o $(ROBOFISH_OBJS)
 ifeq ($(CROSS),arm-none-eabi-)
 # Cortex-M: the generated startup (vector table, FPU enable when compiled for one) and mps2 linker script
 OBJS += $(BUILD)/startup.o
@@ -58,9 +60,7 @@ $(BUILD)/main.o: main.c | $(BUILD)
 	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/startup.o: $(ROBOFISH_FW_STARTUP) | $(BUILD)
 	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
-$(BUILD)/robofish.o: $(ROBOFISH_API_SRC) | $(BUILD)
-	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
-$(BUILD)/robofish_gen.o: $(ROBOFISH_GEN_SRC) | $(BUILD)
+$(BUILD)/%.o: $(ROBOFISH_DIR)/%.c | $(BUILD)
 	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD):
 	mkdir -p $@

@@ -3,7 +3,8 @@
  *
  * robofish.c - implementation of robofish.h around the CasADi 3.8.2 function
  * robofish_controller_step (double) / robofish_controller_step_f32 (float32, -DROBOFISH_FLOAT32).
- * Link with exactly one of robofish_controller_step.c / robofish_controller_step_f32.c and libm.
+ * Link with exactly one of robofish_controller_step.c / robofish_controller_step_f32.c and libm; with -DROBOFISH_WITH_INTEGRAL
+ * also robofish_controller_step_integral.c and robofish_reference_governor.c (or their _f32 twins).
  * No malloc, no stdio, no mutable globals: only const tables and caller-provided memory.
  */
 #include "robofish.h"
@@ -36,6 +37,43 @@
 #define ROBOFISH_GEN_SZ_W robofish_controller_step_SZ_W
 #endif
 
+#ifdef ROBOFISH_WITH_INTEGRAL
+#ifdef ROBOFISH_FLOAT32
+#include "robofish_controller_step_integral_f32.h"
+#include "robofish_reference_governor_f32.h"
+#define ROBOFISH_INT robofish_controller_step_integral_f32
+#define ROBOFISH_INT_WORK robofish_controller_step_integral_f32_work
+#define ROBOFISH_INT_N_IN robofish_controller_step_integral_f32_n_in
+#define ROBOFISH_INT_N_OUT robofish_controller_step_integral_f32_n_out
+#define ROBOFISH_GOV robofish_reference_governor_f32
+#define ROBOFISH_GOV_WORK robofish_reference_governor_f32_work
+#define ROBOFISH_GOV_N_IN robofish_reference_governor_f32_n_in
+#define ROBOFISH_GOV_N_OUT robofish_reference_governor_f32_n_out
+#else
+#include "robofish_controller_step_integral.h"
+#include "robofish_reference_governor.h"
+#define ROBOFISH_INT robofish_controller_step_integral
+#define ROBOFISH_INT_WORK robofish_controller_step_integral_work
+#define ROBOFISH_INT_N_IN robofish_controller_step_integral_n_in
+#define ROBOFISH_INT_N_OUT robofish_controller_step_integral_n_out
+#define ROBOFISH_GOV robofish_reference_governor
+#define ROBOFISH_GOV_WORK robofish_reference_governor_work
+#define ROBOFISH_GOV_N_IN robofish_reference_governor_n_in
+#define ROBOFISH_GOV_N_OUT robofish_reference_governor_n_out
+#endif
+#define ROBOFISH_MAX3(a, b, c) ((a) > (b) ? ((a) > (c) ? (a) : (c)) : ((b) > (c) ? (b) : (c)))
+/* work sizes of the three generated functions the API calls (the integral step, the governor) */
+#define ROBOFISH_NEED_ARG ROBOFISH_MAX3(ROBOFISH_GEN_SZ_ARG, 8, 5)
+#define ROBOFISH_NEED_RES ROBOFISH_MAX3(ROBOFISH_GEN_SZ_RES, 7, 5)
+#define ROBOFISH_NEED_IW ROBOFISH_MAX3(ROBOFISH_GEN_SZ_IW, 0, 0)
+#define ROBOFISH_NEED_W ROBOFISH_MAX3(ROBOFISH_GEN_SZ_W, 68, 23)
+#else
+#define ROBOFISH_NEED_ARG ROBOFISH_GEN_SZ_ARG
+#define ROBOFISH_NEED_RES ROBOFISH_GEN_SZ_RES
+#define ROBOFISH_NEED_IW ROBOFISH_GEN_SZ_IW
+#define ROBOFISH_NEED_W ROBOFISH_GEN_SZ_W
+#endif
+
 /* Fixed work buffers. Generation-time bounds from CasADi's Function (sz_arg, sz_res, sz_iw, sz_w of the SX
  * function: 6, 6, 0, 59); the buffers take the exact need of the generated C
  * (its header's *_SZ_* macros: CasADi's C keeps SX temporaries in locals, so it may need less), at least 1
@@ -45,10 +83,10 @@
 #define ROBOFISH_SZ_IW_BOUND 1
 #define ROBOFISH_SZ_W_BOUND 59
 #define ROBOFISH_AT_LEAST_1(n) ((n) > 0 ? (n) : 1)
-#define ROBOFISH_BUF_ARG ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_ARG)
-#define ROBOFISH_BUF_RES ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_RES)
-#define ROBOFISH_BUF_IW ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_IW)
-#define ROBOFISH_BUF_W ROBOFISH_AT_LEAST_1(ROBOFISH_GEN_SZ_W)
+#define ROBOFISH_BUF_ARG ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_ARG)
+#define ROBOFISH_BUF_RES ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_RES)
+#define ROBOFISH_BUF_IW ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_IW)
+#define ROBOFISH_BUF_W ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_W)
 #define ROBOFISH_N_IN 6
 #define ROBOFISH_N_OUT 6
 
@@ -63,6 +101,13 @@ ROBOFISH_STATIC_ASSERT(ROBOFISH_BUF_RES >= ROBOFISH_N_OUT, n_out_fits);
 ROBOFISH_STATIC_ASSERT(sizeof(casadi_real) == sizeof(robofish_real), casadi_real_matches_precision);
 ROBOFISH_STATIC_ASSERT(sizeof(casadi_int) == sizeof(int), casadi_int_is_int);
 ROBOFISH_STATIC_ASSERT(ROBOFISH_NFLAGS == 3, three_flags);
+#ifdef ROBOFISH_WITH_INTEGRAL
+#ifdef ROBOFISH_FLOAT32
+ROBOFISH_STATIC_ASSERT(robofish_controller_step_integral_f32_SZ_ARG <= ROBOFISH_BUF_ARG && robofish_reference_governor_f32_SZ_W <= ROBOFISH_BUF_W, integral_fits);
+#else
+ROBOFISH_STATIC_ASSERT(robofish_controller_step_integral_SZ_ARG <= ROBOFISH_BUF_ARG && robofish_reference_governor_SZ_W <= ROBOFISH_BUF_W, integral_fits);
+#endif
+#endif
 
 #define ROBOFISH_ISFINITE(v) isfinite(v)
 
@@ -101,6 +146,29 @@ static const robofish_real robofish_cfg_default[ROBOFISH_NCFG] = {
     ROBOFISH_R(-0x1.becde5da115a9p-1), /* alpha0_min = -0.8726646259971648 */
     ROBOFISH_R(0x1.becde5da115a9p-1), /* alpha0_max = 0.8726646259971648 */
     ROBOFISH_R(0x1.0c152382d7365p-1) /* alpha_a_max = 0.5235987755982988 */
+};
+static const robofish_real robofish_ki_default[ROBOFISH_NKI] = {
+    ROBOFISH_R(0x1.70a3d70a3d70ap-4), /* k_ix = 0.09 */
+    ROBOFISH_R(0x1.d70a3d70a3d71p-3), /* k_iy = 0.23 */
+    ROBOFISH_R(0x1.999999999999ap-5), /* band_x = 0.05 */
+    ROBOFISH_R(0x1.999999999999ap-5), /* band_y = 0.05 */
+    ROBOFISH_R(0x1.0000000000000p-1) /* angle_max = 0.5 */
+};
+static const robofish_real robofish_gov_default[ROBOFISH_NGOV] = {
+    ROBOFISH_R(0x1.999999999999ap-2), /* rho_min = 0.4 */
+    ROBOFISH_R(0x1.999999999999ap-5) /* g_min = 0.05 */
+};
+static const robofish_real robofish_k_sampled_data[ROBOFISH_NK] = {
+    ROBOFISH_R(0x1.7ae147ae147aep-2), /* K_Xe */
+    ROBOFISH_R(0x1.1eb851eb851ecp-1), /* K_Ze */
+    ROBOFISH_R(0x1.3333333333333p-3), /* K_1 */
+    ROBOFISH_R(0x1.d70a3d70a3d71p-2), /* K_2 */
+    ROBOFISH_R(0x1.999999999999ap-2), /* zeta_1 */
+    ROBOFISH_R(0x1.999999999999ap-1), /* zeta_2 */
+    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_3 */
+    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_4 */
+    ROBOFISH_R(0x1.0cccccccccccdp+2), /* k_ze1 */
+    ROBOFISH_R(0x1.9000000000000p+6) /* k_ze2 */
 };
 #ifdef ROBOFISH_CHECK_LAYOUT
 static const int robofish_in_size[ROBOFISH_N_IN] = { 6, 4, 11, 16, 10, 4 };
@@ -185,6 +253,45 @@ int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad)
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_GAIN;
 }
 
+static const unsigned char robofish_ki_rule[ROBOFISH_NKI] = { 1, 1, 1, 1, 1 };
+
+void robofish_default_integral_gains(robofish_real ki[ROBOFISH_NKI])
+{
+    if (ki) robofish_copy(ki, robofish_ki_default, ROBOFISH_NKI);
+}
+
+void robofish_default_governor(robofish_real gov[ROBOFISH_NGOV])
+{
+    if (gov) robofish_copy(gov, robofish_gov_default, ROBOFISH_NGOV);
+}
+
+void robofish_sampled_data_gains(robofish_real k[ROBOFISH_NK])
+{
+    if (k) robofish_copy(k, robofish_k_sampled_data, ROBOFISH_NK);
+}
+
+int robofish_check_integral_gains(const robofish_real ki[ROBOFISH_NKI], int *bad)
+{
+    int where;
+    if (bad) *bad = -1;
+    if (!ki) return ROBOFISH_ERR_NULL;
+    where = robofish_first_bad(ki, robofish_ki_rule, ROBOFISH_NKI);
+    if (bad) *bad = where;
+    return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_GAIN;
+}
+
+/* The rules of the Python validate_governor: 0 < rho_min < 1, 0 < g_min <= 1 (false for NaN, fail for +-inf). */
+int robofish_check_governor(const robofish_real gov[ROBOFISH_NGOV], int *bad)
+{
+    int where = -1;
+    if (bad) *bad = -1;
+    if (!gov) return ROBOFISH_ERR_NULL;
+    if (!(gov[ROBOFISH_GOV_RHO_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_RHO_MIN] < ROBOFISH_R(1))) where = ROBOFISH_GOV_RHO_MIN;
+    else if (!(gov[ROBOFISH_GOV_G_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_G_MIN] <= ROBOFISH_R(1))) where = ROBOFISH_GOV_G_MIN;
+    if (bad) *bad = where;
+    return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
+}
+
 int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK])
 {
     int violated = 0;
@@ -242,6 +349,16 @@ static int robofish_check_generated(void)
     if (n_arg > ROBOFISH_BUF_ARG || n_res > ROBOFISH_BUF_RES || n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W)
         return ROBOFISH_ERR_WORK;
     if (ROBOFISH_GEN_N_IN() != ROBOFISH_N_IN || ROBOFISH_GEN_N_OUT() != ROBOFISH_N_OUT) return ROBOFISH_ERR_WORK;
+#ifdef ROBOFISH_WITH_INTEGRAL
+    if (ROBOFISH_INT_WORK(&n_arg, &n_res, &n_iw, &n_w) != 0 || n_arg > ROBOFISH_BUF_ARG || n_res > ROBOFISH_BUF_RES ||
+        n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W || ROBOFISH_INT_N_IN() != 8 ||
+        ROBOFISH_INT_N_OUT() != 7)
+        return ROBOFISH_ERR_WORK;
+    if (ROBOFISH_GOV_WORK(&n_arg, &n_res, &n_iw, &n_w) != 0 || n_arg > ROBOFISH_BUF_ARG || n_res > ROBOFISH_BUF_RES ||
+        n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W || ROBOFISH_GOV_N_IN() != 5 ||
+        ROBOFISH_GOV_N_OUT() != 5)
+        return ROBOFISH_ERR_WORK;
+#endif
 #ifdef ROBOFISH_CHECK_LAYOUT
     /* Optional (-DROBOFISH_CHECK_LAYOUT, ~300 B of code): every argument/result is a dense vector of the
      * documented length. Enabled by the host tests and the test firmware. */
@@ -272,8 +389,60 @@ int robofish_init(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const ro
     robofish_copy(c->k, k, ROBOFISH_NK);
     robofish_copy(c->cfg, cfg, ROBOFISH_NCFG);
     for (i = 0; i < ROBOFISH_NLAM; ++i) c->lam[i] = ROBOFISH_R(0);
+    for (i = 0; i < ROBOFISH_NXI; ++i) c->xi[i] = ROBOFISH_R(0);
+#ifdef ROBOFISH_WITH_INTEGRAL
+    robofish_copy(c->ki, robofish_ki_default, ROBOFISH_NKI);
+    robofish_copy(c->gov, robofish_gov_default, ROBOFISH_NGOV);
+#endif
+    c->law = ROBOFISH_LAW_PAPER;
+    c->governor = 0;
     c->init_key = ROBOFISH_INIT_KEY;
     return ROBOFISH_OK;
+}
+
+int robofish_init_integral(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const robofish_real k[ROBOFISH_NK],
+                           const robofish_real ki[ROBOFISH_NKI], const robofish_real cfg[ROBOFISH_NCFG])
+{
+#ifdef ROBOFISH_WITH_INTEGRAL
+    int st;
+    if (!c) return ROBOFISH_ERR_NULL;
+    c->init_key = 0u;
+    if (!ki) return ROBOFISH_ERR_NULL;
+    st = robofish_check_integral_gains(ki, 0);
+    st |= robofish_init(c, p, k, cfg);
+    if (st != ROBOFISH_OK) {
+        c->init_key = 0u;
+        return st;
+    }
+    robofish_copy(c->ki, ki, ROBOFISH_NKI);
+    c->law = ROBOFISH_LAW_INTEGRAL;
+    return ROBOFISH_OK;
+#else
+    (void)p; (void)k; (void)ki; (void)cfg;
+    if (c) c->init_key = 0u;
+    return ROBOFISH_ERR_NOT_BUILT;
+#endif
+}
+
+int robofish_set_governor(robofish_ctrl *c, const robofish_real gov[ROBOFISH_NGOV])
+{
+    int st;
+    if (!c) return ROBOFISH_ERR_NULL;
+    if (c->init_key != ROBOFISH_INIT_KEY) return ROBOFISH_ERR_NOT_INIT;
+    if (!gov) {
+        c->governor = 0;
+        return ROBOFISH_OK;
+    }
+#ifdef ROBOFISH_WITH_INTEGRAL
+    st = robofish_check_governor(gov, 0);
+    if (st != ROBOFISH_OK) return st;
+    robofish_copy(c->gov, gov, ROBOFISH_NGOV);
+    c->governor = 1;
+    return ROBOFISH_OK;
+#else
+    st = ROBOFISH_ERR_NOT_BUILT;
+    return st;
+#endif
 }
 
 int robofish_reset(robofish_ctrl *c, const robofish_real lam0[ROBOFISH_NLAM])
@@ -283,6 +452,7 @@ int robofish_reset(robofish_ctrl *c, const robofish_real lam0[ROBOFISH_NLAM])
     if (c->init_key != ROBOFISH_INIT_KEY) return ROBOFISH_ERR_NOT_INIT;
     if (lam0 && !robofish_all_finite(lam0, ROBOFISH_NLAM)) return ROBOFISH_ERR_LAM;
     for (i = 0; i < ROBOFISH_NLAM; ++i) c->lam[i] = lam0 ? lam0[i] : ROBOFISH_R(0);
+    for (i = 0; i < ROBOFISH_NXI; ++i) c->xi[i] = ROBOFISH_R(0);
     return ROBOFISH_OK;
 }
 
@@ -301,6 +471,10 @@ static void robofish_safe_output(const robofish_ctrl *c, int initialised, robofi
     }
     for (i = 0; i < ROBOFISH_NLAM; ++i)
         out->lam_next[i] = (initialised && ROBOFISH_ISFINITE(c->lam[i])) ? c->lam[i] : ROBOFISH_R(0);
+    for (i = 0; i < ROBOFISH_NXI; ++i)
+        out->xi_next[i] = (initialised && ROBOFISH_ISFINITE(c->xi[i])) ? c->xi[i] : ROBOFISH_R(0);
+    out->eta = ROBOFISH_R(0);
+    out->g = ROBOFISH_R(1);
     out->status = status;
 }
 
@@ -314,6 +488,11 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     robofish_real cfg[ROBOFISH_NCFG];
     robofish_real flags[ROBOFISH_NFLAGS];
     robofish_real lo0, hi0, hia, a;
+    robofish_real eta = ROBOFISH_R(0), g = ROBOFISH_R(1);
+#ifdef ROBOFISH_WITH_INTEGRAL
+    robofish_real ref_gov[ROBOFISH_NREF], rho, rho_nominal, governed = ROBOFISH_R(0);
+#endif
+    const robofish_real *ref_used = ref;
     int st = ROBOFISH_OK, initialised, i;
 
     if (!out) return ROBOFISH_ERR_NULL;
@@ -328,6 +507,17 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     if (!robofish_all_finite(ref, ROBOFISH_NREF)) st |= ROBOFISH_ERR_REF;
     if (!robofish_dt_ok(c->k, dt)) st |= ROBOFISH_ERR_DT; /* false for NaN, fails for +-inf */
     if (!robofish_all_finite(c->lam, ROBOFISH_NLAM)) st |= ROBOFISH_ERR_LAM;
+#ifdef ROBOFISH_WITH_INTEGRAL
+    if (!robofish_all_finite(c->xi, ROBOFISH_NXI)) st |= ROBOFISH_ERR_LAM;
+    /* a corrupted law / governor field, or ki / gov that init did not check, must not reach the generated code */
+    if (!(c->law == ROBOFISH_LAW_PAPER || c->law == ROBOFISH_LAW_INTEGRAL) || !(c->governor == 0 || c->governor == 1) ||
+        (c->law == ROBOFISH_LAW_INTEGRAL && robofish_check_integral_gains(c->ki, 0) != ROBOFISH_OK) ||
+        (c->governor && robofish_check_governor(c->gov, 0) != ROBOFISH_OK))
+        st |= ROBOFISH_ERR_NOT_INIT;
+#else
+    /* built without the integral law: only the paper's law without governor is valid (a corrupted struct: NOT_INIT) */
+    if (c->law != ROBOFISH_LAW_PAPER || c->governor) st |= ROBOFISH_ERR_NOT_INIT;
+#endif
     /* the cached cfg is re-checked in full (a corrupted struct must not reach the generated code) */
     if (robofish_check_cfg(c->cfg, 0) != ROBOFISH_OK) st |= ROBOFISH_ERR_NOT_INIT;
     if (st) {
@@ -340,26 +530,77 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     for (i = 0; i < ROBOFISH_BUF_ARG; ++i) arg[i] = 0;
     for (i = 0; i < ROBOFISH_BUF_RES; ++i) res[i] = 0;
     for (i = 0; i < ROBOFISH_BUF_IW; ++i) iw[i] = 0;
-    arg[0] = x;
-    arg[1] = c->lam;
-    arg[2] = ref;
-    arg[3] = c->p;
-    arg[4] = c->k;
-    arg[5] = cfg;
-    res[0] = out->tail;
-    res[1] = out->u;
-    res[2] = out->v;
-    res[3] = out->lam_next;
-    res[4] = flags;
-    if (ROBOFISH_GEN(arg, res, iw, w, 0) != 0) st |= ROBOFISH_ERR_WORK;
+#ifdef ROBOFISH_WITH_INTEGRAL
+    if (c->governor) { /* reference_governor(x, ref, p, k, gov) -> ref_gov, g, rho, rho_nominal, governed */
+        arg[0] = x;
+        arg[1] = ref;
+        arg[2] = c->p;
+        arg[3] = c->k;
+        arg[4] = c->gov;
+        res[0] = ref_gov;
+        res[1] = &g;
+        res[2] = &rho;
+        res[3] = &rho_nominal;
+        res[4] = &governed;
+        if (ROBOFISH_GOV(arg, res, iw, w, 0) != 0) st |= ROBOFISH_ERR_WORK;
+        else if (!(robofish_all_finite(ref_gov, ROBOFISH_NREF) && ROBOFISH_ISFINITE(g))) st |= ROBOFISH_ERR_NUMERIC;
+        if (st) {
+            robofish_safe_output(c, 1, out, st);
+            return st;
+        }
+        ref_used = ref_gov;
+        for (i = 0; i < ROBOFISH_BUF_ARG; ++i) arg[i] = 0;
+        for (i = 0; i < ROBOFISH_BUF_RES; ++i) res[i] = 0;
+    }
+    if (c->law == ROBOFISH_LAW_INTEGRAL) { /* controller_step_integral(x, lam, xi, ref, p, k, ki, cfg) */
+        arg[0] = x;
+        arg[1] = c->lam;
+        arg[2] = c->xi;
+        arg[3] = ref_used;
+        arg[4] = c->p;
+        arg[5] = c->k;
+        arg[6] = c->ki;
+        arg[7] = cfg;
+        res[0] = out->tail;
+        res[1] = out->u;
+        res[2] = out->v;
+        res[3] = out->lam_next;
+        res[4] = out->xi_next;
+        res[5] = flags;
+        res[6] = &eta;
+        if (ROBOFISH_INT(arg, res, iw, w, 0) != 0) st |= ROBOFISH_ERR_WORK;
+    } else
+#endif
+    { /* controller_step(x, lam, ref, p, k, cfg) */
+        arg[0] = x;
+        arg[1] = c->lam;
+        arg[2] = ref_used;
+        arg[3] = c->p;
+        arg[4] = c->k;
+        arg[5] = cfg;
+        res[0] = out->tail;
+        res[1] = out->u;
+        res[2] = out->v;
+        res[3] = out->lam_next;
+        res[4] = flags;
+        res[5] = &eta;
+        for (i = 0; i < ROBOFISH_NXI; ++i) out->xi_next[i] = ROBOFISH_R(0);
+        if (ROBOFISH_GEN(arg, res, iw, w, 0) != 0) st |= ROBOFISH_ERR_WORK;
+    }
     if (!st && !(robofish_all_finite(out->tail, ROBOFISH_NTAIL) && robofish_all_finite(out->u, ROBOFISH_NU) &&
                  robofish_all_finite(out->v, ROBOFISH_NU) && robofish_all_finite(out->lam_next, ROBOFISH_NLAM) &&
+                 robofish_all_finite(out->xi_next, ROBOFISH_NXI) && ROBOFISH_ISFINITE(eta) &&
                  robofish_all_finite(flags, ROBOFISH_NFLAGS)))
         st |= ROBOFISH_ERR_NUMERIC;
     if (st) {
         robofish_safe_output(c, 1, out, st);
         return st;
     }
+    out->eta = eta;
+    out->g = g;
+#ifdef ROBOFISH_WITH_INTEGRAL
+    if (governed > ROBOFISH_R(0.5)) st |= ROBOFISH_GOVERNED;
+#endif
     if (flags[ROBOFISH_FLAGS_SATURATED] > ROBOFISH_R(0.5)) st |= ROBOFISH_SATURATED;
     if (flags[ROBOFISH_FLAGS_REF_SLOW] > ROBOFISH_R(0.5)) st |= ROBOFISH_REF_SLOW;
     if (flags[ROBOFISH_FLAGS_ETA_SINGULAR] > ROBOFISH_R(0.5)) st |= ROBOFISH_ETA_SINGULAR;
@@ -374,6 +615,7 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
     if (a != out->tail[1]) st |= ROBOFISH_SATURATED;
     out->tail[1] = a;
     robofish_copy(c->lam, out->lam_next, ROBOFISH_NLAM);
+    robofish_copy(c->xi, out->xi_next, ROBOFISH_NXI);
     out->status = st;
     return st;
 }
@@ -393,6 +635,7 @@ int robofish_step(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const ro
 const char *robofish_status_str(int status)
 {
     if (status & ROBOFISH_ERR_WORK) return "generated code does not fit the fixed buffers";
+    if (status & ROBOFISH_ERR_NOT_BUILT) return "integral law / governor not compiled in";
     if (status & ROBOFISH_ERR_NULL) return "null pointer argument";
     if (status & ROBOFISH_ERR_NOT_INIT) return "controller not initialised";
     if (status & ROBOFISH_ERR_PARAM) return "invalid parameter";
@@ -404,6 +647,7 @@ const char *robofish_status_str(int status)
     if (status & ROBOFISH_ERR_LAM) return "non-finite lambda";
     if (status & ROBOFISH_ERR_NUMERIC) return "numerical overflow";
     if (status & ROBOFISH_ETA_SINGULAR) return "eta singular (guarded)";
+    if (status & ROBOFISH_GOVERNED) return "desired surge governed (eta near its zero)";
     if (status & ROBOFISH_REF_SLOW) return "reference speed ~ 0 (guarded)";
     if (status & ROBOFISH_SATURATED) return "saturated";
     return "ok";

@@ -22,6 +22,11 @@
  * robofish_step are finite and tail is inside [alpha0_min, alpha0_max] x [0, alpha_a_max].
  * Do not compile with -ffast-math / -ffinite-math-only (the non-finite input checks rely on IEEE 754).
  *
+ * Two laws (docs/derivation.md): the paper's (robofish_init) and the derived integral variant with the
+ * desired-surge governor (robofish_init_integral, robofish_set_governor), compiled in with
+ * -DROBOFISH_WITH_INTEGRAL and the sources of robofish.mk's ROBOFISH_INTEGRAL = 1 (its default); without it
+ * those two return ROBOFISH_ERR_NOT_BUILT and the paper's law costs no more code than before.
+ *
  * Precision: double by default; define ROBOFISH_FLOAT32 (for every file that includes this header,
  * e.g. -DROBOFISH_FLOAT32) to use the float32 generated function (robofish_controller_step_f32) and
  * robofish_real = float. The float32 build renames the API symbols (robofish_f32_*) so that
@@ -54,6 +59,11 @@ typedef double robofish_real;
 #define ROBOFISH_NTAIL 2   /* tail-beat parameters [rad] */
 #define ROBOFISH_NU 2      /* implementable inputs u (and nominal v) */
 #define ROBOFISH_NFLAGS 3   /* flags of the generated function (reported as status bits) */
+#define ROBOFISH_NXI 2     /* integral states xi of the integral law [m s] */
+#define ROBOFISH_NKI 5     /* integral-law gains ki */
+#define ROBOFISH_NGOV 2    /* desired-surge governor settings */
+#define ROBOFISH_LAW_PAPER 0     /* the paper's law, eqs. 48-59 (robofish_init) */
+#define ROBOFISH_LAW_INTEGRAL 1  /* the integral variant (robofish_init_integral) */
 
 /* ---- Accepted domain (the Python runtime's validate_cfg / check_hold apply the same rules) ---- */
 #define ROBOFISH_DT_MAX ROBOFISH_R(0x1.4000000000000p+2)      /* 5.0 s: longest control period */
@@ -134,6 +144,17 @@ typedef double robofish_real;
 #define ROBOFISH_K_K_ZE1 8  /* k_ze1 [1] correction-angle weight (eq. 25); default 5.0; must be positive */
 #define ROBOFISH_K_K_ZE2 9  /* k_ze2 [s/m^2] correction-angle slope (eq. 25); default 63.3; must be positive */
 
+/* ki[5]: gains of the integral law (every element finite and > 0). */
+#define ROBOFISH_KI_K_IX 0  /* k_ix [1/s] along-track integral weight (E_x = X_e + k_ix xi_x); default 0.09 */
+#define ROBOFISH_KI_K_IY 1  /* k_iy [rad/(m s)] lateral integral weight (Z_e = psi_bar_e + phi + k_iy xi_y); default 0.23 */
+#define ROBOFISH_KI_BAND_X 2  /* band_x [m] along-track integration band (xi_x' = g(X_e; band_x)); default 0.05 */
+#define ROBOFISH_KI_BAND_Y 3  /* band_y [m] lateral integration band (xi_y' = g(Y_e; band_y)); default 0.05 */
+#define ROBOFISH_KI_ANGLE_MAX 4  /* angle_max [rad] bound of the integral heading correction |k_iy xi_y| (and |k_ix xi_x| <= band_x); default 0.5 */
+
+/* gov[2]: desired-surge governor settings (0 < rho_min < 1, 0 < g_min <= 1). */
+#define ROBOFISH_GOV_RHO_MIN 0  /* rho_min [1] least admitted eta / eta(u_r = 0) (eta = 0 at rho = 0); default 0.4 */
+#define ROBOFISH_GOV_G_MIN 1  /* g_min [1] least scale of the desired surge u_r; default 0.05 */
+
 /* cfg[4]: configuration. cfg[dt] is the default period; robofish_step's dt overrides it per call.
  * Rules (all elements finite; compared in robofish_real):
  *   0 < dt <= ROBOFISH_DT_MAX,  -ROBOFISH_HALF_PI <= alpha0_min < alpha0_max <= ROBOFISH_HALF_PI (strict <),
@@ -152,29 +173,39 @@ typedef double robofish_real;
 #define ROBOFISH_SATURATED       0x0001 /* tail-beat parameters were clipped to the actuator limits */
 #define ROBOFISH_REF_SLOW        0x0002 /* reference speed V_r ~ 0: heading reference held (guarded) */
 #define ROBOFISH_ETA_SINGULAR    0x0004 /* eta ~ 0 in the law: guarded division (sign-preserving eps) */
+#define ROBOFISH_GOVERNED        0x0008 /* the governor scaled the desired surge u_r (g < 1): eta near its zero */
 #define ROBOFISH_ERR_NULL        0x0010 /* a required pointer argument is NULL */
 #define ROBOFISH_ERR_X           0x0020 /* measured state x has a NaN/inf element */
 #define ROBOFISH_ERR_REF         0x0040 /* reference jet has a NaN/inf element */
 #define ROBOFISH_ERR_DT          0x0080 /* dt is NaN/inf, <= 0, > ROBOFISH_DT_MAX or max(zeta) * dt > ROBOFISH_ZETA_DT_MAX */
-#define ROBOFISH_ERR_LAM         0x0100 /* lambda in the struct (or passed to reset) is NaN/inf */
+#define ROBOFISH_ERR_LAM         0x0100 /* lambda or xi in the struct (or lambda passed to reset) is NaN/inf */
 #define ROBOFISH_ERR_NOT_INIT    0x0200 /* struct not initialised by a successful init (or its cfg no longer valid) */
 #define ROBOFISH_ERR_PARAM       0x0400 /* init: a parameter is non-finite or violates a physical rule */
 #define ROBOFISH_ERR_GAIN        0x0800 /* init: a gain is non-finite or violates its rule */
 #define ROBOFISH_ERR_CFG         0x1000 /* init: configuration invalid, or max(zeta) * cfg[dt] too large (cfg rules) */
 #define ROBOFISH_ERR_WORK        0x2000 /* generated code's sizes do not fit the fixed buffers */
 #define ROBOFISH_ERR_NUMERIC     0x4000 /* finite inputs, but a result overflowed to NaN/inf */
+#define ROBOFISH_ERR_NOT_BUILT   0x8000 /* the integral law / governor was not compiled in (-DROBOFISH_WITH_INTEGRAL) */
 #define ROBOFISH_FLAG_MASK       0x000F
-#define ROBOFISH_ERR_MASK        0x7FF0
+#define ROBOFISH_ERR_MASK        0xFFF0
 #define ROBOFISH_ERR_NONFINITE   (ROBOFISH_ERR_X | ROBOFISH_ERR_REF | ROBOFISH_ERR_DT | ROBOFISH_ERR_LAM)
 
 /* Safe output, written on any error (every field of robofish_output; step writes its tail part):
  *   tail[0] = alpha_0 = 0 clipped into [alpha0_min, alpha0_max] (0 if the struct is not initialised or its cfg
  *   is invalid), tail[1] = alpha_a = 0 (no thrust), u = v = 0, and per element lam_next[i] = lambda[i] if that
- *   element is finite (and the struct initialised), else 0. lambda in the struct is NOT modified by a rejected
- *   step. The generated function's flags are not reported on error (no SATURATED/REF_SLOW/ETA_SINGULAR bit). */
+ *   element is finite (and the struct initialised), else 0; the same for xi_next from xi; eta = 0, g = 1. lambda
+ *   and xi in the struct are NOT modified by a rejected step. The generated functions' flags are not reported on
+ *   error (no SATURATED/REF_SLOW/ETA_SINGULAR/GOVERNED bit). */
 
 #ifdef ROBOFISH_FLOAT32
 #define robofish_init robofish_f32_init
+#define robofish_init_integral robofish_f32_init_integral
+#define robofish_set_governor robofish_f32_set_governor
+#define robofish_check_integral_gains robofish_f32_check_integral_gains
+#define robofish_check_governor robofish_f32_check_governor
+#define robofish_default_integral_gains robofish_f32_default_integral_gains
+#define robofish_default_governor robofish_f32_default_governor
+#define robofish_sampled_data_gains robofish_f32_sampled_data_gains
 #define robofish_reset robofish_f32_reset
 #define robofish_step robofish_f32_step
 #define robofish_step_full robofish_f32_step_full
@@ -195,6 +226,11 @@ typedef struct robofish_ctrl {
     robofish_real k[ROBOFISH_NK];     /* validated gains */
     robofish_real cfg[ROBOFISH_NCFG]; /* validated configuration */
     robofish_real lam[ROBOFISH_NLAM]; /* auxiliary system state lambda (eqs. 48-51) [m, m/s, rad, rad/s] */
+    robofish_real xi[ROBOFISH_NXI];   /* integral states (integral law; 0 for the paper's) [m s] */
+    robofish_real ki[ROBOFISH_NKI];   /* validated integral-law gains */
+    robofish_real gov[ROBOFISH_NGOV]; /* validated governor settings (used when governor != 0) */
+    int law;                           /* ROBOFISH_LAW_PAPER or ROBOFISH_LAW_INTEGRAL */
+    int governor;                      /* 1: the reference passes the desired-surge governor first */
     unsigned int init_key;             /* ROBOFISH_INIT_KEY once initialised */
 } robofish_ctrl;
 
@@ -206,6 +242,9 @@ typedef struct robofish_output {
     robofish_real u[ROBOFISH_NU];            /* implementable u1, u2 (eqs. 22-23 of the saturated tail) */
     robofish_real v[ROBOFISH_NU];            /* nominal backstepping inputs v1, v2 */
     robofish_real lam_next[ROBOFISH_NLAM];   /* lambda after the ZOH update over dt (also stored in the struct) */
+    robofish_real xi_next[ROBOFISH_NXI];     /* xi after dt (integral law; the paper's: 0) */
+    robofish_real eta;                     /* eta of eq. 43 (true value) at this step */
+    robofish_real g;                       /* the governor's scale of u_r (1: unchanged, also without governor) */
     int status;                           /* same value as returned */
 } robofish_output;
 
@@ -248,10 +287,29 @@ int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK]);
 int robofish_init(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const robofish_real k[ROBOFISH_NK],
                   const robofish_real cfg[ROBOFISH_NCFG]);
 
-/* Set lambda (NULL: zeros). Returns ROBOFISH_OK, ERR_NULL (c), ERR_NOT_INIT, or ERR_LAM (non-finite: unchanged). */
+/* Integral law (docs/derivation.md): like robofish_init, plus ki (checked by robofish_check_integral_gains,
+ * ERR_GAIN); sets lambda = xi = 0, no governor. ERR_NOT_BUILT without -DROBOFISH_WITH_INTEGRAL. */
+int robofish_init_integral(robofish_ctrl *c, const robofish_real p[ROBOFISH_NP], const robofish_real k[ROBOFISH_NK],
+                           const robofish_real ki[ROBOFISH_NKI], const robofish_real cfg[ROBOFISH_NCFG]);
+
+/* Desired-surge governor for either law (gov checked by robofish_check_governor, ERR_CFG; NULL: off). The
+ * governor scales u_r, u_r', u_r'' of every step's reference by the largest g in [g_min, 1] that keeps
+ * eta / eta(u_r = 0) >= rho_min (status bit GOVERNED when g < 1). ERR_NOT_INIT before init; ERR_NOT_BUILT without
+ * -DROBOFISH_WITH_INTEGRAL (for a non-NULL gov). */
+int robofish_set_governor(robofish_ctrl *c, const robofish_real gov[ROBOFISH_NGOV]);
+
+void robofish_default_integral_gains(robofish_real ki[ROBOFISH_NKI]);
+void robofish_default_governor(robofish_real gov[ROBOFISH_NGOV]);
+/* The gain preset "sampled_data" (the integral law's default k; docs/derivation.md "Sampled-data gain check"). */
+void robofish_sampled_data_gains(robofish_real k[ROBOFISH_NK]);
+int robofish_check_integral_gains(const robofish_real ki[ROBOFISH_NKI], int *bad);
+int robofish_check_governor(const robofish_real gov[ROBOFISH_NGOV], int *bad);
+
+/* Set lambda (NULL: zeros) and xi = 0. Returns ROBOFISH_OK, ERR_NULL (c), ERR_NOT_INIT, or ERR_LAM (non-finite: unchanged). */
 int robofish_reset(robofish_ctrl *c, const robofish_real lam0[ROBOFISH_NLAM]);
 
-/* One control period: law -> inversion of eqs. 22-23 -> saturation -> exact ZOH update of lambda over dt.
+/* One control period: [governor ->] law -> inversion of eqs. 22-23 -> saturation -> exact ZOH update of lambda
+ * (and, for the integral law, the xi update) over dt. The law is the one chosen at init.
  *   x[NX]     measured state X, Y, psi, V_cx, V_cy, omega_z [m, m, rad, m/s, m/s, rad/s]
  *   ref[NREF] reference jet X_r..X_r''', Y_r..Y_r''', u_r, u_r', u_r'' [m, m/s, m/s^2, m/s^3, ...]
  *   dt        hold period until the next call [s]: 0 < dt <= DT_MAX and max(zeta) * dt <= ZETA_DT_MAX (overrides cfg[dt])
@@ -267,8 +325,8 @@ int robofish_step_full(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], con
                        robofish_real dt, robofish_output *out);
 
 /* Description of one bit set in status (a string constant; "ok" for 0), chosen in this priority order:
- * ERR_WORK, ERR_NULL, ERR_NOT_INIT, ERR_PARAM, ERR_GAIN, ERR_CFG, ERR_X, ERR_REF, ERR_DT, ERR_LAM,
- * ERR_NUMERIC, ETA_SINGULAR, REF_SLOW, SATURATED (not the numeric order of the bits). */
+ * ERR_WORK, ERR_NOT_BUILT, ERR_NULL, ERR_NOT_INIT, ERR_PARAM, ERR_GAIN, ERR_CFG, ERR_X, ERR_REF, ERR_DT, ERR_LAM,
+ * ERR_NUMERIC, ETA_SINGULAR, GOVERNED, REF_SLOW, SATURATED (not the numeric order of the bits). */
 const char *robofish_status_str(int status);
 
 #ifdef __cplusplus

@@ -4,25 +4,38 @@
 # Makefile fragment for firmware projects consuming this directory:
 #   ROBOFISH_DIR := path/to/generated/c     (optional: defaults to this file's directory)
 #   ROBOFISH_PRECISION := float32           (or double; default float32)
+#   ROBOFISH_INTEGRAL := 1                  (0: the paper's law only, smallest code; default 1)
 #   include $(ROBOFISH_DIR)/robofish.mk
 #   CFLAGS += $(ROBOFISH_CFLAGS); sources += $(ROBOFISH_SRCS); link with $(ROBOFISH_LDLIBS)
+# ROBOFISH_GEN_SRC is the paper's law's generated file, ROBOFISH_INTEGRAL_SRC those of the integral law and the
+# governor (empty with ROBOFISH_INTEGRAL = 0); ROBOFISH_SRCS lists them all with the API.
 # Every file (API and CasADi) compiles with -std=c99 -Wall -Wextra -Werror -pedantic: no per-file flags.
 # ROBOFISH_DIR is fixed here, at include time (:=): $(MAKEFILE_LIST) changes with every later include.
 ifndef ROBOFISH_DIR
 ROBOFISH_DIR := $(patsubst %/,%,$(dir $(lastword $(MAKEFILE_LIST))))
 endif
 ROBOFISH_PRECISION ?= float32
+ROBOFISH_INTEGRAL ?= 1
 ifeq ($(ROBOFISH_PRECISION),float32)
 ROBOFISH_GEN_SRC := $(ROBOFISH_DIR)/robofish_controller_step_f32.c
 ROBOFISH_DEFS := -DROBOFISH_FLOAT32 -Wdouble-promotion
+ROBOFISH_INTEGRAL_SRC := $(ROBOFISH_DIR)/robofish_controller_step_integral_f32.c $(ROBOFISH_DIR)/robofish_reference_governor_f32.c
 else ifeq ($(ROBOFISH_PRECISION),double)
 ROBOFISH_GEN_SRC := $(ROBOFISH_DIR)/robofish_controller_step.c
 ROBOFISH_DEFS :=
+ROBOFISH_INTEGRAL_SRC := $(ROBOFISH_DIR)/robofish_controller_step_integral.c $(ROBOFISH_DIR)/robofish_reference_governor.c
 else
 $(error ROBOFISH_PRECISION must be float32 or double, not $(ROBOFISH_PRECISION))
 endif
+ifeq ($(ROBOFISH_INTEGRAL),1)
+ROBOFISH_DEFS += -DROBOFISH_WITH_INTEGRAL
+else ifeq ($(ROBOFISH_INTEGRAL),0)
+ROBOFISH_INTEGRAL_SRC :=
+else
+$(error ROBOFISH_INTEGRAL must be 0 or 1, not $(ROBOFISH_INTEGRAL))
+endif
 ROBOFISH_API_SRC := $(ROBOFISH_DIR)/robofish.c
-ROBOFISH_SRCS := $(ROBOFISH_API_SRC) $(ROBOFISH_GEN_SRC)
+ROBOFISH_SRCS := $(ROBOFISH_API_SRC) $(ROBOFISH_GEN_SRC) $(ROBOFISH_INTEGRAL_SRC)
 # -fno-math-errno lets sqrtf compile to vsqrt.f32; do not use -ffast-math (NaN/inf checks rely on IEEE 754).
 ROBOFISH_CFLAGS := $(ROBOFISH_DEFS) -I$(ROBOFISH_DIR) -fno-math-errno
 ROBOFISH_LDLIBS := -lm
