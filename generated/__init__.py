@@ -30,6 +30,7 @@ Functions (docs/interfaces.md has the vector orders):
 - ``law_rates_integral(x, lam, xi, ref, u, v, p, k, ki)`` -> rates
 - ``controller_step_integral(x, lam, xi, ref, p, k, ki, cfg)`` -> tail, u, v, lam_next, xi_next, flags, eta
 - ``reference_governor(x, ref, p, k, gov)`` -> ref_gov, g, rho, rho_nominal, governed
+- ``aux_update(lam, delta, k, cfg)`` -> lam_next
 - ``controller_step_jacobian(x, lam, ref, p, k, cfg)`` -> J
 - ``averaged_rk4_jacobian(x, u, p, h)`` -> J
 - ``controller_step_integral_jacobian(x, lam, xi, ref, p, k, ki, cfg)`` -> J
@@ -88,6 +89,7 @@ backstepping_law_integral = load("backstepping_law_integral")
 law_rates_integral = load("law_rates_integral")
 controller_step_integral = load("controller_step_integral")
 reference_governor = load("reference_governor")
+aux_update = load("aux_update")
 controller_step_jacobian = load("controller_step_jacobian")
 averaged_rk4_jacobian = load("averaged_rk4_jacobian")
 controller_step_integral_jacobian = load("controller_step_integral_jacobian")
@@ -123,6 +125,7 @@ __all__ = [
     "law_rates_integral",
     "controller_step_integral",
     "reference_governor",
+    "aux_update",
     "controller_step_jacobian",
     "averaged_rk4_jacobian",
     "controller_step_integral_jacobian",

@@ -19,6 +19,13 @@ re-entrant (per-thread buffers). ``.fast(*arrays)`` skips every check and return
 buffers (valid until the next call on that instance; not re-entrant: use ``.clone()`` per thread, or
 ``.for_thread()`` for the calling thread's own clone).
 
+Batches: any argument may carry a leading batch dimension N ((N, n) for a vector port); arguments without it
+are shared by every row (broadcast). The validated call then checks every row (the element and domain rules
+once per distinct row of each checked port) and returns the same result fields with a leading N; the
+unchecked ``.batch(*arrays, threads=1)`` returns fresh output arrays of shape (N, ...). Both loop in C
+(``robofish_batch.c``), optionally over ``threads`` POSIX threads; in double the rows are bit-identical to
+single calls.
+
 The C library is compiled on first use from generated/c (cc -O2 -std=c99 -fPIC -shared) into a cache keyed
 by the sources' SHA-256: $ROBOFISH_CACHE if set, generated/_build/, ~/.cache/robofish (the first that
 works). A cached library that does not load (corrupted, truncated, foreign) is deleted and rebuilt; if no
@@ -86,7 +93,7 @@ def _build(sources: tuple[str, ...], target: Path) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         out = Path(tmp) / target.name
-        cmd = [cc, "-O2", "-std=c99", "-fPIC", "-shared", "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm"]
+        cmd = [cc, "-O2", "-std=c99", "-fPIC", "-shared", "-pthread", "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm"]
         subprocess.run(cmd, check=True, capture_output=True, text=True)
         os.replace(out, target)
 
@@ -256,6 +263,14 @@ class GeneratedFunction:
         fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
         fn.restype = ctypes.c_int
         self._dtype, self._ctype, self._cfn = dtype, ctype, fn
+        self._fn_addr = ctypes.cast(fn, ctypes.c_void_p).value
+        bname = "robofish_batch" + ("" if self.precision == "double" else "_f32")
+        bfn = getattr(lib, bname, None)  # None: a library built without the batch loop (rows run one by one)
+        if bfn is not None:
+            cp, lp = ctypes.c_void_p, ctypes.c_long
+            bfn.argtypes = [cp, lp, ctypes.c_int, cp, cp, ctypes.c_int, cp, cp, ctypes.c_int, ctypes.c_int, cp, lp, cp, lp, ctypes.c_int]
+            bfn.restype = ctypes.c_int
+        self._batch_fn = bfn
         ws = _Workspace(self.spec, dtype, ctype)  # the .fast path's own buffers
         self._in, self._ptrs, self._out_views = ws.ins, ws.ptrs, ws.out_views
         self._fast_ws = ws
@@ -297,6 +312,120 @@ class GeneratedFunction:
 
     def fast(self, *args: np.ndarray) -> tuple[np.ndarray, ...]:  # replaced per backend in __init__
         raise NotImplementedError
+
+    # ---- batches -------------------------------------------------------------------------------
+    def _batch_rows(self, arrays: list[np.ndarray]) -> tuple[int, list[np.ndarray], list[bool]]:
+        """N, the arguments as (N or 1, size) column-major rows in the call's dtype, and which ones are batched."""
+        rows_out, batched, n = [], [], None
+        for (name, rows, cols, doc, _e), size, a in zip(self._inputs, self._sizes_in, arrays):
+            a = np.asarray(a)
+            single_nd = 1 if cols == 1 else 2
+            if a.ndim == single_nd + 1 or (a.ndim == 1 and size == 1 and a.size > 1):
+                m = a.shape[0]
+                want = (size,) if cols == 1 else (rows, cols)
+                if a.shape[1:] != want and not (size == 1 and a.ndim == 1):
+                    raise ValueError(f"{self.name}: argument '{name}' must have shape {want} or (N, {', '.join(map(str, want))}): "
+                                     f"{doc}; got shape {a.shape}")
+                flat = a.reshape(m, size) if cols == 1 else np.swapaxes(a.reshape(m, rows, cols), 1, 2).reshape(m, size)
+                if n is not None and m != n:
+                    raise ValueError(f"{self.name}: argument '{name}' has {m} rows, another batched argument {n}")
+                n = m
+                batched.append(True)
+            else:
+                flat = np.asarray(a).reshape(1, size, order="F") if a.size == size else None
+                if flat is None:
+                    raise ValueError(f"{self.name}: argument '{name}' must have shape ({size},) or (N, {size}): {doc}; got {a.shape}")
+                batched.append(False)
+            with np.errstate(over="ignore", invalid="ignore"):
+                rows_out.append(np.ascontiguousarray(flat, dtype=self._dtype))
+        return (1 if n is None else n), rows_out, batched
+
+    def _run_batch(self, n: int, rows: list[np.ndarray], batched: list[bool], threads: int) -> list[np.ndarray]:
+        """Outputs (N, size) each, filled by the C batch loop."""
+        outs = [np.empty((n, p[1] * p[2]), dtype=self._dtype) for p in self._outputs]
+        if n == 0:
+            return outs
+        if self._batch_fn is None:
+            for i in range(n):
+                for buf, r, b in zip(self._in, rows, batched):
+                    buf[:] = r[i if b else 0]
+                self._run_c(self._ptrs)
+                for o, v in zip(outs, self._out_views):
+                    o[i] = np.asarray(v).reshape(-1, order="F")
+            return outs
+        vp = ctypes.c_void_p
+        in_base = (vp * len(rows))(*[r.ctypes.data for r in rows])
+        in_stride = (ctypes.c_long * len(rows))(*[r.shape[1] if b else 0 for r, b in zip(rows, batched)])
+        out_base = (vp * len(outs))(*[o.ctypes.data for o in outs])
+        out_stride = (ctypes.c_long * len(outs))(*[o.shape[1] for o in outs])
+        threads = max(1, min(int(threads), 64, n))
+        sz_iw, sz_w = max(1, self.spec["sz_iw"]), max(1, self.spec["sz_w"])
+        iw = (ctypes.c_int * (threads * sz_iw))()
+        w = (self._ctype * (threads * sz_w))()
+        st = self._batch_fn(self._fn_addr, n, len(rows), in_base, in_stride, len(outs), out_base, out_stride,
+                            self.spec["sz_arg"], self.spec["sz_res"], iw, sz_iw, w, sz_w, threads)
+        if st:
+            raise RuntimeError(f"{self.name}: generated C returned an error in the batch")
+        return outs
+
+    def _shape_outputs(self, outs: list[np.ndarray]) -> list[np.ndarray]:
+        shaped = []
+        for p, o in zip(self._outputs, outs):
+            if p[1] * p[2] == 1:
+                shaped.append(o[:, 0])
+            elif p[2] == 1:
+                shaped.append(o)
+            else:
+                shaped.append(np.swapaxes(o.reshape(o.shape[0], p[2], p[1]), 1, 2))
+        return shaped
+
+    def batch(self, *args: np.ndarray, threads: int = 1) -> tuple[np.ndarray, ...]:
+        """Unchecked batch call (see the module docstring): outputs with a leading N, fresh arrays."""
+        if self.backend != "c" or self._batch_fn is None:
+            return self._batch_vm(list(args))
+        n, rows, batched = self._batch_rows(list(args))
+        return tuple(self._shape_outputs(self._run_batch(n, rows, batched, threads)))
+
+    def _batch_vm(self, arrays: list[np.ndarray]) -> tuple[np.ndarray, ...]:
+        n, rows, batched = self._batch_rows(arrays)
+        per_row = [self.fast(*[r[i if b else 0] for r, b in zip(rows, batched)]) for i in range(n)]
+        outs = [np.array([np.asarray(pr[j]).reshape(-1, order="F") for pr in per_row]).reshape(n, -1) for j in range(len(self._outputs))]
+        return tuple(self._shape_outputs(outs))
+
+    def _call_batch(self, named: dict[str, Any], threads: int = 1) -> Result:
+        """The validated batch call: every row checked like a single call; errors name the row."""
+        arrays = [np.asarray(named[name], dtype=np.float64) for name in self.input_names]
+        n, rows, batched = self._batch_rows(arrays)
+        for (name, _r, _c, _doc, elements), r, orig in zip(self._inputs, rows, arrays):
+            bad = ~np.isfinite(r)
+            if bad.any():
+                i, j = (int(v) for v in np.argwhere(bad)[0])
+                o = orig.reshape(r.shape[0], -1) if orig.ndim > 1 else orig.reshape(1, -1)
+                what = "overflows the call's precision" if np.isfinite(o[min(i, o.shape[0] - 1), j]) else "is not finite"
+                raise ValueError(f"{self.name}: argument '{name}' row {i} element {j} ({elements[j] if j < len(elements) else j}) {what}; "
+                                 "all inputs must be finite")
+        by_name = dict(zip(self.input_names, zip(rows, batched)))
+        for check, ports in self._checks:
+            stacked = np.hstack([by_name[p][0] if by_name[p][1] else np.repeat(by_name[p][0], n if any(by_name[q][1] for q in ports) else 1, axis=0)
+                                 for p in ports])
+            uniq, first = np.unique(stacked, axis=0, return_index=True)
+            sizes = np.cumsum([0, *[by_name[p][0].shape[1] for p in ports]])
+            for row, i in zip(uniq, first):
+                try:
+                    _CHECKS[check](*[row[a:b] for a, b in zip(sizes[:-1], sizes[1:])], dtype=self._dtype)
+                except ValueError as exc:
+                    raise ValueError(f"{self.name}: row {int(i)}: {exc}") from None
+        outs = self._run_batch(n, rows, batched, threads)
+        for (name, _r, _c, _doc, elements), o in zip(self._outputs, outs):
+            bad = ~np.isfinite(o)
+            if bad.any():
+                i, j = (int(v) for v in np.argwhere(bad)[0])
+                raise ValueError(f"{self.name}: numerical overflow in row {i}: output '{name}' element {j} is {o[i, j]} although every "
+                                 "input is finite (the C API reports ERR_NUMERIC)")
+        values = []
+        for (name, _r, _c, _doc, _e), o in zip(self._outputs, self._shape_outputs(outs)):
+            values.append(o.astype(bool) if name in _FLAGS else np.asarray(o, dtype=np.float64))
+        return Result(self.output_names, tuple(values))
 
     def clone(self) -> "GeneratedFunction":
         """An independent instance with its own ``.fast`` buffers (one per thread)."""
@@ -375,7 +504,25 @@ class GeneratedFunction:
                                   "the range the generated code can evaluate")
         return ValueError(f"{self.name}: numerical overflow")  # pragma: no cover
 
+    def _is_batch(self, args: tuple[Any, ...], kwargs: dict[str, Any]) -> dict[str, Any] | None:
+        """The named arguments if any carries a batch dimension, else None."""
+        named = dict(zip(self.input_names, args))
+        named.update({k: v for k, v in kwargs.items() if k in self.input_names})
+        if len(named) != len(self.input_names) or len(args) > len(self.input_names):
+            return None  # _parse reports the signature error
+        for (name, rows, cols, _doc, _e), size in zip(self._inputs, self._sizes_in):
+            try:
+                nd = np.ndim(named[name])
+            except Exception:  # noqa: BLE001 - _parse reports non-numeric input
+                return None
+            if nd == (1 if cols == 1 else 2) + 1 or (size == 1 and nd == 1 and np.size(named[name]) > 1):
+                return named
+        return None
+
     def __call__(self, *args: Any, **kwargs: Any) -> Result:
+        named = self._is_batch(args, kwargs)
+        if named is not None and self.backend == "c":
+            return self._call_batch(named)
         arrays = self._parse(args, kwargs)
         if self.backend == "c":
             ws = self._workspace()

@@ -31,9 +31,9 @@ FUNCTIONS = {
             ("ref_slow", 1, 1, '1 if V_r < V_MIN (reference lifted)', ['0']),
             ("eta_singular", 1, 1, '1 if |eta| below its floor', ['0']),
         ),
-        "sz_arg": 5, "sz_res": 14, "sz_iw": 0, "sz_w": 74,
+        "sz_arg": 5, "sz_res": 14, "sz_iw": 0, "sz_w": 75,
         "checks": (('params', ('p',)), ('gains', ('k',))),
-        "n_instructions": 513, "sympy_size": 2919, "has_f32": True,
+        "n_instructions": 519, "sympy_size": 2919, "has_f32": True,
     },
     "aux_rhs": {
         "c_name": "robofish_aux_rhs",
@@ -69,9 +69,9 @@ FUNCTIONS = {
         "outputs": (
             ("rates", 9, 1, "[X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] along the averaged model with inputs u, nominal v", ["X_e'", "Y_e'", "psi_bar_e'", "Z_e'", "mu'", "tau'", "Zbar_1'", "Zbar_2'", "Vbar_2'"]),
         ),
-        "sz_arg": 7, "sz_res": 1, "sz_iw": 0, "sz_w": 89,
+        "sz_arg": 7, "sz_res": 1, "sz_iw": 0, "sz_w": 86,
         "checks": (('params', ('p',)), ('gains', ('k',))),
-        "n_instructions": 699, "sympy_size": 2274, "has_f32": True,
+        "n_instructions": 700, "sympy_size": 2274, "has_f32": True,
     },
     "tail_map": {
         "c_name": "robofish_tail_map",
@@ -134,9 +134,9 @@ FUNCTIONS = {
             ("flags", 3, 1, '[saturated, ref_slow, eta_singular] (0/1)', ['saturated', 'ref_slow', 'eta_singular']),
             ("eta", 1, 1, 'eta, eq. 43 incl. omega_a^2 (true value, before the floor)', ['0']),
         ),
-        "sz_arg": 6, "sz_res": 6, "sz_iw": 0, "sz_w": 59,
+        "sz_arg": 6, "sz_res": 6, "sz_iw": 0, "sz_w": 60,
         "checks": (('params', ('p',)), ('gains', ('k',)), ('cfg', ('cfg',)), ('hold', ('k', 'cfg'))),
-        "n_instructions": 1016, "sympy_size": 2919, "has_f32": True,
+        "n_instructions": 1021, "sympy_size": 2919, "has_f32": True,
     },
     "averaged_dynamics": {
         "c_name": "robofish_averaged_dynamics",
@@ -167,7 +167,7 @@ FUNCTIONS = {
         ),
         "sz_arg": 3, "sz_res": 2, "sz_iw": 0, "sz_w": 31,
         "checks": (('params', ('p',)),),
-        "n_instructions": 228, "sympy_size": 0, "has_f32": True,
+        "n_instructions": 230, "sympy_size": 0, "has_f32": True,
     },
     "averaged_dynamics_printed": {
         "c_name": "robofish_averaged_dynamics_printed",
@@ -211,7 +211,7 @@ FUNCTIONS = {
         ),
         "sz_arg": 1, "sz_res": 1, "sz_iw": 0, "sz_w": 9,
         "checks": (),
-        "n_instructions": 51, "sympy_size": 49, "has_f32": True,
+        "n_instructions": 59, "sympy_size": 49, "has_f32": True,
     },
     "resolved_dynamics": {
         "c_name": "robofish_resolved_dynamics",
@@ -224,9 +224,9 @@ FUNCTIONS = {
         "outputs": (
             ("xdot", 6, 1, 'state derivative', ['0', '1', '2', '3', '4', '5']),
         ),
-        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 77,
+        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 76,
         "checks": (('params', ('p',)),),
-        "n_instructions": 550, "sympy_size": 7732, "has_f32": False,
+        "n_instructions": 548, "sympy_size": 7732, "has_f32": False,
     },
     "resolved_rk4": {
         "c_name": "robofish_resolved_rk4",
@@ -241,9 +241,9 @@ FUNCTIONS = {
         "outputs": (
             ("x_next", 6, 1, 'state after one RK4 step', ['0', '1', '2', '3', '4', '5']),
         ),
-        "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 137,
+        "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 139,
         "checks": (('params', ('p',)),),
-        "n_instructions": 1918, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 1906, "sympy_size": 0, "has_f32": False,
     },
     "resolved_beat": {
         "c_name": "robofish_resolved_beat",
@@ -259,7 +259,7 @@ FUNCTIONS = {
             ("x_sub", 6, 64, 'states after each of the 64 RK4 steps (6 x N)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35', '36', '37', '38', '39', '40', '41', '42', '43', '44', '45', '46', '47', '48', '49', '50', '51', '52', '53', '54', '55', '56', '57', '58', '59', '60', '61', '62', '63', '64', '65', '66', '67', '68', '69', '70', '71', '72', '73', '74', '75', '76', '77', '78', '79', '80', '81', '82', '83', '84', '85', '86', '87', '88', '89', '90', '91', '92', '93', '94', '95', '96', '97', '98', '99', '100', '101', '102', '103', '104', '105', '106', '107', '108', '109', '110', '111', '112', '113', '114', '115', '116', '117', '118', '119', '120', '121', '122', '123', '124', '125', '126', '127', '128', '129', '130', '131', '132', '133', '134', '135', '136', '137', '138', '139', '140', '141', '142', '143', '144', '145', '146', '147', '148', '149', '150', '151', '152', '153', '154', '155', '156', '157', '158', '159', '160', '161', '162', '163', '164', '165', '166', '167', '168', '169', '170', '171', '172', '173', '174', '175', '176', '177', '178', '179', '180', '181', '182', '183', '184', '185', '186', '187', '188', '189', '190', '191', '192', '193', '194', '195', '196', '197', '198', '199', '200', '201', '202', '203', '204', '205', '206', '207', '208', '209', '210', '211', '212', '213', '214', '215', '216', '217', '218', '219', '220', '221', '222', '223', '224', '225', '226', '227', '228', '229', '230', '231', '232', '233', '234', '235', '236', '237', '238', '239', '240', '241', '242', '243', '244', '245', '246', '247', '248', '249', '250', '251', '252', '253', '254', '255', '256', '257', '258', '259', '260', '261', '262', '263', '264', '265', '266', '267', '268', '269', '270', '271', '272', '273', '274', '275', '276', '277', '278', '279', '280', '281', '282', '283', '284', '285', '286', '287', '288', '289', '290', '291', '292', '293', '294', '295', '296', '297', '298', '299', '300', '301', '302', '303', '304', '305', '306', '307', '308', '309', '310', '311', '312', '313', '314', '315', '316', '317', '318', '319', '320', '321', '322', '323', '324', '325', '326', '327', '328', '329', '330', '331', '332', '333', '334', '335', '336', '337', '338', '339', '340', '341', '342', '343', '344', '345', '346', '347', '348', '349', '350', '351', '352', '353', '354', '355', '356', '357', '358', '359', '360', '361', '362', '363', '364', '365', '366', '367', '368', '369', '370', '371', '372', '373', '374', '375', '376', '377', '378', '379', '380', '381', '382', '383']),
             ("x_mean", 6, 1, 'beat mean of the state (trapezoid)', ['0', '1', '2', '3', '4', '5']),
         ),
-        "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2176,
+        "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2175,
         "checks": (('params', ('p',)),),
         "n_instructions": 152448, "sympy_size": 0, "has_f32": False,
     },
@@ -278,9 +278,9 @@ FUNCTIONS = {
             ("J_end", 6, 8, 'd x_end / d(x, tail) (6 x 8: columns X..omega_z, alpha_0, alpha_a)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35', '36', '37', '38', '39', '40', '41', '42', '43', '44', '45', '46', '47']),
             ("J_mean", 6, 8, 'd x_mean / d(x, tail) (6 x 8)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35', '36', '37', '38', '39', '40', '41', '42', '43', '44', '45', '46', '47']),
         ),
-        "sz_arg": 19, "sz_res": 13, "sz_iw": 0, "sz_w": 9690,
+        "sz_arg": 19, "sz_res": 13, "sz_iw": 0, "sz_w": 9726,
         "checks": (('params', ('p',)),),
-        "n_instructions": 844672, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 840064, "sympy_size": 0, "has_f32": False,
     },
     "resolved_dynamics_tip": {
         "c_name": "robofish_resolved_dynamics_tip",
@@ -362,9 +362,9 @@ FUNCTIONS = {
             ("ref_slow", 1, 1, '1 if V_r < V_MIN (reference lifted)', ['0']),
             ("eta_singular", 1, 1, '1 if |eta| below its floor', ['0']),
         ),
-        "sz_arg": 7, "sz_res": 16, "sz_iw": 0, "sz_w": 83,
+        "sz_arg": 7, "sz_res": 16, "sz_iw": 0, "sz_w": 84,
         "checks": (('params', ('p',)), ('gains', ('k',)), ('integral_gains', ('ki',))),
-        "n_instructions": 572, "sympy_size": 3336, "has_f32": True,
+        "n_instructions": 582, "sympy_size": 3336, "has_f32": True,
     },
     "law_rates_integral": {
         "c_name": "robofish_law_rates_integral",
@@ -383,9 +383,9 @@ FUNCTIONS = {
         "outputs": (
             ("rates", 10, 1, "[X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2', E_x'] along the averaged model with inputs u, nominal v", ["X_e'", "Y_e'", "psi_bar_e'", "Z_e'", "mu'", "tau'", "Zbar_1'", "Zbar_2'", "Vbar_2'", "E_x'"]),
         ),
-        "sz_arg": 9, "sz_res": 1, "sz_iw": 0, "sz_w": 100,
+        "sz_arg": 9, "sz_res": 1, "sz_iw": 0, "sz_w": 99,
         "checks": (('params', ('p',)), ('gains', ('k',)), ('integral_gains', ('ki',))),
-        "n_instructions": 789, "sympy_size": 2731, "has_f32": True,
+        "n_instructions": 794, "sympy_size": 2731, "has_f32": True,
     },
     "controller_step_integral": {
         "c_name": "robofish_controller_step_integral",
@@ -411,7 +411,7 @@ FUNCTIONS = {
         ),
         "sz_arg": 8, "sz_res": 7, "sz_iw": 0, "sz_w": 68,
         "checks": (('params', ('p',)), ('gains', ('k',)), ('cfg', ('cfg',)), ('integral_gains', ('ki',)), ('hold', ('k', 'cfg'))),
-        "n_instructions": 1082, "sympy_size": 3336, "has_f32": True,
+        "n_instructions": 1091, "sympy_size": 3336, "has_f32": True,
     },
     "reference_governor": {
         "c_name": "robofish_reference_governor",
@@ -430,9 +430,25 @@ FUNCTIONS = {
             ("rho_nominal", 1, 1, 'the same at g = 1 (the jet as given)', ['0']),
             ("governed", 1, 1, '1 if g < 1', ['0']),
         ),
-        "sz_arg": 5, "sz_res": 5, "sz_iw": 0, "sz_w": 23,
+        "sz_arg": 5, "sz_res": 5, "sz_iw": 0, "sz_w": 21,
         "checks": (('params', ('p',)), ('gains', ('k',)), ('governor', ('gov',))),
-        "n_instructions": 383, "sympy_size": 0, "has_f32": True,
+        "n_instructions": 371, "sympy_size": 0, "has_f32": True,
+    },
+    "aux_update": {
+        "c_name": "robofish_aux_update",
+        "doc": 'Exact zero-order-hold update of the auxiliary system over cfg[0] = dt with its input terms held (the last stage of controller_step).',
+        "inputs": (
+            ("lam", 4, 1, '[lambda_1, lambda_2, lambda_3, lambda_4] (auxiliary system, eqs. 48-51)', ['lambda_1', 'lambda_2', 'lambda_3', 'lambda_4']),
+            ("delta", 2, 1, "[B[0,:] (u - v), B[1,:] (u - v)] input terms of lambda_2', lambda_4' (m/s^2, rad/s^2)", ['B[0', ':']),
+            ("k", 10, 1, '[K_Xe, K_Ze, K_1, K_2, zeta_1, zeta_2, zeta_3, zeta_4, k_ze1, k_ze2] (Sec. IV)', ['K_Xe', 'K_Ze', 'K_1', 'K_2', 'zeta_1', 'zeta_2', 'zeta_3', 'zeta_4', 'k_ze1', 'k_ze2']),
+            ("cfg", 4, 1, '[dt, alpha0_min, alpha0_max, alpha_a_max] (s, rad, rad, rad)', ['dt', 'alpha0_min', 'alpha0_max', 'alpha_a_max']),
+        ),
+        "outputs": (
+            ("lam_next", 4, 1, 'lambda after dt (the update controller_step applies)', ['0', '1', '2', '3']),
+        ),
+        "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 42,
+        "checks": (('gains', ('k',)), ('cfg', ('cfg',)), ('hold', ('k', 'cfg'))),
+        "n_instructions": 398, "sympy_size": 0, "has_f32": True,
     },
     "controller_step_jacobian": {
         "c_name": "robofish_controller_step_jacobian",
@@ -448,9 +464,9 @@ FUNCTIONS = {
         "outputs": (
             ("J", 8, 10, 'd(tail, u, lam_next) / d(x, lam) (8 x 10; x is the state the controller sees)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35', '36', '37', '38', '39', '40', '41', '42', '43', '44', '45', '46', '47', '48', '49', '50', '51', '52', '53', '54', '55', '56', '57', '58', '59', '60', '61', '62', '63', '64', '65', '66', '67', '68', '69', '70', '71', '72', '73', '74', '75', '76', '77', '78', '79']),
         ),
-        "sz_arg": 6, "sz_res": 1, "sz_iw": 0, "sz_w": 261,
+        "sz_arg": 6, "sz_res": 1, "sz_iw": 0, "sz_w": 258,
         "checks": (('params', ('p',)), ('gains', ('k',)), ('cfg', ('cfg',)), ('hold', ('k', 'cfg'))),
-        "n_instructions": 3772, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 3773, "sympy_size": 0, "has_f32": False,
     },
     "averaged_rk4_jacobian": {
         "c_name": "robofish_averaged_rk4_jacobian",
@@ -466,7 +482,7 @@ FUNCTIONS = {
         ),
         "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 121,
         "checks": (('params', ('p',)),),
-        "n_instructions": 1867, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 1865, "sympy_size": 0, "has_f32": False,
     },
     "controller_step_integral_jacobian": {
         "c_name": "robofish_controller_step_integral_jacobian",
@@ -484,9 +500,9 @@ FUNCTIONS = {
         "outputs": (
             ("J", 10, 12, 'd(tail, u, lam_next, xi_next) / d(x, lam, xi) (10 x 12; x is the state the controller sees)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35', '36', '37', '38', '39', '40', '41', '42', '43', '44', '45', '46', '47', '48', '49', '50', '51', '52', '53', '54', '55', '56', '57', '58', '59', '60', '61', '62', '63', '64', '65', '66', '67', '68', '69', '70', '71', '72', '73', '74', '75', '76', '77', '78', '79', '80', '81', '82', '83', '84', '85', '86', '87', '88', '89', '90', '91', '92', '93', '94', '95', '96', '97', '98', '99', '100', '101', '102', '103', '104', '105', '106', '107', '108', '109', '110', '111', '112', '113', '114', '115', '116', '117', '118', '119']),
         ),
-        "sz_arg": 8, "sz_res": 1, "sz_iw": 0, "sz_w": 295,
+        "sz_arg": 8, "sz_res": 1, "sz_iw": 0, "sz_w": 294,
         "checks": (('params', ('p',)), ('gains', ('k',)), ('cfg', ('cfg',)), ('integral_gains', ('ki',)), ('hold', ('k', 'cfg'))),
-        "n_instructions": 4449, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 4456, "sympy_size": 0, "has_f32": False,
     },
 }
 
@@ -514,9 +530,12 @@ C_SOURCES = (
     "robofish_law_rates_integral.c",
     "robofish_controller_step_integral.c",
     "robofish_reference_governor.c",
+    "robofish_aux_update.c",
     "robofish_controller_step_jacobian.c",
     "robofish_averaged_rk4_jacobian.c",
     "robofish_controller_step_integral_jacobian.c",
+    "robofish_batch.c",
+    "robofish_sim_loop.c",
 )
 C_SOURCES_F32 = (
     "robofish_backstepping_law_f32.c",
@@ -535,7 +554,9 @@ C_SOURCES_F32 = (
     "robofish_law_rates_integral_f32.c",
     "robofish_controller_step_integral_f32.c",
     "robofish_reference_governor_f32.c",
+    "robofish_aux_update_f32.c",
+    "robofish_batch_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "5ccc86c0cc86be2bbbf04cdf2a7d6df8a95e2116645f5a5b420be4bd7cc8aa9c"
-SOURCE_SHA256_F32 = "1acd67af16d85bc5f408322a0baa27443921337d9cfff0b76d8de79381535947"
+SOURCE_SHA256 = "e916cc9c8540b2c90bc7d5b69b5e7175bb908c0d5f5b2cab65e3178f57cd6968"
+SOURCE_SHA256_F32 = "4d63e8f52e174990de25e5e40712cbc72cba5ccb0ed81cd4a61c1ed9f13e524f"

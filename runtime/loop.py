@@ -22,6 +22,12 @@ sub-step (``t`` set to its time); the fine series end before ``fail_time``.
 
 Runs that would exhaust memory or time are refused before anything is allocated (``RunBudget``:
 ``check_budget`` raises ValueError stating the estimate).
+
+Engines (``engine``): the Python loop below, or the same loop in C (``c_loop.py``, generated
+``robofish_sim_loop.c``) for the built-in backstepping controllers on the resolved plant: ``"auto"`` (default)
+takes the C loop when it applies, ``"python"`` never does, ``"c"`` requires it. They give bit-identical series.
+The reference is evaluated once for the whole run (update times, estimate times and, for plants with a fixed
+sub-step grid, every sub-step), the same arrays for both engines.
 """
 
 from __future__ import annotations
@@ -94,18 +100,87 @@ def check_budget(plant, duration: float, t_s: float, budget: RunBudget = RunBudg
 def _check(x_sub: np.ndarray, pos_err: np.ndarray, lim: DivergenceLimits, err0: float) -> tuple[str, int] | None:
     """(cause, index of the first offending sub-sample) or None; ``err0`` the initial position error (m)."""
     with np.errstate(invalid="ignore"):
-        tests = (
-            (~np.all(np.isfinite(x_sub), axis=0), "non-finite state"),
-            (pos_err > lim.max_position_error, f"diverged: position error > {lim.max_position_error} m"),
-            (pos_err > err0 + lim.max_error_growth,
-             f"diverged: position error grew by more than {lim.max_error_growth} m above its initial {err0:.3g} m"),
-            (np.hypot(x_sub[3], x_sub[4]) > lim.max_speed, f"diverged: speed > {lim.max_speed} m/s"),
-            (np.abs(x_sub[5]) > lim.max_yaw_rate, f"diverged: |omega_z| > {lim.max_yaw_rate} rad/s"),
+        masks = (
+            ~np.all(np.isfinite(x_sub), axis=0),
+            pos_err > lim.max_position_error,
+            pos_err > err0 + lim.max_error_growth,
+            np.hypot(x_sub[3], x_sub[4]) > lim.max_speed,
+            np.abs(x_sub[5]) > lim.max_yaw_rate,
         )
-    for mask, cause in tests:
+    for mask, cause in zip(masks, _CHECK_CAUSES(lim, err0)):
         if mask.any():
             return cause, int(np.argmax(mask))
     return None
+
+
+def _fine_indices(m: int, fine_per_hold: int) -> np.ndarray:
+    """Sub-steps of a hold kept in the fine series."""
+    step = max(1, m // fine_per_hold)
+    return np.arange(step - 1, m, step)
+
+
+def _truncated(idx: np.ndarray, first: int) -> np.ndarray:
+    """The fine samples of a hold that failed at sub-step ``first``: those before it and the last valid one."""
+    idx = idx[idx < first - 1]
+    return np.append(idx, first - 1) if first > 0 else idx
+
+
+def _simulate_c(plant, controller, trajectory, x0, n, hold, t_grid, refs, refs_ctrl, positions, offsets, estimator,
+                limits, fine_per_hold) -> Result:  # type: ignore[no-untyped-def]
+    """The C engine and the Python loop's bookkeeping of its outputs (the same rules as ``simulate``)."""
+    from . import c_loop
+
+    err0 = float(np.hypot(x0[0] - refs[0, 0], x0[1] - refs[4, 0]))
+    raw = c_loop.run(plant, controller, n, hold, t_grid, refs, refs_ctrl, positions, x0, err0, estimator, limits)
+    n_u, fail, k_fail, first = raw["n_u"], raw["fail"], raw["fail_update"], raw["fail_sub"]
+    T, X, REF = t_grid.copy(), raw["x"].T.copy(), refs.copy()
+    status, fail_time, cause = "ok", None, None
+    n_x = n + 1
+    if fail in (c_loop.FAIL_COMMAND, c_loop.FAIL_STATE, c_loop.FAIL_ETA):
+        status, fail_time, n_x = "failed", float(t_grid[k_fail]), k_fail + 1
+        cause = {c_loop.FAIL_COMMAND: "non-finite control command",
+                 c_loop.FAIL_STATE: "non-finite nominal input / controller state"}.get(fail) or (
+            f"diverged: eta (eq. 43) changed sign {raw['eta_changes']} times (more than "
+            f"{limits.max_eta_sign_changes}): the law crossed its singularity repeatedly")
+    idx = _fine_indices(raw["m"], fine_per_hold)
+    t_sub_all = t_grid[:n, None] + offsets[None, :]
+    t_fine, x_fine, r_fine = [np.array([0.0])], [x0[:, None]], [REF[[0, 4], :1]]
+    for kk in range(n_u):
+        sel = idx
+        if fail >= 4 and kk == k_fail:
+            sel = _truncated(idx, first)
+        t_fine.append(t_sub_all[kk, sel])
+        x_fine.append(raw["x_sub"][kk, sel].T)
+        r_fine.append(positions[:, kk, sel])
+    if fail >= 4:
+        tests = _CHECK_CAUSES(limits, err0)
+        status, fail_time, cause = "failed", float(t_sub_all[k_fail, first]), tests[fail - 4]
+        n_x = k_fail + 1
+        if first > 0:
+            last = first - 1
+            try:
+                REF[:, k_fail + 1] = trajectory.jet(float(t_sub_all[k_fail, last]))
+                T[k_fail + 1], X[:, k_fail + 1] = t_sub_all[k_fail, last], raw["x_sub"][k_fail, last]
+                n_x = k_fail + 2
+            except TRIAL_ERRORS:
+                pass
+    q = raw["q"]
+    diag_names = c_loop.DIAG if q > 4 else tuple(d for d in c_loop.DIAG if not d.startswith("xi"))
+    diag = {name: raw["diag"][:n_u, c_loop.DIAG.index(name)].copy() for name in diag_names}
+    return Result(
+        t=T[:n_x], x=X[:, :n_x], x_hat=raw["x_hat"][:n_u].T.copy(), ref=REF[:, :n_x], tail=raw["tail"][:n_u].T.copy(),
+        u=raw["u"][:n_u].T.copy(), v=raw["v"][:n_u].T.copy(), saturated=raw["saturated"][:n_u].astype(bool),
+        ctrl_state=raw["ctrl_state"][: n_u + 1].T.copy(), diagnostics=diag,
+        t_fine=np.concatenate(t_fine), x_fine=np.concatenate(x_fine, axis=1), ref_fine=np.concatenate(r_fine, axis=1),
+        status=status, fail_time=fail_time, fail_cause=cause,
+    )
+
+
+def _CHECK_CAUSES(lim: DivergenceLimits, err0: float) -> tuple[str, ...]:  # noqa: N802
+    """The causes of loop._check's tests, in their order."""
+    return ("non-finite state", f"diverged: position error > {lim.max_position_error} m",
+            f"diverged: position error grew by more than {lim.max_error_growth} m above its initial {err0:.3g} m",
+            f"diverged: speed > {lim.max_speed} m/s", f"diverged: |omega_z| > {lim.max_yaw_rate} rad/s")
 
 
 # Errors a failing trial may raise (generated code: ValueError from validation, RuntimeError from .fast;
@@ -126,9 +201,12 @@ def simulate(
     progress: bool = False,
     config: dict | None = None,
     budget: RunBudget = RunBudget(),
+    engine: str = "auto",
 ) -> Result:
     """Run the closed loop from ``x0`` (6) for ``duration`` s; never raises for a failing trial (ValueError for
-    invalid arguments and for runs over ``budget``, before anything runs)."""
+    invalid arguments and for runs over ``budget``, before anything runs). ``engine``: see the module doc."""
+    if engine not in ("auto", "python", "c"):
+        raise ValueError(f"engine must be 'auto', 'python' or 'c', got {engine!r}")
     x0 = np.asarray(x0, dtype=float)
     if x0.shape != (6,) or not np.all(np.isfinite(x0)):
         raise ValueError(f"initial condition x0 must be 6 finite numbers (X, Y, psi, V_cx, V_cy, omega_z), got {x0}")
@@ -157,6 +235,27 @@ def simulate(
             refs_ctrl = trajectory.jets(t_ctrl)
         except TRIAL_ERRORS:
             refs_ctrl = None
+    # the reference position at every sub-step, for plants with a fixed sub-step grid (else per hold below)
+    offsets = plant.sub_step_offsets(hold) if hasattr(plant, "sub_step_offsets") else None
+    positions = None
+    if offsets is not None and refs is not None:
+        try:
+            positions = trajectory.positions((t_grid[:n, None] + offsets[None, :]).ravel()).reshape(2, n, offsets.size)
+        except TRIAL_ERRORS:
+            positions = None
+    from . import c_loop
+
+    use_c = (c_loop.eligible(plant, controller, estimator) and refs is not None and refs_ctrl is not None
+             and positions is not None and engine != "python")
+    if engine == "c" and not use_c:
+        raise ValueError("engine='c' needs a built-in backstepping controller on the resolved plant (64 steps per "
+                         "beat), the compiled backend and a reference that evaluates on the whole run")
+    if use_c:
+        res = _simulate_c(plant, controller, trajectory, x0, n, hold, t_grid, refs, refs_ctrl, positions, offsets,
+                          estimator, limits, fine_per_hold)
+        res.config = dict(config or {})
+        res.wall_time = time.perf_counter() - wall0
+        return res
 
     T = t_grid.copy()
     X = np.full((6, n + 1), np.nan)
@@ -226,7 +325,7 @@ def simulate(
             status, fail_time, cause = "failed", t, f"plant error: {exc}"
             break
         try:
-            pr_all = trajectory.positions(seg.t_sub)
+            pr_all = positions[:, k] if positions is not None else trajectory.positions(seg.t_sub)
         except TRIAL_ERRORS as exc:
             status, fail_time, cause = "failed", t, f"trajectory error: {exc}"
             break
@@ -237,16 +336,13 @@ def simulate(
         n_u = k + 1
         err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])
         bad = _check(seg.x_sub, err_all, limits, err0)
-        m = seg.x_sub.shape[1]
-        step = max(1, m // fine_per_hold)
-        idx = np.arange(step - 1, m, step)
+        idx = _fine_indices(seg.x_sub.shape[1], fine_per_hold)
         if bad is not None:
             cause, first = bad
             status, fail_time = "failed", float(seg.t_sub[first])
             # keep only the valid sub-steps: the fine samples before the failure and the last valid one
-            idx = idx[idx < first - 1]
+            idx = _truncated(idx, first)
             if first > 0:
-                idx = np.append(idx, first - 1)
                 last = first - 1
                 try:
                     REF[:, k + 1] = trajectory.jet(float(seg.t_sub[last]))

@@ -168,6 +168,11 @@ class ResolvedPlant:
         """How far the middle of the last beat (the beat mean's time) lies before the segment's end (s)."""
         return self.t_beat / 2
 
+    def sub_step_offsets(self, period: float) -> np.ndarray:
+        """The sub-step times of a hold from t, minus t (s): ``advance``'s t_sub = t + this (a fixed grid)."""
+        nb = max(1, int(round(period / self.t_beat)))
+        return self.t_beat / self.n_sub * np.arange(1, nb * self.n_sub + 1)
+
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """States after each RK4 step (6, n_sub) and the beat mean (trapezoid over x(t0), x_sub)."""
         if self.n_sub == N_SUB_BEAT:
@@ -193,8 +198,7 @@ class ResolvedPlant:
             chunks.append(xs)
             xk = np.ascontiguousarray(xs[:, -1])
         x_sub = chunks[0] if nb == 1 else np.concatenate(chunks, axis=1)
-        h = self.t_beat / self.n_sub
-        t_sub = t + h * np.arange(1, nb * self.n_sub + 1)
+        t_sub = t + self.sub_step_offsets(period)
         return Segment(xk.copy(), t_sub, x_sub, x_mean, t + (nb - 0.5) * self.t_beat)
 
 

@@ -3,6 +3,8 @@
 The float32 variant is really float32: casadi_real = float, every libm call mapped to its single-precision
 version (sinf, cosf, ...), every floating literal given an ``f`` suffix; it compiles with -Wdouble-promotion.
 Unused-parameter casts are added so the code compiles with -std=c99 -Wall -Wextra -Werror -pedantic.
+Divisions by one value are shared (``_share_reciprocals``): CasADi folds x * (1/y) back into x / y, so the
+emitter, not the SX graph, turns the k >= 2 divisions by one temporary into one reciprocal and k products.
 """
 
 from __future__ import annotations
@@ -42,6 +44,63 @@ def _casadi_codegen(fn: ca.Function, real: str) -> tuple[str, str]:
         return Path(tmp, f"{name}.c").read_text(), Path(tmp, f"{name}.h").read_text()
 
 
+_FUNC_RE = re.compile(r"^static int casadi_f\d+\(.*\{$")
+_ASSIGN_RE = re.compile(r"^\s*(a\d+)=")
+_DIV_RE = re.compile(r"^(\s*)(a\d+)=\(([^()/]+)/(a\d+)\);$")
+_DECL_RE = re.compile(r"^\s*casadi_real a\d+[,;]")
+
+
+def _share_reciprocals(src: str) -> str:
+    """In every CasADi function body, replace the k >= 2 divisions ``d=(x/y);`` by one value of ``y`` (the same
+    assignment of the temporary y: CasADi reuses temporaries) with ``r=(1./y);`` before the first of them and
+    ``d=(x*r);``. Mathematically the same; rounding differs by at most an ulp per division."""
+    lines = src.split("\n")
+    out: list[str] = []
+    i = 0
+    while i < len(lines):
+        out.append(lines[i])
+        if not _FUNC_RE.match(lines[i]):
+            i += 1
+            continue
+        j = i + 1
+        while lines[j] != "}":
+            j += 1
+        body = lines[i + 1 : j]
+        version: dict[str, int] = {}
+        uses: dict[tuple[str, int], list[int]] = {}
+        for n, line in enumerate(body):
+            m = _DIV_RE.match(line)
+            if m:
+                key = (m.group(4), version.get(m.group(4), 0))
+                uses.setdefault(key, []).append(n)
+            a = _ASSIGN_RE.match(line)
+            if a:
+                version[a.group(1)] = version.get(a.group(1), 0) + 1
+        shared = sorted((ns for ns in uses.values() if len(ns) >= 2), key=lambda ns: ns[0])
+        if shared:
+            first_use = {ns[0]: k for k, ns in enumerate(shared)}
+            name_of = {n: f"r{k}" for k, ns in enumerate(shared) for n in ns}
+            new_body: list[str] = []
+            last_decl = max(n for n, line in enumerate(body) if _DECL_RE.match(line))
+            for n, line in enumerate(body):
+                if n in first_use:
+                    m = _DIV_RE.match(line)
+                    new_body.append(f"{m.group(1)}r{first_use[n]}=(1./{m.group(4)});")
+                if n in name_of:
+                    m = _DIV_RE.match(line)
+                    line = f"{m.group(1)}{m.group(2)}=({m.group(3)}*{name_of[n]});"
+                new_body.append(line)
+                if n == last_decl:
+                    names = [f"r{k}" for k in range(len(shared))]
+                    for c in range(0, len(names), 12):
+                        new_body.append("  casadi_real " + ", ".join(names[c : c + 12]) + ";")
+            body = new_body
+        out.extend(body)
+        out.append(lines[j])
+        i = j + 1
+    return "\n".join(out)
+
+
 def _silence_unused(src: str) -> str:
     src = _SIG_RE.sub(r"\1\n  (void)arg; (void)res; (void)iw; (void)w; (void)mem;", src)
     return _MEM_ONLY_RE.sub(r"\1\n  (void)mem;", src)
@@ -66,7 +125,7 @@ def emit(spec: GenSpec, precision: str, banner: jinja2.Template) -> EmittedC:
     if precision == "float32":
         fn = _rename(fn, fn.name() + "_f32")
     src, hdr = _casadi_codegen(fn, "double" if precision == "double" else "float")
-    src = _silence_unused(src)
+    src = _share_reciprocals(_silence_unused(src))
     if precision == "float32":
         src, hdr = _to_float32(src), _to_float32(hdr)
     head = banner.render(

@@ -90,6 +90,7 @@ IN_DOCS = {
     "xi": _vec_doc(["xi_x", "xi_y"], "integral states of the integral law variant, m s"),
     "ki": _vec_doc([e.name for e in INTEGRAL_GAINS], "integral law variant: 1/s, rad/(m s), m, m, rad"),
     "gov": _vec_doc([e.name for e in GOVERNOR], "desired-surge governor: 1, 1"),
+    "delta": "[B[0,:] (u - v), B[1,:] (u - v)] input terms of lambda_2', lambda_4' (m/s^2, rad/s^2)",
     "cfg": _vec_doc([c[0] for c in CFG], "s, rad, rad, rad"),
     "u": "[u1, u2] implementable inputs of eqs. 22-23",
     "v": "[v1, v2] nominal inputs of eqs. 58-59",
@@ -114,6 +115,7 @@ class _Inputs:
             "xi": ca.SX.sym("xi", 2),
             "ki": ca.SX.sym("ki", len(INTEGRAL_GAINS)),
             "gov": ca.SX.sym("gov", len(GOVERNOR)),
+            "delta": ca.SX.sym("delta", 2),
             "cfg": ca.SX.sym("cfg", len(CFG)),
             "u": ca.SX.sym("u", 2),
             "v": ca.SX.sym("v", 2),
@@ -141,15 +143,22 @@ class _Inputs:
         return m
 
 
+SPEED_TINY = 1e-30  # m/s, below this the lift's scale V_MIN/speed is capped (finite in float32 too)
+
+
 def _guarded_jet(ref: ca.SX) -> tuple[ca.SX, ca.SX]:
-    """The jet with the reference velocity lifted to V_MIN if slower; returns (jet, ref_slow flag)."""
+    """The jet with the reference velocity lifted to V_MIN if slower; returns (jet, ref_slow flag).
+
+    (X_r', Y_r') -> (X_r', Y_r') V_MIN / |P_r'| keeps the direction without trigonometry (+X at rest). SX's
+    if_else evaluates both branches, so the lifted branch is one division and two products, not atan2/cos/sin.
+    """
     xd, yd = ref[1], ref[5]
     speed = ca.sqrt(xd * xd + yd * yd)
     slow = speed < V_MIN
-    heading = ca.atan2(yd, xd)
+    scale = V_MIN / ca.fmax(speed, SPEED_TINY)
     jet = ca.SX(ref)
-    jet[1] = ca.if_else(slow, V_MIN * ca.cos(heading), xd, True)
-    jet[5] = ca.if_else(slow, V_MIN * ca.sin(heading), yd, True)
+    jet[1] = ca.if_else(slow, ca.if_else(speed > 0, xd * scale, V_MIN, True), xd, True)
+    jet[5] = ca.if_else(slow, yd * scale, yd, True)
     return jet, slow
 
 
@@ -163,11 +172,21 @@ class _LawGraph:
         jet_map.update({sym: jet[i] for i, sym in enumerate(S.REF)})
         tr_jet = Translator(jet_map)
         pq = path_quantities()
-        path_vals = {sym: tr_jet(pq[sym]) for sym in S.PATH}
-        err_vals = dict(zip(S.ERROR, (tr_jet(e.subs(S.psir, pq[S.psir])) for e in error_definitions())))
+        path_vals = {sym: tr_jet(pq[sym]) for sym in S.PATH if sym is not S.psir}
+        xe, ye, _ = error_definitions()
+        err_vals = {S.Xe: tr_jet(xe), S.Ye: tr_jet(ye)}
+        # psi_bar_e = wrap(psi - psi_bar_r) through identities (no trig of psi_bar_r or of the wrapped angle):
+        # cos/sin psi_bar_r = X_r'/V_r, Y_r'/V_r; sin/cos(psi - psi_bar_r) by the difference formulas; the law's
+        # sin(psi_bar_e), cos(psi_bar_e) are those, and psi_bar_e = atan2(sin, cos) lies in (-pi, pi].
+        inv_vr = 1 / path_vals[S.Vr]
+        c_r, s_r = jet[1] * inv_vr, jet[5] * inv_vr
+        sin_psi, cos_psi = tr_jet(sp.sin(S.psi)), tr_jet(sp.cos(S.psi))
+        sin_e, cos_e = sin_psi * c_r - cos_psi * s_r, cos_psi * c_r + sin_psi * s_r
+        err_vals[S.psie] = ca.atan2(sin_e, cos_e)
         law_map = inp.base_map()
         law_map.update(path_vals)
         law_map.update(err_vals)
+        law_map.update({sp.sin(S.psie): sin_e, sp.cos(S.psie): cos_e, sp.Pow(S.Vr, -1): inv_vr})
         tr = Translator(law_map)
         self.symbol_map = law_map  # SymPy symbol -> SX of the law's inputs, path quantities and errors
         self.tr = tr
@@ -574,6 +593,19 @@ def build_functions() -> tuple[GenSpec, ...]:
     integral = _law_specs(derive("consistent", "integral"))
     specs += [integral["backstepping_law"], integral["law_rates"], integral["controller_step"], _governor(design)]
     jacobians.append(integral["controller_step_jacobian"])
+    inp_a = _Inputs()
+    sa = inp_a.sx
+    zeta_a = sa["k"][[e.name for e in GAINS].index("zeta_1") + np.arange(4)]
+    specs.append(
+        _fn(
+            "aux_update",
+            inp_a,
+            ["lam", "delta", "k", "cfg"],
+            [("lam_next", _aux_zoh(sa["lam"], sa["delta"][0], sa["delta"][1], zeta_a, sa["cfg"][0]), "lambda after dt (the update controller_step applies)")],
+            "Exact zero-order-hold update of the auxiliary system over cfg[0] = dt with its input terms held (the last stage of controller_step).",
+            0,
+        )
+    )
     return tuple(specs + jacobians)
 
 

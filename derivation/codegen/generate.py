@@ -179,6 +179,21 @@ def generate(out: Path) -> list[Path]:
         written.append(_write(out / "casadi" / f"{spec.name}.casadi", spec.function.serialize() + "\n"))
         fn_ctx.append(_function_context(spec))
 
+    # the batch loop of the Python callables (host only), one file per precision
+    batch = env.get_template("c/robofish_batch.c.jinja")
+    for real, sfx, lst in (("double", "", c_sources), ("float", "_f32", c_sources_f32)):
+        name = f"robofish_batch{sfx}"
+        written.append(_write(out / "c" / f"{name}.c", batch.render(c_name=name, real=real, template_name="templates/c/robofish_batch.c.jinja")))
+        lst.append(f"{name}.c")
+
+    # the closed loop of runtime/loop.py in C for the built-in backstepping controllers (host, double)
+    loop_src = env.get_template("c/robofish_sim_loop.c.jinja").render(
+        template_name="templates/c/robofish_sim_loop.c.jinja", step="robofish_controller_step",
+        step_integral="robofish_controller_step_integral", governor="robofish_reference_governor",
+        beat="robofish_resolved_beat", beat_tip="robofish_resolved_beat_tip", n_sub_beat=N_SUB_BEAT)
+    written.append(_write(out / "c" / "robofish_sim_loop.c", loop_src))
+    c_sources.append("robofish_sim_loop.c")
+
     def digest(names: list[str]) -> str:
         h = hashlib.sha256()
         for n in names:

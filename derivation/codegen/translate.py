@@ -3,7 +3,10 @@
 Every node type the derivation produces is mapped one to one; anything else raises ``TranslationError``
 (no silent fallbacks). Sub-expressions are memoised, so shared SymPy sub-trees become shared SX nodes.
 Rational constants become the correctly rounded double p/q; integer powers become products (exact
-repeated multiplication), half-integer powers products of sqrt.
+repeated multiplication), half-integer powers products of sqrt. Negative powers become products of one shared
+reciprocal per base (b^-n = (1/b)^n, 1/b memoised): a divisor that appears in many terms is divided once.
+The symbol map may also hold non-symbol SymPy expressions (e.g. sin(psi_bar_e)), whose given SX value is used
+wherever the expression occurs (functions.py uses it for trig identities).
 """
 
 from __future__ import annotations
@@ -21,10 +24,11 @@ class TranslationError(TypeError):
 
 
 def _int_power(base: ca.SX, n: int) -> ca.SX:
+    """base^n for n >= 0 by repeated squaring (exact products)."""
+    if n < 0:
+        raise ValueError("negative powers go through Translator._reciprocal")
     if n == 0:
         return ca.SX(1.0)
-    if n < 0:
-        return 1 / _int_power(base, -n)
     if n == 1:
         return base
     if n == 2:
@@ -88,17 +92,10 @@ class Translator:
                 acc = acc + t
             return acc
         if isinstance(e, sp.Mul):
-            num, den = [], []
-            for a in e.args:
-                if isinstance(a, sp.Pow) and a.exp.is_Number and a.exp < 0:
-                    den.append(self(sp.Pow(a.base, -a.exp)))
-                else:
-                    num.append(self(a))
-            acc = num[0] if num else ca.SX(1.0)
-            for t in num[1:]:
+            terms = [self(a) for a in e.args]
+            acc = terms[0]
+            for t in terms[1:]:
                 acc = acc * t
-            for t in den:
-                acc = acc / t
             return acc
         if isinstance(e, sp.Pow):
             return self._pow(e)
@@ -127,13 +124,24 @@ class Translator:
             return ca.logic_not(self(e.args[0]))
         raise TranslationError(f"no exact CasADi translation for {type(e).__name__}: {e}")
 
+    def _reciprocal(self, base: sp.Basic) -> ca.SX:
+        """1/base, one SX node per base."""
+        key = sp.Pow(base, -1, evaluate=False)
+        hit = self._memo.get(key)
+        if hit is None:
+            hit = 1 / self(base)
+            self._memo[key] = hit
+        return hit
+
     def _pow(self, e: sp.Pow) -> ca.SX:
         base, exp = e.base, e.exp
         if exp.is_Integer:
-            return _int_power(self(base), int(exp))
+            n = int(exp)
+            return _int_power(self(base), n) if n >= 0 else _int_power(self._reciprocal(base), -n)
         if exp.is_Rational and exp.q == 2:
-            root = ca.sqrt(self(base))
-            return _int_power(root, int(exp.p))
+            if exp.p < 0:  # b^(-p/2) = (1/sqrt(b))^p
+                return _int_power(self._reciprocal(sp.sqrt(base)), -int(exp.p))
+            return _int_power(ca.sqrt(self(base)), int(exp.p))
         return ca.power(self(base), self(exp))
 
     def _fold(self, fn, args: Sequence[sp.Basic]) -> ca.SX:  # type: ignore[no-untyped-def]

@@ -66,7 +66,7 @@
 #define ROBOFISH_NEED_ARG ROBOFISH_MAX3(ROBOFISH_GEN_SZ_ARG, 8, 5)
 #define ROBOFISH_NEED_RES ROBOFISH_MAX3(ROBOFISH_GEN_SZ_RES, 7, 5)
 #define ROBOFISH_NEED_IW ROBOFISH_MAX3(ROBOFISH_GEN_SZ_IW, 0, 0)
-#define ROBOFISH_NEED_W ROBOFISH_MAX3(ROBOFISH_GEN_SZ_W, 68, 23)
+#define ROBOFISH_NEED_W ROBOFISH_MAX3(ROBOFISH_GEN_SZ_W, 68, 21)
 #else
 #define ROBOFISH_NEED_ARG ROBOFISH_GEN_SZ_ARG
 #define ROBOFISH_NEED_RES ROBOFISH_GEN_SZ_RES
@@ -75,13 +75,13 @@
 #endif
 
 /* Fixed work buffers. Generation-time bounds from CasADi's Function (sz_arg, sz_res, sz_iw, sz_w of the SX
- * function: 6, 6, 0, 59); the buffers take the exact need of the generated C
+ * function: 6, 6, 0, 60); the buffers take the exact need of the generated C
  * (its header's *_SZ_* macros: CasADi's C keeps SX temporaries in locals, so it may need less), at least 1
  * element (C99 has no empty arrays). Static asserts: need <= bound; runtime (init): *_work() <= buffer. */
 #define ROBOFISH_SZ_ARG_BOUND 6
 #define ROBOFISH_SZ_RES_BOUND 6
 #define ROBOFISH_SZ_IW_BOUND 1
-#define ROBOFISH_SZ_W_BOUND 59
+#define ROBOFISH_SZ_W_BOUND 60
 #define ROBOFISH_AT_LEAST_1(n) ((n) > 0 ? (n) : 1)
 #define ROBOFISH_BUF_ARG ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_ARG)
 #define ROBOFISH_BUF_RES ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_RES)

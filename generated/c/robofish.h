@@ -1,7 +1,7 @@
 /* GENERATED FILE - DO NOT EDIT.
  * Rendered from templates/c/robofish.h.jinja by derivation/codegen/c_api.py (robofish).
  * Wraps the CasADi 3.8.2 function robofish_controller_step / robofish_controller_step_f32
- * (1016 SX instructions).
+ * (1021 SX instructions).
  *
  * robofish.h - stable, allocation-free C99 API of the Castano & Tan backstepping controller.
  *

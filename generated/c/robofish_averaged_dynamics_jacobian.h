@@ -5,7 +5,7 @@
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.
- * Op count: 228 CasADi instructions per call (180 graph nodes); un-shared SymPy source: 0 ops.
+ * Op count: 230 CasADi instructions per call (182 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)

@@ -6,7 +6,7 @@
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.
- * Op count: 1082 CasADi instructions per call (1066 graph nodes); un-shared SymPy source: 3336 ops.
+ * Op count: 1091 CasADi instructions per call (1075 graph nodes); un-shared SymPy source: 3336 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)

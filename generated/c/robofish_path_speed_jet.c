@@ -5,7 +5,7 @@
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.
- * Op count: 51 CasADi instructions per call (48 graph nodes); un-shared SymPy source: 49 ops.
+ * Op count: 59 CasADi instructions per call (56 graph nodes); un-shared SymPy source: 49 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] ref[11]: [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...)
@@ -45,6 +45,7 @@ extern "C" {
 
 /* Add prefix to internal symbols */
 #define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_fmax CASADI_PREFIX(fmax)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_sq CASADI_PREFIX(sq)
@@ -66,6 +67,15 @@ extern "C" {
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void robofish_path_speed_jet_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
@@ -82,6 +92,7 @@ static const casadi_int casadi_s1[3] = {3, 1, 1};
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
+  casadi_real r0;
   a0=arg[0]? arg[0][1] : 0;
   a1=casadi_sq(a0);
   a2=arg[0]? arg[0][5] : 0;
@@ -89,49 +100,58 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a1=(a1+a3);
   a1=sqrt(a1);
   a3=1.0000000000000000e-04;
-  a1=(a1<a3);
-  a4=atan2(a2,a0);
-  a5=cos(a4);
-  a5=(a3*a5);
-  a5=(a1?a5:0);
-  a6=(!a1);
-  a0=(a6?a0:0);
-  a5=(a5+a0);
-  a0=casadi_sq(a5);
-  a4=sin(a4);
-  a3=(a3*a4);
-  a1=(a1?a3:0);
-  a6=(a6?a2:0);
-  a1=(a1+a6);
-  a6=casadi_sq(a1);
-  a0=(a0+a6);
-  a6=sqrt(a0);
-  if (res[0]!=0) res[0][0]=a6;
+  a4=(a1<a3);
+  a5=0.;
+  a5=(a5<a1);
+  a6=1.0000000000000001e-30;
+  a1=casadi_fmax(a1,a6);
+  a1=(a3/a1);
+  a6=(a0*a1);
+  a6=(a5?a6:0);
+  a5=(!a5);
+  a5=(a5?a3:0);
+  a6=(a6+a5);
+  a6=(a4?a6:0);
+  a5=(!a4);
+  a0=(a5?a0:0);
+  a6=(a6+a0);
+  a0=casadi_sq(a6);
+  a1=(a2*a1);
+  a4=(a4?a1:0);
+  a5=(a5?a2:0);
+  a4=(a4+a5);
+  a5=casadi_sq(a4);
+  a0=(a0+a5);
+  a5=sqrt(a0);
+  if (res[0]!=0) res[0][0]=a5;
   a2=arg[0]? arg[0][2] : 0;
-  a3=(a5*a2);
-  a4=arg[0]? arg[0][6] : 0;
-  a7=(a1*a4);
-  a3=(a3+a7);
-  a7=(a3/a6);
+  a1=(a6*a2);
+  a3=arg[0]? arg[0][6] : 0;
+  a7=(a4*a3);
+  a1=(a1+a7);
+  r0=(1./a5);
+  a7=(a1*r0);
   if (res[0]!=0) res[0][1]=a7;
-  a7=arg[0]? arg[0][3] : 0;
-  a7=(a5*a7);
+  a7=(1.*r0);
+  a7=casadi_sq(a7);
+  a7=(a7*r0);
+  a5=arg[0]? arg[0][3] : 0;
+  a5=(a6*a5);
   a8=arg[0]? arg[0][7] : 0;
-  a8=(a1*a8);
-  a7=(a7+a8);
-  a7=(a0*a7);
-  a5=(a5*a3);
+  a8=(a4*a8);
+  a5=(a5+a8);
+  a5=(a0*a5);
+  a6=(a6*a1);
   a8=(a2*a0);
-  a5=(a5-a8);
-  a2=(a2*a5);
-  a7=(a7-a2);
-  a1=(a1*a3);
-  a3=(a4*a0);
-  a1=(a1-a3);
+  a6=(a6-a8);
+  a2=(a2*a6);
+  a5=(a5-a2);
   a4=(a4*a1);
-  a7=(a7-a4);
-  a0=(a0*a6);
-  a7=(a7/a0);
+  a0=(a3*a0);
+  a4=(a4-a0);
+  a3=(a3*a4);
+  a5=(a5-a3);
+  a7=(a7*a5);
   if (res[0]!=0) res[0][2]=a7;
   return 0;
 }

@@ -5,7 +5,7 @@
  *
  * Emitted by the CasADi 3.8.2 CodeGenerator from the SymPy derivation (derivation/codegen/functions.py);
  * banner from template templates/codegen/c_banner.jinja.
- * Op count: 51 CasADi instructions per call (48 graph nodes); un-shared SymPy source: 49 ops.
+ * Op count: 59 CasADi instructions per call (56 graph nodes); un-shared SymPy source: 49 ops.
  *
  * Inputs (arg[i], column-major):
  *   arg[0] ref[11]: [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...)

@@ -167,6 +167,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
   casadi_real a60, a61, a62, a63, a64, a65;
+  casadi_real r0, r1, r2, r3;
   a00=arg[0]? arg[0][0] : 0;
   a01=6.2831853071795862e+00;
   a02=arg[3]? arg[3][15] : 0;
@@ -184,7 +185,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a08*a09);
   a07=(a07-a10);
   a10=2.;
-  a11=(a01/a10);
+  r0=(1./a10);
+  a11=(a01*r0);
   a12=arg[0]? arg[0][5] : 0;
   a13=(a08*a12);
   a14=arg[3]? arg[3][0] : 0;
@@ -275,7 +277,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a13=(a13+a44);
   a45=arg[3]? arg[3][1] : 0;
   a46=(a14-a45);
-  a13=(a13/a46);
+  r1=(1./a46);
+  a13=(a13*r1);
   a47=(a11*a13);
   a47=(a04+a47);
   a48=(a11*a12);
@@ -310,7 +313,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a40=(a40*a33);
   a40=(a40*a32);
   a51=(a51+a40);
-  a51=(a51/a16);
+  r2=(1./a16);
+  a51=(a51*r2);
   a33=(a11*a51);
   a33=(a08+a33);
   a48=sin(a48);
@@ -318,7 +322,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a50=(a50-a26);
   a50=(2.*a50);
   a07=(a07+a50);
-  a50=(a01/a10);
+  a50=(a01*r0);
   a36=(a36+a44);
   a36=(a34*a36);
   a36=(a36*a31);
@@ -339,7 +343,8 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a45=arg[3]? arg[3][3] : 0;
   a30=arg[3]? arg[3][4] : 0;
   a45=(a45-a30);
-  a36=(a36/a45);
+  r3=(1./a45);
+  a36=(a36*r3);
   a11=(a11*a36);
   a11=(a12+a11);
   a30=(a33*a11);
@@ -353,7 +358,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a31=sqrt(a31);
   a40=(a40*a31);
   a30=(a30+a40);
-  a40=(a01/a10);
+  a40=(a01*r0);
   a40=(a29+a40);
   a40=(a02*a40);
   a44=sin(a40);
@@ -402,7 +407,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a52=(a52*a43);
   a52=(a52*a44);
   a30=(a30+a52);
-  a30=(a30/a46);
+  a30=(a30*r1);
   a54=(a50*a30);
   a54=(a04+a54);
   a55=(a50*a11);
@@ -427,7 +432,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=(a38*a43);
   a38=(a38*a26);
   a58=(a58+a38);
-  a58=(a58/a16);
+  a58=(a58*r2);
   a43=(a50*a58);
   a43=(a08+a43);
   a55=sin(a55);
@@ -450,7 +455,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a24=casadi_fabs(a11);
   a26=(a26*a24);
   a40=(a40-a26);
-  a40=(a40/a45);
+  a40=(a40*r3);
   a50=(a50*a40);
   a50=(a12+a50);
   a26=(a43*a50);
@@ -464,7 +469,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=sqrt(a38);
   a24=(a24*a38);
   a26=(a26+a24);
-  a10=(a01/a10);
+  a10=(a01*r0);
   a10=(a29+a10);
   a10=(a02*a10);
   a24=sin(a10);
@@ -513,7 +518,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a53=(a53*a52);
   a53=(a53*a24);
   a26=(a26+a53);
-  a26=(a26/a46);
+  a26=(a26*r1);
   a60=(a01*a26);
   a60=(a04+a60);
   a61=(a01*a50);
@@ -538,7 +543,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a59=(a59*a52);
   a59=(a59*a44);
   a64=(a64+a59);
-  a64=(a64/a16);
+  a64=(a64*r2);
   a52=(a01*a64);
   a52=(a08+a52);
   a61=sin(a61);
@@ -588,7 +593,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a50=casadi_fabs(a50);
   a54=(a54*a50);
   a10=(a10-a54);
-  a10=(a10/a45);
+  a10=(a10*r3);
   a54=(a01*a10);
   a54=(a12+a54);
   a11=(a11+a54);
@@ -658,7 +663,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a39=(a39*a05);
   a39=(a39*a27);
   a26=(a26+a39);
-  a26=(a26/a46);
+  a26=(a26*r1);
   a13=(a13+a26);
   a13=(a03*a13);
   a04=(a04+a13);
@@ -685,7 +690,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20*a05);
   a20=(a20*a30);
   a64=(a64+a20);
-  a64=(a64/a16);
+  a64=(a64*r2);
   a51=(a51+a64);
   a51=(a03*a51);
   a08=(a08+a51);
@@ -709,7 +714,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a54=casadi_fabs(a54);
   a32=(a32*a54);
   a25=(a25-a32);
-  a25=(a25/a45);
+  a25=(a25*r3);
   a36=(a36+a25);
   a03=(a03*a36);
   a12=(a12+a03);

@@ -106,6 +106,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
   casadi_real a60, a61, a62, a63, a64, a65;
+  casadi_real r0, r1, r2;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[2]? arg[2][0] : 0;
   a02=6.;
@@ -210,7 +211,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a11=(a11+a33);
   a43=arg[4]? arg[4][1] : 0;
   a44=(a12-a43);
-  a11=(a11/a44);
+  r0=(1./a44);
+  a11=(a11*r0);
   a45=(a09*a11);
   a45=(a03+a45);
   a46=(a09*a10);
@@ -240,7 +242,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a39=(a39*a30);
   a39=(a39*a29);
   a49=(a49+a39);
-  a49=(a49/a14);
+  r1=(1./a14);
+  a49=(a49*r1);
   a30=(a09*a49);
   a30=(a07+a30);
   a46=sin(a46);
@@ -268,7 +271,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a43=arg[4]? arg[4][3] : 0;
   a34=arg[4]? arg[4][4] : 0;
   a43=(a43-a34);
-  a35=(a35/a43);
+  r2=(1./a43);
+  a35=(a35*r2);
   a34=(a09*a35);
   a34=(a10+a34);
   a39=(a30*a34);
@@ -328,7 +332,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a21*a42);
   a21=(a21*a48);
   a39=(a39+a21);
-  a39=(a39/a44);
+  a39=(a39*r0);
   a52=(a09*a39);
   a52=(a03+a52);
   a54=(a09*a34);
@@ -352,7 +356,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a51=(a51*a42);
   a51=(a51*a22);
   a57=(a57+a51);
-  a57=(a57/a14);
+  a57=(a57*r1);
   a42=(a09*a57);
   a42=(a07+a42);
   a54=sin(a54);
@@ -375,7 +379,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a51=casadi_fabs(a34);
   a37=(a37*a51);
   a50=(a50-a37);
-  a50=(a50/a43);
+  a50=(a50*r2);
   a09=(a09*a50);
   a09=(a10+a09);
   a37=(a42*a09);
@@ -425,7 +429,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a28*a51);
   a28=(a28*a48);
   a37=(a37+a28);
-  a37=(a37/a44);
+  a37=(a37*r0);
   a59=(a01*a37);
   a59=(a03+a59);
   a61=(a01*a09);
@@ -449,7 +453,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a33=(a33*a51);
   a33=(a33*a22);
   a64=(a64+a33);
-  a64=(a64/a14);
+  a64=(a64*r1);
   a22=(a01*a64);
   a22=(a07+a22);
   a61=sin(a61);
@@ -497,7 +501,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=casadi_fabs(a09);
   a52=(a52*a09);
   a53=(a53-a52);
-  a53=(a53/a43);
+  a53=(a53*r2);
   a52=(a01*a53);
   a52=(a10+a52);
   a34=(a34+a52);
@@ -565,7 +569,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=(a38*a26);
   a38=(a38*a23);
   a37=(a37+a38);
-  a37=(a37/a44);
+  a37=(a37*r0);
   a11=(a11+a37);
   a11=(a02*a11);
   a03=(a03+a11);
@@ -591,7 +595,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=(a17*a26);
   a17=(a17*a24);
   a64=(a64+a17);
-  a64=(a64/a14);
+  a64=(a64*r1);
   a49=(a49+a64);
   a49=(a02*a49);
   a07=(a07+a49);
@@ -615,7 +619,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a52=casadi_fabs(a52);
   a29=(a29*a52);
   a25=(a25-a29);
-  a25=(a25/a43);
+  a25=(a25*r2);
   a35=(a35+a25);
   a02=(a02*a35);
   a10=(a10+a02);
