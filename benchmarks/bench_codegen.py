@@ -1,13 +1,22 @@
-"""`make bench`: speed of the generated code, all ratios measured in this one run.
+"""`make bench`: speed of the generated code against the strongest baselines, every ratio measured in this run.
 
-Prints: pure-C ns per backstepping_law call; op count vs un-shared SymPy size; the fast Python callable
-(µs per call) vs a CasADi Function call with numpy arguments vs sympy.lambdify of the same expressions;
-`make generate` wall time from a clean tree. Targets (issue 2): fast Python >= 20x faster than CasADi
-Function and within 15x of pure C; generation < 30 s.
+1. Generated C vs the anchors (one binary, -O2, rounds interleaved, best round; `benchmarks/anchors.py`): the
+   same law from the same SymPy expressions through SymPy's C printer (cse + ccode, with and without
+   expand_pow) and SymForce (if installed: `pip install -e ".[bench]"`), for backstepping_law and for the
+   controller step (anchor law + the generated inversion and auxiliary update). Also instructions per call
+   (callgrind, deterministic) when valgrind is installed. Target: ours <= 0.9 x the fastest anchor.
+2. One call from Python: the validated call and `.fast` against CasADi Function (numpy and DM arguments),
+   `casadi.external` on the same compiled library, `sympy.lambdify` (numpy, and `cse=True` with numpy and math).
+3. Batches (N = 10^4, 10^5, 10^6): the validated batch, `.batch` with 1 and 2 threads, a plain C loop over N
+   states in memory writing N fresh output rows (in the part-1 binary), vectorised `lambdify(cse=True)` (numpy). Targets: `.batch` within 1.5x of
+   the plain C loop per state; >= 5x faster than vectorised lambdify at every N.
+4. `make generate` wall time from a clean tree (target < 30 s).
 """
 
 from __future__ import annotations
 
+import argparse
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -19,6 +28,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+GEN_C = ROOT / "generated" / "c"
 
 
 def best_per_call(fn, n: int, repeat: int = 5) -> float:
@@ -26,28 +37,156 @@ def best_per_call(fn, n: int, repeat: int = 5) -> float:
     return min(timeit.repeat(fn, number=n, repeat=repeat)) / n
 
 
-def pure_c_ns(name: str, rows: np.ndarray) -> float:
+def _fmt_ratio(a: float, b: float) -> str:
+    return f"{a / b:5.2f}x"
+
+
+def build_anchor_binary(tmp: Path, pts, n_calls: int) -> tuple[Path, list[str]]:
+    """Compile the one-binary comparison (part 1); returns the executable and the anchor names."""
     import jinja2
 
-    from robofish.generated import FUNCTIONS
+    import anchors
+    from robofish import generated as G
 
-    spec = FUNCTIONS[name]
-    sizes_in = [p[1] * p[2] for p in spec["inputs"]]
-    sizes_out = [p[1] * p[2] for p in spec["outputs"]]
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(ROOT / "templates")), undefined=jinja2.StrictUndefined)
-    src = env.get_template("bench/bench_c.c.jinja").render(
-        c_name=spec["c_name"], n_points=len(rows), n_flat=rows.shape[1], rows=[[repr(float(v)) for v in r] for r in rows],
-        sz_arg=spec["sz_arg"], sz_res=spec["sz_res"], sz_iw=spec["sz_iw"], sz_w=spec["sz_w"], n_out_flat=sum(sizes_out),
-        in_offsets=list(np.cumsum([0, *sizes_in[:-1]])), out_offsets=list(np.cumsum([0, *sizes_out[:-1]])), n_calls=2_000_000, repeats=5,
+    srcs = []
+    (tmp / "anchor_sympy.c").write_text(anchors.sympy_c("anchor_sympy", expand_pow=False))
+    (tmp / "anchor_sympy_pow.c").write_text(anchors.sympy_c("anchor_sympy_pow", expand_pow=True))
+    srcs += [tmp / "anchor_sympy.c", tmp / "anchor_sympy_pow.c"]
+    names = ["anchor_sympy", "anchor_sympy_pow"]
+    sf = anchors.symforce_cpp("anchor_symforce", tmp)
+    objs = []
+    if sf is not None:
+        (tmp / "anchor_symforce.cc").write_text(sf)
+        core = next(q for q in Path(__import__("casadi").__file__).parent.rglob("Eigen/Core") if q.is_file())
+        eigen = core.parent.parent  # the directory holding Eigen/ (casadi's wheel ships Eigen's headers)
+        subprocess.run(["g++", "-O2", "-std=c++14", f"-I{tmp}", f"-I{eigen}", "-c", str(tmp / "anchor_symforce.cc"), "-o",
+                        str(tmp / "anchor_symforce.o")], check=True, capture_output=True)
+        objs.append(tmp / "anchor_symforce.o")
+        names.append("anchor_symforce")
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(ROOT / "templates")), undefined=jinja2.StrictUndefined,
+                             trim_blocks=True, lstrip_blocks=True)
+    r = lambda a: [repr(float(v)) for v in a]  # noqa: E731
+    out_names = anchors.OUTPUTS
+    src = env.get_template("bench/bench_anchors.c.jinja").render(
+        anchors=names, n_points=len(pts.x), x=[r(v) for v in pts.x], lam=[r(v) for v in pts.lam], ref=[r(v) for v in pts.ref],
+        p=r(G.DEFAULT_PARAMS), k=r(G.DEFAULT_GAINS), cfg=r(G.DEFAULT_CFG), n_calls=n_calls, n_count=20000, rounds=7,
+        n_out=len(out_names), b00=out_names.index("B00"), b01=out_names.index("B01"), eta=out_names.index("eta"),
     )
+    (tmp / "bench.c").write_text(src)
+    gen = [GEN_C / f"robofish_{n}.c" for n in ("backstepping_law", "controller_step", "tail_inverse", "aux_update")]
+    exe = tmp / "bench"
+    c_objs = []
+    for s in [tmp / "bench.c", *srcs, *gen]:
+        o = tmp / (s.stem + ".o")
+        subprocess.run(["gcc", "-O2", "-std=c99", f"-I{GEN_C}", "-c", str(s), "-o", str(o)], check=True, capture_output=True)
+        c_objs.append(o)
+    link = "g++" if objs else "gcc"
+    subprocess.run([link, *map(str, c_objs + objs), "-lm", "-o", str(exe)], check=True, capture_output=True)
+    return exe, names
+
+
+def callgrind_instructions(exe: Path, variant: str, n: int = 20000) -> float | None:
+    """Instructions per call of one variant (callgrind, inclusive cost of the timed function / n)."""
+    if shutil.which("valgrind") is None:
+        return None
     with tempfile.TemporaryDirectory() as tmp:
-        Path(tmp, "bench.c").write_text(src)
-        exe = Path(tmp, "bench")
-        subprocess.run(["cc", "-O2", "-std=c99", f"-I{ROOT / 'generated' / 'c'}", str(Path(tmp, "bench.c")), str(ROOT / "generated" / "c" / f"{spec['c_name']}.c"), "-lm", "-o", str(exe)], check=True)
-        return float(subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.split()[0])
+        out = Path(tmp) / "cg.out"
+        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", str(exe), "count", variant],
+                       check=True, capture_output=True)
+        total = 0
+        for line in out.read_text().splitlines():
+            if line.startswith("summary:") or line.startswith("totals:"):
+                total = int(line.split()[1])
+        base = None
+        with tempfile.TemporaryDirectory() as tmp2:  # the same run with 0 calls: process start-up
+            out2 = Path(tmp2) / "cg0.out"
+            subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out2}", str(exe), "count", "none"],
+                           capture_output=True)
+            for line in out2.read_text().splitlines():
+                if line.startswith("summary:") or line.startswith("totals:"):
+                    base = int(line.split()[1])
+        return (total - (base or 0)) / n
 
 
-def main() -> None:
+def part1(pts) -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        exe, names = build_anchor_binary(Path(tmp), pts, n_calls=200_000)
+        ns = dict(line.split() for line in subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.splitlines())
+        ns = {k: float(v) for k, v in ns.items()}
+        instr = {k: callgrind_instructions(exe, k) for k in ns}
+        loops = {n: float(subprocess.run([str(exe), "loop", str(n)], check=True, capture_output=True, text=True).stdout)
+                 for n in (10_000, 100_000, 1_000_000)}
+    print("== 1. generated C vs the anchors (one binary, -O2; ns/call best of 7 interleaved rounds; instructions/call by callgrind) ==")
+    res = {}
+    for what in ("law", "step"):
+        ours = ns[f"{what}:ours"]
+        rows = [(k.split(":", 1)[1], v) for k, v in ns.items() if k.startswith(what + ":")]
+        fastest = min(v for n, v in rows if n != "ours")
+        fastest_name = min((v, n) for n, v in rows if n != "ours")[1]
+        label = "backstepping_law" if what == "law" else "controller_step"
+        for n, v in rows:
+            ir = instr.get(f"{what}:{n}")
+            print(f"  {label:17s} {n:18s} {v:8.1f} ns  {'' if ir is None else f'{ir:9.0f} instr'}")
+        ratio = ours / fastest
+        ir_ours, ir_fast = instr.get(f"{what}:ours"), instr.get(f"{what}:{fastest_name}")
+        ir_ratio = None if ir_ours is None or ir_fast is None else ir_ours / ir_fast
+        print(f"  -> {label}: ours / fastest anchor ({fastest_name}) = {ratio:.2f} in time"
+              + ("" if ir_ratio is None else f", {ir_ratio:.2f} in instructions")
+              + f"; target <= 0.9: {'met' if ratio <= 0.9 else 'NOT met'}")
+        res[label] = {"ns": {n: v for n, v in rows}, "instructions": {n: instr.get(f'{what}:{n}') for n, _ in rows},
+                      "ratio_time": ratio, "ratio_instructions": ir_ratio, "fastest_anchor": fastest_name}
+    res["plain_loop_ns"] = loops
+    if "anchor_symforce" not in names:
+        print("  (SymForce not installed: pip install -e '.[bench]' adds it)")
+    return res
+
+
+def part2(pts) -> dict:
+    import casadi
+    import sympy as sp
+
+    from robofish.derivation import symbols as S
+    from robofish.derivation.codegen.functions import composed_law_outputs
+    from robofish.derivation.functions import NUMPY_FUNCTIONS
+    from robofish.derivation.tracking import derive
+    from robofish.generated import backstepping_law, casadi_function
+
+    args = [pts.row(i) for i in range(len(pts.x))]
+    it = iter(range(10**9))
+    nxt = lambda: args[next(it) % len(args)]  # noqa: E731
+    fast = backstepping_law.fast
+    t = {"fast": best_per_call(lambda: fast(*nxt()), 20000), "validated": best_per_call(lambda: backstepping_law(*nxt()), 5000)}
+    f_ca = casadi_function("backstepping_law")
+    t["casadi_numpy"] = best_per_call(lambda: f_ca(*nxt()), 2000)
+    dm_args = [[casadi.DM(a) for a in row] for row in args]
+    it2 = iter(range(10**9))
+    t["casadi_dm"] = best_per_call(lambda: f_ca(*dm_args[next(it2) % len(dm_args)]), 2000)
+    with tempfile.TemporaryDirectory() as tmp:  # CasADi's own codegen (default options) + casadi.external, as a user would
+        cg = casadi.CodeGenerator("law_external.c")
+        cg.add(f_ca)
+        cg.generate(tmp + "/")
+        so = Path(tmp) / "law_external.so"
+        subprocess.run(["gcc", "-O2", "-fPIC", "-shared", str(Path(tmp) / "law_external.c"), "-o", str(so), "-lm"], check=True)
+        ext = casadi.external(f_ca.name(), str(so))
+        t["casadi_external_dm"] = best_per_call(lambda: ext(*dm_args[next(it2) % len(dm_args)]), 2000)
+    exprs = composed_law_outputs(derive())
+    sig = [S.STATE, S.LAM, S.REF, S.P_VECTOR, S.K_VECTOR]
+    lam_np = sp.lambdify(sig, exprs, modules=[NUMPY_FUNCTIONS, "numpy"])
+    lam_cse = sp.lambdify(sig, exprs, modules=[NUMPY_FUNCTIONS, "numpy"], cse=True)
+    lam_math = sp.lambdify(sig, exprs, modules=[{"wrap_angle": lambda a: __import__("math").atan2(__import__("math").sin(a), __import__("math").cos(a))}, "math"], cse=True)
+    t["lambdify_numpy"] = best_per_call(lambda: lam_np(*nxt()), 300)
+    t["lambdify_cse_numpy"] = best_per_call(lambda: lam_cse(*nxt()), 1000)
+    t["lambdify_cse_math"] = best_per_call(lambda: lam_math(*[list(map(float, a)) for a in nxt()]), 1000)
+    print("== 2. one backstepping_law call from Python (us/call) ==")
+    for k, v in t.items():
+        print(f"  {k:22s} {v * 1e6:9.2f} us   .fast is {v / t['fast']:6.1f}x faster")
+    strongest = min((v, k) for k, v in t.items() if k not in ("fast", "validated"))
+    print(f"  -> strongest baseline: {strongest[1]} ({strongest[0] * 1e6:.1f} us); .fast is {strongest[0] / t['fast']:.1f}x faster, "
+          f"the validated call {strongest[0] / t['validated']:.1f}x")
+    return {k: v * 1e6 for k, v in t.items()}
+
+
+def part3(c_loop_ns: dict[int, float]) -> dict:
     import sympy as sp
     from sympy_reference import random_points
 
@@ -55,40 +194,57 @@ def main() -> None:
     from robofish.derivation.codegen.functions import composed_law_outputs
     from robofish.derivation.functions import NUMPY_FUNCTIONS
     from robofish.derivation.tracking import derive
-    from robofish.generated import FUNCTIONS, backstepping_law, casadi_function
+    from robofish.generated import DEFAULT_GAINS, DEFAULT_PARAMS, backstepping_law
 
-    pts = random_points(200, seed=3)
-    rows = np.hstack([pts.x, pts.lam, pts.ref, pts.p, pts.k])
-    spec = FUNCTIONS["backstepping_law"]
-    print("== backstepping_law ==")
-    print(f"op count: {spec['n_instructions']} CasADi instructions; un-shared SymPy expressions: {spec['sympy_size']} ops "
-          f"({spec['sympy_size'] / spec['n_instructions']:.1f}x larger)")
-    c_ns = pure_c_ns("backstepping_law", rows)
-    print(f"pure C (-O2):                 {c_ns:9.1f} ns/call")
-
-    args = [pts.row(i) for i in range(len(rows))]
-    it = iter(range(10**9))
-    fast = backstepping_law.fast
-    t_fast = best_per_call(lambda: fast(*args[next(it) % 200]), 20000)
-    t_valid = best_per_call(lambda: backstepping_law(*args[next(it) % 200]), 20000)
-    f_ca = casadi_function("backstepping_law")
-    t_ca = best_per_call(lambda: f_ca(*args[next(it) % 200]), 2000)
-    # sympy.lambdify of the same expressions (the SymPy law composed from the jet like the generated one)
     exprs = composed_law_outputs(derive())
-    lam_fn = sp.lambdify([S.STATE, S.LAM, S.REF, S.P_VECTOR, S.K_VECTOR], exprs, modules=[NUMPY_FUNCTIONS, "numpy"])
-    t_lam = best_per_call(lambda: lam_fn(*args[next(it) % 200]), 500)
-    print(f"fast Python (.fast, ctypes):  {t_fast * 1e6:9.2f} us/call   = {t_fast * 1e9 / c_ns:5.1f}x pure C")
-    print(f"validated Python call:        {t_valid * 1e6:9.2f} us/call   = {t_valid * 1e9 / c_ns:5.1f}x pure C")
-    print(f"CasADi Function (numpy args): {t_ca * 1e6:9.2f} us/call   -> fast path is {t_ca / t_fast:5.1f}x faster")
-    print(f"sympy.lambdify (numpy):       {t_lam * 1e6:9.2f} us/call   -> fast path is {t_lam / t_fast:5.1f}x faster")
-    print(f"targets: >= 20x faster than CasADi Function: {'met' if t_ca / t_fast >= 20 else 'NOT met'}; "
-          f"within 15x of pure C: {'met' if t_fast * 1e9 / c_ns <= 15 else 'NOT met'}")
+    lam_vec = sp.lambdify([*S.STATE, *S.LAM, *S.REF, *S.P_VECTOR, *S.K_VECTOR], exprs, modules=[NUMPY_FUNCTIONS, "numpy"], cse=True)
+    print("== 3. batches of backstepping_law (ns per state) ==")
+    out = {}
+    for n in (10_000, 100_000, 1_000_000):
+        pts = random_points(min(n, 100_000), seed=5)
+        rep = n // len(pts.x)
+        x, lam, ref = (np.tile(a, (rep, 1)) for a in (pts.x, pts.lam, pts.ref))
+        t_b1 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n
+        t_b2 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS, threads=2), 1, 3) / n
+        t_val = best_per_call(lambda: backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n
+        cols = [*x.T, *lam.T, *ref.T, *[np.full(n, v) for v in DEFAULT_PARAMS], *[np.full(n, v) for v in DEFAULT_GAINS]]
+        t_lam = best_per_call(lambda: lam_vec(*cols), 1, 2) / n
+        print(f"  N = {n:>9,}: .batch {t_b1 * 1e9:7.1f} ns ({t_b1 * 1e9 / c_loop_ns[n]:4.2f}x the plain C loop's {c_loop_ns[n]:.0f} ns), "
+              f"2 threads {t_b2 * 1e9:7.1f} ns, validated batch {t_val * 1e9:7.1f} ns, lambdify(cse=True) numpy {t_lam * 1e9:7.1f} ns "
+              f"-> .batch {t_lam / t_b1:5.1f}x faster")
+        out[n] = {"batch_ns": t_b1 * 1e9, "batch_2threads_ns": t_b2 * 1e9, "validated_ns": t_val * 1e9, "lambdify_cse_ns": t_lam * 1e9,
+                  "ratio_to_c_loop": t_b1 * 1e9 / c_loop_ns[n], "speedup_vs_lambdify": t_lam / t_b1}
+    worst_c = max(v["ratio_to_c_loop"] for v in out.values())
+    worst_l = min(v["speedup_vs_lambdify"] for v in out.values())
+    print(f"  -> targets: within 1.5x of the plain C loop: {'met' if worst_c <= 1.5 else 'NOT met'} (worst {worst_c:.2f}x); "
+          f">= 5x faster than lambdify(cse=True): {'met' if worst_l >= 5 else 'NOT met'} (worst {worst_l:.1f}x)")
+    return out
 
+
+def main(argv: list[str] | None = None) -> None:
+    import warnings
+
+    from sympy_reference import random_points
+
+    from robofish.generated import FUNCTIONS
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--skip-batch", action="store_true")
+    args = ap.parse_args(argv)
+    warnings.simplefilter("ignore")
+    spec = FUNCTIONS["backstepping_law"]
+    print(f"backstepping_law: {spec['n_instructions']} CasADi instructions; un-shared SymPy expressions: {spec['sympy_size']} ops")
+    pts = random_points(200, seed=3)
+    r1 = part1(pts)
+    r2 = part2(pts)
+    if not args.skip_batch:
+        part3(r1["plain_loop_ns"])
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         subprocess.run([sys.executable, "-m", "robofish.derivation.codegen.generate", "--out", str(Path(tmp) / "generated")], check=True, capture_output=True)
         t_gen = time.perf_counter() - t0
-    print(f"make generate from a clean tree: {t_gen:.1f} s (target < 30 s)")
+    print(f"== 4. make generate from a clean tree: {t_gen:.1f} s (target < 30 s) ==")
+    del r2
 
 
 if __name__ == "__main__":

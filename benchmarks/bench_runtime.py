@@ -1,17 +1,18 @@
-"""Benchmark of the runtime: the full ``reproduce`` study, its speed-up over a straightforward baseline, and
-the real-time factor of one resolved-model run.
+"""`make bench-runtime`: the runtime's speed, every ratio measured in this run.
 
-Baseline (measured in the same run): the same trials with ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6,
-atol 1e-9) on a plain numpy right-hand side of the resolved model from ``sympy.lambdify``, the backstepping
-law and auxiliary system through ``sympy.lambdify`` of the derivation, the inversion of eqs. 22-23 by
-``numpy.roots``, the same PI logic, estimator (beat means, trapezoid over 65 samples) and hold, with each
-scenario's parameters (``params``, ``plant_params``), gains, tail limits and initial condition. It is
-much slower, so it runs on a subset (``--baseline-trials`` trials per case and ``--baseline-duration`` s)
-and its time is scaled linearly to the full study (trials x duration); the scale factor is printed.
+1. One trial per simulated second, Python loop vs the C loop (``loop.simulate(engine=...)``), for the
+   study's controllers. Target: a backstepping trial >= 3x faster with the C loop.
+2. The study (``run_study``, the default engines) and ``write_outputs`` split into tables and figures.
+3. ``robofish reproduce`` end to end: process start to the last file written (a subprocess, wall clock).
+4. The baseline a user could write: ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, atol 1e-9) on the resolved
+   model from ``sympy.lambdify(cse=True)``, the laws (the paper's and the integral variant, with the governor's
+   bisection on a lambdified eta) and the auxiliary system through ``lambdify(cse=True)``, the inversion of
+   eqs. 22-23 by ``numpy.roots``, the runtime's PI logic, the same estimator and hold: run on the FULL study
+   (every trial of ``make reproduce``; minutes), with its end errors checked against the generated path.
+   ``--baseline subset`` runs the first trial of each case only (and says so); ``--baseline none`` skips it.
+5. The real-time factor of one resolved-model run.
 
 This script may import SymPy and robofish.derivation (for the baseline only); the runtime never does.
-
-    python benchmarks/bench_runtime.py [--baseline-trials 1] [--baseline-duration 20] [--json out.json]
 """
 
 from __future__ import annotations
@@ -19,53 +20,110 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import subprocess
+import sys
+import tempfile
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 
+ROOT = Path(__file__).resolve().parents[1]
 
-def _fast_study():
-    from robofish.runtime.experiments import StudyConfig, run_study
+
+def _trial_speed() -> dict:
+    from robofish.runtime import loop
+    from robofish.runtime.scenario import Scenario
+
+    print("== 1. one 150 s trial (circle, resolved plant): Python loop vs C loop, same run (CPU time, best of 7) ==")
+    out = {}
+    for ctrl in ("backstepping", "backstepping_integral", "pi"):
+        sc = Scenario(trajectory="circle", controller=ctrl, duration=150.0, seed=3)
+        times = {}
+        for engine in ("python", "c"):
+            if ctrl == "pi" and engine == "c":
+                continue
+            orig = loop.simulate
+
+            def sim(*a, _e=engine, **k):
+                k["engine"] = _e
+                return orig(*a, **k)
+
+            import robofish.runtime.scenario as scm
+
+            scm.simulate = sim
+            try:
+                sc.run()
+                best = math.inf
+                for _ in range(7):  # best of 7, CPU time of this process (the machine may be shared)
+                    t0 = time.process_time()
+                    sc.run()
+                    best = min(best, time.process_time() - t0)
+                times[engine] = best
+            finally:
+                scm.simulate = orig
+        line = ", ".join(f"{e} {t * 1e3:6.1f} ms ({150.0 / t:7.0f}x real time)" for e, t in times.items())
+        ratio = times["python"] / times["c"] if "c" in times else None
+        print(f"  {ctrl:22s} {line}" + ("" if ratio is None else f"  -> C loop {ratio:.1f}x faster"))
+        out[ctrl] = {**{f"{e}_s": t for e, t in times.items()}, "speedup": ratio}
+    r = out["backstepping"]["speedup"]
+    print(f"  -> target: backstepping trial >= 3x faster with the C loop: {'met' if r >= 3 else 'NOT met'} ({r:.1f}x)")
+    return out
+
+
+def _study() -> tuple[dict, object, object]:
+    from robofish.runtime.experiments import StudyConfig, run_study, write_outputs
 
     cfg = StudyConfig()
     t0 = time.perf_counter()
     study = run_study(cfg, progress=False)
-    return cfg, study, time.perf_counter() - t0
+    t_run = time.perf_counter() - t0
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        write_outputs(study, Path(tmp) / "tables", figures=False)
+        t_tables = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        write_outputs(study, Path(tmp) / "all", figures=True)
+        t_all = time.perf_counter() - t0
+    n = sum(len(r) for _c, res in study.cases() for r in res.values())
+    print(f"== 2. the study: {n} trials x {cfg.duration:g} s: run_study {t_run:.2f} s; write_outputs tables {t_tables:.2f} s, "
+          f"figures {t_all - t_tables:.2f} s ==")
+    return {"trials": n, "run_s": t_run, "tables_s": t_tables, "figures_s": t_all - t_tables}, cfg, study
 
 
-def _realtime_factor(duration: float = 600.0) -> tuple[float, float]:
-    from robofish.runtime.scenario import Scenario
-
-    sc = Scenario(trajectory="circle", controller="backstepping", plant="resolved", duration=duration, seed=1)
-    sc.run()  # warm-up (C library load)
-    t0 = time.perf_counter()
-    sc.run()
-    wall = time.perf_counter() - t0
-    return duration / wall, wall
+def _reproduce_end_to_end() -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "reproduce", "--out", str(Path(tmp) / "out"), "--no-progress"],
+                       check=True, capture_output=True)
+        wall = time.perf_counter() - t0
+    print(f"== 3. robofish reproduce end to end (process start to the last file): {wall:.2f} s ==")
+    return wall
 
 
 class _Baseline:
-    """solve_ivp + lambdify implementation of one trial (see module docstring)."""
+    """solve_ivp + lambdify(cse=True) implementation of one trial (module docstring, part 4)."""
 
     def __init__(self) -> None:
         import sympy as sp
 
+        from robofish.derivation import symbols as S
         from robofish.derivation.functions import NUMPY_FUNCTIONS
-        from robofish.derivation.params import K_VECTOR, P_VECTOR
         from robofish.derivation.resolved_model import resolved_dynamics
-        from robofish.derivation.symbols import (
-            ALPHA_JET, LAM, STATE, U, V, Vcx, Vcy, Vr, Vr1, Xe, Ye, psie, psir, ur, ur1, ur2, wr, wr1, wz,
-        )
         from robofish.derivation.tracking import aux_rhs_expressions, derive
 
         t0 = time.perf_counter()
-        mods = [NUMPY_FUNCTIONS, "numpy"]
-        self.rhs = sp.lambdify([STATE, ALPHA_JET, P_VECTOR], list(resolved_dynamics()), mods)
-        d = derive()
-        args = [Xe, Ye, psie, Vcx, Vcy, wz, LAM, psir, Vr, Vr1, wr, wr1, ur, ur1, ur2, P_VECTOR, K_VECTOR]
-        self.law = sp.lambdify(args, list(d.v_solution), mods)
-        self.aux = sp.lambdify(args + [U, V], aux_rhs_expressions(d), mods)
+        mods = [NUMPY_FUNCTIONS, "math"]
+        self.rhs = sp.lambdify([S.STATE, S.ALPHA_JET, S.P_VECTOR], list(resolved_dynamics()), mods, cse=True)
+        base = [S.Xe, S.Ye, S.psie, S.Vcx, S.Vcy, S.wz, S.LAM, S.psir, S.Vr, S.Vr1, S.wr, S.wr1, S.ur, S.ur1, S.ur2, S.P_VECTOR, S.K_VECTOR]
+        d, di = derive(), derive("consistent", "integral")
+        self.law = sp.lambdify(base, list(d.v_solution), mods, cse=True)
+        self.law_i = sp.lambdify(base + [S.XI, S.KI_VECTOR], [*di.v_solution, di.xi_rates[S.XI[0]], di.xi_rates[S.XI[1]]], mods, cse=True)
+        self.aux = sp.lambdify(base + [S.U, S.V], aux_rhs_expressions(d), mods, cse=True)
+        g = sp.Symbol("g", positive=True)
+        eta_g = d.eta.subs(S.ur, g * S.ur)
+        self.rho = sp.lambdify([S.Xe, S.Ye, S.ur, g, S.P_VECTOR, S.K_VECTOR], eta_g / eta_g.subs(S.ur, 0), mods, cse=True)
         self.setup_time = time.perf_counter() - t0
 
     @staticmethod
@@ -101,124 +159,142 @@ class _Baseline:
         u = np.array([A * (3 - 1.5 * a0 * a0 - 0.375 * A), A * a0])
         return TailCommand(np.array([a0, aa]), u, bool(np.max(np.abs(u - v)) > 1e-5))
 
+    def governed(self, e, ref, p, k, gov):
+        rho_min, g_min = gov
+        if self.rho(e[0], e[1], ref[8], 1.0, p, k) >= rho_min:
+            return ref, 1.0
+        lo, hi = g_min, 1.0
+        for _ in range(10):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if self.rho(e[0], e[1], ref[8], mid, p, k) >= rho_min else (lo, mid)
+        r = ref.copy()
+        r[8:11] *= lo
+        return r, lo
+
     def run(self, sc) -> dict:
         from scipy.integrate import solve_ivp
 
         from robofish import generated as G
         from robofish.runtime.actuation import TailLimits
+        from robofish.runtime.backstepping import build_backstepping
         from robofish.runtime.pi_controller import PIController, PIGains
         from robofish.runtime.scenario import InitialConditionSpec, random_initial_condition
 
-        # the scenario's own parameters, gains, limits and initial-condition spec (as Scenario.run uses them)
         traj = sc.build_trajectory()
         p = G.make_params(**{n: float(v) for n, v in sc.params.items()})
         p_plant = G.make_params(**{n: float(v) for n, v in {**sc.params, **sc.plant_params}.items()})
         wa = p_plant[-1]
         Tb = 2 * math.pi / wa
         lim = TailLimits(**sc.limits)
+        pi, ctrl = None, None
         if sc.controller == "pi":
             pi = PIController(p, PIGains(**sc.gains), lim, inverse=self.inverse)
         else:
-            pi = None
-            k = G.make_gains(**{n: float(v) for n, v in sc.gains.items()})
+            ctrl, _ = build_backstepping(sc.controller, p, dict(sc.gains), lim)  # its gains, ki, governor, options
         x = (np.asarray(sc.x0, float) if sc.x0 is not None
              else random_initial_condition(traj, sc.seed, InitialConditionSpec(**sc.initial)))
-        x_hat = x.copy()
-        lam = np.zeros(4)
+        x_hat, lam, xi = x.copy(), np.zeros(4), np.zeros(2)
         n = int(math.ceil(sc.duration / Tb - 1e-9))
+        cfg = lim.cfg(Tb)
         errs = []
         for kk in range(n):
             t = kk * Tb
-            ref = traj.jet(t)
-            cfg = lim.cfg(Tb)
-            if pi is None:
+            if pi is not None:
+                cmd = pi.step(t, x_hat, traj.jet(t), Tb)
+            else:
+                ref = traj.jet(t - Tb / 2 if (ctrl.ref_at_estimate_time and kk > 0) else t)
                 e, path = self.errors(x_hat, ref)
-                args = [*e, lam, *path, ref[8], ref[9], ref[10], p, k]
-                v = np.array(self.law(*args), dtype=float)
+                if ctrl.governor is not None:
+                    ref, _g = self.governed(e, ref, p, ctrl.k, ctrl.governor)
+                args = [*e, lam, *path, ref[8], ref[9], ref[10], p, ctrl.k]
+                if ctrl.ki is None:
+                    v = np.array(self.law(*args), dtype=float)
+                else:
+                    out = self.law_i(*args, xi, ctrl.ki)
+                    v, xi_dot = np.array(out[:2], dtype=float), np.array(out[2:], dtype=float)
                 cmd = self.inverse(v, cfg)
                 lam = solve_ivp(lambda _t, l: np.array(self.aux(*args[:6], l, *args[7:], cmd.u, v), dtype=float),
                                 (0, Tb), lam, rtol=1e-6, atol=1e-9).y[:, -1]
-            else:
-                cmd = pi.step(t, x_hat, ref, Tb)
+                if ctrl.ki is not None:
+                    ki = dict(zip(G.INTEGRAL_GAIN_NAMES, ctrl.ki))
+                    bound = np.array([ki["band_x"] / ki["k_ix"], ki["angle_max"] / ki["k_iy"]])
+                    xi = np.clip(xi + (0.0 if cmd.saturated else Tb) * xi_dot, -bound, bound)
             a0, aa = cmd.tail
 
-            def f(tt, xx):
+            def f(tt, xx, a0=a0, aa=aa):
                 th = wa * tt
-                return np.array(self.rhs(xx, [a0 + aa * math.sin(th), aa * wa * math.cos(th),
-                                              -aa * wa * wa * math.sin(th)], p_plant), dtype=float)
+                return np.array(self.rhs(xx, [a0 + aa * math.sin(th), aa * wa * math.cos(th), -aa * wa * wa * math.sin(th)], p_plant),
+                                dtype=float)
 
             ts = t + Tb * np.arange(65) / 64
-            sol = solve_ivp(f, (t, t + Tb), x, t_eval=ts, rtol=1e-6, atol=1e-9)
-            ys = sol.y
+            ys = solve_ivp(f, (t, t + Tb), x, t_eval=ts, rtol=1e-6, atol=1e-9).y
             x = ys[:, -1]
             x_hat = (ys[:, 1:].sum(axis=1) - ys[:, -1] / 2 + ys[:, 0] / 2) / 64
             pr = traj.positions(ts[1:])
             errs.append(np.hypot(ys[0, 1:] - pr[0], ys[1, 1:] - pr[1]))
-            if not np.all(np.isfinite(x)):
+            if not np.all(np.isfinite(x)) or errs[-1][-1] > 5.0:
                 break
         return {"end_error": float(errs[-1][-1])}
 
 
+def _baseline(mode: str, cfg, study, study_wall: float) -> dict | None:
+    if mode == "none":
+        return None
+    base = _Baseline()
+    t0 = time.perf_counter()
+    n_done, sim, checks = 0, 0.0, []
+    fast = {(case, tr, ctrl): rs for case, res in study.cases() for (tr, ctrl), rs in res.items()}
+    for case, tr, ctrl, i, sc in cfg.scenarios():
+        if mode == "subset" and i > 0:
+            continue
+        r = base.run(sc)
+        n_done += 1
+        sim += sc.duration
+        g = fast[(case, tr, ctrl)][i]
+        checks.append(abs(r["end_error"] - float(g.position_error()[-1])) if g.ok else float("nan"))
+    wall = time.perf_counter() - t0
+    n_all = sum(len(r) for _c, res in study.cases() for r in res.values())
+    full = wall if mode == "full" else wall * n_all / n_done
+    err = np.array(checks)
+    print(f"== 4. baseline solve_ivp + lambdify(cse=True): {n_done} trials in {wall:.0f} s"
+          + ("" if mode == "full" else f" (subset; x{n_all / n_done:.0f} -> {full:.0f} s for the study)")
+          + f" (+{base.setup_time:.1f} s lambdify setup); the study's own run: {study_wall:.2f} s -> {full / study_wall:.0f}x faster ==")
+    print(f"  check: |end error baseline - generated| median {np.nanmedian(err) * 1e3:.3f} mm, max {np.nanmax(err) * 1e3:.3f} mm "
+          f"over {np.isfinite(err).sum()} trials")
+    return {"trials": n_done, "wall_s": wall, "full_study_s": full, "speedup": full / study_wall, "setup_s": base.setup_time,
+            "end_error_diff_median_m": float(np.nanmedian(err)), "end_error_diff_max_m": float(np.nanmax(err)), "mode": mode}
+
+
+def _realtime_factor(duration: float = 600.0) -> float:
+    from robofish.runtime.scenario import Scenario
+
+    sc = Scenario(trajectory="circle", controller="backstepping", plant="resolved", duration=duration, seed=1)
+    sc.run()
+    t0 = time.perf_counter()
+    sc.run()
+    rtf = duration / (time.perf_counter() - t0)
+    print(f"== 5. one resolved-model run (600 s circle, C loop): {rtf:.0f}x real time (target >= 1000x) ==")
+    return rtf
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--baseline-trials", type=int, default=1)
-    ap.add_argument("--baseline-duration", type=float, default=20.0)
+    ap.add_argument("--baseline", choices=("full", "subset", "none"), default="full")
     ap.add_argument("--json", help="write the numbers to this JSON file")
     args = ap.parse_args(argv)
     warnings.simplefilter("ignore")
-
-    # warm-up: load the compiled library once so the study time is the steady-state cost
     from robofish.runtime.scenario import Scenario
 
-    Scenario(duration=2).run()
-    cfg, study, wall = _fast_study()
-    n_trials = sum(len(r) for _case, res in study.cases() for r in res.values())
-    rtf, rt_wall = _realtime_factor()
-
-    base = _Baseline()
-    t0 = time.perf_counter()
-    n_base = 0
-    sim_base = 0.0
-    check = []
-    for case, tr, ctrl, i, sc in cfg.scenarios():
-        # the baseline re-implements the paper's law and the PI only (not the integral variant)
-        if i >= args.baseline_trials or case != "paper" or sc.controller not in ("backstepping", "pi"):
-            continue
-        sc.duration = args.baseline_duration
-        r = base.run(sc)
-        n_base += 1
-        sim_base += sc.duration
-        sc_fast = Scenario(**{**sc.to_dict(), "duration": args.baseline_duration})
-        check.append((tr, ctrl, r["end_error"], float(sc_fast.run().position_error()[-1])))
-    base_wall = time.perf_counter() - t0
-    scale = (n_trials * cfg.duration) / sim_base
-    base_full = base_wall * scale
-    out = {
-        "study_trials": n_trials,
-        "study_simulated_s_per_trial": cfg.duration,
-        "study_wall_s": wall,
-        "baseline_subset_trials": n_base,
-        "baseline_subset_duration_s": args.baseline_duration,
-        "baseline_subset_wall_s": base_wall,
-        "baseline_scale_factor": scale,
-        "baseline_full_estimate_s": base_full,
-        "baseline_lambdify_setup_s": base.setup_time,
-        "speedup": base_full / wall,
-        "realtime_factor_resolved": rtf,
-        "realtime_run_wall_s": rt_wall,
-        "baseline_vs_fast_end_error_m": check,
-    }
-    print(f"full study: {n_trials} trials x {cfg.duration:g} s simulated, wall {wall:.2f} s (target < 30 s)")
-    print(f"baseline: {n_base} trials x {args.baseline_duration:g} s in {base_wall:.1f} s -> x{scale:.0f} -> "
-          f"{base_full:.0f} s estimated for the full study (+{base.setup_time:.1f} s lambdify setup, not counted)")
-    print(f"speed-up: {out['speedup']:.0f}x (target >= 10x)")
-    print(f"one resolved-model run: {rtf:.0f}x real time (target >= 1000x)")
-    for tr, ctrl, eb, ef in check:
-        print(f"  check {tr}/{ctrl}: error at t_end, baseline {eb * 100:.3f} cm vs generated {ef * 100:.3f} cm")
+    Scenario(duration=2).run()  # warm-up: load the compiled library
+    out = {"trial": _trial_speed()}
+    out["study"], cfg, study = _study()
+    out["reproduce_end_to_end_s"] = _reproduce_end_to_end()
+    out["baseline"] = _baseline(args.baseline, cfg, study, out["study"]["run_s"])
+    out["realtime_factor"] = _realtime_factor()
     if args.json:
         from robofish.runtime import atomic
 
-        atomic.write_text(args.json, json.dumps(out, indent=2) + "\n")
+        atomic.write_text(args.json, json.dumps(out, indent=2, default=float) + "\n")
     return 0
 
 

@@ -158,7 +158,7 @@ class _Workspace:
     """Buffers of one C caller: inputs and outputs (views into one flat array each, so that one finiteness
     check covers all), the CasADi work arrays and the pointer tables (raw addresses)."""
 
-    __slots__ = ("flat_in", "ins", "flat_out", "out_views", "ptrs", "_keep")
+    __slots__ = ("flat_in", "ins", "flat_out", "out_views", "ptrs", "_keep", "passed")
 
     def __init__(self, spec: dict[str, Any], dtype: type, ctype: type) -> None:
         sizes_in = [p[1] * p[2] for p in spec["inputs"]]
@@ -175,6 +175,7 @@ class _Workspace:
         iw = (ctypes.c_int * max(1, spec["sz_iw"]))()
         w = (ctype * max(1, spec["sz_w"]))()
         self._keep = (arg, res, iw, w)
+        self.passed: dict[str, bytes] = {}  # domain check -> the input bytes it last accepted (checks are pure)
         # raw addresses as Python ints: the cheapest way through ctypes' c_void_p conversion
         self.ptrs = tuple(ctypes.addressof(b) for b in self._keep)
 
@@ -221,6 +222,11 @@ class GeneratedFunction:
         self.input_names = tuple(p[0] for p in self._inputs)
         self.output_names = tuple(p[0] for p in self._outputs)
         self._sizes_in = [p[1] * p[2] for p in self._inputs]
+        self._single_shapes = tuple((p[1],) if p[2] == 1 else None for p in self._inputs)  # matrix ports: parsed
+        # per output: 0 array, 1 scalar, 2 flag (bool)
+        self._out_kinds = tuple(0 if p[1] * p[2] > 1 else (2 if p[0] in _FLAGS else 1) for p in self._outputs)
+        ends = np.cumsum([0, *[p[1] * p[2] for p in self._outputs]]).tolist()
+        self._out_slices = tuple(zip(ends[:-1], ends[1:]))
         self._checks = self.spec["checks"]
         self._tls = threading.local()
         chosen = os.environ.get("ROBOFISH_BACKEND", backend)
@@ -483,13 +489,21 @@ class GeneratedFunction:
                 return ValueError(f"{self.name}: argument '{name}' element {i} ({label}) is {a[i]}; all inputs must be finite")
         return ValueError(f"{self.name}: non-finite input")  # pragma: no cover - callers check first
 
-    def _domain(self, cast: list[np.ndarray]) -> None:
+    def _domain(self, cast: list[np.ndarray], passed: dict[str, bytes] | None = None) -> None:
+        """The domain checks of the input ports; ``passed`` (a workspace's memo) skips a check whose inputs are
+        byte-identical to the ones it last accepted (the checks are pure functions of the values)."""
         named = dict(zip(self.input_names, cast))
         for check, ports in self._checks:
+            vals = [named[p] for p in ports]
+            key = b"".join(v.tobytes() for v in vals) if passed is not None else None
+            if key is not None and passed.get(check) == key:
+                continue
             try:
-                _CHECKS[check](*[named[p] for p in ports], dtype=self._dtype)
+                _CHECKS[check](*vals, dtype=self._dtype)
             except ValueError as exc:
                 raise ValueError(f"{self.name}: {exc}") from None
+            if key is not None:
+                passed[check] = key
 
     def _numeric(self, raw: tuple[np.ndarray, ...]) -> ValueError:
         """The error for the first non-finite output (finite inputs: the C API's ERR_NUMERIC)."""
@@ -520,25 +534,37 @@ class GeneratedFunction:
         return None
 
     def __call__(self, *args: Any, **kwargs: Any) -> Result:
-        named = self._is_batch(args, kwargs)
-        if named is not None and self.backend == "c":
-            return self._call_batch(named)
-        arrays = self._parse(args, kwargs)
+        if not kwargs and self.backend == "c" and len(args) == len(self._single_shapes) and all(
+                type(a) is np.ndarray and a.shape == shp for a, shp in zip(args, self._single_shapes)):
+            arrays = [a if a.dtype == np.float64 else a.astype(np.float64) for a in args]  # the common case: no parsing
+        else:
+            named = self._is_batch(args, kwargs)
+            if named is not None and self.backend == "c":
+                return self._call_batch(named)
+            arrays = self._parse(args, kwargs)
         if self.backend == "c":
             ws = self._workspace()
             if self._dtype is np.float64:
-                for buf, a in zip(ws.ins, arrays):
-                    buf[:] = a
+                np.concatenate(arrays, out=ws.flat_in)
             else:
                 with np.errstate(over="ignore", invalid="ignore"):
-                    for buf, a in zip(ws.ins, arrays):
-                        buf[:] = a  # cast to the call's precision (overflow -> inf, reported below)
+                    np.concatenate(arrays, out=ws.flat_in, casting="unsafe")  # to the call's precision (overflow -> inf, reported below)
             if not np.isfinite(ws.flat_in).all():
                 raise self._nonfinite(arrays, ws.ins)
-            self._domain(ws.ins)
+            self._domain(ws.ins, ws.passed)
             self._run_c(ws.ptrs)
             raw = ws.out_views
             finite = bool(np.isfinite(ws.flat_out).all())
+            if finite:  # one copy of every output; scalars from one tolist()
+                flat = ws.flat_out.astype(np.float64)
+                scalars = flat.tolist()
+                values = []
+                for kind, (a, b), p in zip(self._out_kinds, self._out_slices, self._outputs):
+                    if kind == 0:
+                        values.append(flat[a:b] if p[2] == 1 else flat[a:b].reshape(p[1], p[2], order="F"))
+                    else:
+                        values.append(bool(scalars[a]) if kind == 2 else scalars[a])
+                return Result(self.output_names, tuple(values))
         else:
             if not all(np.isfinite(a).all() for a in arrays):
                 raise self._nonfinite(arrays, arrays)
@@ -548,12 +574,12 @@ class GeneratedFunction:
         if not finite:
             raise self._numeric(raw)
         values = []
-        for (name, rows, cols, _doc, _elements), r in zip(self._outputs, raw):
-            if rows * cols == 1:
-                x = float(np.asarray(r).reshape(-1)[0])
-                values.append(bool(x) if name in _FLAGS else x)
-            else:
+        for kind, r in zip(self._out_kinds, raw):
+            if kind == 0:
                 values.append(np.array(r, dtype=np.float64, copy=True))
+            else:
+                x = float(r[0]) if r.ndim else float(r)
+                values.append(bool(x) if kind == 2 else x)
         return Result(self.output_names, tuple(values))
 
     def __repr__(self) -> str:

@@ -31,19 +31,15 @@ REF_LEN = 11
 def _path_speed(xy: np.ndarray) -> np.ndarray:
     """[V_r, V_r', V_r''] (m/s, m/s^2, m/s^3), shape (3, n), from the planar jet ``xy`` (2, 4, n).
 
-    The generated ``path_speed_jet`` (derivation/reference.py) is the single implementation. It takes one
-    sample per call; with the Python loop that is ~2 us per sample (measured: 0.9 ms for the 401 samples of
-    ``check``, 0.5 ms for the 226 update times of a 150 s run), negligible next to the plant.
+    The generated ``path_speed_jet`` (derivation/reference.py) is the single implementation, called on all samples
+    at once (its batch loop in C; the same values as one call per sample).
     """
-    f = G.path_speed_jet.for_thread().fast  # per-thread buffers: trajectories may be evaluated in parallel threads
     n = xy.shape[2]
-    out = np.empty((3, n))
-    ref = np.zeros(REF_LEN)
-    for i in range(n):
-        ref[0:4] = xy[0, :, i]
-        ref[4:8] = xy[1, :, i]
-        (out[:, i],) = f(ref)
-    return out
+    ref = np.zeros((n, REF_LEN))
+    ref[:, 0:4] = xy[0].T
+    ref[:, 4:8] = xy[1].T
+    (out,) = G.path_speed_jet.for_thread().batch(ref)
+    return out.T
 
 
 @dataclass(frozen=True)
