@@ -18,7 +18,7 @@ SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-o
 
 
 class Variant:
-    """One precision of the C API: compile definitions and the CasADi file it links."""
+    """One precision of the C API: compile definitions and the CasADi file(s) it links."""
 
     def __init__(self, name: str):
         self.name = name
@@ -26,6 +26,12 @@ class Variant:
         self.tag = "f32" if self.f32 else "f64"
         self.defs = ["-DROBOFISH_FLOAT32", "-Wdouble-promotion"] if self.f32 else []
         self.casadi = "robofish_controller_step_f32.c" if self.f32 else "robofish_controller_step.c"
+        sfx = "_f32" if self.f32 else ""
+        # -DROBOFISH_WITH_INTEGRAL builds: the integral law's and the governor's generated files (robofish.mk)
+        self.integral_casadi = (f"robofish_controller_step_integral{sfx}.c", f"robofish_reference_governor{sfx}.c")
+
+
+INTEGRAL_DEFS = ["-DROBOFISH_WITH_INTEGRAL"]
 
 
 VARIANTS = (Variant("float32"), Variant("double"))
@@ -64,6 +70,7 @@ def need_tool(name: str, package: str) -> str:
 
 def check_generated(gen: pathlib.Path) -> None:
     needed = ["robofish.h", "robofish.c", "robofish_controller_step.c", "robofish_controller_step_f32.c",
+              *VARIANTS[0].integral_casadi, *VARIANTS[1].integral_casadi,
               "robofish_test_harness.c", "robofish_fw_main.c", "robofish_fw_port.h", "robofish_pil_main.c",
               "robofish_startup.c", "robofish_mps2_an386.ld"]
     missing = [n for n in needed if not (gen / n).exists()]
@@ -72,7 +79,8 @@ def check_generated(gen: pathlib.Path) -> None:
 
 
 def golden(build: pathlib.Path, steps: int = 40) -> pathlib.Path:
-    """Write the golden vectors into build/ (golden.txt, golden_vectors.c/.h); return the directory."""
+    """Write the golden vectors into build/ (golden.txt, golden_vectors.c/.h and the integral law's
+    golden_integral.txt, golden_integral_vectors.c/.h); return the directory."""
     build.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, str(EMBEDDED / "golden.py"), "--out", str(build), "--steps", str(steps)]
     p = run(cmd)

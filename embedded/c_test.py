@@ -1,9 +1,10 @@
 """Host C tests of the generated API (``make c-test``).
 
-For double and float32: compile ``generated/c`` + the rendered harness with
-``-std=c99 -Wall -Wextra -Werror -pedantic`` (float32 also ``-Wdouble-promotion``), once with
-AddressSanitizer + UndefinedBehaviorSanitizer (``-fno-sanitize-recover=all``) and run the API checks
-and golden vectors; once at -O2 without sanitizers for the ns/step benchmark. Also compiles a C++11 file
+For double and float32, without and with ``-DROBOFISH_WITH_INTEGRAL`` (the integral law and the governor): compile
+``generated/c`` + the rendered harness with ``-std=c99 -Wall -Wextra -Werror -pedantic`` (float32 also
+``-Wdouble-promotion``), once with AddressSanitizer + UndefinedBehaviorSanitizer (``-fno-sanitize-recover=all``) and
+run the API checks and golden vectors (the integral build also the integral law's golden vectors; the plain build
+checks ERR_NOT_BUILT); once at -O2 without sanitizers for the ns/step benchmark. Also compiles a C++11 file
 calling ``robofish_init``/``robofish_step`` and links it against the C-compiled API and CasADi objects (both
 precisions; proves the ``extern "C"`` guards). Exit status non-zero on any failure.
 """
@@ -18,17 +19,22 @@ import shutil
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, run  # noqa: E402
 
 
-def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: str = "-O1", cc: str = "gcc") -> pathlib.Path:
+def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: str = "-O1", cc: str = "gcc",
+               integral: bool = False) -> pathlib.Path:
     out.mkdir(parents=True, exist_ok=True)
-    tag = f"{v.tag}{'_san' if sanitize else ''}"
-    flags = STRICT + v.defs + ["-DROBOFISH_CHECK_LAYOUT", opt, f"-I{gen}"] + (SANITIZE if sanitize else [])
-    cs_obj = out / f"casadi_{tag}.o"
-    run([cc, *flags, "-c", gen / v.casadi, "-o", cs_obj])
+    tag = f"{v.tag}{'_int' if integral else ''}{'_san' if sanitize else ''}"
+    flags = (STRICT + v.defs + (INTEGRAL_DEFS if integral else []) + ["-DROBOFISH_CHECK_LAYOUT", opt, f"-I{gen}"]
+             + (SANITIZE if sanitize else []))
+    objs = []
+    for src in (v.casadi, *(v.integral_casadi if integral else ())):
+        o = out / f"{pathlib.Path(src).stem}_{tag}.o"
+        run([cc, *flags, "-c", gen / src, "-o", o])
+        objs.append(o)
     exe = out / f"harness_{tag}"
-    run([cc, *flags, gen / "robofish.c", gen / "robofish_test_harness.c", cs_obj, "-lm", "-o", exe])
+    run([cc, *flags, gen / "robofish.c", gen / "robofish_test_harness.c", *objs, "-lm", "-o", exe])
     return exe
 
 
@@ -93,27 +99,43 @@ def main(argv=None) -> int:
     host = build / "host"
     results: dict = {"cxx_link": cxx_link_check(gen, host)}
     ok = True
+    gint = build / "golden_integral.txt"
     for v in VARIANTS:
-        with Timer() as t:
-            exe = build_host(gen, host, v, sanitize=True)
-            p = run([exe, gtxt], check=False, timeout=120)
-        log(p.stdout.strip())
-        if p.returncode != 0:
-            ok = False
-            log(p.stderr.strip())
-        m = re.search(r"max err tail (\S+) .*?u/v/lam_next (\S+) .*?flag differences (\d+), failures (\d+)", p.stdout)
-        r = {"rc": p.returncode, "seconds": round(t.s, 2)}
-        if m:
-            r.update(max_err_tail=float(m.group(1)), max_err_other=float(m.group(2)), flag_diff=int(m.group(3)),
-                     failures=int(m.group(4)))
-        if a.bench > 0:
-            exe = build_host(gen, host, v, sanitize=False, opt="-O2")
-            p = run([exe, gtxt, "--bench", str(a.bench)], timeout=120, check=False)
-            m = re.search(r"(\d+) steps, ([\d.]+) ns/step", p.stdout)
+        r: dict = {}
+        for integral in (False, True):
+            args = [gtxt, *(["--integral", gint] if integral else [])]
+            with Timer() as t:
+                exe = build_host(gen, host, v, sanitize=True, integral=integral)
+                p = run([exe, *args], check=False, timeout=120)
+            log(p.stdout.strip())
+            if p.returncode != 0:
+                ok = False
+                log(p.stderr.strip())
+            rr = r.setdefault("integral build", {}) if integral else r
+            m = re.search(r"max err tail (\S+) .*?u/v/lam_next (\S+) .*?flag differences (\d+), failures (\d+)", p.stdout)
+            rr.update(rc=p.returncode, seconds=round(t.s, 2))
             if m:
-                r["ns_per_step"] = float(m.group(2))
-                log(f"host -O2 [{v.name}]: {m.group(2)} ns/step over {m.group(1)} steps")
-            ok &= p.returncode == 0
+                rr.update(max_err_tail=float(m.group(1)), max_err_other=float(m.group(2)), flag_diff=int(m.group(3)),
+                          failures=int(m.group(4)))
+            m = re.search(r"golden integral .*?max err tail (\S+) .*?xi_next/eta/g (\S+) .*?flag differences (\d+), "
+                          r"failures (\d+).*?governed (\d+)", p.stdout)
+            if integral and m:
+                rr["integral"] = dict(max_err_tail=float(m.group(1)), max_err_other=float(m.group(2)),
+                                      flag_diff=int(m.group(3)), failures=int(m.group(4)), governed=int(m.group(5)))
+            elif integral:
+                ok = False  # the integral build must run the integral law's cases
+            if a.bench > 0:
+                exe = build_host(gen, host, v, sanitize=False, opt="-O2", integral=integral)
+                p = run([exe, *args, "--bench", str(a.bench)], timeout=120, check=False)
+                for label, key, pat in (("", "ns_per_step", r"bench \[\S+\]: (\d+) steps, ([\d.]+) ns/step"),
+                                        (" integral law + governor", "ns_per_step_integral",
+                                         r"bench integral \[\S+\]: (\d+) steps, ([\d.]+) ns/step")):
+                    m = re.search(pat, p.stdout)
+                    if m:
+                        rr[key] = float(m.group(2))
+                        log(f"host -O2 [{v.name}{', integral build' if integral else ''}]{label}: {m.group(2)} ns/step "
+                            f"over {m.group(1)} steps")
+                ok &= p.returncode == 0
         results[v.name] = r
     (build / "c_test.json").write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
     log(f"c-test: {'PASSED' if ok else 'FAILED'} (C++ link against the C objects: {results['cxx_link']})")

@@ -5,7 +5,9 @@ Expected outputs come from the Python runtime's generated callable ``robofish.ge
 
 Writes (deterministic, exact: every number as a C99/Python hex float):
 - ``golden.txt``: one case per line, read by the host harness (``robofish_test_harness.c``);
-- ``golden_vectors.c``: the same cases as a C array for the firmware (``robofish_fw_main.c``).
+- ``golden_vectors.c``: the same cases as a C array for the firmware (``robofish_fw_main.c``);
+- ``golden_integral.txt`` / ``golden_integral_vectors.c``: the integral law's and the governor's cases
+  (embedded/golden_integral.py, its own line format).
 
 Line format (whitespace separated): ``name status dt x[6] lam[4] ref[11] p[16] k[10] cfg[4] tail[2] u[2] v[2]
 lam_next[4] flags[3]``. ``status`` is the expected status bitmask (robofish.h): for valid inputs
@@ -394,6 +396,12 @@ def main(argv=None) -> int:
     n_ill = sum(1 for c in cases if c["status"] & GV_ILL_CONDITIONED_F32)
     print(f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected ({n_init} by init), {n_ill} ill-conditioned in float32)"
           f" from {be.name} -> {paths[0].parent}")
+    import golden_integral  # noqa: PLC0415 - the integral law's set (golden_integral.txt, golden_integral_vectors.c)
+
+    bi = golden_integral.IntegralBackend()
+    icases = golden_integral.all_cases(bi, a.steps)
+    golden_integral.write(icases, pathlib.Path(a.out), bi.name)
+    print(golden_integral.summary(icases))
     return 0
 
 

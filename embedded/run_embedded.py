@@ -1,9 +1,11 @@
 """``make embedded [TARGET=m4f|m3|rv32|all]``: cross-compile the controller, run the golden vectors under QEMU, report.
 
 Targets (embedded/targets.py): m4f (Cortex-M4F, mps2-an386, the default), m3 (Cortex-M3 without FPU, mps2-an385),
-rv32 (RISC-V rv32imafc, virt). Steps per target (double and float32):
-1. golden vectors from the Python runtime (embedded/golden.py) -> build/embedded/golden_vectors.c;
-2. controller objects (robofish.c + the CasADi file) with the target's gcc, -O2 and -Os, strict
+rv32 (RISC-V rv32imafc, virt). Steps per target (double and float32, -O2 and -Os; each once as the paper's law
+alone and once built with -DROBOFISH_WITH_INTEGRAL, the "integral" builds):
+1. golden vectors from the Python runtime (embedded/golden.py) -> build/embedded/golden_vectors.c, and the integral
+   law's (embedded/golden_integral.py) -> golden_integral_vectors.c (integral builds only);
+2. controller objects (robofish.c + the CasADi file(s)) with the target's gcc, -O2 and -Os, strict
    warnings (-Wdouble-promotion for float32), -fstack-usage and -fcallgraph-info=su;
 3. static checks on the controller objects: no heap/stdio/thread symbols, no mutable globals
    (data = bss = 0), float32 objects reference no software-double helper (Arm __aeabi_d* / *2d, RISC-V __*df*)
@@ -11,12 +13,14 @@ rv32 (RISC-V rv32imafc, virt). Steps per target (double and float32):
 4. test firmware (robofish_fw_main.c; Arm: generated startup + linker script, newlib rdimon; RISC-V: picolibc
    crt0-semihost) run under QEMU ``-icount shift=0``: golden check, instruction counts (SysTick / minstret),
    stack high-water mark;
-5. footprint of the minimal firmware (examples/firmware/main.c, no stdio, --gc-sections), which is also run;
+5. footprint of the minimal firmware (examples/firmware/main.c, no stdio, --gc-sections; the integral builds run
+   the integral law with the governor there), which is also run;
 6. report (stdout, build/embedded/report_<target>.txt, report_<target>.json) and targets: stack <= 1 KiB (max of
    the measured high-water mark, which includes libm, and the static chain, which excludes libm) and zero heap
    on every target; on m4f also float32 step <= 8000 instructions (max over the golden cases) and controller
-   text <= 8 KiB; on m3 the float32 step within 10 ms at 48 MHz at an assumed 3 cycles per instruction (QEMU
-   counts instructions, not cycles). Tool versions come from --version.
+   text <= 8 KiB (the paper's law, built without the integral law); on m3 the float32 step within 10 ms at 48 MHz
+   at an assumed 3 cycles per instruction (QEMU counts instructions, not cycles), for the paper's law and for the
+   integral law with the governor. Tool versions come from --version.
 Exit status non-zero when any check or target fails.
 """
 
@@ -30,7 +34,7 @@ import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import targets as T  # noqa: E402
-from _common import DEFAULT_BUILD, DEFAULT_GEN, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, need_tool, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, need_tool, run  # noqa: E402
 
 SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
 OPT_LEVELS = ("-O2", "-Os")
@@ -151,10 +155,11 @@ def worst_chain(nodes, edges, root: str) -> tuple[int, list[str], list[str]]:
     return total, chain, sorted(externals)
 
 
-def compile_controller(tg: T.Target, gen, out, v, opt) -> list[pathlib.Path]:
-    flags = [*tg.arch, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}"]
+def compile_controller(tg: T.Target, gen, out, v, opt, integral: bool = False) -> list[pathlib.Path]:
+    """robofish.o and the generated objects (integral: -DROBOFISH_WITH_INTEGRAL and its two generated files)."""
+    flags = [*tg.arch, *STRICT, *v.defs, *(INTEGRAL_DEFS if integral else []), opt, *SECTIONS_FLAGS, f"-I{gen}"]
     objs = []
-    for src in (gen / "robofish.c", gen / v.casadi):
+    for src in (gen / "robofish.c", gen / v.casadi, *(gen / c for c in (v.integral_casadi if integral else ()))):
         obj = out / f"{src.stem}.o"
         run([tg.cc, *flags, "-fstack-usage", "-fcallgraph-info=su", "-c", src, "-o", obj], cwd=out)
         objs.append(obj)
@@ -183,11 +188,13 @@ def parse_fw(text: str) -> dict:
     return out
 
 
-def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target = T.TARGETS["m4f"]) -> dict:
-    out = build / f"{tg.name}_{v.tag}_{opt.lstrip('-')}"
+def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target = T.TARGETS["m4f"],
+                  integral: bool = False) -> dict:
+    out = build / f"{tg.name}_{v.tag}_{opt.lstrip('-')}{'_integral' if integral else ''}"
     out.mkdir(parents=True, exist_ok=True)
-    res: dict = {"target": tg.name, "precision": v.name, "opt": opt, "checks": {}}
-    objs = compile_controller(tg, gen, out, v, opt)
+    res: dict = {"target": tg.name, "precision": v.name, "opt": opt, "integral": integral, "checks": {}}
+    idefs = INTEGRAL_DEFS if integral else []
+    objs = compile_controller(tg, gen, out, v, opt, integral)
     res["objects"] = sizes(tg, objs)
     und = undefined_symbols(tg, objs)
     res["undefined"] = und
@@ -207,13 +214,14 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target
     # high-water mark includes them, and the stack target uses max(measured, static)
     res["stack_static"] = {"bytes": total, "chain": chain, "external": ext, "excludes": "libm and other external callees"}
     # test firmware
-    fw_flags = [*tg.arch, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
+    fw_flags = [*tg.arch, *STRICT, *v.defs, *idefs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
     # the test firmware links its own robofish.o with the optional layout check enabled
     api_chk = out / "robofish_layoutcheck.o"
-    run([tg.cc, *tg.arch, *STRICT, *v.defs, opt, *SECTIONS_FLAGS, f"-I{gen}", "-DROBOFISH_CHECK_LAYOUT", "-c",
+    run([tg.cc, *tg.arch, *STRICT, *v.defs, *idefs, opt, *SECTIONS_FLAGS, f"-I{gen}", "-DROBOFISH_CHECK_LAYOUT", "-c",
          gen / "robofish.c", "-o", api_chk])
-    fobjs = [api_chk, objs[1]]
-    for src in (gen / "robofish_fw_main.c", gv_dir / "golden_vectors.c"):
+    fobjs = [api_chk, *objs[1:]]
+    vectors = [gv_dir / "golden_vectors.c", *([gv_dir / "golden_integral_vectors.c"] if integral else [])]
+    for src in (gen / "robofish_fw_main.c", *vectors):
         o = out / f"{src.stem}.o"
         run([tg.cc, *fw_flags, "-c", src, "-o", o])
         fobjs.append(o)
@@ -230,6 +238,14 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target
             log(f"  [{v.name}] {line}")
     res["checks"]["QEMU golden vectors"] = (rc == 0 and fw.get("FW_RESULT") == "PASS",
                                             f"rc {rc}, {fw.get('FW_GOLDEN', {})}")
+    if integral:
+        gi = fw.get("FW_GOLDEN_INTEGRAL", {})
+        res["checks"]["QEMU golden vectors of the integral law and the governor"] = (
+            rc == 0 and gi.get("failures") == 0 and gi.get("governed", 0) > 0, f"{gi or 'no FW_GOLDEN_INTEGRAL line'}")
+    else:
+        nb = fw.get("FW_NOT_BUILT", {})
+        res["checks"]["without -DROBOFISH_WITH_INTEGRAL: init_integral and set_governor return ERR_NOT_BUILT"] = (
+            nb.get("init_integral") == "0x8000" and nb.get("set_governor") == "0x8000", f"{nb or 'no FW_NOT_BUILT line'}")
     # minimal firmware (the example): real footprint with --gc-sections, nano + nosys, no semihosting stdio
     ex = out / "example"
     ex.mkdir(exist_ok=True)
@@ -258,12 +274,21 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target
 
 def check_targets(results, tg: T.Target = T.TARGETS["m4f"]) -> dict:
     """Targets on the float32 build (tg.limits): stack and zero heap everywhere; m4f: instructions at both levels and
-    text of the -Os (size) build; m3: the 10 ms / 48 MHz budget at CPI_ASSUMED cycles per instruction."""
+    text of the -Os (size) build of the paper's law (built without the integral law); m3: the 10 ms / 48 MHz budget
+    at CPI_ASSUMED cycles per instruction, for the paper's law and for the integral law with the governor (the
+    integral builds' FW_STEP_INTEGRAL); stack also for the integral builds."""
     lim = tg.limits
     t = {}
     for opt in OPT_LEVELS:
         st = results[f"float32 {opt}"]["qemu"].get("FW_STEP", {})
         mx = st.get("max_instr")
+        sti = results.get(f"float32 {opt} integral", {}).get("qemu", {}).get("FW_STEP_INTEGRAL", {})
+        mxi = sti.get("max_instr")
+        if "budget_cycles" in lim and f"float32 {opt} integral" in results:
+            t[f"float32 {opt} integral law + governor step within 10 ms at 48 MHz ({lim['budget_cycles']} cycles) at "
+              f"{CPI_ASSUMED} cycles/instruction"] = (
+                mxi is not None and mxi * CPI_ASSUMED <= lim["budget_cycles"],
+                f"max {mxi} instructions: fits while CPI <= {lim['budget_cycles'] / mxi:.1f}" if mxi else "no count")
         if "f32_instr_per_step" in lim:
             t[f"float32 {opt} step <= {lim['f32_instr_per_step']} instructions (max over golden cases)"] = (
                 mx is not None and mx <= lim["f32_instr_per_step"], f"max {mx}, mean {st.get('mean_instr')}")
@@ -276,10 +301,15 @@ def check_targets(results, tg: T.Target = T.TARGETS["m4f"]) -> dict:
         lk = r["linked_controller"]["text"]
         t[f"float32 -Os controller text <= {lim['controller_text_bytes']} B (linked into the minimal firmware, --gc-sections)"] = (
             lk <= lim["controller_text_bytes"], f"{lk} B linked; object files {r['objects']['total']['text']} B")
-    for opt in OPT_LEVELS:
-        r = results[f"float32 {opt}"]
-        stk = max(r["qemu"].get("FW_STACK", {}).get("step_full_max_bytes", 10**9), r["stack_static"]["bytes"])
-        t[f"float32 {opt} stack <= {lim['stack_bytes']} B (max of measured incl. libm and static excl. libm)"] = (
+    for key in (f"float32 {opt}{i}" for i in ("", " integral") for opt in OPT_LEVELS):
+        if key not in results:
+            continue
+        r = results[key]
+        q = r["qemu"]
+        measured = max(q.get("FW_STACK", {}).get("step_full_max_bytes", 10**9),
+                       q.get("FW_STACK_INTEGRAL", {}).get("step_full_max_bytes", 0) if r.get("integral") else 0)
+        stk = max(measured, r["stack_static"]["bytes"])
+        t[f"{key} stack <= {lim['stack_bytes']} B (max of measured incl. libm and static excl. libm)"] = (
             stk <= lim["stack_bytes"], f"{stk} B")
     heap = any(r["footprint"]["heap_linked"] for r in results.values())
     t["zero heap"] = (not heap, "no malloc/sbrk in the minimal firmware" if not heap else "heap linked")
@@ -309,6 +339,15 @@ def report(results, targets, seconds, versions, tg: T.Target = T.TARGETS["m4f"])
                  f" rejected-input path mean {rj.get('mean_instr')}")
         L.append(f"  stack: measured high-water {q.get('FW_STACK', {}).get('step_full_max_bytes')} B (painting, incl. libm); "
                  f"static (excluding libm) {r['stack_static']['bytes']} B: {' -> '.join(r['stack_static']['chain'])}")
+        if r.get("integral"):
+            si, gi = q.get("FW_STEP_INTEGRAL", {}), q.get("FW_GOLDEN_INTEGRAL", {})
+            L.append(f"  integral law + governor: instructions/step mean {si.get('mean_instr')} min {si.get('min_instr')} max "
+                     f"{si.get('max_instr')} over {si.get('calls')} calls; stack measured "
+                     f"{q.get('FW_STACK_INTEGRAL', {}).get('step_full_max_bytes')} B")
+            L.append(f"  golden (integral law) on target: {gi.get('cases')} cases, failures {gi.get('failures')}, max err tail "
+                     f"{gi.get('max_err_tail')}, other {gi.get('max_err_other')}, flag diffs {gi.get('flag_diff')}, "
+                     f"ill-conditioned skipped {gi.get('ill_conditioned_skipped')}, governed {gi.get('governed')}, "
+                     f"setup rejections {gi.get('setup_rejected')}")
         L.append(f"  golden on target: {g.get('cases')} cases, failures {g.get('failures')}, max err tail {g.get('max_err_tail')}, "
                  f"u/v/lam {g.get('max_err_other')}, flag diffs {g.get('flag_diff')}, ill-conditioned skipped "
                  f"{g.get('ill_conditioned_skipped')}, init rejections {g.get('init_rejected')} (tol tail {g.get('tol_tail')} floor "
@@ -329,7 +368,9 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, timeout: fl
         need_tool(tool, pkg)
     with Timer() as t:
         gv = golden(build)
-        results = {f"{v.name} {opt}": build_variant(gen, build, gv, v, timeout, opt, tg=tg) for v in VARIANTS for opt in OPT_LEVELS}
+        results = {f"{v.name} {opt}{' integral' if integral else ''}": build_variant(gen, build, gv, v, timeout, opt, tg=tg,
+                                                                                    integral=integral)
+                   for integral in (False, True) for v in VARIANTS for opt in OPT_LEVELS}
         targets = check_targets(results, tg)
     versions = {"qemu": tool_version(tg.qemu[0]), "gcc": tool_version(tg.cc)}
     text = report(results, targets, t.s, versions, tg)

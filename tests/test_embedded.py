@@ -51,9 +51,25 @@ def test_make_embedded_report(tmp_path):
         checks = rep["results"][f"float32 {opt}"]["checks"]
         assert any(k.startswith("float32 example: main.o and ELF") and ok for k, (ok, _) in checks.items()), checks
     assert f32["qemu"]["FW_STEP"]["max_instr"] <= 8000
+    _check_integral_builds(rep)
     text = (build / "report_m4f.txt").read_text()
     assert "instructions/step" in text and "static (excluding libm)" in text
     assert "QEMU emulator version" in text and rep["versions"]["qemu"].startswith("QEMU")
+
+
+def _check_integral_builds(rep) -> None:
+    """The -DROBOFISH_WITH_INTEGRAL builds ran the integral law's golden vectors (governed steps included) and the
+    paper's builds report ERR_NOT_BUILT; the integral step costs more than the paper's and links more text."""
+    for prec in ("float32", "double"):
+        for opt in ("-O2", "-Os"):
+            r, plain = rep["results"][f"{prec} {opt} integral"], rep["results"][f"{prec} {opt}"]
+            gi = r["qemu"]["FW_GOLDEN_INTEGRAL"]
+            assert gi["failures"] == 0 and gi["governed"] > 10 and gi["cases"] > 200 and gi["setup_rejected"] > 10
+            assert gi["ill_conditioned_skipped"] == (3 if prec == "float32" else 0)
+            si = r["qemu"]["FW_STEP_INTEGRAL"]
+            assert plain["qemu"]["FW_STEP"]["max_instr"] < si["mean_instr"] <= si["max_instr"]
+            assert r["linked_controller"]["text"] > plain["linked_controller"]["text"] + 4000
+            assert "FW_NOT_BUILT" in plain["qemu"] and "FW_GOLDEN_INTEGRAL" not in plain["qemu"]
 
 
 def test_firmware_failure_propagates_to_exit_code(tmp_path):
@@ -69,6 +85,10 @@ def test_firmware_failure_propagates_to_exit_code(tmp_path):
     r = re_.build_variant(gen, build, gv, v, 60, "-O2", fw_extra=("-DROBOFISH_TOL_TAIL=-1.0f",))
     assert r["qemu"]["rc"] != 0 and r["qemu"]["FW_RESULT"] == "FAIL"
     assert not r["checks"]["QEMU golden vectors"][0]
+    # the integral law's golden run fails the firmware too (its other outputs checked with the same tolerance)
+    r = re_.build_variant(gen, build, gv, v, 60, "-O2", fw_extra=("-DROBOFISH_TOL=-1.0f",), integral=True)
+    assert r["qemu"]["rc"] != 0 and r["qemu"]["FW_GOLDEN_INTEGRAL"]["failures"] > 200
+    assert not r["checks"]["QEMU golden vectors of the integral law and the governor"][0]
 
 
 @pytest.mark.parametrize("target", ["m3", "rv32"])
@@ -86,7 +106,7 @@ def test_other_targets_report(tmp_path, target):
                         str(build), "--target", target], capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout[-4000:] + p.stderr[-2000:]
     rep = json.loads((build / f"report_{target}.json").read_text())
-    assert set(rep["results"]) == {"float32 -O2", "float32 -Os", "double -O2", "double -Os"}
+    assert set(rep["results"]) == {f"{p} {o}{i}" for p in ("float32", "double") for o in ("-O2", "-Os") for i in ("", " integral")}
     for key, r in rep["results"].items():
         assert r["target"] == target
         assert r["qemu"]["FW_RESULT"] == "PASS" and r["qemu"]["FW_GOLDEN"]["failures"] == 0, key
@@ -104,6 +124,8 @@ def test_other_targets_report(tmp_path, target):
         assert cal["counter"] == "SysTick"
         assert 8000 < f32["qemu"]["FW_STEP"]["max_instr"] * 3 <= 480_000
         assert any("10 ms at 48 MHz" in k and ok for k, (ok, _) in rep["targets"].items()), rep["targets"]
+        assert any("integral law + governor step within 10 ms" in k and ok for k, (ok, _) in rep["targets"].items())
+    _check_integral_builds(rep)
 
 
 def test_riscv_soft_double_detector():

@@ -5,6 +5,8 @@
  * `make embedded` to measure the real footprint (--gc-sections) and run under QEMU (exit code 0 = ok).
  * No heap, no stdio: the controller is a plain struct. Constants go through ROBOFISH_R() so that the float32
  * build stays float32 (no double multiply, no __aeabi_d* helper: checked by `make embedded`).
+ * Built with -DROBOFISH_WITH_INTEGRAL (robofish.mk's ROBOFISH_INTEGRAL = 1, the default) it runs the integral law
+ * with its gain preset and the desired-surge governor (docs/embedded.md); with ROBOFISH_INTEGRAL = 0 the paper's law.
  */
 #include "robofish.h"
 
@@ -45,9 +47,20 @@ int main(void)
     int n, errors = 0;
 
     robofish_default_params(p); /* or your identified parameters */
-    robofish_default_gains(k);
     robofish_default_cfg(cfg);
+#ifdef ROBOFISH_WITH_INTEGRAL
+    {
+        robofish_real ki[ROBOFISH_NKI], gov[ROBOFISH_NGOV];
+        robofish_sampled_data_gains(k); /* the integral law's gain preset */
+        robofish_default_integral_gains(ki);
+        robofish_default_governor(gov);
+        if (robofish_init_integral(&ctrl, p, k, ki, cfg) != ROBOFISH_OK) return 1;
+        if (robofish_set_governor(&ctrl, gov) != ROBOFISH_OK) return 1;
+    }
+#else
+    robofish_default_gains(k);
     if (robofish_init(&ctrl, p, k, cfg) != ROBOFISH_OK) return 1;
+#endif
 
     for (n = 0; n < N_PERIODS; ++n) { /* in a real firmware: once per timer tick of cfg[ROBOFISH_CFG_DT] s */
         int st;

@@ -2,7 +2,7 @@
  * Rendered from templates/c/robofish_test_harness.c.jinja by derivation/codegen/c_api.py (robofish).
  *
  * Host test harness of robofish.h (test code: stdio allowed here, not in the API).
- *   robofish_test_harness GOLDEN.txt [--bench N]
+ *   robofish_test_harness GOLDEN.txt [--integral GOLDEN_INTEGRAL.txt] [--bench N]
  * 1. API unit checks (NULL pointers, uninitialised struct, invalid parameters/gains/cfg, reset).
  * 2. Golden vectors written by embedded/golden.py (Python runtime, double): for every case
  *    init(p, k, cfg) -> reset(lam) -> step_full(x, ref, dt) and compare. A case whose expected status has
@@ -17,7 +17,13 @@
  *             Cases marked ill-conditioned by golden.py (0x10000: the double result at float32-rounded inputs
  *             already differs, e.g. at the sign decision of the eta guard) are checked for the invariants only.
  *    Always: outputs finite, tail inside the limits, status == out.status.
- * 3. --bench N: N passes over the valid golden cases; prints ns per step.
+ * 3. --integral FILE (build with -DROBOFISH_WITH_INTEGRAL): the integral law's and the governor's golden vectors
+ *    (embedded/golden_integral.py): init or init_integral(ki) -> set_governor(gov) if the case uses it ->
+ *    reset(lam), xi written into the struct (no API sets xi) -> step_full; the same metric, tail with the tail
+ *    tolerance, u/v/lam_next/xi_next/eta/g with the other one; setup rejections (ERR_GAIN/ERR_PARAM/ERR_CFG)
+ *    must come from init_integral or set_governor with exactly those bits.
+ *    Without the flag the API checks assert ERR_NOT_BUILT from init_integral / set_governor(gov).
+ * 4. --bench N: N passes over the valid golden cases; prints ns per step (and over the integral cases).
  * With -DROBOFISH_HARNESS_LIB only the golden-file reader (gcase, load, inputs, split) is compiled, for
  * embedded/fuzz.c (which includes this file) - one parser for both.
  * Exit code 0 iff every check passed.
@@ -52,6 +58,9 @@
 
 #define N_IN (ROBOFISH_NX + ROBOFISH_NLAM + ROBOFISH_NREF + ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)
 #define N_OUT (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM + ROBOFISH_NFLAGS)
+/* the integral-law format (golden_integral.py): + xi, ki, gov in; + xi_next, eta, g out */
+#define N_IN_INT (N_IN + ROBOFISH_NXI + ROBOFISH_NKI + ROBOFISH_NGOV)
+#define N_OUT_INT (N_OUT + ROBOFISH_NXI + 2)
 /* golden.py marks cases whose outputs are not determined to float32 precision (not a status bit) */
 #define GV_ILL_CONDITIONED_F32 0x10000
 
@@ -59,8 +68,9 @@ typedef struct {
     char name[64];
     int status;
     double dt;
-    double in[N_IN];
-    double out[N_OUT];
+    int law, governor; /* integral format only (else 0, 0) */
+    double in[N_IN_INT];
+    double out[N_OUT_INT];
 } gcase;
 
 static void to_real(robofish_real *dst, const double *src, int n)
@@ -69,8 +79,9 @@ static void to_real(robofish_real *dst, const double *src, int n)
     for (i = 0; i < n; ++i) dst[i] = (robofish_real)src[i];
 }
 
-/* Read every case of a golden file (grows the array: no silent limit). Returns the count, -1 on error. */
-static int load(const char *path, gcase **out)
+/* Read every case of a golden file (grows the array: no silent limit). Returns the count, -1 on error.
+ * integral: the format of golden_integral.py (law and governor after dt; N_IN_INT / N_OUT_INT numbers). */
+static int load_file(const char *path, gcase **out, int integral)
 {
     FILE *f = fopen(path, "r");
     char line[16384];
@@ -96,6 +107,7 @@ static int load(const char *path, gcase **out)
             cases = bigger;
         }
         g = &cases[n];
+        g->law = g->governor = 0;
         if (sscanf(s, "%63s %d%n", g->name, &g->status, &used) != 2) {
             fprintf(stderr, "%s: bad line %d\n", path, n + 1);
             goto error;
@@ -104,11 +116,16 @@ static int load(const char *path, gcase **out)
         g->dt = strtod(s, &end);
         if (end == s) goto bad;
         s = end;
-        for (i = 0; i < N_IN + N_OUT; ++i) {
+        if (integral) {
+            if (sscanf(s, "%d %d%n", &g->law, &g->governor, &used) != 2) goto bad;
+            s += used;
+        }
+        for (i = 0; i < (integral ? N_IN_INT + N_OUT_INT : N_IN + N_OUT); ++i) {
             double v = strtod(s, &end);
+            int n_in = integral ? N_IN_INT : N_IN;
             if (end == s) goto bad;
             s = end;
-            if (i < N_IN) g->in[i] = v; else g->out[i - N_IN] = v;
+            if (i < n_in) g->in[i] = v; else g->out[i - n_in] = v;
         }
         ++n;
         continue;
@@ -125,22 +142,39 @@ error:
     return -1;
 }
 
-/* Split a case's inputs into the API's arrays. */
+static int load(const char *path, gcase **out)
+{
+    return load_file(path, out, 0);
+}
+
+/* Split a case's inputs into the API's arrays (xi, ki, gov: 0 in the paper's format). */
 typedef struct {
     robofish_real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
+    robofish_real xi[ROBOFISH_NXI], ki[ROBOFISH_NKI], gov[ROBOFISH_NGOV];
     robofish_real dt;
 } inputs;
 
-static void split(const gcase *g, inputs *in)
+static void split_file(const gcase *g, inputs *in, int integral)
 {
     const double *v = g->in;
+    memset(in, 0, sizeof *in);
     to_real(in->x, v, ROBOFISH_NX); v += ROBOFISH_NX;
     to_real(in->lam, v, ROBOFISH_NLAM); v += ROBOFISH_NLAM;
+    if (integral) { to_real(in->xi, v, ROBOFISH_NXI); v += ROBOFISH_NXI; }
     to_real(in->ref, v, ROBOFISH_NREF); v += ROBOFISH_NREF;
     to_real(in->p, v, ROBOFISH_NP); v += ROBOFISH_NP;
     to_real(in->k, v, ROBOFISH_NK); v += ROBOFISH_NK;
+    if (integral) {
+        to_real(in->ki, v, ROBOFISH_NKI); v += ROBOFISH_NKI;
+        to_real(in->gov, v, ROBOFISH_NGOV); v += ROBOFISH_NGOV;
+    }
     to_real(in->cfg, v, ROBOFISH_NCFG);
     in->dt = (robofish_real)g->dt;
+}
+
+static void split(const gcase *g, inputs *in)
+{
+    split_file(g, in, 0);
 }
 
 #ifndef ROBOFISH_HARNESS_LIB
@@ -266,6 +300,113 @@ static int run_golden(const gcase *cases, int n, double *max_err_tail, double *m
     }
     return n_fail;
 }
+
+#ifdef ROBOFISH_WITH_INTEGRAL
+static int n_ill_int = 0, n_setup_rejected_int = 0, n_governed_int = 0;
+
+/* The integral law's golden vectors (format of golden_integral.py): same metric and rules as run_golden. */
+static int run_golden_integral(const gcase *cases, int n, double *max_err_tail, double *max_err_other, int *n_flag_diff)
+{
+    int ic;
+    *max_err_tail = 0;
+    *max_err_other = 0;
+    *n_flag_diff = 0;
+    for (ic = 0; ic < n; ++ic) {
+        const gcase *g = &cases[ic];
+        inputs in;
+        robofish_ctrl c;
+        robofish_output o;
+        const robofish_real *outs[7];
+        int sizes[7], i, j, st, k = 0;
+        double worst_tail = 0, worst_other = 0;
+        split_file(g, &in, 1);
+        st = g->law ? robofish_init_integral(&c, in.p, in.k, in.ki, in.cfg) : robofish_init(&c, in.p, in.k, in.cfg);
+        if (st == ROBOFISH_OK && g->governor) {
+            st = robofish_set_governor(&c, in.gov);
+            if (st != ROBOFISH_OK && (g->status & INIT_ERRORS)) { /* rejected governor: the struct stays usable */
+                ++n_setup_rejected_int;
+                if (st != (g->status & INIT_ERRORS)) fail("set_governor status differs", g->name);
+                if (c.governor != 0 || (robofish_step_full(&c, in.x, in.ref, in.dt, &o) & ROBOFISH_ERR_MASK))
+                    fail("a rejected governor changed the controller", g->name);
+                continue;
+            }
+        }
+        if (g->status & INIT_ERRORS) {
+            ++n_setup_rejected_int;
+            if (st != (g->status & INIT_ERRORS)) {
+                char msg[128];
+                sprintf(msg, "init status 0x%x, expected 0x%x", (unsigned)st, (unsigned)(g->status & INIT_ERRORS));
+                fail(msg, g->name);
+            }
+            st = robofish_step_full(&c, in.x, in.ref, in.dt, &o);
+            if (st != ROBOFISH_ERR_NOT_INIT || o.tail[0] != 0 || o.tail[1] != 0 || o.g != 1) fail("step after rejected init", g->name);
+            continue;
+        }
+        if (st != ROBOFISH_OK) {
+            fail("init / set_governor rejected the golden inputs", g->name);
+            continue;
+        }
+        st = robofish_reset(&c, in.lam);
+        if (st == ROBOFISH_ERR_LAM && (g->status & ROBOFISH_ERR_LAM)) {
+            memcpy(c.lam, in.lam, sizeof c.lam); /* non-finite lambda in the struct (corrupted state) */
+        } else if (st != ROBOFISH_OK) {
+            fail("reset rejected lambda", g->name);
+            continue;
+        }
+        memcpy(c.xi, in.xi, sizeof c.xi); /* the case's integral state (reset zeroes it; no API sets it) */
+        memset(&o, 0, sizeof o);
+        st = robofish_step_full(&c, in.x, in.ref, in.dt, &o);
+        check_invariants(&c, &o, st, g->name);
+        for (i = 0; i < ROBOFISH_NXI; ++i)
+            if (!isfinite(o.xi_next[i])) fail("non-finite xi_next", g->name);
+        if (!isfinite(o.eta) || !(o.g > 0 && o.g <= 1)) fail("eta non-finite or g outside (0, 1]", g->name);
+        if (st & ROBOFISH_GOVERNED) ++n_governed_int;
+        if ((st & ROBOFISH_ERR_MASK) != (g->status & ROBOFISH_ERR_MASK)) {
+            char msg[128];
+            sprintf(msg, "status 0x%x, expected 0x%x", (unsigned)st, (unsigned)g->status);
+            fail(msg, g->name);
+        }
+#ifdef ROBOFISH_FLOAT32
+        if (g->status & GV_ILL_CONDITIONED_F32) {
+            ++n_ill_int;
+            continue;
+        }
+#endif
+        outs[0] = o.tail; sizes[0] = ROBOFISH_NTAIL;
+        outs[1] = o.u; sizes[1] = ROBOFISH_NU;
+        outs[2] = o.v; sizes[2] = ROBOFISH_NU;
+        outs[3] = o.lam_next; sizes[3] = ROBOFISH_NLAM;
+        outs[4] = o.xi_next; sizes[4] = ROBOFISH_NXI;
+        outs[5] = &o.eta; sizes[5] = 1;
+        outs[6] = &o.g; sizes[6] = 1;
+        for (i = 0; i < 7; ++i)
+            for (j = 0; j < sizes[i]; ++j, ++k) {
+                double e = rel_err((double)outs[i][j], g->out[k], i == 0 ? FLOOR_TAIL : FLOOR_OTHER);
+                if (i == 0) { if (e > worst_tail) worst_tail = e; }
+                else if (e > worst_other) worst_other = e;
+            }
+        if (worst_tail > *max_err_tail) *max_err_tail = worst_tail;
+        if (worst_other > *max_err_other) *max_err_other = worst_other;
+        if (getenv("ROBOFISH_HARNESS_VERBOSE")) printf("case %s err tail %.3g other %.3g\n", g->name, worst_tail, worst_other);
+        if (worst_tail > ROBOFISH_TOL_TAIL || worst_other > ROBOFISH_TOL) {
+            char msg[160];
+            sprintf(msg, "err tail %.3g (tol %.1g), other %.3g (tol %.1g), status 0x%x", worst_tail,
+                    (double)ROBOFISH_TOL_TAIL, worst_other, (double)ROBOFISH_TOL, (unsigned)st);
+            fail(msg, g->name);
+        }
+        if ((st & ROBOFISH_FLAG_MASK) != (g->status & ROBOFISH_FLAG_MASK)) {
+#ifdef ROBOFISH_FLOAT32
+            ++*n_flag_diff;
+#else
+            char msg[128];
+            sprintf(msg, "flags 0x%x, expected 0x%x", (unsigned)(st & ROBOFISH_FLAG_MASK), (unsigned)(g->status & ROBOFISH_FLAG_MASK));
+            fail(msg, g->name);
+#endif
+        }
+    }
+    return n_fail;
+}
+#endif
 
 #define EXPECT(cond, what) do { if (!(cond)) fail(what, "api"); } while (0)
 
@@ -402,6 +543,28 @@ static void api_checks(void)
     st = robofish_step_full(&c, x, ref, cfg[0], &o);
     EXPECT(st == ROBOFISH_ERR_LAM && o.lam_next[0] == 0 && o.tail[1] == 0, "non-finite lambda rejected");
     EXPECT(strcmp(robofish_status_str(0), "ok") == 0 && strcmp(robofish_status_str(st), "ok") != 0, "status_str");
+    { robofish_real ki[ROBOFISH_NKI], gov[ROBOFISH_NGOV];
+      robofish_default_integral_gains(ki);
+      robofish_default_governor(gov);
+      memset(&c, 0, sizeof c);
+      EXPECT(robofish_set_governor(&c, gov) == ROBOFISH_ERR_NOT_INIT, "set_governor before init");
+      EXPECT(robofish_set_governor(0, gov) == ROBOFISH_ERR_NULL, "set_governor NULL ctrl");
+#ifdef ROBOFISH_WITH_INTEGRAL
+      EXPECT(robofish_init_integral(&c, p, k, 0, cfg) == ROBOFISH_ERR_NULL, "init_integral NULL ki");
+      EXPECT(robofish_init_integral(&c, p, k, ki, cfg) == ROBOFISH_OK && c.law == ROBOFISH_LAW_INTEGRAL, "init_integral defaults");
+      EXPECT(robofish_set_governor(&c, gov) == ROBOFISH_OK && c.governor == 1, "set_governor defaults");
+      EXPECT(robofish_set_governor(&c, 0) == ROBOFISH_OK && c.governor == 0, "set_governor NULL switches it off");
+      c.law = 7; /* a corrupted law field must not reach the generated code */
+      st = robofish_step_full(&c, x, ref, cfg[0], &o);
+      EXPECT(st == ROBOFISH_ERR_NOT_INIT && o.tail[1] == 0 && o.g == 1, "corrupted law field refused");
+#else
+      EXPECT(robofish_init_integral(&c, p, k, ki, cfg) == ROBOFISH_ERR_NOT_BUILT && c.init_key != ROBOFISH_INIT_KEY,
+             "init_integral without -DROBOFISH_WITH_INTEGRAL: ERR_NOT_BUILT");
+      EXPECT(robofish_init(&c, p, k, cfg) == ROBOFISH_OK, "init defaults (not built)");
+      EXPECT(robofish_set_governor(&c, gov) == ROBOFISH_ERR_NOT_BUILT && c.governor == 0, "set_governor(gov) not built");
+      EXPECT(robofish_set_governor(&c, 0) == ROBOFISH_OK, "set_governor(NULL) without the integral law");
+#endif
+    }
 }
 
 int main(int argc, char **argv)
@@ -409,11 +572,25 @@ int main(int argc, char **argv)
     gcase *cases = 0;
     int n, bench = 0, n_flag_diff, i;
     double et, eo;
+    const char *integral_path = 0;
     if (argc < 2) {
-        fprintf(stderr, "usage: %s GOLDEN.txt [--bench N]\n", argv[0]);
+        fprintf(stderr, "usage: %s GOLDEN.txt [--integral GOLDEN_INTEGRAL.txt] [--bench N]\n", argv[0]);
         return 2;
     }
-    if (argc >= 4 && strcmp(argv[2], "--bench") == 0) bench = atoi(argv[3]);
+    for (i = 2; i + 1 < argc; i += 2) {
+        if (strcmp(argv[i], "--bench") == 0) bench = atoi(argv[i + 1]);
+        else if (strcmp(argv[i], "--integral") == 0) integral_path = argv[i + 1];
+        else {
+            fprintf(stderr, "unknown option %s\n", argv[i]);
+            return 2;
+        }
+    }
+#ifndef ROBOFISH_WITH_INTEGRAL
+    if (integral_path) {
+        fprintf(stderr, "--integral needs a build with -DROBOFISH_WITH_INTEGRAL\n");
+        return 2;
+    }
+#endif
     api_checks();
     printf("api checks: %s\n", n_fail ? "FAIL" : "ok");
     n = load(argv[1], &cases);
@@ -427,6 +604,50 @@ int main(int argc, char **argv)
            "flag differences %d, failures %d, ill-conditioned skipped %d, init rejections %d\n",
            ROBOFISH_PRECISION, n, et, (double)ROBOFISH_TOL_TAIL, (double)FLOOR_TAIL, eo, (double)ROBOFISH_TOL,
            (double)FLOOR_OTHER, n_flag_diff, n_fail, n_ill, n_init_rejected);
+#ifdef ROBOFISH_WITH_INTEGRAL
+    if (integral_path) {
+        gcase *icases = 0;
+        int ni = load_file(integral_path, &icases, 1), fails_before = n_fail;
+        if (ni <= 0) {
+            fprintf(stderr, "no integral golden cases loaded\n");
+            free(icases);
+            free(cases);
+            return 1;
+        }
+        run_golden_integral(icases, ni, &et, &eo, &n_flag_diff);
+        printf("golden integral [%s]: %d cases, max err tail %.3g (tol %.1g, floor %.1g), u/v/lam_next/xi_next/eta/g %.3g "
+               "(tol %.1g, floor %.1g), flag differences %d, failures %d, ill-conditioned skipped %d, setup rejections %d, "
+               "governed %d\n", ROBOFISH_PRECISION, ni, et, (double)ROBOFISH_TOL_TAIL, (double)FLOOR_TAIL, eo,
+               (double)ROBOFISH_TOL, (double)FLOOR_OTHER, n_flag_diff, n_fail - fails_before, n_ill_int,
+               n_setup_rejected_int, n_governed_int);
+        if (bench > 0) { /* every valid integral-law case with the governor, init per case (cases differ in p/k/ki) */
+            struct timespec t0, t1;
+            long n_steps = 0;
+            volatile double sink = 0;
+            int r;
+            clock_gettime(CLOCK_MONOTONIC, &t0);
+            for (r = 0; r < bench; ++r)
+                for (i = 0; i < ni; ++i) {
+                    inputs in;
+                    robofish_ctrl c;
+                    robofish_real tail[2];
+                    if ((icases[i].status & ROBOFISH_ERR_MASK) || !icases[i].law || !icases[i].governor) continue;
+                    split_file(&icases[i], &in, 1);
+                    if (robofish_init_integral(&c, in.p, in.k, in.ki, in.cfg) || robofish_set_governor(&c, in.gov)) continue;
+                    robofish_reset(&c, in.lam);
+                    robofish_step(&c, in.x, in.ref, in.dt, tail);
+                    sink += (double)tail[0];
+                    ++n_steps;
+                }
+            clock_gettime(CLOCK_MONOTONIC, &t1);
+            printf("bench integral [%s]: %ld steps, %.1f ns/step (incl. init_integral, set_governor, reset)\n",
+                   ROBOFISH_PRECISION, n_steps,
+                   ((double)(t1.tv_sec - t0.tv_sec) * 1e9 + (double)(t1.tv_nsec - t0.tv_nsec)) / (double)(n_steps ? n_steps : 1));
+            (void)sink;
+        }
+        free(icases);
+    }
+#endif
     if (bench > 0) {
         robofish_ctrl c;
         inputs *in = (inputs *)malloc(sizeof(inputs) * (size_t)n);
