@@ -1,4 +1,5 @@
-"""Host builds of the stable C API (robofish.c + the double CasADi file) for the PIL references. Build-time only.
+"""Host builds of the stable C API (robofish.c + the double CasADi files, with -DROBOFISH_WITH_INTEGRAL: both laws
+and the governor) for the PIL references. Build-time only.
 
 ``HostCApi(libm="glibc")``: the API compiled with the host's gcc -O2 and linked against glibc's libm.
 ``HostCApi(libm="newlib")``: the same, but its sin/cos/atan/atan2 (every libm function the controller calls
@@ -10,8 +11,8 @@ stays untouched. Why: newlib's fdlibm and glibc differ by an ulp in a few per ce
 sin/cos/atan/atan2 calls on random arguments), so a double PIL run can be bit-identical only to a host loop with the
 target's libm; picolibc 1.8 (the RISC-V target) gave the same bits as newlib on the same measurement.
 
-Both expose ``init(p, k, cfg)`` / ``step(x, ref, dt)`` like ``robofish.runtime.pil.PILLink`` (instructions and
-stack 0), so ``CApiController`` drives them.
+Both expose ``init(p, k, cfg, ki, gov)`` / ``step(x, ref, dt)`` like ``robofish.runtime.pil.PILLink`` (instructions
+and stack 0), so ``CApiController`` drives them.
 """
 
 from __future__ import annotations
@@ -24,9 +25,9 @@ import tarfile
 
 import numpy as np
 
-from _common import DEFAULT_GEN, ROOT, run
-from capi_layout import output_struct
-from robofish.runtime.pil import StepReply, expected_dims
+from _common import DEFAULT_GEN, INTEGRAL_DEFS, ROOT, VARIANTS, run
+from capi_layout import OUTPUT_FIELDS, output_struct
+from robofish.runtime.pil import StepReply, expected_dims, reply_from_values
 
 NEWLIB_SRC_DIR = pathlib.Path("/usr/src/newlib")
 # fdlibm files providing sin, cos, atan, atan2 and their kernels (newlib/libm/{math,common}).
@@ -73,9 +74,10 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
         raise ValueError(f"libm must be 'glibc' or 'newlib', got {libm!r}")
     gen = pathlib.Path(gen).resolve()
     out = pathlib.Path(out or ROOT / "build" / "embedded" / "host_capi").resolve()
-    srcs = [gen / "robofish.c", gen / "robofish_controller_step.c"]
+    v = next(v for v in VARIANTS if v.name == "double")
+    srcs = [gen / "robofish.c", gen / v.casadi, *(gen / c for c in v.integral_casadi)]
     h = hashlib.sha256(libm.encode())
-    for s in [*srcs, gen / "robofish.h", gen / "robofish_controller_step.h"]:
+    for s in [*srcs, gen / "robofish.h", *(c.with_suffix(".h") for c in srcs[1:])]:
         h.update(s.read_bytes())
     if libm == "newlib":
         h.update(newlib_tarball().name.encode())
@@ -88,7 +90,7 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
     objs = []
     for s in srcs:
         o = work / f"{s.stem}.o"
-        run([cc, "-O2", "-std=c99", "-fPIC", "-fno-builtin", f"-I{gen}", "-c", s, "-o", o])
+        run([cc, "-O2", "-std=c99", "-fPIC", "-fno-builtin", *INTEGRAL_DEFS, f"-I{gen}", "-c", s, "-o", o])
         objs.append(o)
     if libm == "newlib":
         src = _extract_fdlibm(out)
@@ -111,34 +113,46 @@ _Output = output_struct(ctypes.c_double)
 
 
 class HostCApi:
-    """The double C API on the host (robofish_init / robofish_step_full through ctypes)."""
+    """The double C API on the host (robofish_init[_integral] / set_governor / step_full through ctypes)."""
 
     precision = "double"
 
     def __init__(self, libm: str = "glibc", gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None = None) -> None:
-        nx, nlam, nref, n_p, nk, ncfg, ntail, nu = expected_dims()
-        # _Output mirrors robofish_output for NTAIL = NU = 2, NLAM = 4; the struct buffer below holds any
-        # robofish_ctrl up to 120 doubles (p, k, cfg, lambda + init key)
-        if (ntail, nu, nlam) != (2, 2, 4) or n_p + nk + ncfg + nlam + 1 > 120:
+        self.dims = dict(zip(("x", "lam", "ref", "p", "k", "cfg", "tail", "u", "xi", "ki", "gov"), expected_dims()))
+        d = self.dims
+        # _Output mirrors robofish_output (capi_layout.OUTPUT_FIELDS); the struct buffer below holds any robofish_ctrl
+        # up to 120 doubles (p, k, cfg, lambda, xi, ki, gov + three ints)
+        if any(d[a] != n for a, n in (("tail", 2), ("u", 2), ("lam", 4), ("xi", 2))) or len(OUTPUT_FIELDS) != 7 or \
+                d["p"] + d["k"] + d["cfg"] + d["lam"] + d["xi"] + d["ki"] + d["gov"] + 2 > 120:
             raise RuntimeError("HostCApi's ctypes layout needs updating for the generated dimensions")
         self.libm = libm
         self.lib = ctypes.CDLL(str(build(libm, gen, out)))
-        dp = ctypes.POINTER(ctypes.c_double)
-        self.lib.robofish_init.argtypes = [ctypes.c_void_p, dp, dp, dp]
-        self.lib.robofish_step_full.argtypes = [ctypes.c_void_p, dp, dp, ctypes.c_double, ctypes.POINTER(_Output)]
-        self._ctrl = ctypes.create_string_buffer(1024)  # robofish_ctrl: 34 doubles + an unsigned int
+        dp, vp = ctypes.POINTER(ctypes.c_double), ctypes.c_void_p
+        self.lib.robofish_init.argtypes = [vp, dp, dp, dp]
+        self.lib.robofish_init_integral.argtypes = [vp, dp, dp, dp, dp]
+        self.lib.robofish_set_governor.argtypes = [vp, dp]
+        self.lib.robofish_step_full.argtypes = [vp, dp, dp, ctypes.c_double, ctypes.POINTER(_Output)]
+        self._ctrl = ctypes.create_string_buffer(1024)  # robofish_ctrl: 55 doubles + three ints
         self._out = _Output()
 
     @staticmethod
     def _ptr(a: np.ndarray):
         return np.ascontiguousarray(a, dtype=np.float64).ctypes.data_as(ctypes.POINTER(ctypes.c_double))
 
-    def init(self, p, k, cfg) -> int:
+    def init(self, p, k, cfg, ki=None, gov=None) -> int:
+        """robofish_init (ki None) or robofish_init_integral, then robofish_set_governor(gov or NULL), as the PIL 'I'."""
         p, k, cfg = (np.ascontiguousarray(a, dtype=np.float64) for a in (p, k, cfg))
-        return self.lib.robofish_init(self._ctrl, self._ptr(p), self._ptr(k), self._ptr(cfg))
+        if ki is None:
+            st = self.lib.robofish_init(self._ctrl, self._ptr(p), self._ptr(k), self._ptr(cfg))
+        else:
+            st = self.lib.robofish_init_integral(self._ctrl, self._ptr(p), self._ptr(k), self._ptr(ki), self._ptr(cfg))
+        if st:
+            return st
+        return self.lib.robofish_set_governor(self._ctrl, None if gov is None else self._ptr(gov))
 
     def step(self, x, ref, dt) -> StepReply:
         x, ref = (np.ascontiguousarray(a, dtype=np.float64) for a in (x, ref))
         st = self.lib.robofish_step_full(self._ctrl, self._ptr(x), self._ptr(ref), float(dt), ctypes.byref(self._out))
         o = self._out
-        return StepReply(st, 0, 0, np.array(o.tail[:]), np.array(o.u[:]), np.array(o.v[:]), np.array(o.lam_next[:]))
+        vals = np.array([v for n, k in OUTPUT_FIELDS for v in (getattr(o, n)[:] if k > 1 else [getattr(o, n)])])
+        return reply_from_values(st, 0, 0, vals, self.dims)

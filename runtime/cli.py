@@ -8,7 +8,8 @@
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
                       [--pil m4f|m3|rv32] [--pil-precision float32|double]
 
-``--pil TARGET`` runs the backstepping controller on the emulated target (processor in the loop, runtime/pil.py;
+``--pil TARGET`` runs the backstepping controller (either law, with its governor) on the emulated target (processor
+in the loop, runtime/pil.py;
 needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
 
 Flags override the TOML file, whose keys are the ``Scenario`` fields (tables ``gains``, ``params``,
@@ -188,16 +189,17 @@ def _simulate_pil(sc, args: argparse.Namespace):
     """The scenario with its backstepping controller on the emulated target; (Result, one-line PIL summary)."""
     from . import pil
 
-    if sc.controller != "backstepping":
-        raise UsageError(f"--pil runs the backstepping controller on the target, not {sc.controller!r}")
+    if not sc.controller.startswith("backstepping"):
+        raise UsageError(f"--pil runs a backstepping controller on the target, not {sc.controller!r}")
     try:
         cmd = pil.firmware_command(args.pil, args.pil_precision)
     except (RuntimeError, SystemExit) as exc:  # missing toolchain or failed cross build
         raise UsageError(f"--pil {args.pil}: cannot build the PIL firmware: {exc}") from None
     box = []
 
-    def make(p, k, limits):
-        box.append(pil.CApiController(link, p, k, limits, name=f"backstepping (PIL {args.pil} {args.pil_precision})"))
+    def make(p, k, limits, **law):
+        box.append(pil.CApiController(link, p, k, limits, **law,
+                                      name=f"{sc.controller} (PIL {args.pil} {args.pil_precision})"))
         return box[-1]
 
     try:

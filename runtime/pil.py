@@ -1,9 +1,10 @@
 """Processor-in-the-loop (PIL): the backstepping controller runs on an emulated MCU, the plant on the host.
 
-The target runs ``generated/c/robofish_pil_main.c`` (the stable C API: ``robofish_init`` once, ``robofish_step_full``
-per hold) under QEMU; the link is semihosting on the target and QEMU's stdin/stdout pipes here (frames documented
-in that file). ``PILLink`` is the host end; ``CApiController`` is a ``Controller`` (runtime/control.py) for any
-backend with ``init(p, k, cfg)`` / ``step(x, ref, dt)`` of the C API, so ``loop.simulate`` runs it unchanged.
+The target runs ``generated/c/robofish_pil_main.c`` (the stable C API: ``robofish_init`` or ``robofish_init_integral``
+and ``robofish_set_governor`` once, ``robofish_step_full`` per hold) under QEMU; the link is semihosting on the target
+and QEMU's stdin/stdout pipes here (frames documented in that file). ``PILLink`` is the host end; ``CApiController``
+is a ``Controller`` (runtime/control.py) for any backend with ``init(p, k, cfg, ki, gov)`` / ``step(x, ref, dt)`` of
+the C API, either law, with or without the governor, so ``loop.simulate`` runs it unchanged.
 ``firmware_command(target, precision)`` builds the firmware from a source checkout (embedded/run_pil.py) and returns
 the QEMU command line. Status bits as in robofish.h: an error status (bits 4..14) fails the trial like a Python
 validation error.
@@ -26,15 +27,19 @@ from robofish import generated as G
 from .actuation import TailLimits
 from .control import ControlOutput
 
-MAGIC, VERSION = 0x4C495046, 1
-ERR_MASK, SATURATED, REF_SLOW, ETA_SINGULAR = 0xFFF0, 0x1, 0x2, 0x4  # robofish.h status bits
-_DIM_NAMES = ("x", "lam", "ref", "p", "k", "cfg", "tail", "u")
+MAGIC, VERSION = 0x4C495046, 2
+ERR_MASK, SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = 0xFFF0, 0x1, 0x2, 0x4, 0x8  # robofish.h status bits
+_DIM_NAMES = ("x", "lam", "ref", "p", "k", "cfg", "tail", "u", "xi", "ki", "gov")
+_HELLO_WORDS = 6 + len(_DIM_NAMES)  # magic, version, sizeof(real), dims, calibration num, den, read overhead
 
 
 def expected_dims() -> tuple[int, ...]:
-    """NX, NLAM, NREF, NP, NK, NCFG, NTAIL, NU of the generated controller_step (the firmware must match)."""
-    spec = G.FUNCTIONS["controller_step"]
-    sizes = {n: s for n, s, *_ in (*spec["inputs"], *spec["outputs"])}
+    """NX, NLAM, NREF, NP, NK, NCFG, NTAIL, NU, NXI, NKI, NGOV of the generated controller_step,
+    controller_step_integral and reference_governor (the firmware must match)."""
+    sizes = {}
+    for fn in ("reference_governor", "controller_step_integral", "controller_step"):
+        spec = G.FUNCTIONS[fn]
+        sizes.update({n: s for n, s, *_ in (*spec["inputs"], *spec["outputs"])})
     return tuple(sizes[n] for n in _DIM_NAMES)
 
 
@@ -53,6 +58,9 @@ class StepReply:
     u: np.ndarray
     v: np.ndarray
     lam_next: np.ndarray
+    xi_next: np.ndarray  # integral states after the step (0 for the paper's law)
+    eta: float  # eq. 43 at this step
+    g: float  # the governor's scale of u_r (1 without governor)
 
 
 class PILLink:
@@ -68,7 +76,7 @@ class PILLink:
                                          stderr=subprocess.PIPE, bufsize=0)
         except OSError as exc:
             raise PILError(f"cannot start {self.cmd[0]}: {exc}") from exc
-        hello = struct.unpack("<14I", self._read(56))
+        hello = struct.unpack(f"<{_HELLO_WORDS}I", self._read(4 * _HELLO_WORDS))
         if hello[0] != MAGIC or hello[1] != VERSION:
             self.close()
             raise PILError(f"not a robofish PIL firmware (magic 0x{hello[0]:08x}, version {hello[1]})")
@@ -76,16 +84,18 @@ class PILLink:
         if self.real_size not in (4, 8):
             self.close()
             raise PILError(f"PIL firmware reports sizeof(real) = {self.real_size}")
-        self.dims = tuple(hello[3:11])
+        nd = len(_DIM_NAMES)
+        self.dims = tuple(hello[3:3 + nd])
         if self.dims != expected_dims():
             self.close()
             raise PILError(f"PIL firmware dimensions {dict(zip(_DIM_NAMES, self.dims))} differ from the generated "
                            f"code's {dict(zip(_DIM_NAMES, expected_dims()))}: rebuild the firmware")
-        self.calibration = {"num": hello[11], "den": hello[12], "read_overhead_ticks": hello[13]}
+        self.calibration = {"num": hello[3 + nd], "den": hello[4 + nd], "read_overhead_ticks": hello[5 + nd]}
         self.precision = "float32" if self.real_size == 4 else "double"
         self.dtype = np.dtype("<f4") if self.real_size == 4 else np.dtype("<f8")
-        nx, nlam, nref, n_p, nk, ncfg, ntail, nu = self.dims
-        self._n_reply = ntail + 2 * nu + nlam
+        self._dim = dict(zip(_DIM_NAMES, self.dims))
+        d = self._dim
+        self._n_reply = d["tail"] + 2 * d["u"] + d["lam"] + d["xi"] + 2
 
     def __enter__(self) -> "PILLink":
         return self
@@ -127,21 +137,25 @@ class PILLink:
             raise ValueError(f"PIL: {what} needs {n} elements, got {a.size}")
         return a
 
-    def init(self, p: np.ndarray, k: np.ndarray, cfg: np.ndarray) -> int:
-        """robofish_init on the target; returns its status (0 = ok)."""
-        _, _, _, n_p, nk, ncfg, _, _ = self.dims
-        self._send(b"I", self._vec(p, n_p, "p"), self._vec(k, nk, "k"), self._vec(cfg, ncfg, "cfg"))
+    def init(self, p: np.ndarray, k: np.ndarray, cfg: np.ndarray, ki: np.ndarray | None = None,
+             gov: np.ndarray | None = None) -> int:
+        """On the target: robofish_init (ki None) or robofish_init_integral(ki), then robofish_set_governor(gov, or
+        NULL for None); returns the init's status if not 0, else set_governor's (0 = ok)."""
+        d = self._dim
+        ki_v = np.zeros(d["ki"]) if ki is None else self._vec(ki, d["ki"], "ki")
+        gov_v = np.zeros(d["gov"]) if gov is None else self._vec(gov, d["gov"], "gov")
+        head = b"I" + struct.pack("<II", int(ki is not None), int(gov is not None))
+        self._send(head, self._vec(p, d["p"], "p"), self._vec(k, d["k"], "k"), ki_v, gov_v,
+                   self._vec(cfg, d["cfg"], "cfg"))
         return struct.unpack("<i", self._read(4))[0]
 
     def step(self, x: np.ndarray, ref: np.ndarray, dt: float) -> StepReply:
         """robofish_step_full on the target (x, ref, dt rounded to the target's precision)."""
-        nx, nlam, nref, _, _, _, ntail, nu = self.dims
-        self._send(b"S", self._vec(x, nx, "x"), self._vec(ref, nref, "ref"), np.array([dt], float))
+        d = self._dim
+        self._send(b"S", self._vec(x, d["x"], "x"), self._vec(ref, d["ref"], "ref"), np.array([dt], float))
         raw = self._read(12 + self.real_size * self._n_reply)
         status, instr, stack = struct.unpack("<iII", raw[:12])
-        vals = np.frombuffer(raw[12:], dtype=self.dtype).astype(float)
-        return StepReply(status, instr, stack, vals[:ntail], vals[ntail:ntail + nu], vals[ntail + nu:ntail + 2 * nu],
-                         vals[ntail + 2 * nu:])
+        return reply_from_values(status, instr, stack, np.frombuffer(raw[12:], dtype=self.dtype).astype(float), d)
 
     def close(self, wait: float = 5.0) -> int | None:
         """Send 'Q' and wait for QEMU (killed after ``wait`` s); returns its exit status."""
@@ -162,31 +176,50 @@ class PILLink:
         return self.proc.returncode
 
 
+def reply_from_values(status: int, instructions: int, stack: int, vals: np.ndarray, d: dict) -> StepReply:
+    """A StepReply from the output values in frame order: tail, u, v, lam_next, xi_next, eta, g (sizes from ``d``)."""
+    cuts = np.cumsum([d["tail"], d["u"], d["u"], d["lam"], d["xi"], 1])
+    tail, u, v, lam_next, xi_next, eta, g = np.split(np.asarray(vals, dtype=float), cuts)
+    return StepReply(status, instructions, stack, tail, u, v, lam_next, xi_next, float(eta[0]), float(g[0]))
+
+
 class CApiController:
     """Backstepping through the stable C API of a backend (``PILLink`` or a host build): ``init`` once per
     ``reset`` with cfg(dt of the first step), then one ``step`` per hold with that hold's dt.
 
-    Same interface and checks as ``BacksteppingController`` (cfg and max(zeta) dt validated on the host first);
-    records the target's instructions and stack per step in ``instructions`` / ``stack``.
+    Constructed like ``BacksteppingController`` (``law``, ``ki``, ``ref_at_estimate_time``, ``governor``: the same
+    meaning; the C API runs the law and the governor, the loop passes the reference at the estimate's time), with
+    the same checks (cfg, max(zeta) dt, ki and the governor settings validated on the host first) and the same
+    ``info`` keys except the governor's ``rho`` (the C API does not return it). Records the target's instructions
+    and stack per step in ``instructions`` / ``stack``.
     """
 
-    def __init__(self, backend, p: np.ndarray, k: np.ndarray, limits: TailLimits = TailLimits(),
+    def __init__(self, backend, p: np.ndarray, k: np.ndarray, limits: TailLimits = TailLimits(), law: str = "paper",
+                 ki: np.ndarray | None = None, ref_at_estimate_time: bool = False, governor: np.ndarray | None = None,
                  name: str = "backstepping (C API)") -> None:
-        self.backend, self.limits, self.name = backend, limits, name
+        if law not in ("paper", "integral"):
+            raise ValueError(f"unknown backstepping law {law!r}; expected 'paper' or 'integral'")
+        self.backend, self.limits, self.name, self.law = backend, limits, name, law
         self.p = np.ascontiguousarray(p, dtype=float)
         self.k = np.ascontiguousarray(k, dtype=float)
-        self.lam = np.zeros(4)
+        self.ki = None
+        if law == "integral":
+            self.ki = G.validate_integral_gains(np.array(G.DEFAULT_INTEGRAL_GAINS if ki is None else ki, dtype=float))
+        self.governor = None if governor is None else G.validate_governor(np.array(governor, dtype=float))
+        self.ref_at_estimate_time = bool(ref_at_estimate_time)
+        self.lam, self.xi = np.zeros(4), np.zeros(2)
         self._initialised, self._checked_dt = False, None
         self.instructions: list[int] = []
         self.stack: list[int] = []
 
     def reset(self) -> None:
-        self.lam = np.zeros(4)
+        self.lam, self.xi = np.zeros(4), np.zeros(2)
         self._initialised, self._checked_dt = False, None
         self.instructions, self.stack = [], []
 
     def internal_state(self) -> np.ndarray:
-        return self.lam.copy()
+        """lambda (4), followed by xi (2) for the integral law (as BacksteppingController)."""
+        return self.lam.copy() if self.ki is None else np.concatenate([self.lam, self.xi])
 
     def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
         if dt != self._checked_dt:
@@ -194,20 +227,25 @@ class CApiController:
             G.check_hold(self.k, dt)
             self._checked_dt = dt
             if not self._initialised:
-                st = self.backend.init(self.p, self.k, cfg)
+                st = self.backend.init(self.p, self.k, cfg, self.ki, self.governor)
                 if st != 0:
-                    raise ValueError(f"robofish_init on the target rejected p/k/cfg: status 0x{st:x}")
+                    raise ValueError(f"robofish_init{'_integral' if self.ki is not None else ''} / set_governor on the "
+                                     f"target rejected the settings: status 0x{st:x}")
                 self._initialised = True
         r = self.backend.step(x_hat, ref, dt)
         if r.status & ERR_MASK:
             raise ValueError(f"robofish_step rejected the input at t = {t:.3f} s: status 0x{r.status:x}")
         self.lam = r.lam_next.copy()
+        info = {"g": r.g, "governed": float(bool(r.status & GOVERNED))}
+        if self.ki is not None:
+            self.xi = r.xi_next.copy()
+            info.update(xi_x=float(r.xi_next[0]), xi_y=float(r.xi_next[1]))
+        info.update(ref_slow=float(bool(r.status & REF_SLOW)), eta_singular=float(bool(r.status & ETA_SINGULAR)),
+                    eta=r.eta, instructions=float(r.instructions))
         self.instructions.append(r.instructions)
         self.stack.append(r.stack)
         return ControlOutput(tail=r.tail.copy(), u=r.u.copy(), v=r.v.copy(), saturated=bool(r.status & SATURATED),
-                             info={"ref_slow": float(bool(r.status & REF_SLOW)),
-                                   "eta_singular": float(bool(r.status & ETA_SINGULAR)),
-                                   "instructions": float(r.instructions)})
+                             info=info)
 
 
 def _embedded_dir() -> Path:

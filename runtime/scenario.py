@@ -189,8 +189,10 @@ class Scenario:
             make_controller=None) -> Result:
         """Build plant, controller, trajectory and estimator and run the loop.
 
-        ``make_controller(p, k, limits)`` (backstepping only) replaces the host ``BacksteppingController``, e.g. by
-        a processor-in-the-loop controller (runtime/pil.py) fed with the same parameters, gains and limits.
+        ``make_controller(p, k, limits, law=..., ki=..., ref_at_estimate_time=..., governor=...)`` (the backstepping
+        controllers; the signature of ``BacksteppingController``) replaces the host ``BacksteppingController``, e.g.
+        by a processor-in-the-loop controller (runtime/pil.py ``CApiController``) fed with the same parameters,
+        gains, limits, law, integral gains and governor settings as the scenario's controller.
         """
         plant, ctrl, traj, x0, est, config = self.build(make_controller)
         return simulate(plant, ctrl, traj, x0, self.duration, self.t_s, est, divergence, progress=progress,
@@ -201,8 +203,8 @@ class Scenario:
         ValueError naming the first invalid setting (incl. a hold period the controller rejects and a start
         outside the default divergence limits), or stating the estimate of a run over the budget."""
         self.validate()
-        if make_controller is not None and self.controller != "backstepping":
-            raise ValueError(f"make_controller replaces the backstepping controller, not {self.controller!r}")
+        if make_controller is not None and not self.controller.startswith("backstepping"):
+            raise ValueError(f"make_controller replaces a backstepping controller, not {self.controller!r}")
         traj = self.build_trajectory()
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
@@ -212,10 +214,8 @@ class Scenario:
 
             ctrl, gains_rec = build_backstepping(self.controller, p, dict(self.gains), limits)
             if make_controller is not None:
-                if ctrl.governor is not None or ctrl.ref_at_estimate_time:
-                    raise ValueError("make_controller (e.g. PIL) runs the C API's law: the governor and "
-                                     "ref_at_estimate_time options are not available there")
-                ctrl = make_controller(p, ctrl.k, limits)
+                ctrl = make_controller(p, ctrl.k, limits, law=ctrl.law, ki=ctrl.ki,
+                                       ref_at_estimate_time=ctrl.ref_at_estimate_time, governor=ctrl.governor)
         else:
             g = PIGains(**self.gains)
             ctrl = PIController(p, g, limits)

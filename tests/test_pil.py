@@ -48,11 +48,18 @@ def _need(tools):
         pytest.skip(str(exc))
 
 
-def _check_report(rep, trials):
+@pytest.fixture(scope="module")
+def shared_build(tmp_path_factory):
+    """One build directory for the module: the host C API libraries and firmwares are built once."""
+    return tmp_path_factory.mktemp("pil")
+
+
+def _check_report(rep, trials, controller="backstepping"):
     """Every PIL check passed, with the numbers behind them."""
     assert all(ok for ok, _ in rep["checks"].values()), {k: v for k, v in rep["checks"].items() if not v[0]}
-    assert len(rep["trials"]) == 2 * trials
-    for r in rep["trials"]:
+    run = rep["controllers"][controller]
+    assert len(run["trials"]) == 2 * trials
+    for r in run["trials"]:
         assert r["host"]["status"] == "ok"
         pd, pf = r["pil_double"], r["pil_float32"]
         assert pd["status"] == "ok" and pf["status"] == "ok"
@@ -68,38 +75,70 @@ def _check_report(rep, trials):
         # float32 really is float32 (differs from double), within the derived, non-vacuous bound
         b = r["float32_bound"]["bound"]
         assert 0 < pf["final_error_diff"] <= b < 1e-3
+        assert len(r["float32_bound"]["per_channel"]) == (8 if controller == "backstepping_integral" else 6)
     for prec in ("float32", "double"):
-        s = rep["precisions"][prec]
+        s = run["precisions"][prec]
         assert s["instructions"]["steps"] == 225 * 2 * trials and s["instructions"]["mean"] > 0
         assert 0 < s["stack_max_bytes"] < 2048
 
 
-def test_pil_line_and_circle_m4f(tmp_path):
-    """2 trials each of the paper's line and circle, controller on the Cortex-M4F (both precisions)."""
+def test_pil_line_and_circle_m4f(shared_build):
+    """2 trials each of the paper's line and circle, the paper's law on the Cortex-M4F (both precisions)."""
     _need(ARM)
     run_pil, T, _ = _embedded()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", G.GainConditionWarning)
-        rep = run_pil.run_target(T.TARGETS["m4f"], run_pil.DEFAULT_GEN, tmp_path, trials=2)
+        rep = run_pil.run_target(T.TARGETS["m4f"], run_pil.DEFAULT_GEN, shared_build, trials=2, controllers=("backstepping",))
     _check_report(rep, 2)
-    # Arm's soft double (libgcc __aeabi_dsub under QEMU) rounds 1.0 - b off by an ulp only at exponent difference 33
+    # Arm's soft double (libgcc's __aeabi_dsub) rounds 1.0 - b one ulp low only at exponent difference 33
     assert rep["softdouble_probe_exponent_differences"] == [33]
-    assert sum(r["pil_double"]["vs_capi_newlib"]["identical"] for r in rep["trials"]) >= 3
-    f32 = rep["precisions"]["float32"]["instructions"]
+    run = rep["controllers"]["backstepping"]
+    assert sum(r["pil_double"]["vs_capi_newlib"]["identical"] for r in run["trials"]) >= 3
+    f32 = run["precisions"]["float32"]["instructions"]
     assert 2000 < f32["mean"] <= f32["max"] <= 8000  # the golden-vector target of make embedded holds in the loop
-    assert rep["precisions"]["double"]["instructions"]["mean"] > 20 * f32["mean"]  # software double on the M4F
+    assert run["precisions"]["double"]["instructions"]["mean"] > 20 * f32["mean"]  # software double on the M4F
 
 
-def test_pil_riscv_picolibc_matches_newlib(tmp_path):
+def test_pil_riscv_picolibc_matches_newlib(shared_build):
     """RISC-V (picolibc's libm, libgcc's C soft-fp double): every double PIL trial is bit-identical to the
-    newlib-libm host loop, including the line trial that the Arm targets' soft-double subtraction perturbs."""
+    newlib-libm host loop, including the line trial that the Arm targets' soft-double subtraction perturbs; for the
+    paper's law and for the integral law with the governor and the reference at the estimate's time."""
     _need(RV)
     run_pil, T, _ = _embedded()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", G.GainConditionWarning)
-        rep = run_pil.run_target(T.TARGETS["rv32"], run_pil.DEFAULT_GEN, tmp_path, trials=2)
+        rep = run_pil.run_target(T.TARGETS["rv32"], run_pil.DEFAULT_GEN, shared_build, trials=2)
     assert rep["softdouble_probe_exponent_differences"] == []
     _check_report(rep, 2)
+    _check_report(rep, 2, "backstepping_integral")
+    paper, integral = (rep["controllers"][c] for c in ("backstepping", "backstepping_integral"))
+    for p_row, i_row in zip(paper["trials"], integral["trials"]):  # the variant's final errors (both trajectories)
+        assert i_row["host"]["final_error"] < 0.5 * p_row["host"]["final_error"]
+    f32p, f32i = (r["precisions"]["float32"]["instructions"]["mean"] for r in (paper, integral))
+    assert f32p < f32i < 2 * f32p  # the integral step with the governor costs more, on the same core
+
+
+def test_pil_integral_law_through_the_link(shared_build):
+    """The 'I' frame selects the integral law and the governor: their rejections and the governed status come back."""
+    _need(ARM)
+    run_pil, T, _ = _embedded()
+    cmd = T.TARGETS["m4f"].qemu_cmd(run_pil.build_firmware(T.TARGETS["m4f"], "float32", run_pil.DEFAULT_GEN, shared_build))
+    p, k, cfg, ki, gov = (G.DEFAULT_PARAMS, G.GAIN_PRESETS["sampled_data"], G.DEFAULT_CFG, G.DEFAULT_INTEGRAL_GAINS,
+                          G.DEFAULT_GOVERNOR)
+    with pil.PILLink(cmd, timeout=30) as link:
+        kb = ki.copy()
+        kb[1] = -1.0
+        assert link.init(p, k, cfg, kb, gov) == 0x0800  # ERR_GAIN from init_integral
+        assert link.init(p, k, cfg, ki, np.array([1.0, 0.05])) == 0x1000  # ERR_CFG from set_governor
+        assert link.init(p, k, cfg, ki, gov) == 0
+        x, ref = np.array([0.35, 0.0, 0.0, 0.0, 0.0, 0.0]), np.array([0, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0.0])
+        r = link.step(x, ref, 0.6667)
+        assert r.status & pil.GOVERNED and 0 < r.g < 1 and r.eta != 0 and r.xi_next.shape == (2,)
+        ctrl = pil.CApiController(link, p, k, law="integral", ki=ki, governor=gov, ref_at_estimate_time=True)
+        out = ctrl.step(0.0, x, ref, 0.6667)
+        assert out.info["governed"] == 1.0 and ctrl.internal_state().shape == (6,)
+    with pytest.raises(ValueError):  # the host validates ki before the target sees it
+        pil.CApiController(None, p, k, law="integral", ki=kb)
 
 
 def test_pil_rejected_step_and_bad_init(tmp_path):
@@ -131,10 +170,10 @@ def test_pil_link_rejects_foreign_programs():
     with pytest.raises(pil.PILError, match="exited"):
         pil.PILLink([sys.executable, "-c", "pass"], timeout=10)
     with pytest.raises(pil.PILError, match="not a robofish PIL firmware"):
-        pil.PILLink([sys.executable, "-c", "import sys; sys.stdout.buffer.write(bytes(56))"], timeout=10)
+        pil.PILLink([sys.executable, "-c", "import sys; sys.stdout.buffer.write(bytes(68))"], timeout=10)
     dims = list(pil.expected_dims())
     dims[5] += 1  # e.g. a firmware built before a cfg element was added
-    hello = struct.pack("<14I", pil.MAGIC, pil.VERSION, 4, *dims, 1, 1, 0)
+    hello = struct.pack(f"<{6 + len(dims)}I", pil.MAGIC, pil.VERSION, 4, *dims, 1, 1, 0)
     with pytest.raises(pil.PILError, match="rebuild the firmware"):
         pil.PILLink([sys.executable, "-c", f"import sys; sys.stdout.buffer.write({hello!r}); sys.stdin.read()"], timeout=10)
     with pytest.raises(pil.PILError, match="no answer"):
@@ -149,3 +188,8 @@ def test_cli_simulate_pil():
     assert p.returncode == 0, p.stdout + p.stderr
     assert "backstepping / line / resolved: ok" in p.stdout
     assert "PIL m4f float32: 30 steps on the target, instructions per step mean" in p.stdout
+    p = subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "simulate", "--trajectory", "circle", "--duration",
+                        "20", "--controller", "backstepping_integral", "--pil", "m4f", "--no-progress"],
+                       capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "backstepping_integral / circle / resolved: ok" in p.stdout and "PIL m4f float32: 30 steps" in p.stdout

@@ -2,19 +2,22 @@
  * Rendered from templates/c/robofish_pil_main.c.jinja by derivation/codegen/c_api.py (robofish).
  *
  * Processor-in-the-loop (PIL) firmware: the controller runs on the (emulated) target, the plant on the host
- * (robofish.runtime.pil). Generic over the stable C API: robofish_init once per 'I' frame with the
- * p, k, cfg the host sends (ROBOFISH_NP, ROBOFISH_NK, ROBOFISH_NCFG elements: whatever the API
- * takes), robofish_step_full once per 'S' frame (robofish_step plus u, v, lam_next, which the host
- * loop records). Test code; the link is semihosting (SYS_READ / SYS_WRITE on ":tt", i.e. QEMU's
+ * (robofish.runtime.pil). Generic over the stable C API: per 'I' frame robofish_init (law 0, the paper's) or
+ * robofish_init_integral (law 1), then robofish_set_governor (gov, or NULL when the frame's governor flag is 0),
+ * with the p, k, ki, gov, cfg the host sends (ROBOFISH_NP, NK, NKI, NGOV, NCFG elements: whatever the API takes);
+ * robofish_step_full once per 'S' frame (robofish_step plus u, v, lam_next, xi_next, eta, g, which the host
+ * loop records). Build with -DROBOFISH_WITH_INTEGRAL for the integral law and the governor (without it their
+ * init reports ERR_NOT_BUILT). Test code; the link is semihosting (SYS_READ / SYS_WRITE on ":tt", i.e. QEMU's
  * stdin/stdout: a binary pipe), the only target-specific part is robofish_fw_port.h.
  *
  * Frames (little-endian; real = robofish_real, 4 or 8 bytes):
- *   target -> host at start: hello = u32 magic 0x4C495046 ("FPIL"), u32 version 1, u32 sizeof(real),
- *       u32 NX, NLAM, NREF, NP, NK, NCFG, NTAIL, NU, u32 calibration num, den, read overhead (ticks)
- *   host -> target 'I' + p[NP] k[NK] cfg[NCFG]        reply: i32 status of robofish_init
+ *   target -> host at start: hello = u32 magic 0x4C495046 ("FPIL"), u32 version 2, u32 sizeof(real),
+ *       u32 NX, NLAM, NREF, NP, NK, NCFG, NTAIL, NU, NXI, NKI, NGOV, u32 calibration num, den, read overhead (ticks)
+ *   host -> target 'I' + u32 law + u32 governor + p[NP] k[NK] ki[NKI] gov[NGOV] cfg[NCFG]
+ *       reply: i32 status of the init (if not 0), else of set_governor
  *   host -> target 'S' + x[NX] ref[NREF] dt            reply: i32 status, u32 instructions of the step
  *       (counter around robofish_step_full, read overhead subtracted), u32 stack bytes of the step
- *       (painted high-water mark), tail[NTAIL] u[NU] v[NU] lam_next[NLAM]
+ *       (painted high-water mark), tail[NTAIL] u[NU] v[NU] lam_next[NLAM] xi_next[NXI] eta g
  *   host -> target 'Q' (or end of input): exit (status 0 after 'Q', 3 at end of input, 4 on a bad frame).
  */
 #include "robofish.h"
@@ -23,7 +26,11 @@
 #include <stdint.h>
 
 #define PIL_MAGIC 0x4C495046u
-#define PIL_VERSION 1u
+#define PIL_VERSION 2u
+#define PIL_N_INIT (ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NKI + ROBOFISH_NGOV + ROBOFISH_NCFG)
+#define PIL_N_STEP (ROBOFISH_NX + ROBOFISH_NREF + 1)
+#define PIL_N_REPLY (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM + ROBOFISH_NXI + 2)
+#define PIL_N_DIMS 11
 #define PAINT_BYTES 4096u
 #define PAINT_WORD 0xDEADBEEFu
 
@@ -101,13 +108,14 @@ static __attribute__((noinline)) int measured_step(robofish_ctrl *c, const real 
 int main(void)
 {
     static robofish_ctrl c;
-    static real in[ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG + ROBOFISH_NX + ROBOFISH_NREF + 1];
-    static unsigned char out[12 + sizeof(real) * (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM)];
-    static const uint32_t dims[8] = { ROBOFISH_NX, ROBOFISH_NLAM, ROBOFISH_NREF, ROBOFISH_NP, ROBOFISH_NK,
-                                      ROBOFISH_NCFG, ROBOFISH_NTAIL, ROBOFISH_NU };
+    static real in[PIL_N_INIT > PIL_N_STEP ? PIL_N_INIT : PIL_N_STEP];
+    static unsigned char out[12 + sizeof(real) * PIL_N_REPLY];
+    static const uint32_t dims[PIL_N_DIMS] = { ROBOFISH_NX, ROBOFISH_NLAM, ROBOFISH_NREF, ROBOFISH_NP,
+                                               ROBOFISH_NK, ROBOFISH_NCFG, ROBOFISH_NTAIL, ROBOFISH_NU,
+                                               ROBOFISH_NXI, ROBOFISH_NKI, ROBOFISH_NGOV };
     fw_calibration cal;
     robofish_output o;
-    unsigned char hello[4 * 14];
+    unsigned char hello[4 * (6 + PIL_N_DIMS)];
     int i;
 
     fw_calibrate(&cal);
@@ -117,10 +125,10 @@ int main(void)
     put_u32(hello, PIL_MAGIC);
     put_u32(hello + 4, PIL_VERSION);
     put_u32(hello + 8, (uint32_t)sizeof(real));
-    for (i = 0; i < 8; ++i) put_u32(hello + 12 + 4 * i, dims[i]);
-    put_u32(hello + 44, cal.num);
-    put_u32(hello + 48, cal.den);
-    put_u32(hello + 52, cal.read_overhead);
+    for (i = 0; i < PIL_N_DIMS; ++i) put_u32(hello + 12 + 4 * i, dims[i]);
+    put_u32(hello + 12 + 4 * PIL_N_DIMS, cal.num);
+    put_u32(hello + 16 + 4 * PIL_N_DIMS, cal.den);
+    put_u32(hello + 20 + 4 * PIL_N_DIMS, cal.read_overhead);
     write_all(hello, sizeof hello);
 
     for (;;) {
@@ -128,9 +136,14 @@ int main(void)
         if (read_all(&cmd, 1u) != 0) return 3;
         if (cmd == 'Q') return 0;
         if (cmd == 'I') {
+            const real *p = in, *k = p + ROBOFISH_NP, *ki = k + ROBOFISH_NK, *gov = ki + ROBOFISH_NKI,
+                       *cfg = gov + ROBOFISH_NGOV;
+            uint32_t law_gov[2];
             int st;
-            if (read_all(in, (uint32_t)sizeof(real) * (ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)) != 0) return 3;
-            st = robofish_init(&c, in, in + ROBOFISH_NP, in + ROBOFISH_NP + ROBOFISH_NK);
+            if (read_all(law_gov, 8u) != 0 || read_all(in, (uint32_t)sizeof(real) * PIL_N_INIT) != 0) return 3;
+            if (law_gov[0] > 1u || law_gov[1] > 1u) return 4;
+            st = law_gov[0] ? robofish_init_integral(&c, p, k, ki, cfg) : robofish_init(&c, p, k, cfg);
+            if (st == ROBOFISH_OK) st = robofish_set_governor(&c, law_gov[1] ? gov : 0);
             put_u32(out, (uint32_t)st);
             write_all(out, 4u);
         } else if (cmd == 'S') {
@@ -138,7 +151,7 @@ int main(void)
             uint32_t ticks = 0u, stack = 0u;
             unsigned char *b = out + 12;
             int st;
-            if (read_all(in, (uint32_t)sizeof(real) * (ROBOFISH_NX + ROBOFISH_NREF + 1)) != 0) return 3;
+            if (read_all(in, (uint32_t)sizeof(real) * PIL_N_STEP) != 0) return 3;
             st = measured_step(&c, x, ref, in[ROBOFISH_NX + ROBOFISH_NREF], &o, &ticks, &stack);
             put_u32(out, (uint32_t)st);
             put_u32(out + 4, fw_instructions(&cal, ticks));
@@ -150,6 +163,12 @@ int main(void)
             put_reals(b, o.v, ROBOFISH_NU);
             b += sizeof(real) * ROBOFISH_NU;
             put_reals(b, o.lam_next, ROBOFISH_NLAM);
+            b += sizeof(real) * ROBOFISH_NLAM;
+            put_reals(b, o.xi_next, ROBOFISH_NXI);
+            b += sizeof(real) * ROBOFISH_NXI;
+            put_reals(b, &o.eta, 1);
+            b += sizeof(real);
+            put_reals(b, &o.g, 1);
             write_all(out, sizeof out);
         } else {
             return 4;
