@@ -1,7 +1,9 @@
 """``make fuzz``: build embedded/fuzz.c against generated/c with ASan + UBSan and run it (both precisions).
 
-Default 10^6 calls per precision (``-n``). The golden vectors (build/embedded/golden.txt) seed the
-perturbation class (near-singular eta, saturation boundaries). Writes build/embedded/fuzz.json.
+Default 10^6 calls per precision (``-n``), built with -DROBOFISH_WITH_INTEGRAL: each call runs the paper's law or the
+integral law, with or without the governor (embedded/fuzz.c). The golden vectors (build/embedded/golden.txt and
+golden_integral.txt) seed the perturbation class (near-singular eta, saturation boundaries). Writes
+build/embedded/fuzz.json.
 """
 
 from __future__ import annotations
@@ -13,18 +15,21 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, run  # noqa: E402
+from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, run  # noqa: E402
 
 FUZZ_SANITIZE = SANITIZE + ["-fsanitize=float-cast-overflow"]
 
 
 def build(gen: pathlib.Path, out: pathlib.Path, v) -> pathlib.Path:
     out.mkdir(parents=True, exist_ok=True)
-    flags = [*STRICT, *v.defs, "-DROBOFISH_CHECK_LAYOUT", "-O1", f"-I{gen}", *FUZZ_SANITIZE]
-    cs = out / f"casadi_{v.tag}.o"
-    run(["gcc", *flags, "-c", gen / v.casadi, "-o", cs])
+    flags = [*STRICT, *v.defs, *INTEGRAL_DEFS, "-DROBOFISH_CHECK_LAYOUT", "-O1", f"-I{gen}", *FUZZ_SANITIZE]
+    objs = []
+    for src in (v.casadi, *v.integral_casadi):
+        o = out / f"{pathlib.Path(src).stem}_{v.tag}.o"
+        run(["gcc", *flags, "-c", gen / src, "-o", o])
+        objs.append(o)
     exe = out / f"fuzz_{v.tag}"
-    run(["gcc", *flags, gen / "robofish.c", EMBEDDED / "fuzz.c", cs, "-lm", "-o", exe])
+    run(["gcc", *flags, gen / "robofish.c", EMBEDDED / "fuzz.c", *objs, "-lm", "-o", exe])
     return exe
 
 
@@ -38,7 +43,7 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     gen, bdir = a.gen.resolve(), a.build.resolve()
     check_generated(gen)
-    if not (bdir / "golden.txt").exists():
+    if not (bdir / "golden.txt").exists() or not (bdir / "golden_integral.txt").exists():
         golden(bdir)
     results, ok = {}, True
     for v in VARIANTS:
@@ -46,7 +51,7 @@ def main(argv=None) -> int:
             continue
         exe = build(gen, bdir / "fuzz", v)
         with Timer() as t:
-            p = run([exe, str(a.n), str(a.seed), bdir / "golden.txt"], check=False, timeout=600)
+            p = run([exe, str(a.n), str(a.seed), bdir / "golden.txt", bdir / "golden_integral.txt"], check=False, timeout=600)
         line = next((ln for ln in p.stdout.splitlines() if ln.startswith("FUZZ ")), "")
         log(line or p.stdout.strip())
         if p.returncode != 0:

@@ -35,3 +35,7 @@ def test_fuzz_one_million_per_precision(tmp_path):
         assert all(numeric[c] == 0 for c in (0, 2, 4, 5, 6, 7)), (prec, numeric)
         # the REF_SLOW cross-check at rest and the class-9 carry-over actually ran
         assert r[prec]["rest_checked"] > 0 and r[prec]["carried"] > 0 and r[prec]["seeds"] > 0
+        # the integral law and the governor (built with -DROBOFISH_WITH_INTEGRAL): run, governed, rules exercised
+        for key in ("integral_calls", "governor_calls", "governed", "ki_rejected", "gov_rejected", "seeds_integral"):
+            assert r[prec][key] > 0, (prec, key)
+        assert 0.3 * N < r[prec]["integral_calls"] < 0.7 * N

@@ -24,7 +24,7 @@
  *    must come from init_integral or set_governor with exactly those bits.
  *    Without the flag the API checks assert ERR_NOT_BUILT from init_integral / set_governor(gov).
  * 4. --bench N: N passes over the valid golden cases; prints ns per step (and over the integral cases).
- * With -DROBOFISH_HARNESS_LIB only the golden-file reader (gcase, load, inputs, split) is compiled, for
+ * With -DROBOFISH_HARNESS_LIB only the golden-file reader (gcase, load_file, inputs, split_file) is compiled, for
  * embedded/fuzz.c (which includes this file) - one parser for both.
  * Exit code 0 iff every check passed.
  */
@@ -142,10 +142,6 @@ error:
     return -1;
 }
 
-static int load(const char *path, gcase **out)
-{
-    return load_file(path, out, 0);
-}
 
 /* Split a case's inputs into the API's arrays (xi, ki, gov: 0 in the paper's format). */
 typedef struct {
@@ -172,12 +168,18 @@ static void split_file(const gcase *g, inputs *in, int integral)
     in->dt = (robofish_real)g->dt;
 }
 
+
+#ifndef ROBOFISH_HARNESS_LIB
+static int load(const char *path, gcase **out)
+{
+    return load_file(path, out, 0);
+}
+
 static void split(const gcase *g, inputs *in)
 {
     split_file(g, in, 0);
 }
 
-#ifndef ROBOFISH_HARNESS_LIB
 static int n_fail = 0;
 
 static void fail(const char *what, const char *name)
