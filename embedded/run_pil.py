@@ -115,6 +115,31 @@ int main(void)
 
 def softdouble_probe(tg: T.Target, gen: pathlib.Path, build: pathlib.Path) -> list[int]:
     """Exponent differences e at which the target's double subtraction 1.0 - b differs from the host's (IEEE)."""
+    want, got = probe_hashes(tg, gen, build)
+    return sorted(int(e) for e in want if got[e] != want[e])
+
+
+def softdouble_model(tg: T.Target, gen: pathlib.Path, build: pathlib.Path) -> dict:
+    """The probe's operands through embedded/libgcc_dsub_model.c (libgcc's Arm __adddf3, transcribed, run on the host,
+    no emulator): whether it reproduces the target's results at every exponent difference, where it differs from
+    IEEE, and its result for the operand of the non-identical Arm PIL trial. Tells a fault of the routine from one of
+    the emulator: QEMU executes the routine faithfully iff the model matches the target."""
+    import shutil
+
+    _, got = probe_hashes(tg, gen, build)
+    out = pathlib.Path(build).resolve() / f"probe_{tg.name}"
+    exe = out / "libgcc_dsub_model"
+    run([shutil.which("gcc") or "cc", *STRICT, "-O2", pathlib.Path(__file__).resolve().parent / "libgcc_dsub_model.c",
+         "-o", exe])
+    model = dict(ln.split() for ln in run([exe]).stdout.splitlines())
+    ieee = dict(ln.split() for ln in run([exe, "ieee"]).stdout.splitlines())
+    return {"model_matches_target": all(model[e] == got[e] for e in got),
+            "model_differs_from_ieee_at": sorted(int(e) for e in got if model[e] != ieee[e]),
+            "pil_operand_result": f"0x{model['0']}"}
+
+
+def probe_hashes(tg: T.Target, gen: pathlib.Path, build: pathlib.Path) -> tuple[dict, dict]:
+    """({e: hash} on the host (IEEE binary64 in hardware), {e: hash} on the target) of the soft-double probe."""
     import shutil
     import subprocess
 
@@ -133,7 +158,7 @@ def softdouble_probe(tg: T.Target, gen: pathlib.Path, build: pathlib.Path) -> li
     got = dict(ln.split() for ln in (p.stdout + p.stderr).splitlines() if len(ln.split()) == 2)  # picolibc: stderr
     if p.returncode != 0 or set(got) != set(want):
         raise RuntimeError(f"soft-double probe on {tg.name} failed (status {p.returncode}): {p.stdout[-300:]}{p.stderr[-300:]}")
-    return sorted(int(e) for e in want if got[e] != want[e])
+    return want, got
 
 
 def firmware_command(target: str, precision: str, build: pathlib.Path | None = None,
@@ -321,6 +346,7 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, trials: int
     import host_libm
 
     probe = softdouble_probe(tg, gen, build)
+    model = softdouble_model(tg, gen, build) if tg.arm else None
     host_capi = {lm: host_libm.HostCApi(lm, gen, build / "host_capi") for lm in ("glibc", "newlib")}
     out, checks = {}, {}
     for controller in controllers:
@@ -343,7 +369,7 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, trials: int
                              "stack_max_bytes": stack[prec]}
         out[controller] = {"trials": rows, "precisions": summary}
     return {"target": tg.name, "title": tg.title, "opt": OPT, "controllers": out, "checks": checks,
-            "softdouble_probe_exponent_differences": probe}
+            "softdouble_probe_exponent_differences": probe, "softdouble_libgcc_model": model}
 
 
 def report(rep: dict) -> str:
@@ -351,6 +377,12 @@ def report(rep: dict) -> str:
     L = [f"robofish PIL report: {rep['title']}, {rep['opt']}; controller on the target, resolved plant on the host",
          f"  soft-double probe (1.0 - b, 2000 b per exponent difference 1..63, vs the host's IEEE binary64): "
          f"{'identical' if not pr else f'differs at exponent difference {pr}'}"]
+    m = rep.get("softdouble_libgcc_model")
+    if m:
+        L.append(f"  libgcc's Arm __adddf3 transcribed in C (embedded/libgcc_dsub_model.c), run on the host: "
+                 f"{'reproduces' if m['model_matches_target'] else 'does NOT reproduce'} the target's results at every "
+                 f"exponent difference; differs from IEEE at {m['model_differs_from_ieee_at']}; 1.0 - 0x3de58f5349ab9317 "
+                 f"-> {m['pil_operand_result']}")
     for controller, run in rep["controllers"].items():
         L += ["", f"  [{controller}]"]
         for prec, s in run["precisions"].items():

@@ -92,6 +92,10 @@ def test_pil_line_and_circle_m4f(shared_build):
     _check_report(rep, 2)
     # Arm's soft double (libgcc's __aeabi_dsub) rounds 1.0 - b one ulp low only at exponent difference 33
     assert rep["softdouble_probe_exponent_differences"] == [33]
+    # ... and a host-run C transcription of that routine gives the target's results bit for bit (QEMU is faithful)
+    m = rep["softdouble_libgcc_model"]
+    assert m["model_matches_target"] and m["model_differs_from_ieee_at"] == [33]
+    assert m["pil_operand_result"] == "0x3fefffffffea70ac"
     run = rep["controllers"]["backstepping"]
     assert sum(r["pil_double"]["vs_capi_newlib"]["identical"] for r in run["trials"]) >= 3
     f32 = run["precisions"]["float32"]["instructions"]
