@@ -197,3 +197,27 @@ def test_cli_simulate_pil():
                        capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert p.returncode == 0, p.stdout + p.stderr
     assert "backstepping_integral / circle / resolved: ok" in p.stdout and "PIL m4f float32: 30 steps" in p.stdout
+
+
+def test_scenario_passes_the_law_settings_to_make_controller():
+    """Scenario.run(make_controller=...) hands the controller's law, k, ki, governor and reference timing over
+    (host only: no toolchain needed); PI has no C API controller to swap in."""
+    from robofish.runtime.backstepping import BacksteppingController
+    from robofish.runtime.scenario import Scenario
+
+    seen = []
+
+    def make(p, k, limits, **law):
+        seen.append((k, law))
+        return BacksteppingController(p, k, limits, **law)
+
+    for name, options in (("backstepping_integral", {"k_iy": 0.3, "rho_min": 0.5}), ("backstepping", {"governor": True})):
+        Scenario(trajectory="line", controller=name, gains=options, duration=5.0).build(make_controller=make)
+    (k_i, law_i), (k_p, law_p) = seen
+    assert law_i["law"] == "integral" and law_i["ref_at_estimate_time"] is True
+    assert np.array_equal(k_i, G.GAIN_PRESETS["sampled_data"]) and law_i["ki"][1] == 0.3
+    assert np.array_equal(law_i["governor"], [0.5, G.DEFAULT_GOVERNOR[1]])
+    assert law_p["law"] == "paper" and law_p["ki"] is None and law_p["ref_at_estimate_time"] is False
+    assert np.array_equal(k_p, G.DEFAULT_GAINS) and np.array_equal(law_p["governor"], G.DEFAULT_GOVERNOR)
+    with pytest.raises(ValueError, match="replaces a backstepping controller"):
+        Scenario(controller="pi", duration=5.0).build(make_controller=make)
