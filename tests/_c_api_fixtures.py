@@ -12,8 +12,9 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GEN_C = ROOT / "generated" / "c"
-CASADI_FILES = ("robofish_controller_step.c", "robofish_controller_step.h",
-                "robofish_controller_step_f32.c", "robofish_controller_step_f32.h")
+CASADI_FILES = tuple(f"robofish_{fn}{sfx}.{ext}" for fn in ("controller_step", "controller_step_integral",
+                                                                  "reference_governor")
+                     for sfx in ("", "_f32") for ext in ("c", "h"))  # the C API's generated functions, both laws
 sys.path.insert(0, str(ROOT / "embedded"))
 
 from capi_layout import ERR_MASK, OUTPUT_FIELDS, output_struct  # noqa: E402

@@ -138,6 +138,11 @@ def test_host_harness_strict_sanitized_golden(tmp_path):
     assert "cxx [float32]" in p.stdout and "cxx [double]" in p.stdout
     # the accepted-domain rejections and the init rejections of the golden set were exercised
     assert re.search(r"init rejections [1-9]", p.stdout)
+    # the integral law's golden vectors ran in the -DROBOFISH_WITH_INTEGRAL builds, bit for bit in double
+    for prec, tol in (("double", 1e-12), ("float32", 1e-4)):
+        gi = r[prec]["integral build"]["integral"]
+        assert gi["failures"] == 0 and gi["governed"] > 10 and gi["max_err_tail"] <= tol and gi["max_err_other"] <= tol
+    assert re.search(r"golden integral \[double\]: \d+ cases, max err tail 0 ", p.stdout)
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="no host gcc")
