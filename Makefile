@@ -1,53 +1,65 @@
-# robofish build entry points. Sub-makefiles in mk/ add targets (runtime.mk: reproduce, bench-runtime;
-# embedded.mk: c-test, embedded, fuzz). Every user-facing target first runs `setup`.
-#
-#   make reproduce        set up, then run the paper's study (main job)   -> results/reproduce/
-#   make test             set up, then run the whole test suite
-#   make generate         regenerate generated/ from the derivation
-#   make check-generated  fail with a diff if generated/ is stale
-#   make bench            codegen benchmark (C, fast Python, CasADi, lambdify, generate time)
+# robofish build entry points; `make help` lists every target. Sub-makefiles in mk/ add targets (runtime.mk,
+# embedded.mk). Every user-facing target first sets up what it needs. A target's one-line help is the `## `
+# comment on its rule line (sub-makefiles too).
 export PYTHONHASHSEED := 0
 VENV ?= .venv
 PYTHON := $(abspath $(VENV))/bin/python
 APT_PACKAGES := $(shell cat .ci/apt-packages.txt 2>/dev/null)
 
-.PHONY: help setup setup-python setup-system generate check-generated test bench clean
-help:
-	@sed -n '2,9p' Makefile
+.PHONY: help setup setup-python setup-system lock generate check-generated test bench clean
+help: ## list the targets
+	@echo "robofish: make TARGET (README.md has the two main commands)"
+	@grep -hE '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-zA-Z_-]+):.*## (.*)/\1\t\2/' | \
+	  awk -F '\t' '{ printf "  %-17s %s\n", $$1, $$2 }'
 
-setup: setup-system setup-python
+setup: setup-system setup-python ## set up everything: Debian toolchains (when root) and the Python venv
 
-# Python 3.11 virtual environment with the pinned generators and test tools.
-setup-python: $(VENV)/.installed
-$(VENV)/.installed: pyproject.toml
+# Python 3.11 virtual environment: robofish (editable) with the test extra, every package at the version
+# constraints.txt pins (pip freeze of a working set-up; `make lock` rewrites it).
+setup-python: $(VENV)/.installed ## create .venv with robofish[test], versions from constraints.txt
+$(VENV)/.installed: pyproject.toml constraints.txt
+	@echo "setting up $(VENV): robofish[test] (editable) with the versions of constraints.txt; first time about a minute"
 	python3 -m venv $(VENV)
-	$(VENV)/bin/pip install -q -e ".[test]"
+	$(VENV)/bin/pip install -q --progress-bar off -c constraints.txt -e ".[test]"
+	@echo "$(VENV) ready: $$($(VENV)/bin/robofish --version)"
 	touch $@
 
-# Debian packages for the embedded build (Arm and RISC-V cross compilers, newlib, picolibc, QEMU, newlib's
-# source for the host build of the targets' libm): installed when missing and we are root with apt-get;
-# otherwise the embedded tests skip and say why.
-SYSTEM_TOOLS := arm-none-eabi-gcc qemu-system-arm riscv64-unknown-elf-gcc qemu-system-riscv32 /usr/src/newlib
-setup-system:
-	@missing=""; for t in $(SYSTEM_TOOLS); do command -v $$t >/dev/null || [ -e $$t ] || missing="$$missing $$t"; done; \
-	if [ -n "$$missing" ] && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
-	  echo "installing Debian packages: $(APT_PACKAGES)"; \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $(APT_PACKAGES) >/dev/null; \
-	elif [ -n "$$missing" ]; then echo "note: missing$$missing (embedded tests will skip; install: $(APT_PACKAGES))"; fi
+lock: ## (needs .venv) rewrite constraints.txt from the packages installed in .venv
+	$(VENV)/bin/pip freeze --all --exclude-editable | sed -E '/^(robofish|pip|setuptools)[ =@]/d' > constraints.txt.tmp
+	{ echo "# Versions of the set-up that passed make test (make lock); make setup-python installs with -c constraints.txt."; \
+	  cat constraints.txt.tmp; } > constraints.txt && rm constraints.txt.tmp
 
-generate: setup-python
+# Debian packages for the embedded build (.ci/apt-packages.txt: Arm and RISC-V cross compilers, newlib,
+# picolibc, QEMU, newlib's source): apt-get runs only when one of them is not installed (dpkg) and we are root
+# with apt-get, so after .ci/run has installed them it does nothing; ROBOFISH_NO_APT=1 never runs it.
+# Otherwise the embedded tests skip and say why.
+SYSTEM_TOOLS := arm-none-eabi-gcc qemu-system-arm riscv64-unknown-elf-gcc qemu-system-riscv32 /usr/src/newlib
+setup-system: ## install the Debian cross toolchains and QEMU when missing (root with apt-get only)
+	@missing=""; \
+	if command -v dpkg-query >/dev/null; then \
+	  for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; done; \
+	else \
+	  for t in $(SYSTEM_TOOLS); do command -v $$t >/dev/null || [ -e $$t ] || missing="$$missing $$t"; done; \
+	fi; \
+	if [ -z "$$missing" ]; then :; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null && [ -z "$$ROBOFISH_NO_APT" ]; then \
+	  echo "installing Debian packages:$$missing (apt-get, a few minutes)"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
+	else echo "note: missing$$missing (embedded tests will skip; install: $(APT_PACKAGES))"; fi
+
+generate: setup-python ## regenerate generated/ from the derivation (about 6 s)
 	$(PYTHON) -m robofish.derivation.codegen.generate --out generated
 
-check-generated: setup-python
+check-generated: setup-python ## fail with a diff if generated/ is stale
 	$(PYTHON) -m robofish.derivation.codegen.generate --check generated
 
-test: setup
+test: setup ## set up, then run the whole test suite (a few minutes)
 	$(PYTHON) -m pytest -q
 
-bench: setup-python
+bench: setup-python ## codegen benchmark (C, fast Python, CasADi, lambdify, generate time)
 	$(PYTHON) benchmarks/bench_codegen.py
 
-clean:
+clean: ## remove build/, results/ and caches (the compiled library cache lives in the user cache)
 	rm -rf build results generated/_build .pytest_cache
 
 -include mk/*.mk

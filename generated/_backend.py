@@ -19,19 +19,31 @@ re-entrant (per-thread buffers). ``.fast(*arrays)`` skips every check and return
 buffers (valid until the next call on that instance; not re-entrant: use ``.clone()`` per thread, or
 ``.for_thread()`` for the calling thread's own clone).
 
-The C library is compiled on first use from generated/c (cc -O2 -std=c99 -fPIC -shared) into a cache keyed
-by the sources' SHA-256: $ROBOFISH_CACHE if set, generated/_build/, ~/.cache/robofish (the first that
-works). A cached library that does not load (corrupted, truncated, foreign) is deleted and rebuilt; if no
-library can be built or loaded, ``backend="auto"`` falls back to the CasADi VM with a BackendWarning.
-ROBOFISH_BACKEND=vm forces the CasADi VM (deserialised from generated/casadi/*.casadi).
+The C library is compiled on first use from generated/c (cc -O2 -std=c99 -fPIC -shared; $CC if set) into a
+cache keyed by the sources' SHA-256, the first of these folders that works:
+
+1. ``$ROBOFISH_CACHE`` if set and not empty;
+2. the user cache folder, as ``platformdirs.user_cache_dir("robofish")`` places it: ``$XDG_CACHE_HOME/robofish``
+   (only an absolute ``$XDG_CACHE_HOME``: the XDG spec ignores relative and empty values), else
+   ``~/.cache/robofish``; ``~/Library/Caches/robofish`` on macOS; ``%LOCALAPPDATA%\\robofish\\Cache`` on Windows;
+3. a private folder of this user in the temporary directory (``robofish-cache-UID``, mode 0700).
+
+Never site-packages, the package folder or the current directory (``pip uninstall`` leaves nothing behind but
+the cache). A cached library that does not load (corrupted, truncated, foreign) is deleted and rebuilt. If no
+library can be built or loaded, ``backend="auto"`` falls back to the CasADi VM (same results, about 3x slower)
+with one ``BackendWarning`` per process, in one line; the attempts are logged (logger ``robofish``, DEBUG) and
+not repeated for the other functions. ROBOFISH_BACKEND=vm forces the CasADi VM (deserialised from
+generated/casadi/*.casadi). ``cache_dir()`` is the folder in use.
 """
 
 from __future__ import annotations
 
 import ctypes
+import logging
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import threading
 import warnings
@@ -48,6 +60,8 @@ _FLAGS = {"ref_slow", "eta_singular", "saturated", "governed"}
 _LIBS: dict[str, ctypes.CDLL] = {}
 _LIB_LOCK = threading.Lock()
 _WARNED: set[str] = set()
+_FAILED: dict[str, "BackendError"] = {}  # precision -> why no library could be built (not retried)
+_LOG = logging.getLogger("robofish")
 
 # Accepted-domain checks by name (the check names of _spec.FUNCTIONS[...]["checks"]); each gets the input
 # arrays in the call's precision and that dtype, and raises ValueError. params/gains/cfg/hold are the C API's
@@ -70,13 +84,45 @@ class BackendWarning(RuntimeWarning):
     """The compiled backend is unavailable; the CasADi VM is used instead (same results, slower)."""
 
 
+def user_cache_dir() -> Path:
+    """The user cache folder of robofish, following platformdirs' ``user_cache_dir("robofish")`` (see the module
+    docstring; a relative or empty $XDG_CACHE_HOME is ignored, as the XDG spec says)."""
+    if sys.platform == "win32":
+        return Path(os.environ.get("LOCALAPPDATA") or Path.home() / "AppData" / "Local") / "robofish" / "Cache"
+    if sys.platform == "darwin":
+        return Path.home() / "Library" / "Caches" / "robofish"
+    xdg = os.environ.get("XDG_CACHE_HOME", "")
+    return (Path(xdg) if xdg.strip() and os.path.isabs(xdg) else Path.home() / ".cache") / "robofish"
+
+
+def _private_tmp_dir() -> Path:
+    """``<tmp>/robofish-cache-UID`` (not created here)."""
+    return Path(tempfile.gettempdir()) / f"robofish-cache-{os.getuid() if hasattr(os, 'getuid') else 0}"
+
+
+def _claim_private(d: Path) -> None:
+    """Create ``d`` with mode 0700; OSError if it is a symlink or another user's (a shared /tmp)."""
+    d.mkdir(mode=0o700, exist_ok=True)
+    if d.is_symlink() or (hasattr(os, "getuid") and os.lstat(d).st_uid != os.getuid()):
+        raise OSError(f"{d} is a symlink or belongs to another user")
+
+
 def _cache_dirs() -> list[Path]:
+    """Candidate cache folders, in the order of the module docstring."""
     dirs = []
-    if os.environ.get("ROBOFISH_CACHE"):
-        dirs.append(Path(os.environ["ROBOFISH_CACHE"]))
-    dirs.append(_HERE / "_build")
-    dirs.append(Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robofish")
+    if os.environ.get("ROBOFISH_CACHE", "").strip():
+        dirs.append(Path(os.environ["ROBOFISH_CACHE"]).absolute())
+    dirs.append(user_cache_dir())
+    dirs.append(_private_tmp_dir())
     return dirs
+
+
+_CACHE_IN_USE: dict[str, Path] = {}
+
+
+def cache_dir(precision: str = "double") -> Path | None:
+    """The folder the compiled library of ``precision`` was loaded from (None: not loaded, or the VM)."""
+    return _CACHE_IN_USE.get(precision)
 
 
 def _build(sources: tuple[str, ...], target: Path) -> None:
@@ -111,39 +157,52 @@ def _open_fresh(path: Path, symbol: str) -> ctypes.CDLL:
         os.unlink(tmp)
 
 
-def _load(sources: tuple[str, ...], digest: str, tag: str) -> ctypes.CDLL:
-    """The cached library for these sources; a cached file that does not load or lacks the first source's
-    function (corrupted, truncated, foreign) is deleted and rebuilt. BackendError if no cache dir works."""
+def _load(sources: tuple[str, ...], digest: str, tag: str) -> tuple[ctypes.CDLL, Path]:
+    """The cached library for these sources and its folder; a cached file that does not load or lacks the first
+    source's function (corrupted, truncated, foreign) is deleted and rebuilt. BackendError if no folder works."""
     symbol = Path(sources[0]).stem  # CasADi names each file's function after the file
     errors = []
     for d in _cache_dirs():
         target = d / f"librobofish_{tag}_{digest[:16]}.so"
         try:
+            if d == _private_tmp_dir():
+                _claim_private(d)
             if target.exists():
                 try:
-                    return _open(target, symbol)
+                    return _open(target, symbol), d
                 except OSError as exc:
                     errors.append(f"{target}: unusable cached library ({exc})")
                     target.unlink()
                     _build(sources, target)
-                    return _open_fresh(target, symbol)
+                    return _open_fresh(target, symbol), d
+            _LOG.info("compiling the generated C library (%s, first use; takes a few seconds) into %s", tag, d)
             _build(sources, target)
-            return _open(target, symbol)
+            return _open(target, symbol), d
         except (OSError, subprocess.CalledProcessError, BackendError) as exc:
-            errors.append(f"{d}: {getattr(exc, 'stderr', '') or exc}")
-    raise BackendError("could not build or load the generated C library:\n" + "\n".join(errors))
+            errors.append(f"{d}: {(getattr(exc, 'stderr', '') or str(exc)).strip()}")
+            _LOG.debug("C library cache %s not usable: %s", d, errors[-1])
+    raise BackendError("could not build or load the generated C library: " + "; ".join(e.replace("\n", " ") for e in errors))
 
 
 def library(precision: str = "double") -> ctypes.CDLL:
-    """The compiled library of all generated functions in ``precision`` ("double" or "float32")."""
+    """The compiled library of all generated functions in ``precision`` ("double" or "float32"). A failure is
+    remembered: later calls raise the same BackendError without compiling again."""
     with _LIB_LOCK:
         if precision not in _LIBS:
+            if precision in _FAILED:
+                raise _FAILED[precision]
             if precision == "double":
-                _LIBS[precision] = _load(C_SOURCES, SOURCE_SHA256, "d")
+                sources, digest, tag = C_SOURCES, SOURCE_SHA256, "d"
             elif precision == "float32":
-                _LIBS[precision] = _load(C_SOURCES_F32, SOURCE_SHA256_F32, "f32")
+                sources, digest, tag = C_SOURCES_F32, SOURCE_SHA256_F32, "f32"
             else:
                 raise ValueError(f"precision must be 'double' or 'float32', got {precision!r}")
+            try:
+                _LIBS[precision], _CACHE_IN_USE[precision] = _load(sources, digest, tag)
+            except BackendError as exc:
+                _FAILED[precision] = exc
+                raise
+            _LOG.debug("C library (%s) loaded from %s", precision, _CACHE_IN_USE[precision])
         return _LIBS[precision]
 
 
@@ -229,9 +288,13 @@ class GeneratedFunction:
             except BackendError as exc:
                 if chosen == "c" or precision == "float32":
                     raise
-                if precision not in _WARNED:
+                with _LIB_LOCK:
+                    first = precision not in _WARNED
                     _WARNED.add(precision)
-                    warnings.warn(f"robofish: compiled C backend unavailable, using the CasADi VM (same results, slower): {exc}",
+                if first:
+                    reason = str(exc).split(": ", 1)[-1][:300]
+                    warnings.warn(f"compiled C backend unavailable, using the CasADi VM (same results, about 3x slower; "
+                                  f"set CC or ROBOFISH_CACHE to fix, ROBOFISH_BACKEND=vm to silence): {reason}",
                                   BackendWarning, stacklevel=3)
         if self.backend == "vm":
             self._setup_vm()

@@ -16,16 +16,16 @@ TARGET ?= m4f
 PIL_TRIALS ?= 2
 
 .PHONY: c-test embedded pil fuzz embedded-all
-c-test:
+c-test: ## host C: strict warnings, ASan/UBSan, API checks, golden vectors, ns/step
 	$(PYTHON) embedded/c_test.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD)
 
-embedded:
+embedded: ## cross-compile, QEMU golden run, size/stack/instructions [TARGET=m4f|m3|rv32|all]
 	$(PYTHON) embedded/run_embedded.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD) --target $(TARGET)
 
-pil:
+pil: ## processor in the loop: line and circle with the controller on the emulated target [TARGET=, PIL_TRIALS=]
 	$(PYTHON) embedded/run_pil.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD) --target $(TARGET) --trials $(PIL_TRIALS)
 
-fuzz:
+fuzz: ## host C: >= 10^6 random/extreme/NaN inputs per precision under ASan/UBSan
 	$(PYTHON) embedded/fuzz.py --gen $(EMBEDDED_GEN) --build $(EMBEDDED_BUILD) -n $(FUZZ_N)
 
-embedded-all: c-test fuzz embedded
+embedded-all: c-test fuzz embedded ## c-test, fuzz and embedded in one go

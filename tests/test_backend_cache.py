@@ -9,6 +9,7 @@ import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -37,6 +38,8 @@ def private_cache(tmp_path, monkeypatch):
     monkeypatch.setattr(_backend, "_cache_dirs", lambda: [tmp_path])
     monkeypatch.setattr(_backend, "_LIBS", {})
     monkeypatch.setattr(_backend, "_WARNED", set())
+    monkeypatch.setattr(_backend, "_FAILED", {})
+    monkeypatch.setattr(_backend, "_CACHE_IN_USE", {})
     monkeypatch.setattr(_backend, "C_SOURCES", (SOURCE,))
     monkeypatch.setattr(_backend, "SOURCE_SHA256", DIGEST)
     return tmp_path / f"librobofish_d_{DIGEST[:16]}.so"
@@ -72,3 +75,49 @@ def test_import_succeeds_with_a_corrupted_cache_file(tmp_path):
     assert p.returncode == 0, p.stderr[-2000:]
     assert p.stdout.startswith("c "), p.stdout
     assert (tmp_path / name).read_bytes()[:4] == b"\x7fELF" and (tmp_path / name).stat().st_size > 10000
+
+
+def test_unbuildable_library_warns_once_in_one_line_and_is_not_retried(private_cache, monkeypatch, recwarn):
+    """Every later function falls back silently, and the compiler is not run again for each of them."""
+    calls = []
+    real_build = _backend._build
+
+    def counting_build(sources, target):
+        calls.append(target)
+        return real_build(sources, target)
+
+    monkeypatch.setattr(_backend, "_build", counting_build)
+    monkeypatch.setenv("CC", shutil.which("false") or "/bin/false")
+    fns = [_backend.GeneratedFunction(n) for n in ("tail_map", "tail_map", "tail_inverse")]
+    assert [f.backend for f in fns] == ["vm"] * 3
+    msgs = [str(w.message) for w in recwarn if issubclass(w.category, _backend.BackendWarning)]
+    assert len(msgs) == 1 and "\n" not in msgs[0] and "CasADi VM" in msgs[0], msgs
+    assert len(calls) == 1, calls  # one compile attempt (one cache folder), remembered for the other functions
+
+
+@pytest.mark.parametrize("xdg, expect", [(None, "home"), ("", "home"), ("relative/cache", "home"), ("ABS", "abs")])
+def test_user_cache_follows_the_xdg_rules_never_the_cwd(tmp_path, monkeypatch, xdg, expect):
+    """An empty or relative XDG_CACHE_HOME is ignored (the XDG spec), never turned into ./robofish."""
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    monkeypatch.chdir(tmp_path)
+    if xdg is None:
+        monkeypatch.delenv("XDG_CACHE_HOME", raising=False)
+    else:
+        monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "abs") if xdg == "ABS" else xdg)
+    monkeypatch.delenv("ROBOFISH_CACHE", raising=False)
+    got = _backend.user_cache_dir()
+    assert got == (tmp_path / "home" / ".cache" / "robofish" if expect == "home" else tmp_path / "abs" / "robofish")
+    if sys.platform.startswith("linux") and xdg != "relative/cache":  # platformdirs (vendored by pip) agrees
+        platformdirs = pytest.importorskip("pip._vendor.platformdirs")
+        assert got == Path(platformdirs.user_cache_dir("robofish", appauthor=False))
+    dirs = _backend._cache_dirs()
+    package = Path(_backend.__file__).resolve().parent
+    assert all(d.is_absolute() and package not in (d, *d.parents) and d != Path.cwd() for d in dirs), dirs
+    assert dirs[-1].name.startswith("robofish-cache-")  # last resort: a private temporary folder
+
+
+def test_robofish_cache_comes_first(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROBOFISH_CACHE", str(tmp_path / "mine"))
+    assert _backend._cache_dirs()[0] == tmp_path / "mine"
+    monkeypatch.setenv("ROBOFISH_CACHE", "")
+    assert _backend._cache_dirs()[0] == _backend.user_cache_dir()

@@ -5,8 +5,9 @@
 #   make PRECISION=double     # any target
 #   make run                  # runs it under QEMU (m4f: mps2-an386, m3: mps2-an385, rv32: virt); exit status 0 = ok
 # In your project: point ROBOFISH_DIR at a copy of generated/c, include robofish.mk, add
-# $(ROBOFISH_SRCS) to your sources and $(ROBOFISH_CFLAGS) to your CFLAGS. Use your own startup and
-# linker script instead of the test-board ones used here.
+# $(ROBOFISH_SRCS) to your sources and $(ROBOFISH_CFLAGS) to your CFLAGS (robofish.mk: ROBOFISH_SRC_CFLAGS
+# and robofish's own ROBOFISH_WARN_CFLAGS go to its objects only, as below). Use your own startup and linker
+# script instead of the test-board ones used here.
 
 ROBOFISH_DIR ?= ../../generated/c
 PRECISION ?= float32
@@ -61,7 +62,7 @@ $(BUILD)/main.o: main.c | $(BUILD)
 $(BUILD)/startup.o: $(ROBOFISH_FW_STARTUP) | $(BUILD)
 	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/%.o: $(ROBOFISH_DIR)/%.c | $(BUILD)
-	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(ROBOFISH_SRC_CFLAGS) $(ROBOFISH_WARN_CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD):
 	mkdir -p $@
 
