@@ -85,6 +85,11 @@ GAIN_PRESETS: dict[str, dict[str, float]] = {
     "paper": {},
     "sampled_data": {"K_Xe": 0.37, "K_1": 0.15, "K_Ze": 0.56, "K_2": 0.46, "k_ze1": 4.2, "k_ze2": 100.0},
 }
+# One line per preset for messages and --help (which conditions fail is computed, not written here).
+GAIN_PRESET_NOTES: dict[str, str] = {
+    "paper": "the paper's gains (Sec. IV), as published (docs/errata.md)",
+    "sampled_data": "chosen on the sampled-data map, the binding check for the sampled loop (docs/derivation.md)",
+}
 
 PARAM_NAMES: tuple[str, ...] = tuple(e.name for e in PARAMS)
 GAIN_NAMES: tuple[str, ...] = tuple(e.name for e in GAINS)

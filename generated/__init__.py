@@ -35,6 +35,9 @@ Functions (docs/interfaces.md has the vector orders):
 - ``controller_step_integral_jacobian(x, lam, xi, ref, p, k, ki, cfg)`` -> J
 """
 
+import threading
+
+from . import results
 from ._backend import BackendError, BackendWarning, GeneratedFunction, Result, casadi_function, library, load
 from ._spec import FUNCTIONS
 from .parameters import (
@@ -46,6 +49,7 @@ from .parameters import (
     DEFAULT_PARAMS,
     GAIN_CONDITIONS,
     GAIN_NAMES,
+    GAIN_PRESET_NOTES,
     GAIN_PRESETS,
     GOVERNOR_NAMES,
     INTEGRAL_GAIN_NAMES,
@@ -53,11 +57,13 @@ from .parameters import (
     GainConditionWarning,
     check_gains,
     check_hold,
+    gain_violations,
     make_cfg,
     make_gains,
     make_governor,
     make_integral_gains,
     make_params,
+    preset_of,
     validate_cfg,
     validate_gains,
     validate_governor,
@@ -65,41 +71,33 @@ from .parameters import (
     validate_params,
 )
 
-backstepping_law = load("backstepping_law")
-aux_rhs = load("aux_rhs")
-law_rates = load("law_rates")
-tail_map = load("tail_map")
-tail_map_jacobian = load("tail_map_jacobian")
-tail_inverse = load("tail_inverse")
-controller_step = load("controller_step")
-averaged_dynamics = load("averaged_dynamics")
-averaged_dynamics_jacobian = load("averaged_dynamics_jacobian")
-averaged_dynamics_printed = load("averaged_dynamics_printed")
-averaged_rk4 = load("averaged_rk4")
-path_speed_jet = load("path_speed_jet")
-resolved_dynamics = load("resolved_dynamics")
-resolved_rk4 = load("resolved_rk4")
-resolved_beat = load("resolved_beat")
-resolved_beat_sensitivity = load("resolved_beat_sensitivity")
-resolved_dynamics_tip = load("resolved_dynamics_tip")
-resolved_rk4_tip = load("resolved_rk4_tip")
-resolved_beat_tip = load("resolved_beat_tip")
-backstepping_law_integral = load("backstepping_law_integral")
-law_rates_integral = load("law_rates_integral")
-controller_step_integral = load("controller_step_integral")
-reference_governor = load("reference_governor")
-controller_step_jacobian = load("controller_step_jacobian")
-averaged_rk4_jacobian = load("averaged_rk4_jacobian")
-controller_step_integral_jacobian = load("controller_step_integral_jacobian")
+# The callables are created on first use (PEP 562): importing this package compiles nothing; the C library is
+# built (or taken from the cache) when the first function is used. ``dir()`` lists them.
+FUNCTION_NAMES = ("backstepping_law", "aux_rhs", "law_rates", "tail_map", "tail_map_jacobian", "tail_inverse", "controller_step", "averaged_dynamics", "averaged_dynamics_jacobian", "averaged_dynamics_printed", "averaged_rk4", "path_speed_jet", "resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_beat_sensitivity", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip", "backstepping_law_integral", "law_rates_integral", "controller_step_integral", "reference_governor", "controller_step_jacobian", "averaged_rk4_jacobian", "controller_step_integral_jacobian", )
+_LOAD_LOCK = threading.Lock()
+
+
+def __getattr__(name: str) -> GeneratedFunction:
+    if name not in FUNCTION_NAMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    with _LOAD_LOCK:
+        if name not in globals():
+            globals()[name] = load(name)
+    return globals()[name]
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(FUNCTION_NAMES))
+
 
 GUARDS = {'V_MIN': 0.0001, 'ETA_FLOOR_REL': 0.001, 'NEWTON_ITERATIONS': 6, 'GOVERNOR_BISECTIONS': 10, 'EXPM_DEGREE': 8, 'EXPM_SQUARINGS': 5, 'ZETA_DT_MAX': 16.0, 'DT_MAX': 5.0, 'SAT_TOL': 1e-05, 'N_SUB_BEAT': 64, 'HALF_PI': 1.5707963267948966}
 
 __all__ = [
     "BackendError", "BackendWarning", "GeneratedFunction", "Result", "casadi_function", "library", "load", "FUNCTIONS",
-    "CFG_NAMES", "DEFAULT_CFG", "DEFAULT_GAINS", "DEFAULT_GOVERNOR", "DEFAULT_INTEGRAL_GAINS", "DEFAULT_PARAMS", "GAIN_CONDITIONS", "GAIN_NAMES", "GAIN_PRESETS",
-    "GOVERNOR_NAMES", "INTEGRAL_GAIN_NAMES", "PARAM_NAMES", "GainConditionWarning", "check_gains", "check_hold", "make_cfg", "make_gains",
-    "make_governor", "make_integral_gains", "make_params", "validate_cfg", "validate_gains", "validate_governor", "validate_integral_gains", "validate_params",
-    "GUARDS",
+    "CFG_NAMES", "DEFAULT_CFG", "DEFAULT_GAINS", "DEFAULT_GOVERNOR", "DEFAULT_INTEGRAL_GAINS", "DEFAULT_PARAMS", "GAIN_CONDITIONS", "GAIN_NAMES", "GAIN_PRESETS", "GAIN_PRESET_NOTES",
+    "GOVERNOR_NAMES", "INTEGRAL_GAIN_NAMES", "PARAM_NAMES", "GainConditionWarning", "check_gains", "check_hold", "gain_violations", "make_cfg", "make_gains",
+    "make_governor", "make_integral_gains", "make_params", "preset_of", "validate_cfg", "validate_gains", "validate_governor", "validate_integral_gains", "validate_params",
+    "GUARDS", "FUNCTION_NAMES", "results",
     "backstepping_law",
     "aux_rhs",
     "law_rates",

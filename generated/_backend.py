@@ -53,10 +53,10 @@ from typing import Any, Callable
 import numpy as np
 
 from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
+from .results import FLAG_OUTPUTS, RESULT_TYPES, Result
 from .parameters import check_hold, validate_cfg, validate_gains, validate_governor, validate_integral_gains, validate_params
 
 _HERE = Path(__file__).resolve().parent
-_FLAGS = {"ref_slow", "eta_singular", "saturated", "governed"}
 _LIBS: dict[str, ctypes.CDLL] = {}
 _LIB_LOCK = threading.Lock()
 _WARNED: set[str] = set()
@@ -231,33 +231,6 @@ class _Workspace:
         self.ptrs = tuple(ctypes.addressof(b) for b in self._keep)
 
 
-class Result:
-    """Named outputs of one call; vectors are numpy arrays, scalars floats, flags bools."""
-
-    __slots__ = ("_fields", "_values")
-
-    def __init__(self, fields: tuple[str, ...], values: tuple[Any, ...]) -> None:
-        object.__setattr__(self, "_fields", fields)
-        object.__setattr__(self, "_values", dict(zip(fields, values)))
-
-    def __getattr__(self, name: str) -> Any:
-        try:
-            return self._values[name]
-        except KeyError:
-            raise AttributeError(f"result has no field {name!r}; fields: {self._fields}") from None
-
-    def __getitem__(self, name: str) -> Any:
-        return self._values[name]
-
-    def as_dict(self) -> dict[str, Any]:
-        """All fields as a dict."""
-        return dict(self._values)
-
-    def __repr__(self) -> str:
-        body = ", ".join(f"{k}={v!r}" for k, v in self._values.items())
-        return f"Result({body})"
-
-
 class GeneratedFunction:
     """One generated function; see the module docstring."""
 
@@ -274,6 +247,7 @@ class GeneratedFunction:
         self.output_names = tuple(p[0] for p in self._outputs)
         self._sizes_in = [p[1] * p[2] for p in self._inputs]
         self._checks = self.spec["checks"]
+        self.result_type = RESULT_TYPES[name]
         self._tls = threading.local()
         chosen = os.environ.get("ROBOFISH_BACKEND", backend)
         if chosen not in ("auto", "c", "vm"):
@@ -439,6 +413,7 @@ class GeneratedFunction:
         return ValueError(f"{self.name}: numerical overflow")  # pragma: no cover
 
     def __call__(self, *args: Any, **kwargs: Any) -> Result:
+        """The validated call; returns this function's result dataclass (``self.result_type``)."""
         arrays = self._parse(args, kwargs)
         if self.backend == "c":
             ws = self._workspace()
@@ -467,10 +442,12 @@ class GeneratedFunction:
         for (name, rows, cols, _doc, _elements), r in zip(self._outputs, raw):
             if rows * cols == 1:
                 x = float(np.asarray(r).reshape(-1)[0])
-                values.append(bool(x) if name in _FLAGS else x)
+                values.append(x > 0.5 if name in FLAG_OUTPUTS else x)
+            elif name in FLAG_OUTPUTS:
+                values.append(np.asarray(r) > 0.5)  # a new bool array
             else:
                 values.append(np.array(r, dtype=np.float64, copy=True))
-        return Result(self.output_names, tuple(values))
+        return self.result_type(*values)
 
     def __repr__(self) -> str:
         sig = ", ".join(self.input_names)

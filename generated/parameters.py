@@ -25,6 +25,10 @@ GAIN_PRESETS = {
     "paper": np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ]),
     "sampled_data": np.array([0.37, 0.56, 0.15, 0.46, 0.4, 0.8, 0.9, 0.9, 4.2, 100.0, ]),
 }
+GAIN_PRESET_NOTES = {
+    "paper": "the paper's gains (Sec. IV), as published (docs/errata.md)",
+    "sampled_data": 'chosen on the sampled-data map, the binding check for the sampled loop (docs/derivation.md)',
+}
 # Gains of the integral law variant (controller_step_integral's ki; docs/derivation.md).
 INTEGRAL_GAIN_NAMES = ("k_ix", "k_iy", "band_x", "band_y", "angle_max", )
 INTEGRAL_GAIN_UNITS = ("1/s", "rad/(m s)", "m", "m", "rad", )
@@ -204,9 +208,9 @@ def make_params(**overrides: float) -> np.ndarray:
     return validate_params(_vector(PARAM_NAMES, DEFAULT_PARAMS, overrides, "parameter"))
 
 
-def check_gains(k: np.ndarray, ki: np.ndarray | None = None) -> list[str]:
-    """Violated continuous-time gain conditions (empty list: all hold): the Lyapunov analysis and auxiliary
-    system, and with ``ki`` also the integral law's. The sampled-data margin is robofish.runtime.sampled_data."""
+def gain_violations(k: np.ndarray, ki: np.ndarray | None = None) -> list[tuple[str, float, str]]:
+    """Violated continuous-time gain conditions as (condition, value, reason); empty: all hold. The conditions
+    of the Lyapunov analysis and auxiliary system, and with ``ki`` also the integral law's."""
     k = np.asarray(k, dtype=np.float64)
     if k.shape != (len(GAIN_NAMES),):
         raise ValueError(f"gain vector must have shape ({len(GAIN_NAMES)},) in order {GAIN_NAMES}, got {k.shape}")
@@ -214,35 +218,62 @@ def check_gains(k: np.ndarray, ki: np.ndarray | None = None) -> list[str]:
     for text, why, fn in GAIN_CONDITIONS:
         value = float(fn(k))
         if not value > 0:
-            out.append(f"{text} violated (value {value:.6g}): {why}")
+            out.append((text, value, why))
     if ki is not None:
         ki = np.asarray(ki, dtype=np.float64)
         for text, why, fn2 in INTEGRAL_GAIN_CONDITIONS:
             value = float(fn2(k, ki))
             if not value > 0:
-                out.append(f"{text} violated (value {value:.6g}): {why}")
+                out.append((text, value, why))
     return out
+
+
+def check_gains(k: np.ndarray, ki: np.ndarray | None = None) -> list[str]:
+    """Violated continuous-time gain conditions as sentences (empty list: all hold); see ``gain_violations``.
+    The sampled-data margin is robofish.runtime.sampled_data (``robofish gains``)."""
+    return [f"{text} violated (value {value:.6g}): {why}" for text, value, why in gain_violations(k, ki)]
+
+
+def preset_of(k: np.ndarray) -> str | None:
+    """The GAIN_PRESETS name whose gains equal ``k`` exactly, else None."""
+    k = np.asarray(k, dtype=np.float64)
+    return next((name for name, g in GAIN_PRESETS.items() if k.shape == g.shape and np.array_equal(k, g)), None)
+
+
+def _warn_gains(k: np.ndarray, what: str) -> None:
+    """One GainConditionWarning for all violated conditions of ``k`` (none if all hold)."""
+    bad = gain_violations(k)
+    if bad:
+        msg = (f"{what} violates " + "; ".join(f"{t} (value {v:.3g})" for t, v, _ in bad)
+               + ": the continuous-time Lyapunov guarantee does not hold (" + "; ".join(w for _, _, w in bad) + ")")
+        warnings.warn(GainConditionWarning(msg, what, tuple(t for t, _, _ in bad), tuple(v for _, v, _ in bad)),
+                      stacklevel=3)
 
 
 def validate_gains(k: np.ndarray, warn: bool = True, dtype: type = np.float64) -> np.ndarray:
     """Check a gain vector: non-finite gains or gains violating their rule (> 0) raise (robofish_check_gains,
-    evaluated in ``dtype``); Lyapunov violations warn."""
+    evaluated in ``dtype``); Lyapunov violations warn (one GainConditionWarning)."""
     k = np.asarray(k, dtype=np.float64)
     if k.shape != (len(GAIN_NAMES),):
         raise ValueError(f"gain vector must have shape ({len(GAIN_NAMES)},) in order {GAIN_NAMES}, got {k.shape}")
     q = _in_precision(k, GAIN_NAMES, "gains", dtype)
     _check_elements(q, k, GAIN_NAMES, _GAIN_RULES, _GAIN_MASKS, "gain")
     if warn:
-        for msg in check_gains(k):
-            warnings.warn(f"gain condition: {msg}", GainConditionWarning, stacklevel=3)
+        name = preset_of(k)
+        _warn_gains(k, f"gain preset {name!r}" if name else "the gain set")
     return k
 
 
 def make_gains(warn: bool = True, preset: str = "paper", **overrides: float) -> np.ndarray:
-    """Gain vector k: the named ``preset`` (GAIN_PRESETS) with named overrides; warns for violated conditions."""
+    """Gain vector k: the named ``preset`` (GAIN_PRESETS) with named overrides; warns (one
+    GainConditionWarning naming the preset) for violated conditions."""
     if preset not in GAIN_PRESETS:
         raise ValueError(f"unknown gain preset {preset!r}; expected one of {sorted(GAIN_PRESETS)}")
-    return validate_gains(_vector(GAIN_NAMES, GAIN_PRESETS[preset], overrides, "gain"), warn=warn)
+    k = validate_gains(_vector(GAIN_NAMES, GAIN_PRESETS[preset], overrides, "gain"), warn=False)
+    if warn:
+        changed = sorted(n for n in overrides if n in GAIN_NAMES)
+        _warn_gains(k, f"gain preset {preset!r}" + (f" with {', '.join(changed)} changed" if changed else ""))
+    return k
 
 
 def validate_integral_gains(ki: np.ndarray, dtype: type = np.float64) -> np.ndarray:
@@ -341,4 +372,11 @@ def make_cfg(**overrides: float) -> np.ndarray:
 
 
 class GainConditionWarning(UserWarning):
-    """A gain set violates a condition of the Lyapunov analysis (the guarantee is lost, the law still runs)."""
+    """A gain set violates a condition of the Lyapunov analysis (the guarantee is lost, the law still runs).
+
+    ``gains`` names the set (e.g. "gain preset 'paper'"), ``conditions`` the violated conditions and ``values``
+    their values (each must be > 0)."""
+
+    def __init__(self, message: str, gains: str = "", conditions: tuple[str, ...] = (), values: tuple[float, ...] = ()):
+        super().__init__(message)
+        self.gains, self.conditions, self.values = gains, conditions, values

@@ -24,7 +24,7 @@ import jinja2
 import sympy as sp
 
 from ..lyapunov import gain_conditions, integral_gain_conditions
-from ..params import GAIN_NAMES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAM_COMBINATION_RULES, PARAMS
+from ..params import GAIN_NAMES, GAIN_PRESET_NOTES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAM_COMBINATION_RULES, PARAMS
 from .c_api import render_c_api
 from .domain import CFG_RULES, checks_for, translate
 from .emit_c import emit
@@ -150,6 +150,19 @@ def c_api_context(fn_ctx: list[dict] | None = None, conds: list[dict[str, str]] 
     }
 
 
+# Outputs that are 0/1 flags: bools (bool arrays for vectors) in the Python results (templates/python/results.py.jinja).
+FLAG_OUTPUTS = ("ref_slow", "eta_singular", "saturated", "governed", "flags")
+
+
+def _check_flags(fn_ctx: list[dict]) -> None:
+    """Every flag output documents itself as 0/1 ("1 if ..." or "(0/1)"): a renamed or new output cannot be
+    turned into a bool by accident."""
+    for f in fn_ctx:
+        for o in f["outputs"]:
+            if o["name"] in FLAG_OUTPUTS and not (o["doc"].startswith("1 if") or "(0/1)" in o["doc"]):
+                raise ValueError(f"{f['name']}: output {o['name']!r} is treated as a flag but its doc says {o['doc']!r}")
+
+
 def _write(path: Path, text: str) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text)
@@ -186,6 +199,7 @@ def generate(out: Path) -> list[Path]:
         return h.hexdigest()
 
     conds = _gain_condition_context()
+    _check_flags(fn_ctx)
     ctx = {
         "casadi_version": ca.__version__,
         "sympy_version": sp.__version__,
@@ -199,18 +213,21 @@ def generate(out: Path) -> list[Path]:
         "integral_gains": INTEGRAL_GAINS,
         "governor": GOVERNOR,
         "gain_presets": GAIN_PRESETS,
+        "gain_preset_notes": GAIN_PRESET_NOTES,
         "cfg": CFG,
         "param_combinations": _combination_context(),
         "cfg_rules": CFG_RULES,
         "gain_conditions": conds,
         "integral_gain_conditions": _gain_condition_context(integral_gain_conditions()),
         "guards": GUARDS,
+        "flag_outputs": FLAG_OUTPUTS,
     }
     for template, target in (
         ("python/init.py.jinja", "__init__.py"),
         ("python/spec.py.jinja", "_spec.py"),
         ("python/backend.py.jinja", "_backend.py"),
         ("python/parameters.py.jinja", "parameters.py"),
+        ("python/results.py.jinja", "results.py"),
         ("python/README.md.jinja", "README.md"),
     ):
         text = env.get_template(template).render(**ctx, template=template.split("/", 1)[1])
