@@ -88,7 +88,7 @@ GAIN_PRESETS: dict[str, dict[str, float]] = {
 # One line per preset for messages and --help (which conditions fail is computed, not written here).
 GAIN_PRESET_NOTES: dict[str, str] = {
     "paper": "the paper's gains (Sec. IV), as published (docs/errata.md)",
-    "sampled_data": "chosen on the sampled-data map, the binding check for the sampled loop (docs/derivation.md)",
+    "sampled_data": "chosen on the sampled-data map, the check that binds for the sampled loop (docs/derivation.md)",
 }
 
 PARAM_NAMES: tuple[str, ...] = tuple(e.name for e in PARAMS)

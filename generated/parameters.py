@@ -27,7 +27,7 @@ GAIN_PRESETS = {
 }
 GAIN_PRESET_NOTES = {
     "paper": "the paper's gains (Sec. IV), as published (docs/errata.md)",
-    "sampled_data": 'chosen on the sampled-data map, the binding check for the sampled loop (docs/derivation.md)',
+    "sampled_data": 'chosen on the sampled-data map, the check that binds for the sampled loop (docs/derivation.md)',
 }
 # Gains of the integral law variant (controller_step_integral's ki; docs/derivation.md).
 INTEGRAL_GAIN_NAMES = ("k_ix", "k_iy", "band_x", "band_y", "angle_max", )

@@ -1,36 +1,40 @@
-"""Command line: ``robofish reproduce`` (the paper's study) and ``robofish simulate`` (one run).
-
-    robofish reproduce [--out DIR] [--config STUDY.toml] [--trials N] [--duration S] [--seed N]
-                       [--plant resolved|resolved_tip|averaged] [--no-figures]
-    robofish simulate [--config FILE.toml] [--trajectory NAME] [--traj-opt KEY=VALUE ...]
-                      [--controller backstepping|backstepping_integral|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
-                      [--param NAME=VALUE ...] [--x0 X Y PSI VX VY WZ] [--duration S] [--seed N]
-                      [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
-                      [--pil m4f|m3|rv32] [--pil-precision float32|double]
+"""Command line: ``robofish reproduce`` (the paper's study), ``robofish simulate`` (one run) and ``robofish gains``
+(check a gain set). ``robofish --help`` and ``robofish CMD --help`` list every flag with its unit and default;
+``python -m robofish`` is the same command.
 
 ``--pil TARGET`` runs the backstepping controller on the emulated target (processor in the loop, runtime/pil.py;
 needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
 
 Flags override the TOML file, whose keys are the ``Scenario`` fields (tables ``gains``, ``params``,
-``trajectory_options``, ``limits``, ``initial``) plus ``output`` / ``npz``.
+``trajectory_options``, ``limits``, ``initial``) plus ``output`` / ``npz`` (relative paths: to the file's folder).
 
-Exit status (docs/contracts.md): 0 done (``simulate``: the run ended ok); 1 ``simulate``: the run failed
-(diverged, ...), ``reproduce``: a trial raised an unexpected error, or an output could not be written; 2
-invalid flags, keys, values or output paths, refused before anything runs, with one line naming the flag or
-key; 130 interrupted (Ctrl-C), with one line, the output folder left as it was.
+Exit status: see EXIT_STATUS (printed by ``--help``; docs/contracts.md).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
+import logging
 import sys
 import tomllib
 from pathlib import Path
 
+from . import messages
+from .messages import LOG
+
 EXIT_USAGE = 2
 EXIT_FAILED = 1
 EXIT_INTERRUPTED = 130
+EXIT_STATUS = """exit status:
+  0    done (simulate: the run ended ok; gains: the sampled-data check passes)
+  1    simulate: the run failed (diverged, ...); reproduce: a trial raised an unexpected error; gains: the
+       sampled-data check fails; any command: an output could not be written
+  2    invalid flags, keys, values or output paths, refused before anything runs, with one line naming the
+       flag or key
+  130  interrupted (Ctrl-C), with one line; the output folder is left as it was
+"""
 
 
 class UsageError(ValueError):
@@ -56,44 +60,122 @@ def _kv(text: str, flag: str) -> tuple[str, float | str | bool]:
             return k, v
 
 
+def _version() -> str:
+    from importlib import metadata
+
+    import robofish
+
+    def v(d: str) -> str:
+        try:
+            return metadata.version(d)
+        except metadata.PackageNotFoundError:
+            return "not installed"
+
+    return (f"robofish {robofish.__version__} (numpy {v('numpy')}, casadi {v('casadi')}, matplotlib "
+            f"{v('matplotlib')}, Python {sys.version.split()[0]})")
+
+
+def _names(units: tuple[str, ...], names: tuple[str, ...]) -> str:
+    return ", ".join(f"{n} [{u}]" if u else n for n, u in zip(names, units))
+
+
 def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="robofish", description="Backstepping vs PI for a tail-actuated robotic fish")
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    r = sub.add_parser("reproduce", help="run the paper's study (Figs. 2-5) and write figures/tables")
-    r.add_argument("--out", default="results/reproduce", help="output folder (default results/reproduce)")
-    r.add_argument("--trials", type=int, default=None, help="trials per case (default 10)")
-    r.add_argument("--duration", type=float, default=None, help="simulated seconds per trial (default 150)")
-    r.add_argument("--seed", type=int, default=None, help="base seed (default 2019)")
-    r.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"), default=None)
-    r.add_argument("--config", type=Path, help="TOML file with StudyConfig keys (flags override it)")
-    r.add_argument("--no-progress", action="store_true")
-    r.add_argument("--no-figures", action="store_true", help="write the tables, time series and config only")
-    s = sub.add_parser("simulate", help="one closed-loop run")
-    s.add_argument("--config", type=Path, help="TOML scenario file")
-    s.add_argument("--trajectory", choices=("line", "circle", "lemniscate", "waypoints"))
+    from robofish import generated as G
+
+    from . import trajectories as trj
+    from .estimator import MODES
+    from .experiments import StudyConfig
+    from .scenario import CONTROLLER_PRESETS, PLANTS, Scenario, controller_names
+
+    fmt = argparse.RawDescriptionHelpFormatter
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("-q", "--quiet", action="count", default=0, help="errors only: no notes, warnings or progress bar")
+    common.add_argument("-v", "--verbose", action="count", default=0,
+                        help="details on stderr: backend and cache folder, settings used, files written")
+    ap = argparse.ArgumentParser(
+        prog="robofish", formatter_class=fmt,
+        description="Backstepping vs PI trajectory tracking for a tail-actuated robotic fish (Castano & Tan): "
+                    "reproduce the paper's study, simulate one run, check a gain set.",
+        epilog="examples:\n  robofish reproduce --out results/reproduce\n  robofish simulate --trajectory circle "
+               "--controller pi_tail --duration 60 --output run.png\n  robofish gains --controller "
+               "backstepping_integral\n\nunits: SI in files and flags (m, s, rad; tail limits in deg); "
+               "position errors are printed, tabulated and drawn in cm.\n\n" + EXIT_STATUS)
+    ap.add_argument("--version", action="version", version=_version())
+    sub = ap.add_subparsers(dest="cmd", metavar="{reproduce,simulate,gains}")
+
+    sd = StudyConfig()
+    r = sub.add_parser("reproduce", parents=[common], formatter_class=fmt, epilog=EXIT_STATUS,
+                       help="run the paper's study (Figs. 2-5 and more) and write figures, tables, time series",
+                       description="The paper's study (Sec. IV): line and circle x the study's controllers x N seeded "
+                                   "trials, plus starts ahead of the reference. Writes OUT/summary.md, summary.csv, "
+                                   "trials.csv, timeseries.npz, config.json and the figures (docs/runtime.md).")
+    r.add_argument("--out", default="results/reproduce", metavar="DIR",
+                   help="output folder, replaced as a whole when the study is complete (default results/reproduce)")
+    r.add_argument("--config", type=Path, metavar="STUDY.toml",
+                   help="TOML file with StudyConfig keys (docs/runtime.md); flags override it")
+    r.add_argument("--trials", type=int, default=None, metavar="N", help=f"trials per case (default {sd.n_trials})")
+    r.add_argument("--duration", type=float, default=None, metavar="S",
+                   help=f"simulated time per trial (s, default {sd.duration:g})")
+    r.add_argument("--seed", type=int, default=None, metavar="N",
+                   help=f"base seed: trial i starts from seed + i (default {sd.seed})")
+    r.add_argument("--plant", choices=PLANTS, default=None, help=f"plant model (default {sd.plant})")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
+    r.add_argument("--no-figures", action="store_true",
+                   help="write the tables, time series and config only (no matplotlib needed)")
+
+    d = Scenario()
+    ctrl_help = ", ".join(f"{k} = {v[0]} with {v[1]}" for k, v in CONTROLLER_PRESETS.items() if v[1])
+    s = sub.add_parser("simulate", parents=[common], formatter_class=fmt, epilog=EXIT_STATUS,
+                       help="one closed-loop run: prints the errors, optionally writes a figure and the time series",
+                       description="One closed-loop run (the Scenario API, docs/runtime.md). Prints the outcome "
+                                   "and the errors in cm.")
+    s.add_argument("--config", type=Path, metavar="FILE.toml",
+                   help="TOML scenario file: Scenario keys plus output and npz (paths relative to the file); "
+                        "flags override it")
+    s.add_argument("--trajectory", choices=sorted(trj.BUILTIN), help=f"reference path (default {d.trajectory})")
     s.add_argument("--traj-opt", action="append", default=[], metavar="KEY=VALUE",
-                   help="trajectory option, e.g. radius=0.3 or points=[[0,0],[1,0.2]]")
-    s.add_argument("--controller", choices=("backstepping", "backstepping_integral", "pi"))
-    s.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"))
-    s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE")
-    s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")
-    s.add_argument("--x0", type=float, nargs=6, metavar=("X", "Y", "PSI", "VX", "VY", "WZ"))
-    s.add_argument("--duration", type=float)
-    s.add_argument("--seed", type=int)
-    s.add_argument("--t-s", dest="t_s", type=float)
-    s.add_argument("--estimator", choices=("auto", "beat_mean", "latest"))
-    s.add_argument("--output", help="figure file (png/pdf/svg)")
-    s.add_argument("--npz", help="write the time series to this NPZ file")
-    s.add_argument("--no-progress", action="store_true")
-    s.add_argument("--pil", choices=("m4f", "m3", "rv32"), help="run the controller on this emulated target (QEMU)")
+                   help="trajectory option (SI), repeatable, e.g. radius=0.3 (m) or points=[[0,0],[1,0.2]] (m)")
+    s.add_argument("--controller", choices=controller_names(),
+                   help=f"controller (default {d.controller}); presets: {ctrl_help}")
+    s.add_argument("--preset", choices=sorted(G.GAIN_PRESETS),
+                   help="backstepping gain preset (default: paper for backstepping, sampled_data for "
+                        "backstepping_integral): " + "; ".join(f"{k}: {v}" for k, v in G.GAIN_PRESET_NOTES.items()))
+    s.add_argument("--plant", choices=PLANTS, help=f"plant model (default {d.plant})")
+    s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE",
+                   help="gain or controller option, repeatable; backstepping: " + _names(G.parameters.GAIN_UNITS, G.GAIN_NAMES)
+                        + "; pi: the PIGains fields (docs/runtime.md); check a set with robofish gains")
+    s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="model parameter override (Table I), repeatable: " + _names(G.parameters.PARAM_UNITS, G.PARAM_NAMES))
+    s.add_argument("--x0", type=float, nargs=6, metavar=("X", "Y", "PSI", "VX", "VY", "WZ"),
+                   help="initial state (m, m, rad, m/s, m/s, rad/s); default: drawn from --seed as a study trial")
+    s.add_argument("--duration", type=float, metavar="S", help=f"simulated time (s, default {d.duration:g})")
+    s.add_argument("--seed", type=int, metavar="N", help=f"seed of the random start without --x0 (default {d.seed})")
+    s.add_argument("--t-s", dest="t_s", type=float, metavar="S",
+                   help=f"controller period (s, default {d.t_s:g}; the resolved plant holds whole tail beats)")
+    s.add_argument("--estimator", choices=MODES,
+                   help=f"state the controller sees (default {d.estimator}: beat_mean on the resolved plants, "
+                        "latest on the averaged one)")
+    s.add_argument("--output", metavar="FIG",
+                   help="write the figure (path, error, tail angles) to FIG: .png, .pdf, .svg, ... (needs "
+                        "matplotlib: pip install 'robofish[plot]'); missing folders are created")
+    s.add_argument("--npz", metavar="FILE", help="write the time series (SI, with row labels and units) to FILE")
+    s.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
+    s.add_argument("--pil", choices=("m4f", "m3", "rv32"), help="run the controller on this emulated target (QEMU, source checkout)")
     s.add_argument("--pil-precision", choices=("float32", "double"), default="float32",
                    help="precision of the PIL firmware (default float32)")
-    g = sub.add_parser("gains", help="check a backstepping gain set: continuous-time conditions and sampled-data margin")
-    g.add_argument("--controller", choices=("backstepping", "backstepping_integral"), default="backstepping")
+
+    g = sub.add_parser("gains", parents=[common], formatter_class=fmt, epilog=EXIT_STATUS,
+                       help="check a backstepping gain set: continuous-time conditions and sampled-data margin",
+                       description="The continuous-time conditions (Lyapunov) and the sampled-data margin (spectral "
+                                   "radius of the one-hold map, < 1: locally stable) of a gain set.")
+    g.add_argument("--controller", choices=tuple(n for n in controller_names() if n.startswith("backstepping")),
+                   default="backstepping", help="backstepping controller (default backstepping)")
+    g.add_argument("--preset", choices=sorted(G.GAIN_PRESETS),
+                   help="gain preset (default: the controller's): " + "; ".join(f"{k}: {v}" for k, v in G.GAIN_PRESET_NOTES.items()))
     g.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE",
-                   help="gain, integral gain, governor setting or preset=NAME (as in simulate)")
-    g.add_argument("--plant", choices=("resolved", "averaged"), default="resolved")
-    g.add_argument("--path", action="append", choices=("line", "circle"), help="paths (default: line and circle)")
+                   help="gain, integral gain or governor setting, repeatable (as in simulate)")
+    g.add_argument("--plant", choices=("resolved", "averaged"), default="resolved", help="plant model (default resolved)")
+    g.add_argument("--path", action="append", choices=("line", "circle"), help="paths, repeatable (default: line and circle)")
     return ap
 
 
@@ -107,10 +189,24 @@ def _load_toml(path: Path) -> dict:
         raise UsageError(f"--config {path}: invalid TOML: {exc}") from None
 
 
+OUTPUT_KEYS = ("output", "npz")
+
+
 def scenario_dict(args: argparse.Namespace) -> tuple[dict, dict]:
-    """Merge the TOML file and the flags into Scenario keys and output options."""
+    """Merge the TOML file and the flags into Scenario keys and output options (TOML output paths are relative
+    to the file's folder, flag paths to the current one)."""
+    from .scenario import Scenario
+
     d = _load_toml(args.config) if args.config else {}
-    outputs = {k: d.pop(k) for k in ("output", "npz") if k in d}
+    valid = sorted({f.name for f in dataclasses.fields(Scenario)} | set(OUTPUT_KEYS))
+    unknown = sorted(set(d) - set(valid))
+    if unknown:
+        raise UsageError(f"--config {args.config}: unknown key(s) {unknown}; valid keys: {valid}")
+    outputs = {k: d.pop(k) for k in OUTPUT_KEYS if k in d}
+    for k, v in outputs.items():
+        if not isinstance(v, str) or not v:
+            raise UsageError(f"--config {args.config}: {k} must be a file name, got {v!r}")
+        outputs[k] = str(Path(args.config).parent / v) if not Path(v).is_absolute() else v
     for flag, key in (("trajectory", "trajectory"), ("controller", "controller"), ("plant", "plant"),
                       ("duration", "duration"), ("seed", "seed"), ("t_s", "t_s"), ("estimator", "estimator")):
         val = getattr(args, flag)
@@ -125,10 +221,21 @@ def scenario_dict(args: argparse.Namespace) -> tuple[dict, dict]:
             table = dict(d.get(key, {}))
             table.update(_kv(t, flag) for t in items)
             d[key] = table
-    for k in ("output", "npz"):
+    if getattr(args, "preset", None):
+        d["gains"] = {**d.get("gains", {}), "preset": args.preset}
+    for k in OUTPUT_KEYS:
         if getattr(args, k):
             outputs[k] = getattr(args, k)
     return d, outputs
+
+
+def need_matplotlib(what: str, alternative: str = "") -> None:
+    """UsageError saying how to get figures when matplotlib is not installed."""
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        raise UsageError(f"{what} needs matplotlib, which is not installed: pip install 'robofish[plot]' "
+                         f"(or pip install matplotlib){alternative}") from None
 
 
 def _check_outputs(outputs: dict) -> None:
@@ -136,6 +243,7 @@ def _check_outputs(outputs: dict) -> None:
     from . import atomic
 
     if "output" in outputs:
+        need_matplotlib(f"--output {outputs['output']}")
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
         formats = sorted(FigureCanvasAgg.get_supported_filetypes())
@@ -149,46 +257,74 @@ def _check_outputs(outputs: dict) -> None:
         atomic.check_output_file(outputs["npz"], "--npz")
 
 
-def _simulate(args: argparse.Namespace) -> int:
+def _say_created(path: str) -> None:
+    """Note the folders about to be created for ``path``."""
+    parent = Path(path).absolute().parent
+    if not parent.exists():
+        LOG.info("creating folder %s", parent)
+
+
+def _simulate(args: argparse.Namespace, router: messages.WarningRouter) -> int:
+    from .result import format_metrics
     from .scenario import Scenario
 
     d, outputs = scenario_dict(args)
     sc = Scenario.from_dict(d)
     _check_outputs(outputs)
+    progress = messages.progress_enabled(args.no_progress, args.verbosity)
     if args.pil:
-        res, pil_note = _simulate_pil(sc, args)
+        res, pil_note = _simulate_pil(sc, args, router, progress)
     else:
-        sc.build()  # every setting, incl. the run budget, before the run (progress bar) starts
-        res, pil_note = sc.run(progress=not args.no_progress), None
-    m = res.metrics()
+        config = sc.build()[-1]  # every setting, incl. the run budget, before the run (progress bar) starts
+        LOG.debug("settings: %s", json.dumps({k: config[k] for k in ("gains_used", "hold_period", "estimator_used")},
+                                             default=float))
+        router.flush_gains()
+        res, pil_note = sc.run(progress=progress), None
     status = "ok" if res.ok else f"FAILED at t = {res.fail_time:.2f} s: {res.fail_cause}"
     print(f"{sc.controller} / {res.config.get('trajectory')} / {sc.plant}: {status}")
-    print("  " + ", ".join(f"{k} = {v:.4g}" for k, v in m.items()))
+    print("  " + format_metrics(res.metrics(), 0.05))
     if pil_note:
         print("  " + pil_note)
     from . import atomic
 
     if "output" in outputs:
-        import matplotlib
+        from matplotlib.figure import Figure  # no pyplot: no GUI backend, no global state
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        fig = res.plot()
+        _say_created(outputs["output"])
+        fig = Figure(figsize=(15, 4.5))
+        res.plot(axes=fig.subplots(1, 3))
         atomic.save_figure(outputs["output"], fig, dpi=120)
-        plt.close(fig)
         print(f"  figure: {outputs['output']}")
     if "npz" in outputs:
-        atomic.save_npz(outputs["npz"], **res.arrays())
+        import numpy as np
+
+        from .provenance import provenance
+        from .result import series_labels
+
+        _say_created(outputs["npz"])
+        meta = {"scenario": res.config, "provenance": provenance(["robofish", *args.argv])}
+        atomic.save_npz(outputs["npz"], **res.arrays(), **series_labels(),
+                        config=np.array(json.dumps(meta, default=_json_default)))
         print(f"  time series: {outputs['npz']}")
     return 0 if res.ok else EXIT_FAILED
 
 
-def _simulate_pil(sc, args: argparse.Namespace):
+def _json_default(o):  # noqa: ANN001, ANN202
+    import numpy as np
+
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.generic,)):
+        return o.item()
+    return str(o)
+
+
+def _simulate_pil(sc, args: argparse.Namespace, router: messages.WarningRouter, progress: bool):
     """The scenario with its backstepping controller on the emulated target; (Result, one-line PIL summary)."""
     from . import pil
+    from .scenario import resolve_controller
 
-    if sc.controller != "backstepping":
+    if resolve_controller(sc.controller) != ("backstepping", {}):
         raise UsageError(f"--pil runs the backstepping controller on the target, not {sc.controller!r}")
     try:
         cmd = pil.firmware_command(args.pil, args.pil_precision)
@@ -202,7 +338,8 @@ def _simulate_pil(sc, args: argparse.Namespace):
 
     try:
         with pil.PILLink(cmd) as link:
-            res = sc.run(progress=not args.no_progress, make_controller=make)
+            router.flush_gains()
+            res = sc.run(progress=progress, make_controller=make)
     except pil.PILError as exc:
         raise UsageError(f"--pil {args.pil}: {exc}") from None
     ins = box[0].instructions if box else []
@@ -211,10 +348,8 @@ def _simulate_pil(sc, args: argparse.Namespace):
     return res, note
 
 
-def _reproduce(args: argparse.Namespace) -> int:
+def _reproduce(args: argparse.Namespace, router: messages.WarningRouter) -> int:
     from .experiments import StudyConfig, check_output_dir, run_study, summary_markdown, write_outputs
-
-    import dataclasses
 
     d = _load_toml(args.config) if args.config else {}
     valid = {f.name for f in dataclasses.fields(StudyConfig)}
@@ -232,11 +367,17 @@ def _reproduce(args: argparse.Namespace) -> int:
         v = getattr(args, k)
         if v is not None:
             setattr(cfg, "n_trials" if k == "trials" else k, v)
+    if not args.no_figures:
+        need_matplotlib("the study's figures", ", or pass --no-figures")
     cfg.validate()  # every key and value, and each case's Scenario (the checks of simulate), before running
     check_output_dir(args.out)
-    study = run_study(cfg, progress=not args.no_progress)
-    paths = write_outputs(study, args.out, figures=not args.no_figures)
-    print(summary_markdown(study))
+    router.flush_gains()
+    study = run_study(cfg, progress=messages.progress_enabled(args.no_progress, args.verbosity))
+    paths = write_outputs(study, args.out, figures=not args.no_figures, command=["robofish", *args.argv])
+    for p in paths:
+        LOG.debug("wrote %s", p)
+    if args.verbosity >= 0:
+        print(summary_markdown(study))
     print(f"wrote {len(paths)} files to {args.out}")
     unexpected = [r for r in study.rows() if r["status"] != "ok" and r["fail_time"] is None]
     if unexpected:
@@ -245,25 +386,32 @@ def _reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
-def _gains(args: argparse.Namespace) -> int:
+def _gains(args: argparse.Namespace, router: messages.WarningRouter) -> int:
     from .sampled_data import gain_report
 
-    rep = gain_report(args.controller, dict(_kv(t, "--gain") for t in args.gain), tuple(args.path or ("line", "circle")),
-                      args.plant)
+    options = dict(_kv(t, "--gain") for t in args.gain)
+    if args.preset:
+        options["preset"] = args.preset
+    rep = gain_report(args.controller, options, tuple(args.path or ("line", "circle")), args.plant)
     print(rep)
     return 0 if rep.sampled_stable else 1
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``robofish`` command."""
+    argv = list(sys.argv[1:] if argv is None else argv)
     ap = _parser()
     args = ap.parse_args(argv)
+    if args.cmd is None:  # bare `robofish`
+        ap.print_help()
+        return 0
+    args.argv = argv
+    args.verbosity = args.verbose - args.quiet
+    messages.setup_logging(args.verbosity)
     try:
-        if args.cmd == "simulate":
-            return _simulate(args)
-        if args.cmd == "gains":
-            return _gains(args)
-        return _reproduce(args)
+        with messages.WarningRouter() as router:
+            run = {"simulate": _simulate, "gains": _gains, "reproduce": _reproduce}[args.cmd]
+            return run(args, router)
     except ValueError as exc:  # includes UsageError
         print(f"robofish {args.cmd}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
@@ -274,6 +422,10 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:
         print(f"robofish {args.cmd}: error: {exc}", file=sys.stderr)
         return EXIT_FAILED
+    finally:
+        LOG.handlers[:] = [h for h in LOG.handlers if not getattr(h, "_robofish_cli", False)]
+        LOG.propagate = True
+        LOG.setLevel(logging.NOTSET)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -7,17 +7,22 @@ seed + i)`` (paired comparison). All trials run on the resolved model by default
 inside the operating range, with and without the desired-surge governor. Outputs, written atomically into one
 folder (``write_outputs``):
 
-* ``fig2_line_trajectories.png``, ``fig3_circle_trajectories.png``: paths, start diamonds, path start circle;
-* ``fig4_line_error.png``, ``fig5_circle_error.png``: mean +- std of |C - P_r| vs time over the successful
-  trials (failed trials are left out, as in the summary; the legend gives the count);
+* ``fig2_line_trajectories.png``, ``fig3_circle_trajectories.png``: paths, start diamonds, path start circle
+  (equal aspect, the same limits for every controller);
+* ``fig4_line_error.png``, ``fig5_circle_error.png``: mean +- std of |C - P_r| (cm) vs time over the successful
+  trials (failed trials are left out, as in the summary; the legend gives the count), both bands drawn;
+* ``fig8_line_inputs.png``, ``fig9_circle_inputs.png``: the control inputs alpha_0, alpha_a (deg) of every trial
+  against time with the tail limits, and the share of trials saturated at each update, per controller;
 * ``fig6_line_ahead_error.png``, ``fig7_circle_ahead_error.png``: the same for the starts ahead;
-* ``summary.csv`` / ``summary.md``: per case, trajectory and controller, final error, RMS error, time to
+* ``summary.csv`` / ``summary.md``: (units: position errors in cm, times in s, named in every column header) per case, trajectory and controller, final error, RMS error, time to
   converge within ``band`` and within ``band2`` (mean +- std over the successful trials) and the failures; the
   claim verdict for each PI structure; for the starts ahead the last time away from the path and saturated
   and the share of updates with a small eta margin;
 * ``trials.csv``: the same per trial (status, failure time and cause);
-* ``timeseries.npz``: every trial's time series (keys ``[ahead/]<traj>/<controller>/<trial>/<series>``);
-* ``config.json``: the exact study configuration, parameters and gains used.
+* ``timeseries.npz``: every trial's time series in SI (keys ``[ahead/]<traj>/<controller>/<trial>/<series>``), with
+  ``rows/<series>``, ``units/<series>`` and ``about/<series>`` (result.SERIES);
+* ``config.json``: the exact study configuration, parameters and gains used, and the provenance (package
+  version, git commit in a checkout, library versions, command line, platform, backend).
 
 The study is written into a temporary sibling folder that replaces ``out_dir`` only when complete, so an
 interrupted or killed run leaves the previous study (or nothing), never a mix of two; stale temporaries of
@@ -45,21 +50,9 @@ from robofish import generated as G
 
 from . import atomic
 from . import trajectories as trj
-from .result import Result
-from .scenario import InitialConditionSpec, Scenario
+from .result import Result, series_labels
+from .scenario import CONTROLLER_PRESETS, InitialConditionSpec, Scenario
 
-# Study case label -> (Scenario.controller, options). "pi_tail" is a sensitivity check of the PI structure
-# (channels drive the tail parameters directly, LOS path guidance), not part of the paper's study;
-# "backstepping_integral" is the derived variant (docs/derivation.md); the "_governed"/"_ungoverned" labels
-# switch the desired-surge governor for the starts ahead.
-CONTROLLER_PRESETS: dict[str, tuple[str, dict]] = {
-    "backstepping": ("backstepping", {}),
-    "backstepping_integral": ("backstepping_integral", {}),
-    "pi": ("pi", {}),
-    "pi_tail": ("pi", {"outputs": "tail", "guidance": "path", "lookahead": 0.2}),
-    "backstepping_governed": ("backstepping", {"governor": True}),
-    "backstepping_integral_ungoverned": ("backstepping_integral", {"governor": False}),
-}
 COLORS = {"backstepping": "tab:blue", "backstepping_integral": "tab:green", "pi": "tab:red", "pi_tail": "tab:orange",
           "backstepping_governed": "tab:cyan", "backstepping_integral_ungoverned": "tab:olive"}
 PI_LABELS = ("pi", "pi_tail")
@@ -72,8 +65,10 @@ def _is_int(v) -> bool:
     return isinstance(v, int) and not isinstance(v, bool)
 
 
-FIG_NAMES = {"line": ("fig2_line_trajectories.png", "fig4_line_error.png", "fig6_line_ahead_error.png"),
-             "circle": ("fig3_circle_trajectories.png", "fig5_circle_error.png", "fig7_circle_ahead_error.png")}
+FIG_NAMES = {"line": ("fig2_line_trajectories.png", "fig4_line_error.png", "fig6_line_ahead_error.png",
+                      "fig8_line_inputs.png"),
+             "circle": ("fig3_circle_trajectories.png", "fig5_circle_error.png", "fig7_circle_ahead_error.png",
+                        "fig9_circle_inputs.png")}
 
 
 @dataclass
@@ -285,13 +280,33 @@ def _run_trial(sc: Scenario) -> Result:
                       config={"title": sc.title, "seed": sc.seed})
 
 
-def _csv(rows: list[dict]) -> str:
+def csv_column(key: str, band: float, band2: float) -> tuple[str, float]:
+    """(header, factor) of a metric column: the unit in the name, position errors in cm, times in s, shares in
+    %, the bands named (e.g. ``final_error_mean_cm``, ``t_converge_5cm_mean_s``, ``converged_7cm``)."""
+    b1, b2 = f"{band * 100:g}cm", f"{band2 * 100:g}cm"
+    base, _, stat = key.rpartition("_") if key.endswith(("_mean", "_std", "_max")) else (key, "", "")
+    stat = f"_{stat}" if stat else ""
+    if base in ("final_error", "rms_error", "max_error"):
+        return f"{base}{stat}_cm", 100.0
+    if base in ("t_converge", "t_converge2"):
+        return f"t_converge_{b2 if base.endswith('2') else b1}{stat}_s", 1.0
+    if base in ("converged", "converged2"):
+        return f"converged_{b2 if base.endswith('2') else b1}", 1.0
+    if base in ("last_away", "last_saturated", "fail_time"):
+        return f"{base}{stat}_s", 1.0
+    if base in ("eta_small_share", "governed_share"):
+        return f"{base}{stat}_pct", 100.0
+    return key, 1.0
+
+
+def _csv(rows: list[dict], band: float, band2: float) -> str:
     buf = io.StringIO()
     if rows:
-        w = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
-        w.writeheader()
+        cols = {k: csv_column(k, band, band2) for k in rows[0]}
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow([h for h, _ in cols.values()])
         for r in rows:
-            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+            w.writerow([f"{v * cols[k][1]:.6g}" if isinstance(v, float) else v for k, v in r.items()])
     return buf.getvalue()
 
 
@@ -418,8 +433,8 @@ def _error_matrix(rs: list[Result]) -> tuple[np.ndarray, np.ndarray]:
     return t, E
 
 
-def _error_figure(results: dict, tr: str, ctrls: list[str], band: float, n_trials: int, title: str):
-    """Mean +- std of |C - P_r| (cm) over the successful trials of each controller."""
+def _error_figure(results: dict, tr: str, ctrls: list[str], bands: tuple[float, ...], n_trials: int, title: str):
+    """Mean +- std of |C - P_r| (cm) over the successful trials of each controller, with every band reported."""
     from matplotlib.figure import Figure  # no pyplot: figures of studies in parallel threads do not share state
 
     fig = Figure(figsize=(8, 4.5))
@@ -434,55 +449,121 @@ def _error_figure(results: dict, tr: str, ctrls: list[str], band: float, n_trial
         mu, sd = E.mean(axis=0), E.std(axis=0)
         failed = f", {len(rs) - n_ok} failed left out" if n_ok < len(rs) else ""
         ax.plot(t, mu * 100, color=COLORS.get(ctrl), label=f"{ctrl} mean ({n_ok} ok trials{failed})")
-        ax.fill_between(t, (mu - sd) * 100, (mu + sd) * 100, color=COLORS.get(ctrl), alpha=0.2, label=f"{ctrl} ± STD")
-    ax.axhline(band * 100, color="gray", ls=":", lw=1, label="convergence band")
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("|position error| (cm)")
+        ax.fill_between(t, (mu - sd) * 100, (mu + sd) * 100, color=COLORS.get(ctrl), alpha=0.2, label=f"{ctrl} ± std")
+    for band, ls in zip(bands, (":", "-.", "--")):
+        ax.axhline(band * 100, color="gray", ls=ls, lw=1, label=f"{band * 100:g} cm band")
+    ax.set_xlabel("time $t$ (s)")
+    ax.set_ylabel("position error $|C - P_r|$ (cm)")
+    ax.set_ylim(bottom=0)
     ax.set_title(f"{tr}: {title}, mean ± std over the successful trials (of {n_trials})")
     ax.legend(fontsize=8)
     fig.tight_layout()
     return fig
 
 
-def _figures(study: StudyResult, out: Path) -> list[Path]:
-    from matplotlib.figure import Figure  # no pyplot: figures of studies in parallel threads do not share state
+def _bounds(runs: list[Result]) -> tuple[float, float, float, float]:
+    """Common (x0, x1, y0, y1) in m of the paths and references of ``runs``, with a margin."""
+    xs = [a for r in runs for a in (r.x_fine[0], r.ref_fine[0], r.x[0, :1]) if a.size]
+    ys = [a for r in runs for a in (r.x_fine[1], r.ref_fine[1], r.x[1, :1]) if a.size]
+    if not xs:
+        return -1.0, 1.0, -1.0, 1.0
+    x0, x1 = min(float(np.min(a)) for a in xs), max(float(np.max(a)) for a in xs)
+    y0, y1 = min(float(np.min(a)) for a in ys), max(float(np.max(a)) for a in ys)
+    m = max(0.05 * max(x1 - x0, y1 - y0), 0.03)
+    return x0 - m, x1 + m, y0 - m, y1 + m
 
+
+def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
+    """Paths of every trial per controller, equal aspect and the same limits in every panel; long, flat paths
+    (the line) get one panel per row so that equal aspect stays readable."""
+    from matplotlib.figure import Figure
+
+    runs = [r for k in ctrls for r in study.results[(tr, k)]]
+    x0, x1, y0, y1 = _bounds(runs)
+    wide = (x1 - x0) > 3 * (y1 - y0)
+    ncol = 1 if wide or len(ctrls) == 1 else 2
+    nrow = -(-len(ctrls) // ncol)
+    w = 12.0 if ncol == 1 else 6.0
+    h = max(1.2, 0.85 * w * (y1 - y0) / (x1 - x0)) + 1.0  # equal aspect (axes ~85 % of the width) + labels
+    fig = Figure(figsize=(w * ncol, h * nrow))
+    axes = fig.subplots(nrow, ncol, squeeze=False)
+    for ax in axes.flat[len(ctrls):]:
+        ax.set_visible(False)
+    for ax, ctrl in zip(axes.flat, ctrls):
+        rs = study.results[(tr, ctrl)]
+        ref = max(rs, key=lambda r: r.t_fine.size)
+        ax.plot(ref.ref_fine[0], ref.ref_fine[1], "k--", lw=1.5, label="reference $P_r$")
+        for i, r in enumerate(rs):
+            ax.plot(r.x_fine[0], r.x_fine[1], lw=0.8, color=COLORS.get(ctrl), alpha=0.8 if r.ok else 0.3,
+                    ls="-" if r.ok else ":", label="fish $C$ (one line per trial)" if i == 0 else None)
+            if r.x.shape[1]:
+                ax.plot(r.x[0, 0], r.x[1, 0], "D", color="tab:purple", ms=5,
+                        label="start of a trial" if i == 0 else None)
+        if ref.ref.shape[1]:
+            ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start $P_r(0)$")
+        ok = sum(r.ok for r in rs)
+        ax.set_title(f"{tr}: {ctrl} ({ok}/{len(rs)} ok" + (", failed dotted)" if ok < len(rs) else ")"))
+        ax.set_xlabel("$X$ (m)")
+        ax.set_ylabel("$Y$ (m)")
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect("equal", adjustable="box")
+        ax.legend(fontsize=7, loc="best", ncol=4 if wide else 1)
+    fig.tight_layout()
+    return fig
+
+
+def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
+    """The control inputs per controller (columns): alpha_0 and alpha_a (deg) of every trial against time, with
+    the tail limits, and the share of trials saturated at each update (%)."""
+    from matplotlib.figure import Figure
+
+    from .actuation import TailLimits
+
+    fig = Figure(figsize=(4.2 * len(ctrls), 8))
+    axes = fig.subplots(3, len(ctrls), squeeze=False, sharex=True, sharey="row")
+    for j, ctrl in enumerate(ctrls):
+        rs = [r for r in study.results[(tr, ctrl)] if r.tail.shape[1]]
+        lim = TailLimits(**(rs[0].config.get("limits") or {})) if rs else TailLimits()
+        for r in rs:
+            t = r.t[: r.tail.shape[1]]
+            for row in (0, 1):
+                axes[row, j].step(t, np.degrees(r.tail[row]), where="post", lw=0.7, color=COLORS.get(ctrl), alpha=0.45)
+        for y in (lim.alpha0_min_deg, lim.alpha0_max_deg):
+            axes[0, j].axhline(y, color="gray", ls="--", lw=0.8)
+        axes[1, j].axhline(lim.alpha_a_max_deg, color="gray", ls="--", lw=0.8)
+        n = min((r.saturated.size for r in rs), default=0)
+        share = float(np.mean([np.mean(r.saturated) for r in rs])) if rs and n else float("nan")
+        if n:
+            S = np.array([r.saturated[:n] for r in rs], dtype=float)
+            axes[2, j].step(rs[0].t[:n], 100 * S.mean(axis=0), where="post", color=COLORS.get(ctrl), lw=1)
+        axes[0, j].set_title(f"{tr}: {ctrl} ({len(rs)} trials)\nsaturated in {100 * share:.0f} % of the updates", fontsize=9)
+        axes[2, j].set_xlabel("time $t$ (s)")
+    axes[0, 0].set_ylabel(r"tail bias $\alpha_0$ (deg)")
+    axes[1, 0].set_ylabel(r"tail amplitude $\alpha_a$ (deg)")
+    axes[2, 0].set_ylabel("trials saturated (%)")
+    axes[2, 0].set_ylim(-5, 105)
+    axes[0, 0].plot([], [], color="gray", ls="--", lw=0.8, label="tail limits")
+    axes[0, 0].legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    return fig
+
+
+def _figures(study: StudyResult, out: Path) -> list[Path]:
     written = []
     c = study.config
     for tr in c.trajectories:
-        names = FIG_NAMES.get(tr, (f"fig_{tr}_trajectories.png", f"fig_{tr}_error.png", f"fig_{tr}_ahead_error.png"))
+        names = FIG_NAMES.get(tr, (f"fig_{tr}_trajectories.png", f"fig_{tr}_error.png", f"fig_{tr}_ahead_error.png",
+                                   f"fig_{tr}_inputs.png"))
         ctrls = [k for k in c.controllers if (tr, k) in study.results]
-        ncol = min(2, len(ctrls))
-        nrow = -(-len(ctrls) // ncol)
-        fig = Figure(figsize=(6 * ncol, 5 * nrow))
-        axes = fig.subplots(nrow, ncol, squeeze=False)
-        for ax in axes.flat[len(ctrls):]:
-            ax.set_visible(False)
-        for ax, ctrl in zip(axes.flat, ctrls):
-            rs = study.results[(tr, ctrl)]
-            ref = max(rs, key=lambda r: r.t_fine.size)
-            ax.plot(ref.ref_fine[0], ref.ref_fine[1], "k--", lw=1.5, label="reference")
-            for r in rs:
-                ax.plot(r.x_fine[0], r.x_fine[1], lw=0.8, color=COLORS.get(ctrl), alpha=0.8 if r.ok else 0.3,
-                        ls="-" if r.ok else ":")
-                if r.x.shape[1]:
-                    ax.plot(r.x[0, 0], r.x[1, 0], "D", color="tab:purple", ms=5)
-            if ref.ref.shape[1]:
-                ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start")
-            ok = sum(r.ok for r in rs)
-            ax.set_title(f"{tr}: {ctrl} ({ok}/{len(rs)} ok" + (", failed dotted)" if ok < len(rs) else ")"))
-            ax.set_xlabel("X (m)")
-            ax.set_ylabel("Y (m)")
-            ax.set_aspect("equal", adjustable="datalim")
-            ax.legend(fontsize=8, loc="best")
-        fig.tight_layout()
-        written.append(atomic.save_figure(out / names[0], fig, dpi=120))
-        fig = _error_figure(study.results, tr, ctrls, c.band, c.n_trials, "position error")
+        written.append(atomic.save_figure(out / names[0], _trajectory_figure(study, tr, ctrls), dpi=120))
+        fig = _error_figure(study.results, tr, ctrls, (c.band, c.band2), c.n_trials, "position error")
         written.append(atomic.save_figure(out / names[1], fig, dpi=120))
         ahead = [k for k in c.ahead_controllers if (tr, k) in study.ahead]
         if ahead:
-            fig = _error_figure(study.ahead, tr, ahead, c.band, c.ahead_trials, "starts ahead, position error")
+            fig = _error_figure(study.ahead, tr, ahead, (c.band, c.band2), c.ahead_trials, "starts ahead, position error")
             written.append(atomic.save_figure(out / names[2], fig, dpi=120))
+        written.append(atomic.save_figure(out / names[3], _inputs_figure(study, tr, ctrls), dpi=110))
     return written
 
 
@@ -545,9 +626,10 @@ def _swap_in(tmp: Path, out: Path) -> None:
         os.rename(tmp, out)
 
 
-def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True) -> list[Path]:
+def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True, command: list[str] | None = None) -> list[Path]:
     """Write every output file into ``out_dir``, atomically as a whole (see the module docstring); returns the
-    paths written. ValueError (before writing) if ``out_dir`` cannot take a study (``check_output_dir``)."""
+    paths written. ValueError (before writing) if ``out_dir`` cannot take a study (``check_output_dir``).
+    ``command``: the command line recorded in config.json (default sys.argv)."""
     out = Path(out_dir).absolute()  # "." and "dir/" have a name and a parent
     clean_stale(out)
     check_output_dir(out)
@@ -555,7 +637,7 @@ def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-{os.getpid()}-", dir=out.parent))
     try:
         os.chmod(tmp, 0o777 & ~atomic.umask())
-        written = _write_files(study, tmp, figures)
+        written = _write_files(study, tmp, figures, command)
         _swap_in(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -563,14 +645,17 @@ def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True)
     return [Path(out_dir) / p.name for p in written]
 
 
-def _write_files(study: StudyResult, out: Path, figures: bool) -> list[Path]:
+def _write_files(study: StudyResult, out: Path, figures: bool, command: list[str] | None) -> list[Path]:
+    from .provenance import provenance
+
+    c = study.config
     written = [
         atomic.write_text(out / STUDY_MARKER, "robofish study output folder (replaced as a whole by the next run)\n"),
-        atomic.write_text(out / "summary.csv", _csv(study.summary())),
+        atomic.write_text(out / "summary.csv", _csv(study.summary(), c.band, c.band2)),
         atomic.write_text(out / "summary.md", summary_markdown(study)),
-        atomic.write_text(out / "trials.csv", _csv(study.rows())),
+        atomic.write_text(out / "trials.csv", _csv(study.rows(), c.band, c.band2)),
     ]
-    arrays = {}
+    arrays = series_labels()
     for case, results in study.cases():
         for (tr, ctrl), rs in results.items():
             for i, r in enumerate(rs):
@@ -583,7 +668,10 @@ def _write_files(study: StudyResult, out: Path, figures: bool) -> list[Path]:
            "hold_period": first.get("hold_period"), "estimator": first.get("estimator_used"),
            "x0": {("" if case == "paper" else f"{case}/") + f"{tr}/{ctrl}": [r.config.get("x0_used") for r in rs]
                   for case, (tr, ctrl), rs in every},
-           "wall_time_s": study.wall_time}
+           "wall_time_s": study.wall_time,
+           "units": "SI (m, s, rad; tail limits in deg); summary.csv/trials.csv: the unit in each column name "
+                    "(position errors in cm); timeseries.npz: rows/<series>, units/<series>",
+           "provenance": provenance(command)}
     written.append(atomic.write_text(out / "config.json", json.dumps(cfg, indent=2, default=float) + "\n"))
     if figures:
         written += _figures(study, out)

@@ -6,6 +6,59 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+# One unit convention for what a person reads (printouts, summary tables, CSV headers, figures): position
+# errors in cm, times in s, tail angles in deg, each header naming its unit. Result's arrays and metrics()
+# are SI (m, s, rad); the NPZ files say so per series (SERIES).
+METRIC_DISPLAY: dict[str, tuple[str, str, float]] = {  # metrics() key -> (label, unit, factor from SI)
+    "final_error": ("final error", "cm", 100.0),
+    "rms_error": ("RMS error", "cm", 100.0),
+    "max_error": ("max error", "cm", 100.0),
+    "t_converge": ("t to converge", "s", 1.0),
+}
+
+_X = (["X", "Y", "psi", "V_cx", "V_cy", "omega_z"], ["m", "m", "rad", "m/s", "m/s", "rad/s"])
+_REF = (["X_r", "X_r'", "X_r''", "X_r'''", "Y_r", "Y_r'", "Y_r''", "Y_r'''", "u_r", "u_r'", "u_r''"],
+        ["m", "m/s", "m/s^2", "m/s^3", "m", "m/s", "m/s^2", "m/s^3", "1/s", "1/s^2", "1/s^3"])
+# Time series of a Result: name -> (row labels, units per row, description); the NPZ files carry them as
+# ``rows/<name>``, ``units/<name>`` and ``about/<name>`` (string arrays).
+SERIES: dict[str, tuple[list[str], list[str], str]] = {
+    "t": (["t"], ["s"], "controller update times"),
+    "x": (*_X, "plant state at the update times"),
+    "x_hat": (*_X, "state seen by the controller, per update"),
+    "ref": (*_REF, "reference jet at the update times (u_r: path speed, d/dt of the path parameter)"),
+    "tail": (["alpha_0", "alpha_a"], ["rad", "rad"], "tail bias and amplitude applied over each hold"),
+    "u": (["u1", "u2"], ["-", "-"], "implementable inputs (eqs. 22-23)"),
+    "v": (["v1", "v2"], ["-", "-"], "nominal inputs of the law (PI with outputs=tail: alpha_a, alpha_0 in rad)"),
+    "saturated": (["saturated"], ["bool"], "the update was saturated (u != v)"),
+    "ctrl_state": (["state"], ["-"], "controller state (lambda_1..4 [, xi_x, xi_y] or PI integrals), n + 1 columns"),
+    "t_fine": (["t"], ["s"], "fine time grid (plant steps inside the holds)"),
+    "x_fine": (*_X, "plant state on the fine grid"),
+    "ref_fine": (["X_r", "Y_r"], ["m", "m"], "reference position on the fine grid"),
+}
+
+
+def series_labels() -> dict[str, np.ndarray]:
+    """``rows/<name>``, ``units/<name>`` and ``about/<name>`` string arrays for the NPZ files (once per file)."""
+    out = {}
+    for name, (rows, units, about) in SERIES.items():
+        out[f"rows/{name}"], out[f"units/{name}"], out[f"about/{name}"] = np.array(rows), np.array(units), np.array(about)
+    return out
+
+
+def format_metrics(m: dict[str, float], band: float) -> str:
+    """``metrics()`` in the display units, e.g. "final error 0.33 cm, RMS error 2.1 cm, max error 11 cm, t to
+    converge (5 cm band) 14.2 s"."""
+    out = []
+    for key, (label, unit, factor) in METRIC_DISPLAY.items():
+        v = m.get(key, float("nan"))
+        if key == "t_converge":
+            label = f"{label} ({band * 100:g} cm band)"
+            text = "never (not settled within the band)" if v == float("inf") else f"{v:.4g} {unit}"
+        else:
+            text = f"{v * factor:.4g} {unit}"
+        out.append(f"{label} {text}")
+    return ", ".join(out)
+
 
 @dataclass
 class Result:
@@ -86,7 +139,10 @@ class Result:
         return out
 
     def plot(self, axes=None, title: str | None = None):
-        """Path vs reference, position error, tail parameters. Returns the matplotlib figure."""
+        """Path vs reference (equal aspect), position error (cm), tail angles (deg). Returns the figure.
+
+        Without ``axes`` the figure comes from pyplot (for notebooks; not thread-safe); pass three axes of a
+        ``matplotlib.figure.Figure`` to draw without pyplot."""
         if axes is None:
             import matplotlib.pyplot as plt
 
@@ -94,21 +150,33 @@ class Result:
         else:
             fig = axes[0].figure
         ax = axes[0]
-        ax.plot(self.ref_fine[0], self.ref_fine[1], "k--", lw=1, label="reference")
-        ax.plot(self.x_fine[0], self.x_fine[1], lw=1.2, label="fish")
-        ax.plot(self.x[0, 0], self.x[1, 0], "D", ms=6, label="start")
-        ax.plot(self.ref[0, 0], self.ref[4, 0], "o", color="g", ms=6, label="path start")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.set_xlabel("X (m)")
-        ax.set_ylabel("Y (m)")
+        ax.plot(self.ref_fine[0], self.ref_fine[1], "k--", lw=1, label="reference $P_r$")
+        ax.plot(self.x_fine[0], self.x_fine[1], lw=1.2, label="fish $C$")
+        if self.x.shape[1]:
+            ax.plot(self.x[0, 0], self.x[1, 0], "D", ms=6, label="start")
+        if self.ref.shape[1]:
+            ax.plot(self.ref[0, 0], self.ref[4, 0], "o", color="g", ms=6, label="path start $P_r(0)$")
+        xs = [a for a in (self.x_fine[0], self.ref_fine[0]) if a.size]
+        ys = [a for a in (self.x_fine[1], self.ref_fine[1]) if a.size]
+        if xs and ys:
+            x0, x1 = min(float(a.min()) for a in xs), max(float(a.max()) for a in xs)
+            y0, y1 = min(float(a.min()) for a in ys), max(float(a.max()) for a in ys)
+            m = max(0.05 * max(x1 - x0, y1 - y0), 0.03)
+            ax.set_xlim(x0 - m, x1 + m)
+            ax.set_ylim(y0 - m, y1 + m)
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xlabel("$X$ (m)")
+        ax.set_ylabel("$Y$ (m)")
         ax.legend(fontsize=8)
-        axes[1].plot(self.t_fine, self.position_error())
-        axes[1].set_xlabel("t (s)")
-        axes[1].set_ylabel("|position error| (m)")
-        axes[2].step(self.t[: self.tail.shape[1]], np.degrees(self.tail[0]), where="post", label="alpha_0")
-        axes[2].step(self.t[: self.tail.shape[1]], np.degrees(self.tail[1]), where="post", label="alpha_a")
-        axes[2].set_xlabel("t (s)")
-        axes[2].set_ylabel("deg")
+        axes[1].plot(self.t_fine, 100 * self.position_error())
+        axes[1].set_xlabel("time $t$ (s)")
+        axes[1].set_ylabel("position error $|C - P_r|$ (cm)")
+        axes[1].set_ylim(bottom=0)
+        n = self.tail.shape[1]
+        axes[2].step(self.t[:n], np.degrees(self.tail[0]), where="post", label=r"tail bias $\alpha_0$")
+        axes[2].step(self.t[:n], np.degrees(self.tail[1]), where="post", label=r"tail amplitude $\alpha_a$")
+        axes[2].set_xlabel("time $t$ (s)")
+        axes[2].set_ylabel("tail angle (deg)")
         axes[2].legend(fontsize=8)
         status = "" if self.ok else f"  [FAILED at {self.fail_time:.1f} s: {self.fail_cause}]"
         fig.suptitle((title or self.config.get("title", "")) + status)

@@ -30,6 +30,35 @@ from .result import Result
 CONTROLLERS = ("backstepping", "backstepping_integral", "pi")
 PLANTS = ("resolved", "resolved_tip", "averaged")
 
+# Named controller set-ups: label -> (a CONTROLLERS kind, default options under the user's gains). Labels are
+# accepted wherever a controller is named (Scenario.controller, simulate --controller, the study), as is every
+# kind of CONTROLLERS itself. "pi_tail" is a sensitivity check of the PI structure (channels drive the tail
+# parameters directly, LOS path guidance), not part of the paper's study; "backstepping_integral" is the derived
+# variant (docs/derivation.md); the "_governed"/"_ungoverned" labels switch the desired-surge governor.
+CONTROLLER_PRESETS: dict[str, tuple[str, dict]] = {
+    "backstepping": ("backstepping", {}),
+    "backstepping_integral": ("backstepping_integral", {}),
+    "pi": ("pi", {}),
+    "pi_tail": ("pi", {"outputs": "tail", "guidance": "path", "lookahead": 0.2}),
+    "backstepping_governed": ("backstepping", {"governor": True}),
+    "backstepping_integral_ungoverned": ("backstepping_integral", {"governor": False}),
+}
+
+
+def controller_names() -> tuple[str, ...]:
+    """Every name a controller may be given by: the kinds, then the further preset labels."""
+    return CONTROLLERS + tuple(n for n in CONTROLLER_PRESETS if n not in CONTROLLERS)
+
+
+def resolve_controller(name: str) -> tuple[str, dict]:
+    """(kind, default options) of a controller name; ValueError listing the names for an unknown one."""
+    if name in CONTROLLER_PRESETS:
+        kind, options = CONTROLLER_PRESETS[name]
+        return kind, dict(options)
+    if name in CONTROLLERS:
+        return name, {}
+    raise ValueError(f"unknown controller {name!r}; expected one of {controller_names()}")
+
 
 @dataclass(frozen=True)
 class InitialConditionSpec:
@@ -118,7 +147,7 @@ class Scenario:
 
     trajectory: str | trj.Trajectory = "line"
     trajectory_options: dict = field(default_factory=dict)
-    controller: str = "backstepping"
+    controller: str = "backstepping"  # a name of controller_names(): a CONTROLLERS kind or a CONTROLLER_PRESETS label
     plant: str = "resolved"
     gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields
     params: dict = field(default_factory=dict)  # PARAM_NAMES overrides (plant and controller model)
@@ -142,8 +171,9 @@ class Scenario:
 
     def validate(self) -> None:
         """Raise ValueError naming the first invalid field."""
-        if self.controller not in CONTROLLERS:
-            raise ValueError(f"unknown controller {self.controller!r}; expected one of {CONTROLLERS}")
+        if not isinstance(self.controller, str):
+            raise ValueError(f"controller must be a name, one of {controller_names()}, got {self.controller!r}")
+        kind, preset = resolve_controller(self.controller)
         if self.plant not in PLANTS:
             raise ValueError(f"unknown plant {self.plant!r}; expected one of {PLANTS}")
         for name in ("duration", "t_s"):
@@ -165,8 +195,8 @@ class Scenario:
                 raise ValueError(f"x0 must be 6 finite numbers [X, Y, psi, V_cx, V_cy, omega_z], got {self.x0!r}")
         _options(TailLimits, self.limits, "tail limits")
         _options(InitialConditionSpec, self.initial, "initial-condition")
-        if self.controller == "pi":
-            _options(PIGains, self.gains, "PI gain")
+        if kind == "pi":
+            _options(PIGains, {**preset, **self.gains}, "PI gain")
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -201,23 +231,25 @@ class Scenario:
         ValueError naming the first invalid setting (incl. a hold period the controller rejects and a start
         outside the default divergence limits), or stating the estimate of a run over the budget."""
         self.validate()
-        if make_controller is not None and self.controller != "backstepping":
+        kind, preset = resolve_controller(self.controller)
+        options = {**preset, **self.gains}
+        if make_controller is not None and (kind != "backstepping" or preset):
             raise ValueError(f"make_controller replaces the backstepping controller, not {self.controller!r}")
         traj = self.build_trajectory()
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
         limits = TailLimits(**self.limits)
-        if self.controller.startswith("backstepping"):
+        if kind.startswith("backstepping"):
             from .backstepping import build_backstepping
 
-            ctrl, gains_rec = build_backstepping(self.controller, p, dict(self.gains), limits)
+            ctrl, gains_rec = build_backstepping(kind, p, options, limits)
             if make_controller is not None:
                 if ctrl.governor is not None or ctrl.ref_at_estimate_time:
                     raise ValueError("make_controller (e.g. PIL) runs the C API's law: the governor and "
                                      "ref_at_estimate_time options are not available there")
                 ctrl = make_controller(p, ctrl.k, limits)
         else:
-            g = PIGains(**self.gains)
+            g = PIGains(**options)
             ctrl = PIController(p, g, limits)
             gains_rec = dataclasses.asdict(g)
         p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
