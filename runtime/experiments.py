@@ -452,8 +452,8 @@ def _error_figure(results: dict, tr: str, ctrls: list[str], bands: tuple[float, 
         ax.fill_between(t, (mu - sd) * 100, (mu + sd) * 100, color=COLORS.get(ctrl), alpha=0.2, label=f"{ctrl} ± std")
     for band, ls in zip(bands, (":", "-.", "--")):
         ax.axhline(band * 100, color="gray", ls=ls, lw=1, label=f"{band * 100:g} cm band")
-    ax.set_xlabel("time $t$ (s)")
-    ax.set_ylabel("position error $|C - P_r|$ (cm)")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("position error |C − Pᵣ| (cm)")
     ax.set_ylim(bottom=0)
     ax.set_title(f"{tr}: {title}, mean ± std over the successful trials (of {n_trials})")
     ax.legend(fontsize=8)
@@ -475,7 +475,8 @@ def _bounds(runs: list[Result]) -> tuple[float, float, float, float]:
 
 def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
     """Paths of every trial per controller, equal aspect and the same limits in every panel; long, flat paths
-    (the line) get one panel per row so that equal aspect stays readable."""
+    (the line) get one panel per row so that equal aspect stays readable. Symbols are Unicode, not mathtext
+    (matplotlib's mathtext parser is not thread-safe; studies may be drawn in parallel threads)."""
     from matplotlib.figure import Figure
 
     runs = [r for k in ctrls for r in study.results[(tr, k)]]
@@ -492,19 +493,19 @@ def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
     for ax, ctrl in zip(axes.flat, ctrls):
         rs = study.results[(tr, ctrl)]
         ref = max(rs, key=lambda r: r.t_fine.size)
-        ax.plot(ref.ref_fine[0], ref.ref_fine[1], "k--", lw=1.5, label="reference $P_r$")
+        ax.plot(ref.ref_fine[0], ref.ref_fine[1], "k--", lw=1.5, label="reference Pᵣ")
         for i, r in enumerate(rs):
             ax.plot(r.x_fine[0], r.x_fine[1], lw=0.8, color=COLORS.get(ctrl), alpha=0.8 if r.ok else 0.3,
-                    ls="-" if r.ok else ":", label="fish $C$ (one line per trial)" if i == 0 else None)
+                    ls="-" if r.ok else ":", label="fish C (one line per trial)" if i == 0 else None)
             if r.x.shape[1]:
                 ax.plot(r.x[0, 0], r.x[1, 0], "D", color="tab:purple", ms=5,
                         label="start of a trial" if i == 0 else None)
         if ref.ref.shape[1]:
-            ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start $P_r(0)$")
+            ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start Pᵣ(0)")
         ok = sum(r.ok for r in rs)
         ax.set_title(f"{tr}: {ctrl} ({ok}/{len(rs)} ok" + (", failed dotted)" if ok < len(rs) else ")"))
-        ax.set_xlabel("$X$ (m)")
-        ax.set_ylabel("$Y$ (m)")
+        ax.set_xlabel("X (m)")
+        ax.set_ylabel("Y (m)")
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
         ax.set_aspect("equal", adjustable="box")
@@ -538,9 +539,9 @@ def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
             S = np.array([r.saturated[:n] for r in rs], dtype=float)
             axes[2, j].step(rs[0].t[:n], 100 * S.mean(axis=0), where="post", color=COLORS.get(ctrl), lw=1)
         axes[0, j].set_title(f"{tr}: {ctrl} ({len(rs)} trials)\nsaturated in {100 * share:.0f} % of the updates", fontsize=9)
-        axes[2, j].set_xlabel("time $t$ (s)")
-    axes[0, 0].set_ylabel(r"tail bias $\alpha_0$ (deg)")
-    axes[1, 0].set_ylabel(r"tail amplitude $\alpha_a$ (deg)")
+        axes[2, j].set_xlabel("time t (s)")
+    axes[0, 0].set_ylabel("tail bias α₀ (deg)")
+    axes[1, 0].set_ylabel("tail amplitude αₐ (deg)")
     axes[2, 0].set_ylabel("trials saturated (%)")
     axes[2, 0].set_ylim(-5, 105)
     axes[0, 0].plot([], [], color="gray", ls="--", lw=0.8, label="tail limits")

@@ -55,7 +55,8 @@ class WarningRouter:
 
     def __enter__(self) -> "WarningRouter":
         self._ctx.__enter__()
-        warnings.simplefilter("always")
+        if not sys.warnoptions:  # -W / PYTHONWARNINGS given: the user's filters decide what is shown
+            warnings.simplefilter("always")
         warnings.showwarning = self._show  # type: ignore[assignment]
         return self
 

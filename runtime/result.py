@@ -150,12 +150,12 @@ class Result:
         else:
             fig = axes[0].figure
         ax = axes[0]
-        ax.plot(self.ref_fine[0], self.ref_fine[1], "k--", lw=1, label="reference $P_r$")
-        ax.plot(self.x_fine[0], self.x_fine[1], lw=1.2, label="fish $C$")
+        ax.plot(self.ref_fine[0], self.ref_fine[1], "k--", lw=1, label="reference Pᵣ")
+        ax.plot(self.x_fine[0], self.x_fine[1], lw=1.2, label="fish C")
         if self.x.shape[1]:
             ax.plot(self.x[0, 0], self.x[1, 0], "D", ms=6, label="start")
         if self.ref.shape[1]:
-            ax.plot(self.ref[0, 0], self.ref[4, 0], "o", color="g", ms=6, label="path start $P_r(0)$")
+            ax.plot(self.ref[0, 0], self.ref[4, 0], "o", color="g", ms=6, label="path start Pᵣ(0)")
         xs = [a for a in (self.x_fine[0], self.ref_fine[0]) if a.size]
         ys = [a for a in (self.x_fine[1], self.ref_fine[1]) if a.size]
         if xs and ys:
@@ -165,17 +165,17 @@ class Result:
             ax.set_xlim(x0 - m, x1 + m)
             ax.set_ylim(y0 - m, y1 + m)
         ax.set_aspect("equal", adjustable="box")
-        ax.set_xlabel("$X$ (m)")
-        ax.set_ylabel("$Y$ (m)")
+        ax.set_xlabel("X (m)")
+        ax.set_ylabel("Y (m)")
         ax.legend(fontsize=8)
         axes[1].plot(self.t_fine, 100 * self.position_error())
-        axes[1].set_xlabel("time $t$ (s)")
-        axes[1].set_ylabel("position error $|C - P_r|$ (cm)")
+        axes[1].set_xlabel("time t (s)")
+        axes[1].set_ylabel("position error |C − Pᵣ| (cm)")
         axes[1].set_ylim(bottom=0)
         n = self.tail.shape[1]
-        axes[2].step(self.t[:n], np.degrees(self.tail[0]), where="post", label=r"tail bias $\alpha_0$")
-        axes[2].step(self.t[:n], np.degrees(self.tail[1]), where="post", label=r"tail amplitude $\alpha_a$")
-        axes[2].set_xlabel("time $t$ (s)")
+        axes[2].step(self.t[:n], np.degrees(self.tail[0]), where="post", label="tail bias α₀")
+        axes[2].step(self.t[:n], np.degrees(self.tail[1]), where="post", label="tail amplitude αₐ")
+        axes[2].set_xlabel("time t (s)")
         axes[2].set_ylabel("tail angle (deg)")
         axes[2].legend(fontsize=8)
         status = "" if self.ok else f"  [FAILED at {self.fail_time:.1f} s: {self.fail_cause}]"

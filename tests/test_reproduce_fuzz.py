@@ -110,6 +110,6 @@ def test_reproduce_config_fuzz(tmp_path, capsys):
             outcomes["refused"] += 1
         else:
             rows = list(csv.DictReader(open(out / "trials.csv")))
-            assert rows and all(r["status"] == "ok" or r["fail_time"] for r in rows), where
+            assert rows and all(r["status"] == "ok" or r["fail_time_s"] for r in rows), where
             outcomes["ran"] += 1
     assert outcomes["refused"] > 60 and outcomes["ran"] > 10, outcomes

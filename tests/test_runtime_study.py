@@ -58,7 +58,7 @@ def test_failed_trials_reported_others_complete_and_written(tmp_path, monkeypatc
     assert len(rows) == 6
     failed = [r for r in rows if r["status"] == "failed"]
     assert len(failed) == 1 and failed[0]["seed"] == "101" and "position error" in failed[0]["fail_cause"]
-    assert float(failed[0]["fail_time"]) > 0
+    assert float(failed[0]["fail_time_s"]) > 0
     summ = {(r["trajectory"], r["controller"]): r for r in csv.DictReader(open(tmp_path / "summary.csv"))}
     assert summ[("line", "pi")]["failed"] == "1" and summ[("line", "backstepping")]["ok"] == "3"
     md = (tmp_path / "summary.md").read_text()
@@ -94,7 +94,7 @@ def test_trial_raising_inside_the_run_fails_with_time_others_written(tmp_path, m
     for i in ("0", "1"):
         r = by[("raising", i)]
         assert r["status"] == "failed" and "lookup table exhausted" in r["fail_cause"]
-        assert 6.6 < float(r["fail_time"]) <= 7.3  # the hold whose positions need t > 7.3 s
+        assert 6.6 < float(r["fail_time_s"]) <= 7.3  # the hold whose positions need t > 7.3 s
     md = (tmp_path / "summary.md").read_text()
     assert "raising/backstepping trial 0" in md
 
