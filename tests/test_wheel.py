@@ -33,13 +33,15 @@ IGNORE = shutil.ignore_patterns(".git", ".venv", "build", "dist", "results", "_b
 
 
 def _offline_build_possible() -> str | None:
-    if importlib.util.find_spec("setuptools") is None:
-        return "setuptools is not installed in this venv"
-    import setuptools
+    # versions from the metadata: importing setuptools here would clash with a distutils another test imported
+    from importlib import metadata
 
-    major = int(setuptools.__version__.split(".")[0])
-    if major < 70 and importlib.util.find_spec("wheel") is None:
-        return f"setuptools {setuptools.__version__} needs the wheel package for bdist_wheel"
+    try:
+        setuptools = metadata.version("setuptools")
+    except metadata.PackageNotFoundError:
+        return "setuptools is not installed in this venv"
+    if int(setuptools.split(".")[0]) < 70 and importlib.util.find_spec("wheel") is None:
+        return f"setuptools {setuptools} needs the wheel package for bdist_wheel"
     if shutil.which("cc") is None and shutil.which("gcc") is None:
         return "no C compiler"
     return None
@@ -119,8 +121,9 @@ def test_installed_simulate_and_reproduce_from_another_folder(installed):
     p = _run([bin_ / "robofish", "simulate", "--duration", "6", "--output", "sim.png"], cwd=run_dir, env=env)
     assert "backstepping / line / resolved: ok" in p.stdout and "final error" in p.stdout
     assert p.stderr.count("gain condition") <= 1 and "Warning:" not in p.stderr, p.stderr
-    p = _run([py, "-m", "robofish", "reproduce", "--trials", "1", "--duration", "8", "--out", "study"], cwd=run_dir,
-             env=env)
+    (work / "small.toml").write_text('trajectories = ["line"]\nahead_trials = 1\n')  # seconds, not minutes
+    p = _run([py, "-m", "robofish", "reproduce", "--config", work / "small.toml", "--trials", "1", "--duration", "8",
+              "--out", "study"], cwd=run_dir, env=env)
     assert "wrote" in p.stdout
     files = {f.name for f in (run_dir / "study").iterdir()}
     assert {"summary.csv", "summary.md", "config.json", "fig2_line_trajectories.png"} <= files
