@@ -26,19 +26,31 @@ unchecked ``.batch(*arrays, threads=1)`` returns fresh output arrays of shape (N
 (``robofish_batch.c``), optionally over ``threads`` POSIX threads; in double the rows are bit-identical to
 single calls.
 
-The C library is compiled on first use from generated/c (cc -O2 -std=c99 -fPIC -shared) into a cache keyed
-by the sources' SHA-256: $ROBOFISH_CACHE if set, generated/_build/, ~/.cache/robofish (the first that
-works). A cached library that does not load (corrupted, truncated, foreign) is deleted and rebuilt; if no
-library can be built or loaded, ``backend="auto"`` falls back to the CasADi VM with a BackendWarning.
-ROBOFISH_BACKEND=vm forces the CasADi VM (deserialised from generated/casadi/*.casadi).
+The C library is compiled on first use from generated/c (cc -O2 -std=c99 -fPIC -shared; $CC if set) into a
+cache keyed by the sources' SHA-256, the first of these folders that works:
+
+1. ``$ROBOFISH_CACHE`` if set and not empty;
+2. the user cache folder, as ``platformdirs.user_cache_dir("robofish")`` places it: ``$XDG_CACHE_HOME/robofish``
+   (only an absolute ``$XDG_CACHE_HOME``: the XDG spec ignores relative and empty values), else
+   ``~/.cache/robofish``; ``~/Library/Caches/robofish`` on macOS; ``%LOCALAPPDATA%\\robofish\\Cache`` on Windows;
+3. a private folder of this user in the temporary directory (``robofish-cache-UID``, mode 0700).
+
+Never site-packages, the package folder or the current directory (``pip uninstall`` leaves nothing behind but
+the cache). A cached library that does not load (corrupted, truncated, foreign) is deleted and rebuilt. If no
+library can be built or loaded, ``backend="auto"`` falls back to the CasADi VM (same results, about 3x slower)
+with one ``BackendWarning`` per process, in one line; the attempts are logged (logger ``robofish``, DEBUG) and
+not repeated for the other functions. ROBOFISH_BACKEND=vm forces the CasADi VM (deserialised from
+generated/casadi/*.casadi). ``cache_dir()`` is the folder in use.
 """
 
 from __future__ import annotations
 
 import ctypes
+import logging
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import threading
 import warnings
@@ -48,13 +60,15 @@ from typing import Any, Callable
 import numpy as np
 
 from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
+from .results import FLAG_OUTPUTS, RESULT_TYPES, Result
 from .parameters import check_hold, validate_cfg, validate_gains, validate_governor, validate_integral_gains, validate_params
 
 _HERE = Path(__file__).resolve().parent
-_FLAGS = {"ref_slow", "eta_singular", "saturated", "governed"}
 _LIBS: dict[str, ctypes.CDLL] = {}
 _LIB_LOCK = threading.Lock()
 _WARNED: set[str] = set()
+_FAILED: dict[str, "BackendError"] = {}  # precision -> why no library could be built (not retried)
+_LOG = logging.getLogger("robofish")
 
 # Accepted-domain checks by name (the check names of _spec.FUNCTIONS[...]["checks"]); each gets the input
 # arrays in the call's precision and that dtype, and raises ValueError. params/gains/cfg/hold are the C API's
@@ -77,13 +91,45 @@ class BackendWarning(RuntimeWarning):
     """The compiled backend is unavailable; the CasADi VM is used instead (same results, slower)."""
 
 
+def user_cache_dir() -> Path:
+    """The user cache folder of robofish, following platformdirs' ``user_cache_dir("robofish")`` (see the module
+    docstring; a relative or empty $XDG_CACHE_HOME is ignored, as the XDG spec says)."""
+    if sys.platform == "win32":
+        return Path(os.environ.get("LOCALAPPDATA") or Path.home() / "AppData" / "Local") / "robofish" / "Cache"
+    if sys.platform == "darwin":
+        return Path.home() / "Library" / "Caches" / "robofish"
+    xdg = os.environ.get("XDG_CACHE_HOME", "")
+    return (Path(xdg) if xdg.strip() and os.path.isabs(xdg) else Path.home() / ".cache") / "robofish"
+
+
+def _private_tmp_dir() -> Path:
+    """``<tmp>/robofish-cache-UID`` (not created here)."""
+    return Path(tempfile.gettempdir()) / f"robofish-cache-{os.getuid() if hasattr(os, 'getuid') else 0}"
+
+
+def _claim_private(d: Path) -> None:
+    """Create ``d`` with mode 0700; OSError if it is a symlink or another user's (a shared /tmp)."""
+    d.mkdir(mode=0o700, exist_ok=True)
+    if d.is_symlink() or (hasattr(os, "getuid") and os.lstat(d).st_uid != os.getuid()):
+        raise OSError(f"{d} is a symlink or belongs to another user")
+
+
 def _cache_dirs() -> list[Path]:
+    """Candidate cache folders, in the order of the module docstring."""
     dirs = []
-    if os.environ.get("ROBOFISH_CACHE"):
-        dirs.append(Path(os.environ["ROBOFISH_CACHE"]))
-    dirs.append(_HERE / "_build")
-    dirs.append(Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "robofish")
+    if os.environ.get("ROBOFISH_CACHE", "").strip():
+        dirs.append(Path(os.environ["ROBOFISH_CACHE"]).absolute())
+    dirs.append(user_cache_dir())
+    dirs.append(_private_tmp_dir())
     return dirs
+
+
+_CACHE_IN_USE: dict[str, Path] = {}
+
+
+def cache_dir(precision: str = "double") -> Path | None:
+    """The folder the compiled library of ``precision`` was loaded from (None: not loaded, or the VM)."""
+    return _CACHE_IN_USE.get(precision)
 
 
 def _build(sources: tuple[str, ...], target: Path) -> None:
@@ -118,39 +164,52 @@ def _open_fresh(path: Path, symbol: str) -> ctypes.CDLL:
         os.unlink(tmp)
 
 
-def _load(sources: tuple[str, ...], digest: str, tag: str) -> ctypes.CDLL:
-    """The cached library for these sources; a cached file that does not load or lacks the first source's
-    function (corrupted, truncated, foreign) is deleted and rebuilt. BackendError if no cache dir works."""
+def _load(sources: tuple[str, ...], digest: str, tag: str) -> tuple[ctypes.CDLL, Path]:
+    """The cached library for these sources and its folder; a cached file that does not load or lacks the first
+    source's function (corrupted, truncated, foreign) is deleted and rebuilt. BackendError if no folder works."""
     symbol = Path(sources[0]).stem  # CasADi names each file's function after the file
     errors = []
     for d in _cache_dirs():
         target = d / f"librobofish_{tag}_{digest[:16]}.so"
         try:
+            if d == _private_tmp_dir():
+                _claim_private(d)
             if target.exists():
                 try:
-                    return _open(target, symbol)
+                    return _open(target, symbol), d
                 except OSError as exc:
                     errors.append(f"{target}: unusable cached library ({exc})")
                     target.unlink()
                     _build(sources, target)
-                    return _open_fresh(target, symbol)
+                    return _open_fresh(target, symbol), d
+            _LOG.info("compiling the generated C library (%s, first use; takes a few seconds) into %s", tag, d)
             _build(sources, target)
-            return _open(target, symbol)
+            return _open(target, symbol), d
         except (OSError, subprocess.CalledProcessError, BackendError) as exc:
-            errors.append(f"{d}: {getattr(exc, 'stderr', '') or exc}")
-    raise BackendError("could not build or load the generated C library:\n" + "\n".join(errors))
+            errors.append(f"{d}: {(getattr(exc, 'stderr', '') or str(exc)).strip()}")
+            _LOG.debug("C library cache %s not usable: %s", d, errors[-1])
+    raise BackendError("could not build or load the generated C library: " + "; ".join(e.replace("\n", " ") for e in errors))
 
 
 def library(precision: str = "double") -> ctypes.CDLL:
-    """The compiled library of all generated functions in ``precision`` ("double" or "float32")."""
+    """The compiled library of all generated functions in ``precision`` ("double" or "float32"). A failure is
+    remembered: later calls raise the same BackendError without compiling again."""
     with _LIB_LOCK:
         if precision not in _LIBS:
+            if precision in _FAILED:
+                raise _FAILED[precision]
             if precision == "double":
-                _LIBS[precision] = _load(C_SOURCES, SOURCE_SHA256, "d")
+                sources, digest, tag = C_SOURCES, SOURCE_SHA256, "d"
             elif precision == "float32":
-                _LIBS[precision] = _load(C_SOURCES_F32, SOURCE_SHA256_F32, "f32")
+                sources, digest, tag = C_SOURCES_F32, SOURCE_SHA256_F32, "f32"
             else:
                 raise ValueError(f"precision must be 'double' or 'float32', got {precision!r}")
+            try:
+                _LIBS[precision], _CACHE_IN_USE[precision] = _load(sources, digest, tag)
+            except BackendError as exc:
+                _FAILED[precision] = exc
+                raise
+            _LOG.debug("C library (%s) loaded from %s", precision, _CACHE_IN_USE[precision])
         return _LIBS[precision]
 
 
@@ -180,33 +239,6 @@ class _Workspace:
         self.ptrs = tuple(ctypes.addressof(b) for b in self._keep)
 
 
-class Result:
-    """Named outputs of one call; vectors are numpy arrays, scalars floats, flags bools."""
-
-    __slots__ = ("_fields", "_values")
-
-    def __init__(self, fields: tuple[str, ...], values: tuple[Any, ...]) -> None:
-        object.__setattr__(self, "_fields", fields)
-        object.__setattr__(self, "_values", dict(zip(fields, values)))
-
-    def __getattr__(self, name: str) -> Any:
-        try:
-            return self._values[name]
-        except KeyError:
-            raise AttributeError(f"result has no field {name!r}; fields: {self._fields}") from None
-
-    def __getitem__(self, name: str) -> Any:
-        return self._values[name]
-
-    def as_dict(self) -> dict[str, Any]:
-        """All fields as a dict."""
-        return dict(self._values)
-
-    def __repr__(self) -> str:
-        body = ", ".join(f"{k}={v!r}" for k, v in self._values.items())
-        return f"Result({body})"
-
-
 class GeneratedFunction:
     """One generated function; see the module docstring."""
 
@@ -223,11 +255,13 @@ class GeneratedFunction:
         self.output_names = tuple(p[0] for p in self._outputs)
         self._sizes_in = [p[1] * p[2] for p in self._inputs]
         self._single_shapes = tuple((p[1],) if p[2] == 1 else None for p in self._inputs)  # matrix ports: parsed
-        # per output: 0 array, 1 scalar, 2 flag (bool)
-        self._out_kinds = tuple(0 if p[1] * p[2] > 1 else (2 if p[0] in _FLAGS else 1) for p in self._outputs)
+        # per output: 0 float array, 1 float, 2 flag (bool), 3 flag vector (bool array)
+        self._out_kinds = tuple((3 if p[0] in FLAG_OUTPUTS else 0) if p[1] * p[2] > 1 else (2 if p[0] in FLAG_OUTPUTS else 1)
+                                for p in self._outputs)
         ends = np.cumsum([0, *[p[1] * p[2] for p in self._outputs]]).tolist()
         self._out_slices = tuple(zip(ends[:-1], ends[1:]))
         self._checks = self.spec["checks"]
+        self.result_type = RESULT_TYPES[name]
         self._tls = threading.local()
         chosen = os.environ.get("ROBOFISH_BACKEND", backend)
         if chosen not in ("auto", "c", "vm"):
@@ -242,9 +276,13 @@ class GeneratedFunction:
             except BackendError as exc:
                 if chosen == "c" or precision == "float32":
                     raise
-                if precision not in _WARNED:
+                with _LIB_LOCK:
+                    first = precision not in _WARNED
                     _WARNED.add(precision)
-                    warnings.warn(f"robofish: compiled C backend unavailable, using the CasADi VM (same results, slower): {exc}",
+                if first:
+                    reason = str(exc).split(": ", 1)[-1][:300]
+                    warnings.warn(f"compiled C backend unavailable, using the CasADi VM (same results, about 3x slower; "
+                                  f"set CC or ROBOFISH_CACHE to fix, ROBOFISH_BACKEND=vm to silence): {reason}",
                                   BackendWarning, stacklevel=3)
         if self.backend == "vm":
             self._setup_vm()
@@ -430,8 +468,8 @@ class GeneratedFunction:
                                  "input is finite (the C API reports ERR_NUMERIC)")
         values = []
         for (name, _r, _c, _doc, _e), o in zip(self._outputs, self._shape_outputs(outs)):
-            values.append(o.astype(bool) if name in _FLAGS else np.asarray(o, dtype=np.float64))
-        return Result(self.output_names, tuple(values))
+            values.append(o > 0.5 if name in FLAG_OUTPUTS else np.asarray(o, dtype=np.float64))
+        return self.result_type(*values)
 
     def clone(self) -> "GeneratedFunction":
         """An independent instance with its own ``.fast`` buffers (one per thread)."""
@@ -534,6 +572,8 @@ class GeneratedFunction:
         return None
 
     def __call__(self, *args: Any, **kwargs: Any) -> Result:
+        """The validated call; returns this function's result dataclass (``self.result_type``); a batch call
+        (leading batch dimension on some argument) returns it with a leading N on every field."""
         if not kwargs and self.backend == "c" and len(args) == len(self._single_shapes) and all(
                 type(a) is np.ndarray and a.shape == shp for a, shp in zip(args, self._single_shapes)):
             arrays = [a if a.dtype == np.float64 else a.astype(np.float64) for a in args]  # the common case: no parsing
@@ -562,9 +602,11 @@ class GeneratedFunction:
                 for kind, (a, b), p in zip(self._out_kinds, self._out_slices, self._outputs):
                     if kind == 0:
                         values.append(flat[a:b] if p[2] == 1 else flat[a:b].reshape(p[1], p[2], order="F"))
+                    elif kind == 3:
+                        values.append(flat[a:b] > 0.5 if p[2] == 1 else flat[a:b].reshape(p[1], p[2], order="F") > 0.5)
                     else:
-                        values.append(bool(scalars[a]) if kind == 2 else scalars[a])
-                return Result(self.output_names, tuple(values))
+                        values.append(scalars[a] > 0.5 if kind == 2 else scalars[a])
+                return self.result_type(*values)
         else:
             if not all(np.isfinite(a).all() for a in arrays):
                 raise self._nonfinite(arrays, arrays)
@@ -577,10 +619,12 @@ class GeneratedFunction:
         for kind, r in zip(self._out_kinds, raw):
             if kind == 0:
                 values.append(np.array(r, dtype=np.float64, copy=True))
+            elif kind == 3:
+                values.append(np.asarray(r) > 0.5)  # a new bool array
             else:
                 x = float(r[0]) if r.ndim else float(r)
-                values.append(bool(x) if kind == 2 else x)
-        return Result(self.output_names, tuple(values))
+                values.append(x > 0.5 if kind == 2 else x)
+        return self.result_type(*values)
 
     def __repr__(self) -> str:
         sig = ", ".join(self.input_names)
