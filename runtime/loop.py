@@ -144,14 +144,16 @@ def _simulate_c(plant, controller, trajectory, x0, n, hold, t_grid, refs, refs_c
             f"{limits.max_eta_sign_changes}): the law crossed its singularity repeatedly")
     idx = _fine_indices(raw["m"], fine_per_hold)
     t_sub_all = t_grid[:n, None] + offsets[None, :]
-    t_fine, x_fine, r_fine = [np.array([0.0])], [x0[:, None]], [REF[[0, 4], :1]]
-    for kk in range(n_u):
-        sel = idx
-        if fail >= 4 and kk == k_fail:
-            sel = _truncated(idx, first)
-        t_fine.append(t_sub_all[kk, sel])
-        x_fine.append(raw["x_sub"][kk, sel].T)
-        r_fine.append(positions[:, kk, sel])
+    # the holds' fine samples in one gather each (the failed hold of a sub-step failure: its truncated selection)
+    full = k_fail if fail >= 4 else n_u
+    t_fine = [np.array([0.0]), t_sub_all[:full, idx].ravel()]
+    x_fine = [x0[:, None], raw["x_sub"][:full, idx].reshape(-1, 6).T]
+    r_fine = [REF[[0, 4], :1], positions[:, :full, idx].reshape(2, -1)]
+    if fail >= 4 and k_fail < n_u:
+        sel = _truncated(idx, first)
+        t_fine.append(t_sub_all[k_fail, sel])
+        x_fine.append(raw["x_sub"][k_fail, sel].T)
+        r_fine.append(positions[:, k_fail, sel])
     if fail >= 4:
         tests = _CHECK_CAUSES(limits, err0)
         status, fail_time, cause = "failed", float(t_sub_all[k_fail, first]), tests[fail - 4]
