@@ -3,10 +3,13 @@
     robofish reproduce [--out DIR] [--config STUDY.toml] [--trials N] [--duration S] [--seed N]
                        [--plant resolved|resolved_tip|averaged]
     robofish simulate [--config FILE.toml] [--trajectory NAME] [--traj-opt KEY=VALUE ...]
-                      [--controller backstepping|backstepping_integral|pi] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
+                      [--controller backstepping|backstepping_integral|pi|nmpc] [--plant resolved|resolved_tip|averaged] [--gain NAME=VALUE ...]
                       [--param NAME=VALUE ...] [--x0 X Y PSI VX VY WZ] [--duration S] [--seed N]
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
                       [--pil m4f|m3|rv32] [--pil-precision float32|double]
+
+``--gain`` sets controller options: backstepping gains and switches, PIGains fields, or for ``nmpc`` the
+NMPCOptions fields (e.g. ``--gain horizon=30 --gain solver=ipopt``; docs/nmpc.md).
 
 ``--pil TARGET`` runs the backstepping controller on the emulated target (processor in the loop, runtime/pil.py;
 needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
@@ -66,7 +69,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--trajectory", choices=("line", "circle", "lemniscate", "waypoints"))
     s.add_argument("--traj-opt", action="append", default=[], metavar="KEY=VALUE",
                    help="trajectory option, e.g. radius=0.3 or points=[[0,0],[1,0.2]]")
-    s.add_argument("--controller", choices=("backstepping", "backstepping_integral", "pi"))
+    s.add_argument("--controller", choices=("backstepping", "backstepping_integral", "pi", "nmpc"))
     s.add_argument("--plant", choices=("resolved", "resolved_tip", "averaged"))
     s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE")

@@ -50,9 +50,18 @@ CONTROLLER_PRESETS: dict[str, tuple[str, dict]] = {
     "pi_tail": ("pi", {"outputs": "tail", "guidance": "path", "lookahead": 0.2}),
     "backstepping_governed": ("backstepping", {"governor": True}),
     "backstepping_integral_ungoverned": ("backstepping_integral", {"governor": False}),
+    # NMPC baseline (runtime/nmpc.py, docs/nmpc.md): real-time iteration (default), full solves, generated C
+    "nmpc": ("nmpc", {}),
+    "nmpc_ipopt": ("nmpc", {"solver": "ipopt"}),
+    "nmpc_fatrop": ("nmpc", {"solver": "fatrop"}),
+    "nmpc_sqp": ("nmpc", {"solver": "sqp"}),
+    "nmpc_no_observer": ("nmpc", {"disturbance_gain": 0.0}),
+    "nmpc_c": ("nmpc", {"backend": "c", "qpsol": "qrqp"}),
 }
 COLORS = {"backstepping": "tab:blue", "backstepping_integral": "tab:green", "pi": "tab:red", "pi_tail": "tab:orange",
-          "backstepping_governed": "tab:cyan", "backstepping_integral_ungoverned": "tab:olive"}
+          "backstepping_governed": "tab:cyan", "backstepping_integral_ungoverned": "tab:olive", "nmpc": "teal",
+          "nmpc_ipopt": "tab:brown", "nmpc_fatrop": "tab:pink", "nmpc_sqp": "tab:gray", "nmpc_no_observer": "goldenrod",
+          "nmpc_c": "black"}
 PI_LABELS = ("pi", "pi_tail")
 
 FIG_NAMES = {"line": ("fig2_line_trajectories.png", "fig4_line_error.png", "fig6_line_ahead_error.png"),
@@ -64,7 +73,7 @@ class StudyConfig:
     """Configuration of the reproduction study (all of it is written to config.json)."""
 
     trajectories: tuple[str, ...] = ("line", "circle")
-    controllers: tuple[str, ...] = ("backstepping", "backstepping_integral", "pi", "pi_tail")  # CONTROLLER_PRESETS labels
+    controllers: tuple[str, ...] = ("backstepping", "backstepping_integral", "pi", "pi_tail", "nmpc")  # CONTROLLER_PRESETS labels
     n_trials: int = 10
     seed: int = 2019
     duration: float = 150.0
@@ -136,6 +145,24 @@ def transient_metrics(r: Result, band: float, rho_min: float) -> dict[str, float
             "governed_share": float(np.mean(gov > 0.5)) if n else float("nan")}
 
 
+def compute_metrics(rs: list[Result]) -> dict[str, float]:
+    """Over the updates of the trials ``rs``: share of saturated updates, failed solves (NMPC; nan for a
+    controller without a solver), and the wall time per controller step and per solver call (ms: median, p99, max;
+    nan where not recorded)."""
+    sat = [r.saturated for r in rs if r.saturated.size]
+    out = {"saturated_share": float(np.mean(np.concatenate(sat))) if sat else float("nan")}
+    has_solver = any("nmpc_failed" in r.diagnostics for r in rs)
+    out["failed_solves"] = (float(sum(np.nansum(r.diagnostics.get("nmpc_failed", [])) for r in rs)) if has_solver
+                            else float("nan"))
+    for key, diag in (("step_ms", "step_s"), ("solve_ms", "nmpc_solve_s")):
+        v = [r.diagnostics[diag] for r in rs if diag in r.diagnostics]
+        v = np.concatenate(v) * 1e3 if v else np.zeros(0)
+        v = v[np.isfinite(v)]
+        for name, f in (("median", np.median), ("p99", lambda a: np.percentile(a, 99)), ("max", np.max)):
+            out[f"{key}_{name}"] = float(f(v)) if v.size else float("nan")
+    return out
+
+
 @dataclass
 class StudyResult:
     config: StudyConfig
@@ -156,6 +183,7 @@ class StudyResult:
                     m = r.metrics(band=self.config.band)
                     m["t_converge2"] = r.metrics(band=self.config.band2)["t_converge"]
                     m.update(transient_metrics(r, self.config.band, float(G.DEFAULT_GOVERNOR[0])))
+                    m.update(compute_metrics([r]))
                     out.append({"case": case, "trajectory": tr, "controller": ctrl, "trial": i,
                                 "seed": self.config.seed + i, "status": r.status, "fail_time": r.fail_time,
                                 "fail_cause": r.fail_cause or "", **m})
@@ -190,6 +218,9 @@ class StudyResult:
             row[f"{key}_max"] = float(max(m[key] for m in tm)) if tm else float("nan")
         for key in ("eta_small_share", "governed_share"):
             row[key] = float(np.mean([m[key] for m in tm])) if tm else float("nan")
+        # compute and saturation over every trial's updates (failed solves counted in failed trials too)
+        row.update(compute_metrics([r for r in rs if r.ok]))
+        row["failed_solves"] = compute_metrics(rs)["failed_solves"]
         return row
 
 
@@ -286,6 +317,28 @@ def _ahead_table(study: StudyResult) -> list[str]:
     return lines
 
 
+def _ms(v: float) -> str:
+    """A time in ms with a precision that suits it (µs below 1 ms)."""
+    if not math.isfinite(v):
+        return "—"
+    return f"{v * 1e3:.1f} µs" if v < 1 else f"{v:.2f} ms"
+
+
+def _compute_table(study: StudyResult) -> list[str]:
+    """Per (trajectory, controller) of the paper's case: saturated updates, failed solves, wall time per step."""
+    lines = ["| trajectory | controller | saturated updates | failed solves | step, median | step, p99 | step, max | "
+             "solver call, median | solver call, p99 | solver call, max |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in study.summary():
+        if r["case"] != "paper":
+            continue
+        fs = r["failed_solves"]
+        lines.append(
+            f"| {r['trajectory']} | {r['controller']} | {100 * r['saturated_share']:.1f} % | "
+            f"{'—' if not math.isfinite(fs) else f'{fs:.0f}'} | {_ms(r['step_ms_median'])} | {_ms(r['step_ms_p99'])} | "
+            f"{_ms(r['step_ms_max'])} | {_ms(r['solve_ms_median'])} | {_ms(r['solve_ms_p99'])} | {_ms(r['solve_ms_max'])} |")
+    return lines
+
+
 def claim_verdicts(study: StudyResult) -> list[dict]:
     """The paper's claim ("smaller position error ... and faster convergence" than PI, Sec. IV) checked for every
     backstepping controller against every PI structure of the study, per path: final and RMS error smaller
@@ -324,6 +377,9 @@ def summary_markdown(study: StudyResult) -> str:
                                                             ("not faster", v["faster"])) if not ok]
             lines.append(f"- {v['trajectory']}: {v['backstepping']} vs {v['pi']}: {what}"
                          + (f" ({', '.join(detail)})" if detail else ""))
+    lines += ["", "Saturation and compute per controller update (wall time of the Python controller step on this "
+              "machine, over the updates of the successful trials; solver call: the NMPC's solver alone; failed "
+              "solves: updates that fell back to the shifted previous plan):", "", *_compute_table(study)]
     if study.ahead:
         ai = c.ahead_initial
         lines += ["", f"## Starts ahead of the reference: {c.ahead_trials} trials, along "

@@ -5,7 +5,8 @@ At each update time t_k = k * T_hold:
 1. the estimator gives x_hat (``estimator.py``: on the resolved plant the mean over the last tail beat of the
    whole state, pose and velocities; the raw sample on the averaged plant);
 2. the controller computes the tail parameters from x_hat and ref(t_k) (backstepping: the generated
-   ``controller_step``, carrying lambda; PI: ``pi_controller.py``);
+   ``controller_step``, carrying lambda; PI: ``pi_controller.py``; NMPC: ``nmpc.py``, which holds the
+   trajectory itself for its horizon); the wall time of the step goes into the diagnostics as ``step_s``;
 3. the plant advances one hold period with those parameters held (``plants.py``); on the resolved plant
    T_hold = t_s rounded to whole tail beats, so new parameters take effect at a beat boundary.
 
@@ -141,7 +142,9 @@ def simulate(
         x_hat = estimator.estimate()
         try:
             ref_k = REF[:, k] if not lag else (trajectory.jet(float(t_ctrl[k])) if refs_ctrl is None else refs_ctrl[:, k])
+            t_step = time.perf_counter()
             out = controller.step(t, x_hat, ref_k, hold)
+            t_step = time.perf_counter() - t_step
         except TRIAL_ERRORS as exc:
             status, fail_time, cause = "failed", t, f"controller error: {exc}"
             break
@@ -165,6 +168,7 @@ def simulate(
         XH[:, k], TAIL[:, k], U[:, k], V[:, k], SAT[k] = x_hat, out.tail, out.u, out.v, out.saturated
         for name, val in out.info.items():
             DIAG.setdefault(name, np.full(n, np.nan))[k] = val
+        DIAG.setdefault("step_s", np.full(n, np.nan))[k] = t_step  # wall time of the controller's step (s)
         CS.append(cs)
         n_u = k + 1
         err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])

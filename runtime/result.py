@@ -16,7 +16,8 @@ class Result:
     ``tail`` (alpha_0, alpha_a) (2, n), ``u``/``v`` implementable/nominal inputs (2, n) (for the PI with
     ``outputs="tail"``, ``v`` is its nominal channel outputs (alpha_a, alpha_0) in rad), ``saturated`` (n,),
     ``ctrl_state`` lambda or PI integrals before the first and after each update (q, n + 1), ``diagnostics``
-    the controller's scalar diagnostics per update (name -> (n,), e.g. ``eta``, ``rho``, ``g`` of backstepping).
+    the controller's scalar diagnostics per update (name -> (n,), e.g. ``eta``, ``rho``, ``g`` of backstepping), and
+    ``step_s``, the wall time of each controller step measured by the loop (s).
     Fine grid (``t_fine``, ``x_fine`` (6, N), ``ref_fine`` (2, N)): plant states inside the hold periods.
     ``status`` is ``"ok"`` or ``"failed"`` (then ``fail_time`` s, None if unknown, and ``fail_cause``). A
     failed run holds only valid samples (loop.py): its last ``t``/``x`` column may be the last valid

@@ -26,7 +26,7 @@ from .pi_controller import PIController, PIGains
 from .plants import make_plant
 from .result import Result
 
-CONTROLLERS = ("backstepping", "backstepping_integral", "pi")
+CONTROLLERS = ("backstepping", "backstepping_integral", "pi", "nmpc")
 PLANTS = ("resolved", "resolved_tip", "averaged")
 
 
@@ -82,7 +82,7 @@ class Scenario:
     trajectory_options: dict = field(default_factory=dict)
     controller: str = "backstepping"
     plant: str = "resolved"
-    gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields
+    gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields; nmpc: NMPCOptions fields
     params: dict = field(default_factory=dict)  # PARAM_NAMES overrides (plant and controller model)
     plant_params: dict = field(default_factory=dict)  # further overrides for the plant only (model mismatch)
     x0: list | None = None
@@ -126,6 +126,10 @@ class Scenario:
             InitialConditionSpec(**self.initial)
             if self.controller == "pi":
                 PIGains(**self.gains)
+            if self.controller == "nmpc":
+                from .nmpc import NMPCOptions
+
+                NMPCOptions.from_dict(self.gains)
         except TypeError as exc:
             raise ValueError(f"unknown option: {exc}") from exc
 
@@ -160,7 +164,16 @@ class Scenario:
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
         limits = TailLimits(**self.limits)
-        if self.controller.startswith("backstepping"):
+        p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
+                           "plant parameter(s)") if self.plant_params else p)
+        plant = make_plant(self.plant, p_plant, self.n_sub)
+        est = StateEstimator(resolve_mode(self.estimator, self.plant))
+        if self.controller == "nmpc":
+            from .nmpc import build_nmpc
+
+            lag = est.lag(plant, plant.hold_period(self.t_s))  # how old the estimate is at an update (s)
+            ctrl, gains_rec = build_nmpc(p, traj, dict(self.gains), limits, lag)
+        elif self.controller.startswith("backstepping"):
             from .backstepping import build_backstepping
 
             ctrl, gains_rec = build_backstepping(self.controller, p, dict(self.gains), limits)
@@ -173,12 +186,8 @@ class Scenario:
             g = PIGains(**self.gains)
             ctrl = PIController(p, g, limits)
             gains_rec = dataclasses.asdict(g)
-        p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
-                           "plant parameter(s)") if self.plant_params else p)
-        plant = make_plant(self.plant, p_plant, self.n_sub)
         x0 = (np.asarray(self.x0, float) if self.x0 is not None
               else random_initial_condition(traj, self.seed, InitialConditionSpec(**self.initial)))
-        est = StateEstimator(resolve_mode(self.estimator, self.plant))
         config = self.to_dict()
         config.update(
             params_used=dict(zip(G.PARAM_NAMES, p.tolist())),
