@@ -98,7 +98,7 @@ def main(argv=None) -> int:
     ap.add_argument("--reps", type=int, default=3, help="host C repetitions per recorded NMPC step")
     a = ap.parse_args(argv)
     warnings.simplefilter("ignore")
-    build = a.json.parent
+    build = a.json.parent.resolve()
     build.mkdir(parents=True, exist_ok=True)
     res = {"python": python_times()}
     print("## Python, per controller step in the closed loop (line + circle, 2 x 225 updates)\n")
@@ -117,7 +117,7 @@ def main(argv=None) -> int:
     print("| controller | precision | median | p99 | max | agreement with CasADi (max abs, rad) |")
     print("|---|---|---|---|---|---|")
     for prec, ns in res["host_c_backstepping_ns"].items():
-        print(f"| backstepping controller_step (C API) | {prec} | {ns:.0f} ns (mean) | | | golden vectors (make c-test) |")
+        print(f"| backstepping controller_step (C API) | {prec} | {ns:.0f} ns (mean) | | | checked by make c-test |")
     for prec, r in res["host_c_nmpc"].items():
         s = r["ns_per_step"]
         print(f"| nmpc rti N={r.get('horizon', '')} qrqp (generated C) | {prec} | {_fmt(s['median'] * 1e-9)} | {_fmt(s['p99'] * 1e-9)} | "

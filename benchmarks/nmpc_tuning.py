@@ -4,7 +4,8 @@ starts, resolved plant, 150 s, hold one tail beat).
 
     python benchmarks/nmpc_tuning.py --group horizon [--trials 10] [--json out.json]
 
-Groups: horizon, solver, weights, delay, disturbance, all; and ``rk4``: the prediction error of n_rk4 = 1, 2, 4
+Groups: horizon, solver, weights, delay, disturbance, precision (the generated C in the loop, double vs
+float32), ahead (the study's starts ahead at any heading: the cold guess), all; and ``rk4``: the prediction error of n_rk4 = 1, 2, 4
 RK4 steps per hold against 64, over 20 holds of random tail commands (why one step per hold is enough). Prints one markdown table per group: per option set and
 path, final and RMS error (mean over the trials), convergence within 5 cm (trials, mean time), failed trials,
 failed solves, saturated share and the solver-call time per step (median, p99, max; this machine, shared: the
@@ -33,17 +34,22 @@ GROUPS: dict[str, list[dict]] = {
     "delay": [{"delay_compensation": True}, {"delay_compensation": False}],
     "disturbance": [{"disturbance_gain": 0.0}, {}, {"disturbance_gain": 0.1}, {"disturbance_gain": 0.2},
                     {"disturbance_states": "velocity"}, {"disturbance_states": "velocity", "disturbance_gain": 0.1}],
+    # the generated C in the loop: double (what the M4F build runs in software double) and float32
+    "precision": [{"qpsol": "qrqp", "backend": "c"}, {"qpsol": "qrqp", "backend": "c_f32"}],
+    # the study's starts ahead of the reference at any heading (StudyConfig.ahead_initial)
+    "ahead": [{}, {"cold_guess": "straight"}],
 }
 
 
-def scan(options: dict, trials: int, trajectories=("line", "circle")) -> list[dict]:
+def scan(options: dict, trials: int, trajectories=("line", "circle"), ahead: bool = False) -> list[dict]:
     cfg = StudyConfig()
     rows = []
     for tr in trajectories:
         rs, t0 = [], time.perf_counter()
         for i in range(trials):
             sc = Scenario(trajectory=tr, controller="nmpc", plant=cfg.plant, gains=dict(options), seed=cfg.seed + i,
-                          duration=cfg.duration, t_s=cfg.t_s, initial=dict(cfg.initial))
+                          duration=cfg.duration, t_s=cfg.t_s,
+                          initial=dict(cfg.ahead_initial if ahead else cfg.initial))
             rs.append(sc.run())
         ok = [r for r in rs if r.ok]
         ms = [r.metrics(band=cfg.band) for r in ok]
@@ -112,7 +118,7 @@ def main(argv=None) -> int:
     if a.group in ("rk4", "all"):
         print(f"## rk4 (prediction over {20} holds of {2 * np.pi / (3 * np.pi):.4f} s)\n\n{rk4_accuracy()}\n", flush=True)
     for g in (GROUPS if a.group == "all" else [] if a.group == "rk4" else [a.group]):
-        rows = [row for opts in GROUPS[g] for row in scan(opts, a.trials)]
+        rows = [row for opts in GROUPS[g] for row in scan(opts, a.trials, ahead=g == "ahead")]
         out[g] = rows
         print(f"## {g}\n\n{table(rows)}\n", flush=True)
     if a.json:

@@ -204,9 +204,9 @@ def stats(v: list[float]) -> dict:
 
 
 def prepare(code: C.NMPCCode, precision: str, cases: dict, idx: list[int], build: pathlib.Path) -> pathlib.Path:
-    d = build / code.stem(precision)
+    d = (build / code.stem(precision)).resolve()
     d.mkdir(parents=True, exist_ok=True)
-    src = C.generate_sources(code, d, precision)
+    src = C.generate_sources(code, d, precision, int32=True)  # 32-bit indices, as on the MCU
     write_cases(cases, idx, d, src.with_suffix(".h").name)
     return d
 
@@ -311,7 +311,7 @@ def main(argv=None) -> int:
     ap.add_argument("--duration", type=float, default=150.0, help="length of the recorded run (s)")
     ap.add_argument("--reps", type=int, default=5, help="host repetitions per case")
     ap.add_argument("--target", default=None, help="also run on this embedded target (m4f, m3, rv32)")
-    ap.add_argument("--target-cases", type=int, default=8)
+    ap.add_argument("--target-cases", type=int, default=24, help="recorded steps run on the target (spread over the run)")
     ap.add_argument("--precision", default="both", choices=("double", "float32", "both"))
     ap.add_argument("--timeout", type=float, default=900.0)
     ap.add_argument("--opt", default="-O2", help="optimisation level of the target build (reports use -O2)")

@@ -19,7 +19,7 @@ tracking despite the averaged-vs-resolved model mismatch; the gain and its margi
 
 Failed solve: ``ipopt``/``fatrop``/``sqp`` not converged, the RTI's QP failed, or a non-finite / out-of-box
 result. Then the controller applies the previous plan shifted by one hold (its second tail command; the cold
-guess if there is none yet), keeps that plan as the next warm start and records ``nmpc_failed = 1``.
+guess, a line-of-sight roll-out, if there is none yet), keeps that plan as the next warm start and records ``nmpc_failed = 1``.
 ``step``'s info: ``nmpc_failed``, ``nmpc_iter`` (solver iterations), ``nmpc_cost``, ``nmpc_solve_s`` (wall time of
 the solver call, s). ``u`` = tail_map(tail) (eqs. 22-23); ``v`` = u (there is no pre-saturation command: the
 tail parameters are the decision variables and respect the box by construction); ``saturated``: a box limit is
@@ -44,6 +44,9 @@ from .trajectories import Trajectory
 SAT_TOL_RAD = 1e-4  # a tail parameter this close to a limit counts as saturated
 BOX_TOL_RAD = 1e-6  # a solver result further outside the box than this counts as a failed solve
 BACKENDS = ("casadi", "c", "c_f32")
+COLD_LOS_GAIN = 2.0  # rad of alpha_0 per rad of line-of-sight heading error in the cold guess
+COLD_GUESSES = ("los", "straight")
+COLD_INTERIOR = 0.9
 
 
 @dataclass(frozen=True)
@@ -64,6 +67,7 @@ class NMPCOptions:
     disturbance_gain: float = 0.05  # observer gain of the additive model-error estimate d per hold (0: off)
     disturbance_states: str = "all"  # the components of d estimated: "all" or "velocity"
     backend: str = "casadi"  # "casadi": the CasADi solver; "c" / "c_f32": its generated C in double / float32 (nmpc_c.py)
+    cold_guess: str = "los"  # first plan: "los" (line-of-sight roll-out) or "straight" (full amplitude, alpha_0 = 0)
 
     def __post_init__(self) -> None:
         if self.solver not in O.SOLVERS:
@@ -89,6 +93,8 @@ class NMPCOptions:
             raise ValueError(f"nmpc option disturbance_states must be 'all' or 'velocity', got {self.disturbance_states!r}")
         if not self.disturbance_gain <= 1:
             raise ValueError(f"nmpc option disturbance_gain must be in [0, 1], got {self.disturbance_gain!r}")
+        if self.cold_guess not in COLD_GUESSES:
+            raise ValueError(f"nmpc option cold_guess must be one of {COLD_GUESSES}, got {self.cold_guess!r}")
         if not isinstance(self.delay_compensation, bool):
             raise ValueError(f"nmpc option delay_compensation must be true or false, got {self.delay_compensation!r}")
 
@@ -193,12 +199,18 @@ class NMPCController:
             xk = xn.copy()
         return xk
 
-    def _cold_guess(self, x0: np.ndarray, a_prev: np.ndarray, dt: float) -> np.ndarray:
-        """Straight swimming at full amplitude, rolled out on the averaged model."""
+    def _cold_guess(self, x0: np.ndarray, a_prev: np.ndarray, dt: float, nodes: np.ndarray) -> np.ndarray:
+        """A line-of-sight roll-out on the averaged model: alpha_a and alpha_0 = -COLD_LOS_GAIN x (heading error to
+        the reference node) at 90 % of their limits (c9 < 0: a positive alpha_0 turns clockwise). Straight
+        swimming as the cold guess let the first solve stop the fish (alpha_a -> 0, where u and its gradient
+        vanish) in 5 of 20 starts ahead of the reference, and it stayed stopped (docs/nmpc.md)."""
         w = np.zeros(O.n_decision(self.horizon))
-        a = np.array([0.0, self._cfg[3]])
-        x, b = x0, a_prev
+        x, b = np.asarray(x0, dtype=float), a_prev
         for j in range(self.horizon):
+            e = math.atan2(nodes[1, j] - x[1], nodes[0, j] - x[0]) - x[2]
+            e = math.atan2(math.sin(e), math.cos(e)) if self.options.cold_guess == "los" else 0.0
+            # inside the box (COLD_INTERIOR of each limit): a guess on the bounds made qrqp's first QP fail
+            a = COLD_INTERIOR * np.array([float(np.clip(-COLD_LOS_GAIN * e, self._cfg[1], self._cfg[2])), self._cfg[3]])
             w[self._iz[j]] = np.concatenate([x, b])
             w[self._ia[j]] = a
             x, b = self._flow(x, a, dt), a
@@ -280,7 +292,7 @@ class NMPCController:
         z0 = self._call(self._initial_stage, x_hat, a_prev, lag, dt, self.p, self.d)
         x0 = z0[:O.NX]
         if self._w is None:
-            guess = self._cold_guess(x0, a_prev, dt)
+            guess = self._cold_guess(x0, a_prev, dt, nodes)
             lam_g0 = np.zeros(O.NZ * self.horizon)
             lam_x0 = np.zeros_like(guess)
         else:

@@ -92,15 +92,20 @@ class NMPCCode:
                               expand=False)
 
 
-def generate_sources(code: NMPCCode, out_dir: Path, precision: str = "double") -> Path:
-    """Write <stem>.c/.h (solver + initial_stage) into ``out_dir``; returns the .c path."""
+def generate_sources(code: NMPCCode, out_dir: Path, precision: str = "double", int32: bool = False) -> Path:
+    """Write <stem>.c/.h (solver, initial_stage, disturbance_update) into ``out_dir``; returns the .c path.
+
+    ``int32``: casadi_int = int (halves the integer work and the sparsity tables on a 32-bit MCU; always so in
+    float32); the double default (long long) is what ``casadi.external`` loads."""
     if precision not in PRECISIONS:
         raise ValueError(f"precision must be one of {PRECISIONS}, got {precision!r}")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     opts: dict = {"with_header": True}
+    if int32 or precision == "float32":
+        opts.update(casadi_int="int")
     if precision == "float32":
-        opts.update(casadi_real="float", casadi_int="int")
+        opts.update(casadi_real="float")
         (out_dir / F32_MATH_HEADER).write_text(_F32_MATH)
     stem = code.stem(precision)
     cg = ca.CodeGenerator(f"{stem}.c", opts)

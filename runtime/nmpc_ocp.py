@@ -22,6 +22,10 @@ Cost, a sum of squares (Gauss-Newton Hessian = J^T J), node j = 1..N at t_k + j 
     1/2 sum_j  s_j [ q_pos |(X_j, Y_j) - P_r(t_j)|^2 + q_psi |(cos psi_j, sin psi_j) - (cos, sin) psi_bar_r(t_j)|^2 ]
   + 1/2 r_rate sum_{j=0}^{N-1} |a_j - b_j|^2            (the term of j = 0 only if has_prev)
 
+The problem is not convex: at alpha_a = 0 both u (eqs. 22-23, alpha_a^2 form) and its Jacobian vanish, a
+stationary region a solver started from a poor guess can settle in (the controller's cold guess, a line-of-sight
+roll-out, avoids it; docs/nmpc.md).
+
 with s_j = 1, s_N = ``terminal`` (terminal cost). The heading residual 2 - 2 cos(psi - psi_bar_r) is wrap-free.
 
 Parameter vector P (``ParamLayout``): has_prev, dt, the model parameters p (16), d (6), the weights (q_pos,
@@ -42,6 +46,7 @@ NX, NA = 6, 2  # model state, tail command
 NZ = NX + NA  # stage state (x, previous command)
 STRIDE = NZ + NA
 N_WEIGHTS = 4  # q_pos, q_psi, r_rate, terminal
+N_REF = 4  # per node: X_r, Y_r, cos psi_bar_r, sin psi_bar_r
 DEFAULT_HORIZON = 15  # holds (10 s at the study's hold): the shortest horizon at which tracking stops improving
 SOLVERS = ("rti", "sqp", "ipopt", "fatrop")
 QP_SOLVERS = ("qrqp", "hpipm", "daqp", "osqp")
@@ -59,7 +64,7 @@ class ParamLayout:
 
     def slices(self) -> dict[str, slice]:
         sizes = (("has_prev", 1), ("dt", 1), ("p", self.n_model), ("d", NX), ("weights", N_WEIGHTS),
-                 ("ref", 4 * self.horizon))
+                 ("ref", N_REF * self.horizon))
         out, i = {}, 0
         for name, n in sizes:
             out[name] = slice(i, i + n)
@@ -173,7 +178,7 @@ def build_ocp(horizon: int, n_rk4: int = 1) -> OCP:
     has_prev, dt, p, d = P[s["has_prev"]], P[s["dt"]], P[s["p"]], P[s["d"]]
     wts = P[s["weights"]]
     q_pos, q_psi, r_rate, terminal = wts[0], wts[1], wts[2], wts[3]
-    ref = ca.reshape(P[s["ref"]], 4, N)
+    ref = ca.reshape(P[s["ref"]], N_REF, N)
     w = ca.MX.sym("w", n_decision(N))
     stages = ca.reshape(w[: STRIDE * N], STRIDE, N)  # column j: (z_j, a_j)
     Z, A = stages[:NZ, :], stages[NZ:, :]

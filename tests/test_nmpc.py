@@ -34,6 +34,21 @@ def test_tracks_the_averaged_model_from_nominal_starts(trajectory, seed):
     assert r.config["gains_used"]["solver"] == "rti" and r.config["gains_used"]["estimate_lag"] == 0.0
 
 
+@pytest.mark.parametrize("cold_guess, converges", [("los", True), ("straight", False)])
+def test_a_start_ahead_facing_away_needs_the_line_of_sight_cold_guess(cold_guess, converges):
+    """The study's start ahead of the reference, seed 2023 (facing -139 deg): from a straight cold guess the first
+    solve stops the fish (alpha_a = 0, where u and its gradient vanish) and it never swims again."""
+    cfg = experiments.StudyConfig()
+    r = Scenario(trajectory="line", controller="nmpc", gains={"cold_guess": cold_guess}, seed=cfg.seed + 4,
+                 duration=60.0, initial=dict(cfg.ahead_initial)).run()
+    assert r.ok
+    e_end = r.position_error()[-1]
+    if converges:
+        assert e_end < 0.01
+    else:
+        assert e_end > 0.5 and np.all(r.tail[1] < 1e-3)  # alpha_a stays at 0
+
+
 @pytest.mark.parametrize("solver", ["rti", "ipopt"])
 def test_limits_respected_at_every_update(solver):
     lim = TailLimits(alpha0_min_deg=-20.0, alpha0_max_deg=35.0, alpha_a_max_deg=25.0)
@@ -91,8 +106,8 @@ def test_a_real_solver_failure_is_a_fallback_not_a_crash():
                  duration=10.0).run()
     assert r.ok
     assert np.all(r.diagnostics["nmpc_failed"] == 1)
-    np.testing.assert_allclose(r.tail[1], math.radians(30.0))  # the cold plan: straight at full amplitude
-    np.testing.assert_allclose(r.tail[0], 0.0)
+    np.testing.assert_allclose(r.tail[1], NM.COLD_INTERIOR * math.radians(30.0))  # the cold plan (line of sight)
+    assert np.all(np.isfinite(r.tail)) and r.ctrl_state[2, -1] == r.tail.shape[1]
 
 
 def test_solvers_agree_at_a_converged_problem():
@@ -100,8 +115,8 @@ def test_solvers_agree_at_a_converged_problem():
     traj = Scenario(trajectory="circle").build_trajectory()
     x0 = np.array([0.05, 0.15, -0.2, 0.02, 0.0, 0.05])
     firsts = {}
-    for solver in ("sqp", "ipopt", "fatrop"):
-        ctrl, _ = NM.build_nmpc(G.DEFAULT_PARAMS, traj, {"solver": solver, "tol": 1e-8, "max_iter": 300},
+    for solver, tol in (("sqp", 1e-6), ("ipopt", 1e-8), ("fatrop", 1e-8)):  # GN-SQP stalls below 1e-6
+        ctrl, _ = NM.build_nmpc(G.DEFAULT_PARAMS, traj, {"solver": solver, "tol": tol, "max_iter": 300},
                                 TailLimits(), 0.0)
         out = ctrl.step(0.0, x0, traj.jet(0.0), 2 * np.pi / (3 * np.pi))
         assert out.info["nmpc_failed"] == 0
@@ -113,7 +128,7 @@ def test_solvers_agree_at_a_converged_problem():
 @pytest.mark.parametrize("options, match", [({"horizon": 0}, "horizon"), ({"solver": "snopt"}, "solver"),
                                             ({"q_pos": -1.0}, "q_pos"), ({"horizn": 3}, "horizn"),
                                             ({"backend": "c", "solver": "ipopt"}, "backend"),
-                                            ({"disturbance_states": "some"}, "disturbance_states")])
+                                            ({"disturbance_states": "some"}, "disturbance_states"), ({"cold_guess": "pi"}, "cold_guess")])
 def test_bad_options_are_named(options, match):
     with pytest.raises(ValueError, match=match):
         Scenario.from_dict({"controller": "nmpc", "gains": options}).validate()
