@@ -22,11 +22,10 @@ Cost, a sum of squares (Gauss-Newton Hessian = J^T J), node j = 1..N at t_k + j 
     1/2 sum_j  s_j [ q_pos |(X_j, Y_j) - P_r(t_j)|^2 + q_psi |(cos psi_j, sin psi_j) - (cos, sin) psi_bar_r(t_j)|^2 ]
   + 1/2 r_rate sum_{j=0}^{N-1} |a_j - b_j|^2            (the term of j = 0 only if has_prev)
 
+with s_j = 1, s_N = ``terminal`` (terminal cost). The heading residual 2 - 2 cos(psi - psi_bar_r) is wrap-free.
 The problem is not convex: at alpha_a = 0 both u (eqs. 22-23, alpha_a^2 form) and its Jacobian vanish, a
 stationary region a solver started from a poor guess can settle in (the controller's cold guess, a line-of-sight
 roll-out, avoids it; docs/nmpc.md).
-
-with s_j = 1, s_N = ``terminal`` (terminal cost). The heading residual 2 - 2 cos(psi - psi_bar_r) is wrap-free.
 
 Parameter vector P (``ParamLayout``): has_prev, dt, the model parameters p (16), d (6), the weights (q_pos,
 q_psi, r_rate, terminal) and the reference nodes [X_r, Y_r, cos psi_bar_r, sin psi_bar_r] for j = 1..N (4 N).
@@ -260,7 +259,7 @@ def build_solver(horizon: int, n_rk4: int, solver: str, max_iter: int, tol: floa
     """The nlpsol Function of the problem (built once per process and option set; stateless between calls).
 
     ``expand``: evaluate as SX (fastest through CasADi's virtual machine; the runtime default); False keeps the
-    MX graph with one stage Function called per stage (compact generated C, ``nmpc_codegen``)."""
+    MX graph with one stage Function called per stage (compact generated C, ``nmpc_c``)."""
     if solver not in SOLVERS:
         raise ValueError(f"unknown NMPC solver {solver!r}; expected one of {SOLVERS}")
     if qpsol not in QP_SOLVERS:
