@@ -558,5 +558,5 @@ C_SOURCES_F32 = (
     "robofish_batch_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "e916cc9c8540b2c90bc7d5b69b5e7175bb908c0d5f5b2cab65e3178f57cd6968"
+SOURCE_SHA256 = "e746f70d127ea1306e44e91c803620b99c94eac22a5edea405755d38549bf35c"
 SOURCE_SHA256_F32 = "4d63e8f52e174990de25e5e40712cbc72cba5ccb0ed81cd4a61c1ed9f13e524f"

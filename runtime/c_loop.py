@@ -21,7 +21,7 @@ from .estimator import StateEstimator
 from .plants import N_SUB_BEAT, ResolvedPlant
 
 # rows of the diagnostics array (robofish_sim_loop.c SIM_D_*) and the Python controller's info names
-DIAG = ("g", "governed", "rho", "xi_x", "xi_y", "ref_slow", "eta_singular", "eta")
+DIAG = ("g", "governed", "rho", "xi_x", "xi_y", "ref_slow", "eta_singular", "eta", "step_s")
 FAIL_COMMAND, FAIL_STATE, FAIL_ETA = 1, 2, 3  # robofish_sim_loop.c SIM_FAIL_*; 4..8: loop._check's tests in order
 
 

@@ -2,6 +2,9 @@
 (check a gain set). ``robofish --help`` and ``robofish CMD --help`` list every flag with its unit and default;
 ``python -m robofish`` is the same command.
 
+``--gain`` sets controller options: backstepping gains and switches, PIGains fields, or for ``nmpc`` the
+NMPCOptions fields (e.g. ``--gain horizon=30 --gain solver=ipopt``; docs/nmpc.md).
+
 ``--pil TARGET`` runs the backstepping controller (either law, with its governor) on the emulated target (processor
 in the loop, runtime/pil.py;
 needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
@@ -144,7 +147,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--plant", choices=PLANTS, help=f"plant model (default {d.plant})")
     s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE",
                    help="gain or controller option, repeatable; backstepping: " + _names(G.parameters.GAIN_UNITS, G.GAIN_NAMES)
-                        + "; pi: the PIGains fields (docs/runtime.md); check a set with robofish gains")
+                        + "; pi: the PIGains fields (docs/runtime.md); nmpc: the NMPCOptions fields, e.g. horizon=30 "
+                        "solver=ipopt (docs/nmpc.md); check a backstepping set with robofish gains")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="model parameter override (Table I), repeatable: " + _names(G.parameters.PARAM_UNITS, G.PARAM_NAMES))
     s.add_argument("--x0", type=float, nargs=6, metavar=("X", "Y", "PSI", "VX", "VY", "WZ"),

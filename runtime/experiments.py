@@ -18,7 +18,10 @@ folder (``write_outputs``):
   converge within ``band`` and within ``band2`` (mean +- std over the successful trials) and the failures; the
   claim verdict for each PI structure; for the starts ahead the last time away from the path and saturated
   and the share of updates with a small eta margin;
-* ``trials.csv``: the same per trial (status, failure time and cause);
+* ``trials.csv``: the same per trial (status, failure time and cause); both CSVs hold results only, the same in
+  every run with the same configuration;
+* ``compute.csv``: per case, trajectory and controller the wall time per controller step and per solver call
+  (ms: median, p99, max over the successful trials' updates; a measurement of this machine, also in summary.md);
 * ``timeseries.npz``: every trial's time series in SI (keys ``[ahead/]<traj>/<controller>/<trial>/<series>``), with
   ``rows/<series>``, ``units/<series>`` and ``about/<series>`` (result.SERIES);
 * ``config.json``: the exact study configuration, parameters and gains used, and the provenance (package
@@ -54,7 +57,9 @@ from .result import Result, series_labels
 from .scenario import CONTROLLER_PRESETS, InitialConditionSpec, Scenario
 
 COLORS = {"backstepping": "tab:blue", "backstepping_integral": "tab:green", "pi": "tab:red", "pi_tail": "tab:orange",
-          "backstepping_governed": "tab:cyan", "backstepping_integral_ungoverned": "tab:olive"}
+          "backstepping_governed": "tab:cyan", "backstepping_integral_ungoverned": "tab:olive", "nmpc": "teal",
+          "nmpc_ipopt": "tab:brown", "nmpc_fatrop": "tab:pink", "nmpc_sqp": "tab:gray", "nmpc_no_observer": "goldenrod",
+          "nmpc_c": "black"}
 PI_LABELS = ("pi", "pi_tail")
 
 MAX_TRIALS = 100_000
@@ -76,7 +81,7 @@ class StudyConfig:
     """Configuration of the reproduction study (all of it is written to config.json)."""
 
     trajectories: tuple[str, ...] = ("line", "circle")
-    controllers: tuple[str, ...] = ("backstepping", "backstepping_integral", "pi", "pi_tail")  # CONTROLLER_PRESETS labels
+    controllers: tuple[str, ...] = ("backstepping", "backstepping_integral", "pi", "pi_tail", "nmpc")  # CONTROLLER_PRESETS labels
     n_trials: int = 10
     seed: int = 2019
     duration: float = 150.0
@@ -189,6 +194,29 @@ def transient_metrics(r: Result, band: float, rho_min: float) -> dict[str, float
             "governed_share": float(np.mean(gov > 0.5)) if n else float("nan")}
 
 
+# Wall-time metrics of compute_metrics: measurements of the machine, not results, so they go to compute.csv and
+# summary.md only (summary.csv and trials.csv stay the same from run to run).
+TIMING_KEYS = tuple(f"{k}_{s}" for k in ("step_ms", "solve_ms") for s in ("median", "p99", "max"))
+
+
+def compute_metrics(rs: list[Result]) -> dict[str, float]:
+    """Over the updates of the trials ``rs``: share of saturated updates, failed solves (NMPC; nan for a
+    controller without a solver), and the wall time per controller step and per solver call (ms: median, p99, max;
+    nan where not recorded)."""
+    sat = [r.saturated for r in rs if r.saturated.size]
+    out = {"saturated_share": float(np.mean(np.concatenate(sat))) if sat else float("nan")}
+    has_solver = any("nmpc_failed" in r.diagnostics for r in rs)
+    out["failed_solves"] = (float(sum(np.nansum(r.diagnostics.get("nmpc_failed", [])) for r in rs)) if has_solver
+                            else float("nan"))
+    for key, diag in (("step_ms", "step_s"), ("solve_ms", "nmpc_solve_s")):
+        v = [r.diagnostics[diag] for r in rs if diag in r.diagnostics]
+        v = np.concatenate(v) * 1e3 if v else np.zeros(0)
+        v = v[np.isfinite(v)]
+        for name, f in (("median", np.median), ("p99", lambda a: np.percentile(a, 99)), ("max", np.max)):
+            out[f"{key}_{name}"] = float(f(v)) if v.size else float("nan")
+    return out
+
+
 @dataclass
 class StudyResult:
     config: StudyConfig
@@ -209,6 +237,7 @@ class StudyResult:
                     m = r.metrics(band=self.config.band)
                     m["t_converge2"] = r.metrics(band=self.config.band2)["t_converge"]
                     m.update(transient_metrics(r, self.config.band, float(G.DEFAULT_GOVERNOR[0])))
+                    m.update(compute_metrics([r]))
                     out.append({"case": case, "trajectory": tr, "controller": ctrl, "trial": i,
                                 "seed": self.config.seed + i, "status": r.status, "fail_time": r.fail_time,
                                 "fail_cause": r.fail_cause or "", **m})
@@ -243,6 +272,9 @@ class StudyResult:
             row[f"{key}_max"] = float(max(m[key] for m in tm)) if tm else float("nan")
         for key in ("eta_small_share", "governed_share"):
             row[key] = float(np.mean([m[key] for m in tm])) if tm else float("nan")
+        # compute and saturation over every trial's updates (failed solves counted in failed trials too)
+        row.update(compute_metrics([r for r in rs if r.ok]))
+        row["failed_solves"] = compute_metrics(rs)["failed_solves"]
         return row
 
 
@@ -294,7 +326,7 @@ def csv_column(key: str, band: float, band2: float) -> tuple[str, float]:
         return f"converged_{b2 if base.endswith('2') else b1}", 1.0
     if base in ("last_away", "last_saturated", "fail_time"):
         return f"{base}{stat}_s", 1.0
-    if base in ("eta_small_share", "governed_share"):
+    if base in ("eta_small_share", "governed_share", "saturated_share"):
         return f"{base}{stat}_pct", 100.0
     return key, 1.0
 
@@ -359,6 +391,28 @@ def _ahead_table(study: StudyResult) -> list[str]:
     return lines
 
 
+def _ms(v: float) -> str:
+    """A time in ms with a precision that suits it (µs below 1 ms)."""
+    if not math.isfinite(v):
+        return "—"
+    return f"{v * 1e3:.1f} µs" if v < 1 else f"{v:.2f} ms"
+
+
+def _compute_table(study: StudyResult) -> list[str]:
+    """Per (trajectory, controller) of the paper's case: saturated updates, failed solves, wall time per step."""
+    lines = ["| trajectory | controller | saturated updates | failed solves | step, median | step, p99 | step, max | "
+             "solver call, median | solver call, p99 | solver call, max |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in study.summary():
+        if r["case"] != "paper":
+            continue
+        fs = r["failed_solves"]
+        lines.append(
+            f"| {r['trajectory']} | {r['controller']} | {100 * r['saturated_share']:.1f} % | "
+            f"{'—' if not math.isfinite(fs) else f'{fs:.0f}'} | {_ms(r['step_ms_median'])} | {_ms(r['step_ms_p99'])} | "
+            f"{_ms(r['step_ms_max'])} | {_ms(r['solve_ms_median'])} | {_ms(r['solve_ms_p99'])} | {_ms(r['solve_ms_max'])} |")
+    return lines
+
+
 def claim_verdicts(study: StudyResult) -> list[dict]:
     """The paper's claim ("smaller position error ... and faster convergence" than PI, Sec. IV) checked for every
     backstepping controller against every PI structure of the study, per path: final and RMS error smaller
@@ -397,6 +451,9 @@ def summary_markdown(study: StudyResult) -> str:
                                                             ("not faster", v["faster"])) if not ok]
             lines.append(f"- {v['trajectory']}: {v['backstepping']} vs {v['pi']}: {what}"
                          + (f" ({', '.join(detail)})" if detail else ""))
+    lines += ["", "Saturation and compute per controller update (wall time of the Python controller step on this "
+              "machine, over the updates of the successful trials; solver call: the NMPC's solver alone; failed "
+              "solves: updates that fell back to the shifted previous plan):", "", *_compute_table(study)]
     if study.ahead:
         ai = c.ahead_initial
         lines += ["", f"## Starts ahead of the reference: {c.ahead_trials} trials, along "
@@ -573,7 +630,7 @@ def _replaceable(out: Path) -> bool:
     if not out.is_dir():
         return False
     names = {p.name for p in out.iterdir()}
-    known = {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json", STUDY_MARKER}
+    known = {"summary.csv", "summary.md", "trials.csv", "compute.csv", "timeseries.npz", "config.json", STUDY_MARKER}
     return not names or STUDY_MARKER in names or all(n in known or n.startswith("fig") or n.startswith(".") for n in names)
 
 
@@ -646,15 +703,22 @@ def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True,
     return [Path(out_dir) / p.name for p in written]
 
 
+def _results_only(rows: list[dict]) -> list[dict]:
+    """``rows`` without the wall-time columns (TIMING_KEYS)."""
+    return [{k: v for k, v in r.items() if k not in TIMING_KEYS} for r in rows]
+
+
 def _write_files(study: StudyResult, out: Path, figures: bool, command: list[str] | None) -> list[Path]:
     from .provenance import provenance
 
     c = study.config
     written = [
         atomic.write_text(out / STUDY_MARKER, "robofish study output folder (replaced as a whole by the next run)\n"),
-        atomic.write_text(out / "summary.csv", _csv(study.summary(), c.band, c.band2)),
+        atomic.write_text(out / "summary.csv", _csv(_results_only(study.summary()), c.band, c.band2)),
         atomic.write_text(out / "summary.md", summary_markdown(study)),
-        atomic.write_text(out / "trials.csv", _csv(study.rows(), c.band, c.band2)),
+        atomic.write_text(out / "trials.csv", _csv(_results_only(study.rows()), c.band, c.band2)),
+        atomic.write_text(out / "compute.csv", _csv([{k: r[k] for k in ("case", "trajectory", "controller", *TIMING_KEYS)}
+                                                     for r in study.summary()], c.band, c.band2)),
     ]
     arrays = series_labels()
     for case, results in study.cases():

@@ -27,7 +27,7 @@ from .pi_controller import PIController, PIGains
 from .plants import make_plant
 from .result import Result
 
-CONTROLLERS = ("backstepping", "backstepping_integral", "pi")
+CONTROLLERS = ("backstepping", "backstepping_integral", "pi", "nmpc")
 PLANTS = ("resolved", "resolved_tip", "averaged")
 
 # Named controller set-ups: label -> (a CONTROLLERS kind, default options under the user's gains). Labels are
@@ -42,6 +42,13 @@ CONTROLLER_PRESETS: dict[str, tuple[str, dict]] = {
     "pi_tail": ("pi", {"outputs": "tail", "guidance": "path", "lookahead": 0.2}),
     "backstepping_governed": ("backstepping", {"governor": True}),
     "backstepping_integral_ungoverned": ("backstepping_integral", {"governor": False}),
+    # NMPC baseline (runtime/nmpc.py, docs/nmpc.md): real-time iteration (default), full solves, generated C
+    "nmpc": ("nmpc", {}),
+    "nmpc_ipopt": ("nmpc", {"solver": "ipopt"}),
+    "nmpc_fatrop": ("nmpc", {"solver": "fatrop"}),
+    "nmpc_sqp": ("nmpc", {"solver": "sqp"}),
+    "nmpc_no_observer": ("nmpc", {"disturbance_gain": 0.0}),
+    "nmpc_c": ("nmpc", {"backend": "c", "qpsol": "qrqp"}),
 }
 
 
@@ -149,7 +156,7 @@ class Scenario:
     trajectory_options: dict = field(default_factory=dict)
     controller: str = "backstepping"  # a name of controller_names(): a CONTROLLERS kind or a CONTROLLER_PRESETS label
     plant: str = "resolved"
-    gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields
+    gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields; nmpc: NMPCOptions fields
     params: dict = field(default_factory=dict)  # PARAM_NAMES overrides (plant and controller model)
     plant_params: dict = field(default_factory=dict)  # further overrides for the plant only (model mismatch)
     x0: list | None = None
@@ -197,6 +204,10 @@ class Scenario:
         _options(InitialConditionSpec, self.initial, "initial-condition")
         if kind == "pi":
             _options(PIGains, {**preset, **self.gains}, "PI gain")
+        if kind == "nmpc":
+            from .nmpc import NMPCOptions
+
+            NMPCOptions.from_dict({**preset, **self.gains})
 
     def to_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -241,7 +252,16 @@ class Scenario:
         traj.check(self.duration)
         p = _vector(G.make_params, G.PARAM_NAMES, self.params, "model parameter(s)")
         limits = TailLimits(**self.limits)
-        if kind.startswith("backstepping"):
+        p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
+                           "plant parameter(s)") if self.plant_params else p)
+        plant = make_plant(self.plant, p_plant, self.n_sub)
+        est = StateEstimator(resolve_mode(self.estimator, self.plant))
+        if kind == "nmpc":
+            from .nmpc import build_nmpc
+
+            lag = est.lag(plant, plant.hold_period(self.t_s))  # how old the estimate is at an update (s)
+            ctrl, gains_rec = build_nmpc(p, traj, options, limits, lag)
+        elif kind.startswith("backstepping"):
             from .backstepping import build_backstepping
 
             ctrl, gains_rec = build_backstepping(kind, p, options, limits)
@@ -252,12 +272,8 @@ class Scenario:
             g = PIGains(**options)
             ctrl = PIController(p, g, limits)
             gains_rec = dataclasses.asdict(g)
-        p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
-                           "plant parameter(s)") if self.plant_params else p)
-        plant = make_plant(self.plant, p_plant, self.n_sub)
         x0 = (np.asarray(self.x0, float) if self.x0 is not None
               else random_initial_condition(traj, self.seed, InitialConditionSpec(**self.initial)))
-        est = StateEstimator(resolve_mode(self.estimator, self.plant))
         config = self.to_dict()
         config.update(
             params_used=dict(zip(G.PARAM_NAMES, p.tolist())),

@@ -39,6 +39,11 @@ def _assert_identical(a, b):
         assert x.shape == y.shape and x.tobytes() == y.tobytes(), s
     assert a.diagnostics.keys() == b.diagnostics.keys()
     for k in a.diagnostics:
+        if k == "step_s":  # wall time of each controller step: measured, so only its shape and validity compare
+            x, y = a.diagnostics[k], b.diagnostics[k]
+            assert x.shape == y.shape and np.all(np.isfinite(x) == np.isfinite(y)), k
+            assert np.all(x[np.isfinite(x)] >= 0) and np.all(y[np.isfinite(y)] >= 0), k
+            continue
         assert a.diagnostics[k].tobytes() == b.diagnostics[k].tobytes(), k
 
 

@@ -77,7 +77,7 @@ def test_reproduce_small_study_writes_everything(tmp_path, capsys):
     code = main(["reproduce", "--config", str(cfg), "--trials", "2", "--out", str(out), "--no-progress"])
     assert code == 0
     names = {p.name for p in out.iterdir()}
-    assert {"summary.csv", "summary.md", "trials.csv", "timeseries.npz", "config.json",
+    assert {"summary.csv", "summary.md", "trials.csv", "compute.csv", "timeseries.npz", "config.json",
             "fig3_circle_trajectories.png", "fig5_circle_error.png", "fig7_circle_ahead_error.png", "fig9_circle_inputs.png",
             ".robofish-study"} == names
     md = (out / "summary.md").read_text()

@@ -13,8 +13,13 @@
  * loop._check at every sub-step, the estimator update. Python passes every reference value (update times,
  * estimate times, sub-step positions) precomputed. Returns the number of updates done; *fail receives the
  * failure (FAIL_* code, its update, its sub-step) or FAIL_NONE.
+ *
+ * Besides the series it records the wall time of each controller step (governor + step, CLOCK_MONOTONIC), as
+ * the Python loop records controller.step's (diagnostic "step_s"; not part of the bit-identical comparison).
  */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime under -std=c99 */
 #include <math.h>
+#include <time.h>
 
 #include "robofish_controller_step.h"
 #include "robofish_controller_step_integral.h"
@@ -50,7 +55,8 @@
 #define SIM_D_REF_SLOW 5
 #define SIM_D_ETA_SINGULAR 6
 #define SIM_D_ETA 7
-#define SIM_N_DIAG 8
+#define SIM_D_STEP_S 8
+#define SIM_N_DIAG 9
 
 typedef struct {
     long n;                 /* updates (holds) */
@@ -125,7 +131,9 @@ long robofish_sim_loop(const robofish_sim_setup *s, robofish_sim_out *o)
         double *diag = o->diag + SIM_N_DIAG * kk, *tail = o->tail + 2 * kk, *u = o->u + 2 * kk, *v = o->v + 2 * kk;
         const double *gov_settings = s->gov;
         int sat;
+        struct timespec step_start, step_end;
 
+        clock_gettime(CLOCK_MONOTONIC, &step_start);
         /* governor (BacksteppingController.step: always evaluated; applied when on) */
         arg[0] = x_hat; arg[1] = ref_k; arg[2] = s->p; arg[3] = s->k; arg[4] = gov_settings;
         res[0] = ref_gov; res[1] = &g; res[2] = &rho; res[3] = &rho_nominal; res[4] = &governed;
@@ -154,6 +162,8 @@ long robofish_sim_loop(const robofish_sim_setup *s, robofish_sim_out *o)
             diag[SIM_D_XI_X] = diag[SIM_D_XI_Y] = NAN;
         }
         for (j = 0; j < 4; ++j) lam[j] = lam_next[j];
+        clock_gettime(CLOCK_MONOTONIC, &step_end);
+        diag[SIM_D_STEP_S] = (double)(step_end.tv_sec - step_start.tv_sec) + 1e-9 * (double)(step_end.tv_nsec - step_start.tv_nsec);
         diag[SIM_D_REF_SLOW] = flags[1]; diag[SIM_D_ETA_SINGULAR] = flags[2]; diag[SIM_D_ETA] = eta;
         sat = flags[0] > 0.5;
         /* the loop's checks of the command and the controller state (loop.simulate, same order) */
