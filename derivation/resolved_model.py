@@ -50,7 +50,7 @@ import sympy as sp
 
 from .model import speed_and_attack_angle
 from .params import P, derived_constants
-from .symbols import ALPHA_JET, STATE
+from .symbols import ALPHA_JET, CURRENT, STATE
 
 VARIANTS: tuple[str, ...] = ("added_mass", "tip")
 DEFAULT_VARIANT = "added_mass"
@@ -167,3 +167,20 @@ def resolved_dynamics(variant: str = DEFAULT_VARIANT) -> sp.Matrix:
         acc = M.LUsolve(b)
     kin = sp.Matrix([vx * sp.cos(psi) - vy * sp.sin(psi), vx * sp.sin(psi) + vy * sp.cos(psi), wz])
     return sp.Matrix.vstack(kin, acc)
+
+
+def resolved_dynamics_in_current(variant: str = DEFAULT_VARIANT, current=CURRENT) -> sp.Matrix:
+    """``resolved_dynamics(variant)`` in a uniform water current ``current`` = [w_x, w_y] (m/s, frame {I}).
+
+    The body velocities (V_cx, V_cy) and omega_z of the state are taken relative to the water, so the
+    hydrodynamic terms (drag, lift, Lighthill tail force, added mass) see them unchanged, and the current
+    enters the kinematics only (eqs. 11-12 plus w): Xdot = V_cx cos psi - V_cy sin psi + w_x,
+    Ydot = V_cx sin psi + V_cy cos psi + w_y. For a uniform constant current this is exact (Kirchhoff's
+    equations of the relative motion are those of still water). For a current that varies in time the fluid
+    acceleration adds a force of about -m_a dw/dt (added masses m_ax, m_ay; Froude-Krylov and the body's own
+    inertia cancel for a neutrally buoyant body); it is neglected here (for the slowly varying currents of the
+    robustness study |dw/dt| <= 2 pi w / T_var, about 2e-3 m/s^2 at 2 cm/s and T_var = 60 s).
+    """
+    still = resolved_dynamics(variant)
+    w = sp.Matrix(list(current))
+    return sp.Matrix.vstack(still[:2, 0] + w, still[2:, 0])

@@ -46,6 +46,11 @@ TAIL = [alpha0, alpha_a]
 alpha, alpha_d, alpha_dd = _real("alpha alpha_dot alpha_ddot")
 ALPHA_JET = [alpha, alpha_d, alpha_dd]
 
+# Uniform water current in the inertial frame {I}: w = [w_x, w_y] (m/s). The body velocities of STATE are then
+# relative to the water (derivation/resolved_model.py ``resolved_dynamics_in_current``).
+w_x, w_y = _real("w_x w_y")
+CURRENT = [w_x, w_y]
+
 # Integral states of the "integral" law variant (derivation/tracking.py): xi = [xi_x, xi_y] (m s) with
 # xi_x' = g(X_e; band_x), xi_y' = g(Y_e; band_y), g(e; b) = e / (1 + (e/b)^2).
 xi_x, xi_y = _real("xi_x xi_y")

@@ -30,6 +30,10 @@ Functions (docs/interfaces.md has the vector orders):
 - ``law_rates_integral(x, lam, xi, ref, u, v, p, k, ki)`` -> rates
 - ``controller_step_integral(x, lam, xi, ref, p, k, ki, cfg)`` -> tail, u, v, lam_next, xi_next, flags, eta
 - ``reference_governor(x, ref, p, k, gov)`` -> ref_gov, g, rho, rho_nominal, governed
+- ``ekf_predict(x, cov, u, p, h, q)`` -> x_next, cov_next, F
+- ``ekf_update(x, cov, z, r)`` -> x_upd, cov_upd, innovation, nis
+- ``resolved_dynamics_current(x, alpha_jet, p, w)`` -> xdot
+- ``resolved_beat_current(x, t0, tail, p, cur)`` -> x_end, x_sub, x_mean
 - ``controller_step_jacobian(x, lam, ref, p, k, cfg)`` -> J
 - ``averaged_rk4_jacobian(x, u, p, h)`` -> J
 - ``controller_step_integral_jacobian(x, lam, xi, ref, p, k, ki, cfg)`` -> J
@@ -88,6 +92,10 @@ backstepping_law_integral = load("backstepping_law_integral")
 law_rates_integral = load("law_rates_integral")
 controller_step_integral = load("controller_step_integral")
 reference_governor = load("reference_governor")
+ekf_predict = load("ekf_predict")
+ekf_update = load("ekf_update")
+resolved_dynamics_current = load("resolved_dynamics_current")
+resolved_beat_current = load("resolved_beat_current")
 controller_step_jacobian = load("controller_step_jacobian")
 averaged_rk4_jacobian = load("averaged_rk4_jacobian")
 controller_step_integral_jacobian = load("controller_step_integral_jacobian")
@@ -123,6 +131,10 @@ __all__ = [
     "law_rates_integral",
     "controller_step_integral",
     "reference_governor",
+    "ekf_predict",
+    "ekf_update",
+    "resolved_dynamics_current",
+    "resolved_beat_current",
     "controller_step_jacobian",
     "averaged_rk4_jacobian",
     "controller_step_integral_jacobian",

@@ -434,6 +434,80 @@ FUNCTIONS = {
         "checks": (('params', ('p',)), ('gains', ('k',)), ('governor', ('gov',))),
         "n_instructions": 383, "sympy_size": 0, "has_f32": True,
     },
+    "ekf_predict": {
+        "c_name": "robofish_ekf_predict",
+        "doc": 'EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("cov", 6, 6, 'state covariance (6 x 6, symmetric; units of x squared)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35']),
+            ("u", 2, 1, '[u1, u2] implementable inputs of eqs. 22-23', ['u1', 'u2']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("h", 1, 1, 'step (s)', ['0']),
+            ("q", 6, 1, '[q_X, q_Y, q_psi, q_Vcx, q_Vcy, q_omega] (process noise spectral densities (units of x squared per s))', ['q_X', 'q_Y', 'q_psi', 'q_Vcx', 'q_Vcy', 'q_omega']),
+        ),
+        "outputs": (
+            ("x_next", 6, 1, 'predicted state (one RK4 step of the averaged model)', ['0', '1', '2', '3', '4', '5']),
+            ("cov_next", 6, 6, 'predicted covariance (6 x 6)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35']),
+            ("F", 6, 6, 'd x_next / d x (6 x 6)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35']),
+        ),
+        "sz_arg": 6, "sz_res": 3, "sz_iw": 0, "sz_w": 140,
+        "checks": (('params', ('p',)),),
+        "n_instructions": 2008, "sympy_size": 0, "has_f32": False,
+    },
+    "ekf_update": {
+        "c_name": "robofish_ekf_update",
+        "doc": 'EKF measurement update with the pose z = [X, Y, psi] (heading innovation wrapped).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("cov", 6, 6, 'state covariance (6 x 6, symmetric; units of x squared)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35']),
+            ("z", 3, 1, '[X_meas, Y_meas, psi_meas] (measured pose, m, m, rad)', ['X_meas', 'Y_meas', 'psi_meas']),
+            ("r", 3, 1, '[r_X, r_Y, r_psi] (measurement noise variances, m^2, m^2, rad^2)', ['r_X', 'r_Y', 'r_psi']),
+        ),
+        "outputs": (
+            ("x_upd", 6, 1, 'updated state', ['0', '1', '2', '3', '4', '5']),
+            ("cov_upd", 6, 6, 'updated covariance (6 x 6, Joseph form)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35']),
+            ("innovation", 3, 1, 'z - [X, Y, psi] (heading wrapped)', ['0', '1', '2']),
+            ("nis", 1, 1, 'normalised innovation squared', ['0']),
+        ),
+        "sz_arg": 4, "sz_res": 4, "sz_iw": 0, "sz_w": 95,
+        "checks": (),
+        "n_instructions": 985, "sympy_size": 0, "has_f32": False,
+    },
+    "resolved_dynamics_current": {
+        "c_name": "robofish_resolved_dynamics_current",
+        "doc": 'Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current.',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("alpha_jet", 3, 1, "[alpha, alpha', alpha''] instantaneous tail angle (rad, rad/s, rad/s^2)", ['alpha', "alpha'", "alpha''"]),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("w", 2, 1, '[w_x, w_y] (uniform water current in {I}, m/s)', ['w_x', 'w_y']),
+        ),
+        "outputs": (
+            ("xdot", 6, 1, 'state derivative (velocities relative to the water)', ['0', '1', '2', '3', '4', '5']),
+        ),
+        "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 77,
+        "checks": (('params', ('p',)),),
+        "n_instructions": 554, "sympy_size": 7734, "has_f32": False,
+    },
+    "resolved_beat_current": {
+        "c_name": "robofish_resolved_beat_current",
+        "doc": 'One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current) from t0, 64 RK4 steps (a loop in C), current w(t) = cur[0:2] + cur[2:4] (t - t0).',
+        "inputs": (
+            ("x", 6, 1, '[X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)', ['X', 'Y', 'psi', 'V_cx', 'V_cy', 'omega_z']),
+            ("t0", 1, 1, 'start time of the beat (s)', ['0']),
+            ("tail", 2, 1, '[alpha_0, alpha_a] tail bias and amplitude (rad)', ['alpha_0', 'alpha_a']),
+            ("p", 16, 1, '[m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)', ['m_b', 'm_ax', 'm_ay', 'J_bz', 'J_az', 'rho', 'S', 'C_D', 'C_L', 'K_D', 'L', 'd', 'c', 'K_f', 'K_m', 'omega_a']),
+            ("cur", 4, 1, "[w_x, w_y, w_x', w_y'] (water current in {I} at t0 and its rate: w(t) = w(t0) + w'(t - t0); m/s, m/s^2)", ['w_x', 'w_y', "w_x'", "w_y'"]),
+        ),
+        "outputs": (
+            ("x_end", 6, 1, 'state after one beat', ['0', '1', '2', '3', '4', '5']),
+            ("x_sub", 6, 64, 'states after each of the 64 RK4 steps (6 x N)', ['0', '1', '2', '3', '4', '5', '6', '7', '8', '9', '10', '11', '12', '13', '14', '15', '16', '17', '18', '19', '20', '21', '22', '23', '24', '25', '26', '27', '28', '29', '30', '31', '32', '33', '34', '35', '36', '37', '38', '39', '40', '41', '42', '43', '44', '45', '46', '47', '48', '49', '50', '51', '52', '53', '54', '55', '56', '57', '58', '59', '60', '61', '62', '63', '64', '65', '66', '67', '68', '69', '70', '71', '72', '73', '74', '75', '76', '77', '78', '79', '80', '81', '82', '83', '84', '85', '86', '87', '88', '89', '90', '91', '92', '93', '94', '95', '96', '97', '98', '99', '100', '101', '102', '103', '104', '105', '106', '107', '108', '109', '110', '111', '112', '113', '114', '115', '116', '117', '118', '119', '120', '121', '122', '123', '124', '125', '126', '127', '128', '129', '130', '131', '132', '133', '134', '135', '136', '137', '138', '139', '140', '141', '142', '143', '144', '145', '146', '147', '148', '149', '150', '151', '152', '153', '154', '155', '156', '157', '158', '159', '160', '161', '162', '163', '164', '165', '166', '167', '168', '169', '170', '171', '172', '173', '174', '175', '176', '177', '178', '179', '180', '181', '182', '183', '184', '185', '186', '187', '188', '189', '190', '191', '192', '193', '194', '195', '196', '197', '198', '199', '200', '201', '202', '203', '204', '205', '206', '207', '208', '209', '210', '211', '212', '213', '214', '215', '216', '217', '218', '219', '220', '221', '222', '223', '224', '225', '226', '227', '228', '229', '230', '231', '232', '233', '234', '235', '236', '237', '238', '239', '240', '241', '242', '243', '244', '245', '246', '247', '248', '249', '250', '251', '252', '253', '254', '255', '256', '257', '258', '259', '260', '261', '262', '263', '264', '265', '266', '267', '268', '269', '270', '271', '272', '273', '274', '275', '276', '277', '278', '279', '280', '281', '282', '283', '284', '285', '286', '287', '288', '289', '290', '291', '292', '293', '294', '295', '296', '297', '298', '299', '300', '301', '302', '303', '304', '305', '306', '307', '308', '309', '310', '311', '312', '313', '314', '315', '316', '317', '318', '319', '320', '321', '322', '323', '324', '325', '326', '327', '328', '329', '330', '331', '332', '333', '334', '335', '336', '337', '338', '339', '340', '341', '342', '343', '344', '345', '346', '347', '348', '349', '350', '351', '352', '353', '354', '355', '356', '357', '358', '359', '360', '361', '362', '363', '364', '365', '366', '367', '368', '369', '370', '371', '372', '373', '374', '375', '376', '377', '378', '379', '380', '381', '382', '383']),
+            ("x_mean", 6, 1, 'beat mean of the state (trapezoid)', ['0', '1', '2', '3', '4', '5']),
+        ),
+        "sz_arg": 23, "sz_res": 9, "sz_iw": 0, "sz_w": 2451,
+        "checks": (('params', ('p',)),),
+        "n_instructions": 182400, "sympy_size": 0, "has_f32": False,
+    },
     "controller_step_jacobian": {
         "c_name": "robofish_controller_step_jacobian",
         "doc": 'Jacobian of controller_step (sampled-data linearisation, robofish.runtime.sampled_data).',
@@ -514,6 +588,10 @@ C_SOURCES = (
     "robofish_law_rates_integral.c",
     "robofish_controller_step_integral.c",
     "robofish_reference_governor.c",
+    "robofish_ekf_predict.c",
+    "robofish_ekf_update.c",
+    "robofish_resolved_dynamics_current.c",
+    "robofish_resolved_beat_current.c",
     "robofish_controller_step_jacobian.c",
     "robofish_averaged_rk4_jacobian.c",
     "robofish_controller_step_integral_jacobian.c",
@@ -537,5 +615,5 @@ C_SOURCES_F32 = (
     "robofish_reference_governor_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "5ccc86c0cc86be2bbbf04cdf2a7d6df8a95e2116645f5a5b420be4bd7cc8aa9c"
+SOURCE_SHA256 = "9b297ac96782f0d46faf8a7a4170602208f17fd4f5c4f488eaa21ac4c50f7ccc"
 SOURCE_SHA256_F32 = "1acd67af16d85bc5f408322a0baa27443921337d9cfff0b76d8de79381535947"

@@ -8,6 +8,10 @@
                       [--t-s S] [--estimator auto|beat_mean|latest] [--output FIG] [--npz FILE]
                       [--pil m4f|m3|rv32] [--pil-precision float32|double]
 
+    robofish sweep DESIGN.toml [--out FOLDER.parquet] [--scheduler tcp://HOST:PORT] [--workers N] [--chunk N]
+    robofish sweep --report FOLDER.parquet [--report-out DIR] [--sampled-grid N]
+    robofish robustness [--out DIR] [--trials N] [--duration S] [--controller C ...] [--family F ...] [--workers N]
+
 ``--pil TARGET`` runs the backstepping controller on the emulated target (processor in the loop, runtime/pil.py;
 needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
 
@@ -81,7 +85,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--duration", type=float)
     s.add_argument("--seed", type=int)
     s.add_argument("--t-s", dest="t_s", type=float)
-    s.add_argument("--estimator", choices=("auto", "beat_mean", "latest"))
+    s.add_argument("--estimator", choices=("auto", "beat_mean", "latest", "ekf"))
     s.add_argument("--output", help="figure file (png/pdf/svg)")
     s.add_argument("--npz", help="write the time series to this NPZ file")
     s.add_argument("--no-progress", action="store_true")
@@ -94,7 +98,42 @@ def _parser() -> argparse.ArgumentParser:
                    help="gain, integral gain, governor setting or preset=NAME (as in simulate)")
     g.add_argument("--plant", choices=("resolved", "averaged"), default="resolved")
     g.add_argument("--path", action="append", choices=("line", "circle"), help="paths (default: line and circle)")
+    _add_sweep_parser(sub)
+    _add_robustness_parser(sub)
     return ap
+
+
+def _add_sweep_parser(sub) -> None:
+    """``robofish sweep DESIGN.toml [--out FOLDER.parquet] ...`` and ``robofish sweep --report FOLDER.parquet``."""
+    w = sub.add_parser("sweep", help="run a sweep (TOML design) on Dask into Parquet rows, or report on one")
+    w.add_argument("design", nargs="?", type=Path, help="sweep design (TOML: [base], [grid], [random], seeds)")
+    w.add_argument("--out", type=Path, help="Parquet folder of the rows (default: DESIGN with suffix .parquet)")
+    w.add_argument("--scheduler", help="address of an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
+    w.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
+    w.add_argument("--chunk", type=int, help="trials per task (default: about 2 s of work)")
+    w.add_argument("--report", type=Path, metavar="FOLDER.parquet", help="write the reports of this sweep folder")
+    w.add_argument("--report-out", type=Path, help="report folder (default: FOLDER_report beside it)")
+    w.add_argument("--sampled-grid", type=int, default=7, help="points per axis of the sampled-data boundary (0: skip)")
+    w.add_argument("--no-progress", action="store_true")
+
+
+def _add_robustness_parser(sub) -> None:
+    """``robofish robustness --out DIR`` (runtime/robustness.py)."""
+    b = sub.add_parser("robustness", help="robustness study: mismatch, sensing, current, actuation")
+    b.add_argument("--out", type=Path, default=Path("results/robustness"), help="output folder (default results/robustness)")
+    b.add_argument("--trials", type=int, help="trials per setting (default 5)")
+    b.add_argument("--duration", type=float, help="simulated seconds per trial (default 150)")
+    b.add_argument("--controller", action="append", help="controller label (repeat; default: every registered one)")
+    b.add_argument("--trajectory", action="append", help="line, circle, lemniscate (repeat; default: all three)")
+    b.add_argument("--perturbation", action="append", help="perturbation name (repeat; default: all)")
+    b.add_argument("--family", action="append", choices=("mismatch", "sensing", "current", "actuation"),
+                   help="perturbation family (repeat; default: all)")
+    b.add_argument("--estimator", action="append", choices=("beat_mean", "ekf"), help="estimators of the sensing family")
+    b.add_argument("--scheduler", help="address of an existing Dask scheduler (default: a LocalCluster)")
+    b.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
+    b.add_argument("--chunk", type=int, help="trials per task (default: about 2 s of work)")
+    b.add_argument("--no-figures", action="store_true")
+    b.add_argument("--no-progress", action="store_true")
 
 
 def _load_toml(path: Path) -> dict:
@@ -254,6 +293,69 @@ def _gains(args: argparse.Namespace) -> int:
     return 0 if rep.sampled_stable else 1
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    from . import sweep_design, sweep_engine
+
+    if args.report is not None:
+        from .sweep_report import write_report
+
+        if args.design is not None:
+            raise UsageError("give either a design to run or --report FOLDER, not both")
+        if args.sampled_grid < 0:
+            raise UsageError(f"--sampled-grid must be >= 0, got {args.sampled_grid}")
+        paths = write_report(args.report, args.report_out, sampled_grid=args.sampled_grid)
+        print(f"wrote {len(paths)} files to {paths[0].parent}")
+        return 0
+    if args.design is None:
+        raise UsageError("give a sweep design (TOML) to run, or --report FOLDER.parquet")
+    design = sweep_design.SweepDesign.from_dict(_load_toml(args.design))
+    trials = design.trials()
+    design.check_scenarios(trials)  # every setting, before anything runs
+    out = args.out or args.design.with_suffix(".parquet")
+    durations = [t.get("duration") for t in trials if isinstance(t.get("duration"), (int, float))]
+    duration = max(durations) if durations else float(design.base.get("duration", 120.0))
+    run = sweep_engine.run_sweep(sweep_design.scenario_for, design.base, trials, out,
+                                 {"digest": design.digest(), "design": design.to_dict()}, chunk=args.chunk,
+                                 scheduler=args.scheduler, workers=args.workers, progress=not args.no_progress,
+                                 duration=duration)
+    print(run.line())
+    print(f"rows: {out} (robofish sweep --report {out})")
+    return 0
+
+
+def _robustness(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    from . import robustness, sweep_engine
+    from .atomic import check_writable_dir
+
+    cfg = robustness.RobustnessConfig()
+    for flag, key in (("trials", "trials"), ("duration", "duration")):
+        if getattr(args, flag) is not None:
+            setattr(cfg, key, getattr(args, flag))
+    for flag, key in (("controller", "controllers"), ("trajectory", "trajectories"), ("perturbation", "perturbations"),
+                      ("estimator", "estimators")):
+        if getattr(args, flag):
+            setattr(cfg, key, tuple(getattr(args, flag)))
+    if args.family:
+        cfg.perturbations = tuple(n for n in cfg.perturbations if robustness.PERTURBATIONS[n].family in args.family)
+    cfg.validate()
+    out = args.out.absolute()
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out} exists and is not a folder")
+    check_writable_dir(out.parent, f"--out {out}")
+    trials = cfg.trials_inputs()
+    run = sweep_engine.run_sweep(robustness.build_trial, cfg.context(), trials, out / "trials.parquet",
+                                 {"digest": cfg.digest(), "design": {"robustness": dataclasses.asdict(cfg)}},
+                                 chunk=args.chunk, scheduler=args.scheduler, workers=args.workers,
+                                 progress=not args.no_progress, duration=cfg.duration)
+    print(run.line())
+    paths = robustness.write_report(sweep_engine.read_rows(out / "trials.parquet"), cfg, out, with_figures=not args.no_figures)
+    print((out / "verdict.md").read_text())
+    print(f"wrote {len(paths)} files to {out}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``robofish`` command."""
     ap = _parser()
@@ -263,12 +365,18 @@ def main(argv: list[str] | None = None) -> int:
             return _simulate(args)
         if args.cmd == "gains":
             return _gains(args)
+        if args.cmd == "sweep":
+            return _sweep(args)
+        if args.cmd == "robustness":
+            return _robustness(args)
         return _reproduce(args)
     except ValueError as exc:  # includes UsageError
         print(f"robofish {args.cmd}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        where = f"; {args.out} left as it was" if args.cmd == "reproduce" else ""
+        where = {"reproduce": f"; {args.out} left as it was",
+                 "sweep": "; the rows written so far are kept: run it again to resume",
+                 "robustness": "; the rows written so far are kept: run it again to resume"}.get(args.cmd, "")
         print(f"robofish {args.cmd}: interrupted{where}", file=sys.stderr)
         return EXIT_INTERRUPTED
     except OSError as exc:

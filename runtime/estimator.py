@@ -28,7 +28,7 @@ import numpy as np
 
 from .plants import Segment
 
-MODES = ("auto", "beat_mean", "latest")
+MODES = ("auto", "beat_mean", "latest", "ekf")  # "ekf": runtime/ekf.py (built by sensing.make_estimator)
 
 
 def resolve_mode(mode: str, plant_name: str) -> str:
@@ -44,7 +44,7 @@ class StateEstimator:
     """State seen by the controller at each update."""
 
     def __init__(self, mode: str = "beat_mean") -> None:
-        if mode not in MODES[1:]:
+        if mode not in ("beat_mean", "latest"):
             raise ValueError(f"estimator mode must be 'beat_mean' or 'latest', got {mode!r}")
         self.mode = mode
         self._x_hat: np.ndarray | None = None

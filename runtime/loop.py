@@ -144,6 +144,7 @@ def simulate(
     estimator = estimator or StateEstimator("latest")
     estimator.reset(x0)
     controller.reset()
+    command = getattr(estimator, "command", None)  # estimators that predict with the input (runtime/ekf.py)
     try:  # all update-time references at once; if that raises, per step below (reports the failure time)
         refs = trajectory.jets(t_grid)
     except TRIAL_ERRORS:
@@ -220,6 +221,8 @@ def simulate(
                 cause = (f"diverged: eta (eq. 43) changed sign {eta_changes} times (more than "
                          f"{limits.max_eta_sign_changes}): the law crossed its singularity repeatedly")
                 break
+        if command is not None:
+            command(out.u)
         try:
             seg = plant.advance(x, t, out.tail, out.u, hold)
         except TRIAL_ERRORS as exc:

@@ -23,6 +23,7 @@ from . import trajectories as trj
 from .actuation import TailLimits
 from .estimator import StateEstimator, resolve_mode
 from .loop import DivergenceLimits, check_budget, simulate
+from .perturbations import Perturbation, build_plant
 from .pi_controller import PIController, PIGains
 from .plants import make_plant
 from .result import Result
@@ -132,6 +133,7 @@ class Scenario:
     initial: dict = field(default_factory=dict)  # InitialConditionSpec fields
     n_sub: int | None = None  # plant integration steps (None: plant default)
     title: str = ""
+    perturbation: dict = field(default_factory=dict)  # perturbations.Perturbation fields: sensing, current, actuation
 
     def build_trajectory(self) -> trj.Trajectory:
         if isinstance(self.trajectory, trj.Trajectory):
@@ -150,7 +152,7 @@ class Scenario:
             val = getattr(self, name)
             if not _is_number(val) or not math.isfinite(val) or val <= 0:
                 raise ValueError(f"{name} must be a positive number of seconds, got {val!r}")
-        for name in ("gains", "params", "plant_params", "trajectory_options", "limits", "initial"):
+        for name in ("gains", "params", "plant_params", "trajectory_options", "limits", "initial", "perturbation"):
             val = getattr(self, name)
             if not isinstance(val, dict) or not all(isinstance(k, str) for k in val):
                 raise ValueError(f"{name} must be a table of NAME = value, got {val!r}")
@@ -165,6 +167,7 @@ class Scenario:
                 raise ValueError(f"x0 must be 6 finite numbers [X, Y, psi, V_cx, V_cy, omega_z], got {self.x0!r}")
         _options(TailLimits, self.limits, "tail limits")
         _options(InitialConditionSpec, self.initial, "initial-condition")
+        _options(Perturbation, self.perturbation, "perturbation")
         if self.controller == "pi":
             _options(PIGains, self.gains, "PI gain")
 
@@ -222,10 +225,17 @@ class Scenario:
             gains_rec = dataclasses.asdict(g)
         p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
                            "plant parameter(s)") if self.plant_params else p)
-        plant = make_plant(self.plant, p_plant, self.n_sub)
+        pert = Perturbation(**self.perturbation)
+        plant = build_plant(make_plant(self.plant, p_plant, self.n_sub), pert, p_plant, self.plant, self.n_sub)
         x0 = (np.asarray(self.x0, float) if self.x0 is not None
               else random_initial_condition(traj, self.seed, InitialConditionSpec(**self.initial)))
-        est = StateEstimator(resolve_mode(self.estimator, self.plant))
+        mode = resolve_mode(self.estimator, self.plant)
+        if mode == "ekf" or pert.senses:
+            from .sensing import make_estimator
+
+            est = make_estimator(mode, pert, self.seed, p)
+        else:
+            est = StateEstimator(mode)
         config = self.to_dict()
         config.update(
             params_used=dict(zip(G.PARAM_NAMES, p.tolist())),
@@ -234,6 +244,7 @@ class Scenario:
             x0_used=x0.tolist(),
             hold_period=plant.hold_period(self.t_s),
             estimator_used=est.mode,
+            perturbation_used=dataclasses.asdict(pert),
             title=self.title or f"{self.controller} / {traj.name} / {self.plant}",
         )
         configure = getattr(ctrl, "configure", None)  # controllers that validate their hold period

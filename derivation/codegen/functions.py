@@ -98,6 +98,12 @@ IN_DOCS = {
     "t": "time (s); tail angle alpha(t) = alpha_0 + alpha_a sin(omega_a t)",
     "t0": "start time of the beat (s)",
     "h": "step (s)",
+    "w": _vec_doc(["w_x", "w_y"], "uniform water current in {I}, m/s"),
+    "cur": _vec_doc(["w_x", "w_y", "w_x'", "w_y'"], "water current in {I} at t0 and its rate: w(t) = w(t0) + w'(t - t0); m/s, m/s^2"),
+    "cov": "state covariance (6 x 6, symmetric; units of x squared)",
+    "q": _vec_doc(["q_X", "q_Y", "q_psi", "q_Vcx", "q_Vcy", "q_omega"], "process noise spectral densities (units of x squared per s)"),
+    "z": _vec_doc(["X_meas", "Y_meas", "psi_meas"], "measured pose, m, m, rad"),
+    "r": _vec_doc(["r_X", "r_Y", "r_psi"], "measurement noise variances, m^2, m^2, rad^2"),
 }
 
 
@@ -122,6 +128,12 @@ class _Inputs:
             "t": ca.SX.sym("t"),
             "t0": ca.SX.sym("t0"),
             "h": ca.SX.sym("h"),
+            "w": ca.SX.sym("w", 2),
+            "cur": ca.SX.sym("cur", 4),
+            "cov": ca.SX.sym("cov", 6, 6),
+            "q": ca.SX.sym("q", 6),
+            "z": ca.SX.sym("z", 3),
+            "r": ca.SX.sym("r", 3),
         }
 
     def base_map(self) -> dict[sp.Symbol, ca.SX]:
@@ -138,6 +150,7 @@ class _Inputs:
         m.update({sym: s["v"][i] for i, sym in enumerate(S.V)})
         m.update({sym: s["tail"][i] for i, sym in enumerate(S.TAIL)})
         m.update({sym: s["alpha_jet"][i] for i, sym in enumerate(S.ALPHA_JET)})
+        m.update({sym: s["w"][i] for i, sym in enumerate(S.CURRENT)})
         return m
 
 
@@ -574,7 +587,96 @@ def build_functions() -> tuple[GenSpec, ...]:
     integral = _law_specs(derive("consistent", "integral"))
     specs += [integral["backstepping_law"], integral["law_rates"], integral["controller_step"], _governor(design)]
     jacobians.append(integral["controller_step_jacobian"])
+    specs += _ekf_functions(xdot_exprs)
+    specs += _resolved_current_functions()
     return tuple(specs + jacobians)
+
+
+def _inv3(a: ca.SX) -> ca.SX:
+    """Inverse of a 3 x 3 matrix by its adjugate (branch-free; the innovation covariance is SPD, det > 0)."""
+    c = [[a[(i + 1) % 3, (j + 1) % 3] * a[(i + 2) % 3, (j + 2) % 3] - a[(i + 1) % 3, (j + 2) % 3] * a[(i + 2) % 3, (j + 1) % 3]
+          for j in range(3)] for i in range(3)]
+    det = a[0, 0] * c[0][0] + a[0, 1] * c[0][1] + a[0, 2] * c[0][2]
+    return ca.vertcat(*[ca.horzcat(*[c[j][i] / det for j in range(3)]) for i in range(3)])
+
+
+def _ekf_functions(xdot_exprs: list[sp.Expr]) -> list[GenSpec]:
+    """Extended Kalman filter on the averaged model (eqs. 2-13), pose measured (runtime/ekf.py).
+
+    ``ekf_predict``: x_next = one classical RK4 step of the averaged model with u held (as ``averaged_rk4``),
+    F = d x_next / d x (exact Jacobian of that step, from the translated derivation), P_next = F P F^T + diag(q) h
+    (symmetrised). ``ekf_update``: the measurement z = [X, Y, psi] + noise, H = [I_3 0]; innovation
+    y = z - H x with the heading component wrapped to (-pi, pi], S = H P H^T + diag(r), K = P H^T S^-1,
+    x+ = x + K y, P+ = (I - K H) P (I - K H)^T + K diag(r) K^T (Joseph form: stays symmetric positive
+    semi-definite in floating point); nis = y^T S^-1 y (normalised innovation squared, chi^2 with 3 dof).
+    """
+    inp = _Inputs()
+    tr = Translator(inp.base_map())
+    x, u, p, h, cov, q = (inp.sx[n] for n in ("x", "u", "p", "h", "cov", "q"))
+    f = ca.Function("f_avg_ekf", [x, u, p], [tr.many(xdot_exprs)])
+    x_next = _rk4(lambda xx, _t: f(xx, u, p), x, 0, h)
+    F = ca.jacobian(x_next, x)
+    P_next = ca.mtimes(ca.mtimes(F, cov), F.T) + ca.diag(q) * h
+    P_next = (P_next + P_next.T) / 2
+    out = [_fn("ekf_predict", inp, ["x", "cov", "u", "p", "h", "q"],
+               [("x_next", x_next, "predicted state (one RK4 step of the averaged model)"), ("cov_next", P_next, "predicted covariance (6 x 6)"),
+                ("F", F, "d x_next / d x (6 x 6)")],
+               "EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.", 0)]
+    z, r = inp.sx["z"], inp.sx["r"]
+    Hm = ca.horzcat(ca.SX.eye(3), ca.SX.zeros(3, 3))
+    y = z - x[0:3]
+    y = ca.vertcat(y[0], y[1], ca.atan2(ca.sin(y[2]), ca.cos(y[2])))
+    R = ca.diag(r)
+    Sinv = _inv3(cov[0:3, 0:3] + R)
+    K = ca.mtimes(cov[:, 0:3], Sinv)
+    ikh = ca.SX.eye(6) - ca.mtimes(K, Hm)
+    P_upd = ca.mtimes(ca.mtimes(ikh, cov), ikh.T) + ca.mtimes(ca.mtimes(K, R), K.T)
+    P_upd = (P_upd + P_upd.T) / 2
+    nis = ca.mtimes(ca.mtimes(y.T, Sinv), y)
+    out.append(_fn("ekf_update", inp, ["x", "cov", "z", "r"],
+                   [("x_upd", x + ca.mtimes(K, y), "updated state"), ("cov_upd", P_upd, "updated covariance (6 x 6, Joseph form)"),
+                    ("innovation", y, "z - [X, Y, psi] (heading wrapped)"), ("nis", nis, "normalised innovation squared")],
+                   "EKF measurement update with the pose z = [X, Y, psi] (heading innovation wrapped).", 0))
+    return out
+
+
+def _resolved_current_functions() -> list[GenSpec]:
+    """The default resolved model (``added_mass``) in a uniform water current that varies linearly in time over a
+    beat (derivation/resolved_model.py ``resolved_dynamics_in_current``): dynamics and one beat as
+    ``resolved_beat`` with w(t) = w(t0) + w'(t - t0) (cur = [w(t0), w'])."""
+    from ..resolved_model import resolved_dynamics_in_current
+
+    inp = _Inputs()
+    tr = Translator(inp.base_map())
+    exprs = list(resolved_dynamics_in_current("added_mass"))
+    xdot = tr.many(exprs)
+    what = _RESOLVED_DOC["added_mass"] + " in a uniform water current"
+    out = [_fn("resolved_dynamics_current", inp, ["x", "alpha_jet", "p", "w"], [("xdot", xdot, "state derivative (velocities relative to the water)")], f"{what}.", _size(exprs))]
+    f_res = ca.Function("f_res_w", [inp.sx["x"], inp.sx["alpha_jet"], inp.sx["p"], inp.sx["w"]], [xdot])
+    xs, ts, t0s = ca.SX.sym("xs", 6), ca.SX.sym("ts"), ca.SX.sym("t0s")
+    tail_s, p_s, cur_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS)), ca.SX.sym("cur_s", 4)
+    w_a = p_s[_OMEGA_INDEX]
+    hb = 2 * ca.pi / w_a / N_SUB_BEAT
+
+    def rhs(xx: ca.SX, tt: ca.SX) -> ca.SX:
+        ph = w_a * tt
+        jet = ca.vertcat(tail_s[0] + tail_s[1] * ca.sin(ph), tail_s[1] * w_a * ca.cos(ph), -tail_s[1] * w_a * w_a * ca.sin(ph))
+        return f_res(xx, jet, p_s, cur_s[0:2] + cur_s[2:4] * (tt - t0s))
+
+    body = ca.Function("robofish_beat_body_current", [xs, ts, tail_s, p_s, cur_s, t0s], [_rk4(rhs, xs, ts, hb), ts + hb])
+    acc = body.mapaccum("robofish_beat_loop_current", N_SUB_BEAT, [0, 1], [0, 1])
+    xm, t0m, tailm, pm, curm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS)), ca.MX.sym("cur", 4)
+    x_sub, _ = acc(xm, t0m, tailm, pm, curm, t0m)
+    x_end = x_sub[:, N_SUB_BEAT - 1]
+    x_mean = (ca.sum2(x_sub) - x_end / 2 + xm / 2) / N_SUB_BEAT
+    names_in = ["x", "t0", "tail", "p", "cur"]
+    outs = [("x_end", x_end, "state after one beat"), ("x_sub", x_sub, f"states after each of the {N_SUB_BEAT} RK4 steps (6 x N)"), ("x_mean", x_mean, "beat mean of the state (trapezoid)")]
+    fb = ca.Function("robofish_resolved_beat_current", [xm, t0m, tailm, pm, curm], [ca.densify(o[1]) for o in outs], names_in, [o[0] for o in outs])
+    ports_in = tuple(Port(n, *inp.sx[n].shape, IN_DOCS[n]) for n in names_in)
+    ports_out = tuple(Port(o[0], o[1].shape[0], o[1].shape[1], o[2]) for o in outs)
+    doc = f"One tail-beat period 2 pi/omega_a ({what}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C), current w(t) = cur[0:2] + cur[2:4] (t - t0)."
+    out.append(GenSpec("resolved_beat_current", fb, ports_in, ports_out, doc, 0, N_SUB_BEAT * body.n_instructions()))
+    return out
 
 
 _RESOLVED_DOC = {

@@ -36,7 +36,8 @@ TEMPLATES = REPO / "templates"
 # The tail-beat-resolved model is the host simulator's plant: double only.
 # So are the Jacobians of the sampled-data linearisation (host analysis).
 NO_F32 = {"resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip",
-          "resolved_beat_sensitivity", "controller_step_jacobian", "controller_step_integral_jacobian", "averaged_rk4_jacobian"}
+          "resolved_beat_sensitivity", "controller_step_jacobian", "controller_step_integral_jacobian", "averaged_rk4_jacobian",
+          "resolved_dynamics_current", "resolved_beat_current", "ekf_predict", "ekf_update"}
 
 
 def _check_versions() -> None:
