@@ -142,8 +142,9 @@ class UniformCurrent:
 class CurrentResolvedPlant(ResolvedPlant):
     """The default resolved plant (``added_mass``) in a uniform water current (generated ``resolved_beat_current``).
 
-    Over each beat the current is the linear interpolation of w(t) between the beat's ends (exact for a constant
-    current; for the slowly varying one the error is O(T_b^2 |w''|), 1e-6 m/s at 2 cm/s and a 60 s period)."""
+    Over each beat the current is the linear interpolation of w(t) between the beat's ends: exact for a constant
+    current; for the turning one the chord is short of the arc, by at most (2 pi T_b / period)^2 / 8 of the
+    speed (0.06 % at the study's 100 s period, 0.14 % at 40 s; tests/test_robustness_perturbations.py)."""
 
     def __init__(self, p: np.ndarray, current: UniformCurrent) -> None:
         super().__init__(p)

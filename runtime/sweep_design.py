@@ -98,7 +98,7 @@ class SweepDesign:
 
     def digest(self) -> str:
         """SHA-256 of the design (canonical JSON): a resumed sweep must have the same."""
-        return hashlib.sha256(json.dumps(self.to_dict(), sort_keys=True, default=repr).encode()).hexdigest()
+        return hashlib.sha256(json.dumps(self.to_dict(), default=repr).encode()).hexdigest()  # key order matters: it is the trial order
 
     # ---- checks --------------------------------------------------------------------------------------------
     def validate_shape(self) -> None:

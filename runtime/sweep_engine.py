@@ -178,7 +178,7 @@ def prepare_folder(out: Path, manifest: dict) -> set[int]:
     for stale in out.glob(".part-*.tmp-*"):
         stale.unlink(missing_ok=True)
     tmp = out / f".{MANIFEST}.tmp-{os.getpid()}"
-    tmp.write_text(json.dumps(manifest, indent=1, sort_keys=True, default=repr) + "\n")
+    tmp.write_text(json.dumps(manifest, indent=1, default=repr) + "\n")  # key order kept: the design's trial order
     os.replace(tmp, man)
     done = set()
     for p in out.glob("part-*.parquet"):
@@ -247,6 +247,10 @@ def run_sweep(builder: Callable, context, trials: list[dict], out: str | os.Path
     ``manifest`` must hold a ``digest`` identifying the design. ``max_chunks``: stop after that many chunks
     (tests and benchmarks)."""
     out = Path(out).absolute()
+    if scheduler is not None and (not isinstance(scheduler, str) or "://" not in scheduler):
+        raise ValueError(f"--scheduler expects an address like tcp://HOST:PORT, got {scheduler!r}")
+    if workers is not None and workers < 1:
+        raise ValueError(f"--workers must be >= 1, got {workers}")
     schema = _schema(trials)
     manifest = {**manifest, "n_trials": len(trials), "chunk": int(chunk or auto_chunk(len(trials), duration)), "version": 1}
     if int(manifest["chunk"]) < 1:

@@ -135,9 +135,16 @@ def gain_map_figure(cols: dict, design: SweepDesign, gains: tuple[str, str], sam
         keys = np.array(list(pts))
         mean = np.array([np.mean(v) for v in pts.values()])  # NaN if any trial of the point failed
         good = np.isfinite(mean)
-        sc = ax.scatter(keys[good, 0], keys[good, 1], c=100 * mean[good], cmap="viridis", marker="s", s=60,
-                        norm=LogNorm(vmin=max(1e-3, 100 * mean[good].min()) if good.any() else 1e-3,
-                                     vmax=max(1e-2, 100 * mean[good].max()) if good.any() else 1.0))
+        norm = LogNorm(vmin=max(1e-3, 100 * mean[good].min()) if good.any() else 1e-3,
+                       vmax=max(1e-2, 100 * mean[good].max()) if good.any() else 1.0)
+        ux, uy = np.unique(keys[:, 0]), np.unique(keys[:, 1])
+        if len(keys) == ux.size * uy.size and ux.size > 1 and uy.size > 1:  # a full grid: cells
+            cells = np.full((uy.size, ux.size), np.nan)
+            for (xi, yi), m in zip(keys, mean):
+                cells[np.searchsorted(uy, yi), np.searchsorted(ux, xi)] = 100 * m
+            sc = ax.pcolormesh(ux, uy, np.ma.masked_invalid(cells), shading="nearest", cmap="viridis", norm=norm)
+        else:
+            sc = ax.scatter(keys[good, 0], keys[good, 1], c=100 * mean[good], cmap="viridis", marker="s", s=60, norm=norm)
         if (~good).any():
             ax.scatter(keys[~good, 0], keys[~good, 1], marker="x", color="k", s=40, label="a trial failed")
         fig.colorbar(sc, ax=ax, label="mean final error (cm)")
