@@ -2,8 +2,9 @@
 overhead share, and the time of a 10^4-trial sweep of 150 s trials.
 
 The trials are the paper's: 150 s on the resolved plant, the paper's law and the integral variant on the line and
-the circle, random starts. Baseline: the same trials in a plain serial loop in this process (what a user without
-a cluster would write). All numbers come from one run, so the ratios share the machine's load (printed: the
+the circle, random starts. Baselines: the same trials in a plain serial loop in this process (what a user without
+a cluster would write), and the same chunks on a plain ``multiprocessing`` pool of 1 and 2 processes (the
+strongest a user could pick on one machine, and the ceiling of the cores' scaling at the moment of the run). All numbers come from one run, so the ratios share the machine's load (printed: the
 1-minute load average before and after; the machine is shared).
 
     python benchmarks/bench_sweep.py [--trials 160] [--repeat 2] [--full] [--json FILE]
@@ -55,6 +56,21 @@ def serial(d: sd.SweepDesign, n: int) -> float:
     return n / (time.perf_counter() - t0)
 
 
+def pool(d: sd.SweepDesign, processes: int, chunk: int) -> float:
+    """Trials per second of the same chunks on a plain multiprocessing pool (no Dask): what this machine's cores
+    give right now, the ceiling for any scheduler."""
+    import multiprocessing as mp
+
+    trials = d.trials()
+    chunks = [(sd.scenario_for, d.base, [(i, trials[i]) for i in range(k, min(len(trials), k + chunk))])
+              for k in range(0, len(trials), chunk)]
+    with mp.get_context("spawn").Pool(processes) as p:
+        p.starmap(se.run_chunk, chunks[:processes])  # warm: imports and the generated library
+        t0 = time.perf_counter()
+        p.starmap(se.run_chunk, chunks, chunksize=1)
+        return len(trials) / (time.perf_counter() - t0)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--trials", type=int, default=160, help="trials per measured sweep (default 160)")
@@ -67,10 +83,11 @@ def main() -> int:
     n = d.n_trials()
     rate_serial = serial(d, min(n, 40))
     pairs = []
-    for _ in range(args.repeat):  # alternate 1 and 2 workers, so that each ratio's two runs share the load
-        pairs.append((run(d, 1), run(d, 2)))
-    ratios = [b.rate / a.rate for a, b in pairs]
-    r1, r2 = pairs[sorted(range(len(ratios)), key=lambda i: ratios[i])[len(ratios) // 2]]  # the median pair
+    for _ in range(args.repeat):  # alternate 1 and 2 workers, so that each ratio's runs share the load
+        a, b = run(d, 1), run(d, 2)
+        pairs.append((a, b, pool(d, 1, b.chunk), pool(d, 2, b.chunk)))
+    ratios = [b.rate / a.rate for a, b, _p1, _p2 in pairs]
+    r1, r2, p1, p2 = pairs[sorted(range(len(ratios)), key=lambda i: ratios[i])[len(ratios) // 2]]  # the median pair
     out = {
         "cores": os.cpu_count(), "trials": n, "trial": "150 s, resolved plant, paper's law / integral variant, line / circle",
         "serial_trials_per_s": rate_serial,
@@ -78,7 +95,10 @@ def main() -> int:
         "w2_trials_per_s": r2.rate, "w2_overhead": r2.overhead, "w2_chunk": r2.chunk,
         "speedup_2_vs_1": r2.rate / r1.rate, "speedup_2_vs_serial": r2.rate / rate_serial,
         "speedups_2_vs_1_all": ratios,
+        "pool1_trials_per_s": p1, "pool2_trials_per_s": p2, "pool_speedup_2_vs_1": p2 / p1,
+        "pool_speedups_all": [q2 / q1 for _a, _b, q1, q2 in pairs],
         "w1_compute_ms_per_trial": 1000 * r1.compute / r1.n_run, "w2_compute_ms_per_trial": 1000 * r2.compute / r2.n_run,
+        "w1_client_cpu_share": r1.client_cpu / r1.wall, "w2_client_cpu_share": r2.client_cpu / r2.wall,
     }
     full = sd.SweepDesign.from_dict({**d.to_dict(), "random": {**d.random, "n": 2500}})
     if args.full:
@@ -93,9 +113,12 @@ def main() -> int:
     print(f"  LocalCluster 2 workers: {r2.rate:6.2f} trials/s, scheduling overhead {100 * r2.overhead:4.1f} % (chunk {r2.chunk})")
     print(f"  2 workers / 1 worker:   {out['speedup_2_vs_1']:.2f}x (target >= 1.7x; median of "
           f"{', '.join(f'{r:.2f}' for r in ratios)}); 2 workers / serial loop: {out['speedup_2_vs_serial']:.2f}x")
+    print(f"  plain multiprocessing pool, same chunks: {p1:.2f} trials/s (1 process), {p2:.2f} (2): "
+          f"{p2 / p1:.2f}x (of {', '.join(f'{q2 / q1:.2f}' for _a, _b, q1, q2 in pairs)}): what the cores give now; "
+          f"Dask 2 workers / pool 2 processes: {r2.rate / p2:.2f}")
     print(f"  compute per trial inside the tasks: {out['w1_compute_ms_per_trial']:.1f} ms (1 worker), "
-          f"{out['w2_compute_ms_per_trial']:.1f} ms (2 workers): the rest of a shortfall from 2x is CPU shared with "
-          "other jobs, not scheduling")
+          f"{out['w2_compute_ms_per_trial']:.1f} ms (2 workers); the client process (with the LocalCluster's "
+          f"scheduler) used {100 * out['w2_client_cpu_share']:.1f} % of one core during the 2-worker run")
     what = "measured" if out["full_measured"] else "extrapolated from the 2-worker rate"
     print(f"  10^4 trials of 150 s on 2 workers: {out['full_seconds']:.0f} s = {out['full_seconds'] / 60:.1f} min ({what})")
     print(f"  load average (1 min) before / after: {load0:.2f} / {out['load_after']:.2f} (machine shared with other jobs)")

@@ -153,7 +153,7 @@ class RobustnessConfig:
                 raise ValueError(f"robustness {k} must be a positive number, got {v!r}")
         if not self.duration > 10:
             raise ValueError(f"robustness duration must exceed the 10 s final-error window, got {self.duration}")
-        # every (controller, trajectory) and the largest size of every perturbation builds (nothing simulated)
+        # the first size of every (perturbation, estimator, trajectory, controller) builds (nothing simulated)
         for inputs in self._check_inputs():
             try:
                 build_trial(self.context(), inputs).build()

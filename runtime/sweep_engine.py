@@ -47,6 +47,18 @@ METRICS: dict[str, str] = {
     "last_away": "f", "saturated_share": "f", "wall_s": "f",
 }
 BAND, BAND2 = 0.05, 0.07  # m: the study's convergence bands
+# Dask settings of the sweep's client and LocalCluster (its workers inherit them): the defaults' worker profiler
+# (a stack sample every 10 ms), monitors and ticks cost an idle LocalCluster of 2 workers 9.7 % of a core in the
+# client and 8.3-8.6 % in each worker; with these 2.0 % and 0.7-1.0 % (measured, docs/sweeps.md). Work stealing
+# is off: the tasks are chunks of similar size and at most 3 per worker are in flight. An existing cluster
+# keeps its own settings (DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False etc. where it is started).
+LOW_OVERHEAD = {
+    "distributed.scheduler.work-stealing": False,
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.admin.tick.interval": "1s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
 
 
 def _need(module: str):
@@ -200,6 +212,7 @@ class SweepRun:
     wall: float
     compute: float
     chunk: int
+    client_cpu: float = 0.0  # CPU time of this (client) process during the run, incl. a LocalCluster's scheduler, s
 
     @property
     def rate(self) -> float:
@@ -241,11 +254,10 @@ def client_for(scheduler: str | None, workers: int | None):
 
 def run_sweep(builder: Callable, context, trials: list[dict], out: str | os.PathLike, manifest: dict,
               chunk: int | None = None, scheduler: str | None = None, workers: int | None = None,
-              progress: bool = True, duration: float = 150.0, max_chunks: int | None = None) -> SweepRun:
+              progress: bool = True, duration: float = 150.0) -> SweepRun:
     """Run ``trials`` (inputs per trial) into the Parquet folder ``out``; see the module docstring.
 
-    ``manifest`` must hold a ``digest`` identifying the design. ``max_chunks``: stop after that many chunks
-    (tests and benchmarks)."""
+    ``manifest`` must hold a ``digest`` identifying the design."""
     out = Path(out).absolute()
     if scheduler is not None and (not isinstance(scheduler, str) or "://" not in scheduler):
         raise ValueError(f"--scheduler expects an address like tcp://HOST:PORT, got {scheduler!r}")
@@ -259,54 +271,63 @@ def run_sweep(builder: Callable, context, trials: list[dict], out: str | os.Path
     c = int(manifest["chunk"])
     n_chunks = int(math.ceil(len(trials) / c))
     todo = [k for k in range(n_chunks) if k not in done]
-    if max_chunks is not None:
-        todo = todo[:max_chunks]
     n_resumed = sum(min(c, len(trials) - k * c) for k in done if k < n_chunks)
     bar = None
     if progress:
         from tqdm import tqdm
 
         bar = tqdm(total=len(trials), initial=n_resumed, unit="trial", desc="sweep", smoothing=0.05)
-    client, cluster, n_workers = client_for(scheduler, workers) if todo else (None, None, int(workers or 1))
-    compute, n_run = 0.0, 0
-    t0 = time.perf_counter()
+    n_workers, wall, compute, cpu, n_run = int(workers or 1), 0.0, 0.0, 0.0, 0
     try:
-        if client is not None:
-            distributed = _need("distributed")
-            client.run(_warm)
-            t0 = time.perf_counter()
-            window = max(4, 3 * n_workers)
-            pending = iter(todo)
-
-            chunk_of: dict[str, int] = {}
-
-            def submit(k: int):
-                items = [(i, trials[i]) for i in range(k * c, min(len(trials), (k + 1) * c))]
-                fut = client.submit(run_chunk, builder, context, items, pure=False, key=f"chunk-{manifest['digest'][:12]}-{k}")
-                chunk_of[fut.key] = k
-                return fut
-
-            ac = distributed.as_completed([submit(k) for k in _take(pending, window)])
-            for fut in ac:
-                rows, secs = fut.result()
-                _write_part(out, chunk_of.pop(fut.key), rows, schema)
-                compute += secs
-                n_run += len(rows)
-                if bar is not None:
-                    bar.update(len(rows))
-                nxt = next(pending, None)
-                if nxt is not None:
-                    ac.add(submit(nxt))
-                fut.release()
+        if todo:
+            _need("distributed")  # first: its defaults must be in dask's config before the set below (undone on exit)
+            with _need("dask").config.set(LOW_OVERHEAD):
+                n_workers, wall, compute, cpu, n_run = _execute(builder, context, trials, todo, c, out, schema,
+                                                                 manifest["digest"], scheduler, workers, bar)
     finally:
-        wall = time.perf_counter() - t0
         if bar is not None:
             bar.close()
+    return SweepRun(out, len(trials), n_run, n_resumed, n_workers, wall, compute, c, cpu)
+
+
+def _execute(builder, context, trials, todo, c, out, schema, digest, scheduler, workers, bar):
+    """Run the chunks ``todo`` on a cluster, writing each part as it arrives; (workers, wall s, summed task
+    compute s, client CPU s, trials run). The cluster is closed whatever happens."""
+    distributed = _need("distributed")
+    client = cluster = None
+    compute, n_run = 0.0, 0
+    t0, cpu0 = time.perf_counter(), time.process_time()
+    try:
+        client, cluster, n_workers = client_for(scheduler, workers)
+        client.run(_warm)
+        t0, cpu0 = time.perf_counter(), time.process_time()
+        pending = iter(todo)
+        chunk_of: dict[str, int] = {}
+
+        def submit(k: int):
+            items = [(i, trials[i]) for i in range(k * c, min(len(trials), (k + 1) * c))]
+            fut = client.submit(run_chunk, builder, context, items, pure=False, key=f"chunk-{digest[:12]}-{k}")
+            chunk_of[fut.key] = k
+            return fut
+
+        ac = distributed.as_completed([submit(k) for k in _take(pending, max(4, 3 * n_workers))])
+        for fut in ac:
+            rows, secs = fut.result()
+            _write_part(out, chunk_of.pop(fut.key), rows, schema)
+            compute += secs
+            n_run += len(rows)
+            if bar is not None:
+                bar.update(len(rows))
+            nxt = next(pending, None)
+            if nxt is not None:
+                ac.add(submit(nxt))
+            fut.release()
+        return n_workers, time.perf_counter() - t0, compute, time.process_time() - cpu0, n_run
+    finally:
         if client is not None:
             client.close()
         if cluster is not None:
             cluster.close()
-    return SweepRun(out, len(trials), n_run, n_resumed, n_workers, wall, compute, c)
 
 
 def _take(it, n: int) -> list:

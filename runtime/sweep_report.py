@@ -9,7 +9,8 @@
   zero level of each that changes sign over the plane, dashed) and, for the backstepping controllers on the
   line or the circle, the sampled-data stability boundary (spectral radius 1 of the one-hold map,
   ``sampled_data.gain_map`` on a coarse grid, solid): the binding one (docs/derivation.md).
-* Best gains: the gain points with every trial successful, sorted by mean final error (top ``top``).
+* Best gains: the gain points with every trial successful, sorted by mean final error (to 0.1 mm), then RMS
+  error (top ``top``).
 
 Written into ``out`` (default: ``<folder>_report`` beside the sweep): ``report.md`` and the figures.
 """
@@ -199,7 +200,7 @@ def best_gains(cols: dict, design: SweepDesign, top: int = 10) -> list[dict]:
                     "final_error": float(np.mean(cols["final_error"][idx].astype(float))),
                     "rms_error": float(np.mean(cols["rms_error"][idx].astype(float))),
                     "t_converge": float(np.mean(tc)) if np.all(np.isfinite(tc)) else float("inf")})
-    out.sort(key=lambda r: (r["final_error"], r["rms_error"]))
+    out.sort(key=lambda r: (round(r["final_error"], 4), r["rms_error"]))  # final error to 0.1 mm, then RMS
     return out[:top]
 
 

@@ -11,6 +11,8 @@ import pytest
 
 from robofish.runtime import robustness as R
 from robofish.runtime.cli import main
+# the paper's gains violate K_2 K_Ze > 1/4 (erratum 6): building their scenarios warns, as it should
+pytestmark = pytest.mark.filterwarnings("ignore::robofish.generated.GainConditionWarning")
 
 
 def test_settings_cover_every_perturbation_and_build():

@@ -37,6 +37,8 @@ duration = 60.0
 "start.heading_deg" = [-120.0, 90.0]
 """
 BIN = Path(sys.executable).parent
+# the paper's gains violate K_2 K_Ze > 1/4 (erratum 6): building their scenarios warns, as it should
+pytestmark = pytest.mark.filterwarnings("ignore::robofish.generated.GainConditionWarning")
 
 
 def _design(tmp_path: Path) -> tuple[Path, sd.SweepDesign]:
