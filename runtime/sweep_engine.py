@@ -247,8 +247,10 @@ def client_for(scheduler: str | None, workers: int | None):
     n = int(workers or os.cpu_count() or 1)
     if n < 1:
         raise ValueError(f"--workers must be >= 1, got {workers}")
+    # CRITICAL: a worker's heartbeat racing the scheduler's shutdown logs a harmless ERROR traceback; a task's
+    # exception still reaches the client through its future
     cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                                       silence_logs=logging.ERROR)
+                                       silence_logs=logging.CRITICAL)
     return distributed.Client(cluster), cluster, n
 
 
