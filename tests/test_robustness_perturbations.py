@@ -14,8 +14,7 @@ from robofish.runtime.control import ControlOutput
 from robofish.runtime.ekf import EKFEstimator
 from robofish.runtime.estimator import StateEstimator
 from robofish.runtime.loop import simulate
-from robofish.runtime.perturbations import (ActuatedPlant, CurrentResolvedPlant, Perturbation, UniformCurrent,
-                                            mismatch_params)
+from robofish.runtime.perturbations import (ActuatedPlant, CurrentResolvedPlant, UniformCurrent, mismatch_params)
 from robofish.runtime.plants import AveragedPlant, ResolvedPlant
 from robofish.runtime.scenario import Scenario
 from robofish.runtime.sensing import PoseSensor, SensedEstimator
