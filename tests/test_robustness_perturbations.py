@@ -20,6 +20,7 @@ from robofish.runtime.scenario import Scenario
 from robofish.runtime.sensing import PoseSensor, SensedEstimator
 
 P = np.array(G.DEFAULT_PARAMS)
+pytestmark = pytest.mark.filterwarnings("ignore::robofish.generated.GainConditionWarning")  # the paper's gains (erratum 6)
 
 
 class FixedTail:
