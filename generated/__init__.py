@@ -31,6 +31,10 @@ Functions (docs/interfaces.md has the vector orders):
 - ``controller_step_integral(x, lam, xi, ref, p, k, ki, cfg)`` -> tail, u, v, lam_next, xi_next, flags, eta
 - ``reference_governor(x, ref, p, k, gov)`` -> ref_gov, g, rho, rho_nominal, governed
 - ``aux_update(lam, delta, k, cfg)`` -> lam_next
+- ``ekf_predict(x, cov, u, p, h, q)`` -> x_next, cov_next, F
+- ``ekf_update(x, cov, z, r)`` -> x_upd, cov_upd, innovation, nis
+- ``resolved_dynamics_current(x, alpha_jet, p, w)`` -> xdot
+- ``resolved_beat_current(x, t0, tail, p, cur)`` -> x_end, x_sub, x_mean
 - ``controller_step_jacobian(x, lam, ref, p, k, cfg)`` -> J
 - ``averaged_rk4_jacobian(x, u, p, h)`` -> J
 - ``controller_step_integral_jacobian(x, lam, xi, ref, p, k, ki, cfg)`` -> J
@@ -74,7 +78,7 @@ from .parameters import (
 
 # The callables are created on first use (PEP 562): importing this package compiles nothing; the C library is
 # built (or taken from the cache) when the first function is used. ``dir()`` lists them.
-FUNCTION_NAMES = ("backstepping_law", "aux_rhs", "law_rates", "tail_map", "tail_map_jacobian", "tail_inverse", "controller_step", "averaged_dynamics", "averaged_dynamics_jacobian", "averaged_dynamics_printed", "averaged_rk4", "path_speed_jet", "resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_beat_sensitivity", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip", "backstepping_law_integral", "law_rates_integral", "controller_step_integral", "reference_governor", "aux_update", "controller_step_jacobian", "averaged_rk4_jacobian", "controller_step_integral_jacobian", )
+FUNCTION_NAMES = ("backstepping_law", "aux_rhs", "law_rates", "tail_map", "tail_map_jacobian", "tail_inverse", "controller_step", "averaged_dynamics", "averaged_dynamics_jacobian", "averaged_dynamics_printed", "averaged_rk4", "path_speed_jet", "resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_beat_sensitivity", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip", "backstepping_law_integral", "law_rates_integral", "controller_step_integral", "reference_governor", "aux_update", "ekf_predict", "ekf_update", "resolved_dynamics_current", "resolved_beat_current", "controller_step_jacobian", "averaged_rk4_jacobian", "controller_step_integral_jacobian", )
 _LOAD_LOCK = threading.Lock()
 
 
@@ -123,6 +127,10 @@ __all__ = [
     "controller_step_integral",
     "reference_governor",
     "aux_update",
+    "ekf_predict",
+    "ekf_update",
+    "resolved_dynamics_current",
+    "resolved_beat_current",
     "controller_step_jacobian",
     "averaged_rk4_jacobian",
     "controller_step_integral_jacobian",

@@ -413,6 +413,60 @@ class AuxUpdateResult(Result):
 
 
 @dataclass(frozen=True, slots=True, eq=False)
+class EkfPredictResult(Result):
+    """Outputs of ``ekf_predict``: EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.
+
+    ``x_next`` (6,): predicted state (one RK4 step of the averaged model)
+    ``cov_next`` (6x6): predicted covariance (6 x 6)
+    ``F`` (6x6): d x_next / d x (6 x 6)
+    """
+
+    x_next: np.ndarray
+    cov_next: np.ndarray
+    F: np.ndarray
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class EkfUpdateResult(Result):
+    """Outputs of ``ekf_update``: EKF measurement update with the pose z = [X, Y, psi] (heading innovation wrapped).
+
+    ``x_upd`` (6,): updated state
+    ``cov_upd`` (6x6): updated covariance (6 x 6, Joseph form)
+    ``innovation`` (3,): z - [X, Y, psi] (heading wrapped)
+    ``nis`` (scalar): normalised innovation squared
+    """
+
+    x_upd: np.ndarray
+    cov_upd: np.ndarray
+    innovation: np.ndarray
+    nis: float
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ResolvedDynamicsCurrentResult(Result):
+    """Outputs of ``resolved_dynamics_current``: Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current.
+
+    ``xdot`` (6,): state derivative (velocities relative to the water)
+    """
+
+    xdot: np.ndarray
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ResolvedBeatCurrentResult(Result):
+    """Outputs of ``resolved_beat_current``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current) from t0, 64 RK4 steps (a loop in C), current w(t) = cur[0:2] + cur[2:4] (t - t0).
+
+    ``x_end`` (6,): state after one beat
+    ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x N)
+    ``x_mean`` (6,): beat mean of the state (trapezoid)
+    """
+
+    x_end: np.ndarray
+    x_sub: np.ndarray
+    x_mean: np.ndarray
+
+
+@dataclass(frozen=True, slots=True, eq=False)
 class ControllerStepJacobianResult(Result):
     """Outputs of ``controller_step_jacobian``: Jacobian of controller_step (sampled-data linearisation, robofish.runtime.sampled_data).
 
@@ -469,6 +523,10 @@ RESULT_TYPES: dict[str, type[Result]] = {
     "controller_step_integral": ControllerStepIntegralResult,
     "reference_governor": ReferenceGovernorResult,
     "aux_update": AuxUpdateResult,
+    "ekf_predict": EkfPredictResult,
+    "ekf_update": EkfUpdateResult,
+    "resolved_dynamics_current": ResolvedDynamicsCurrentResult,
+    "resolved_beat_current": ResolvedBeatCurrentResult,
     "controller_step_jacobian": ControllerStepJacobianResult,
     "averaged_rk4_jacobian": AveragedRk4JacobianResult,
     "controller_step_integral_jacobian": ControllerStepIntegralJacobianResult,

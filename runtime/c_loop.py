@@ -66,6 +66,7 @@ def eligible(plant, controller, estimator: StateEstimator) -> bool:
         type(controller) is BacksteppingController
         and type(plant) is ResolvedPlant
         and plant.n_sub == N_SUB_BEAT
+        and type(estimator) is StateEstimator  # not a sensed (noisy, delayed) estimator or the EKF
         and estimator.mode in ("beat_mean", "latest")
         and G.controller_step.backend == "c"
     )

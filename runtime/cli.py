@@ -5,6 +5,10 @@
 ``--gain`` sets controller options: backstepping gains and switches, PIGains fields, or for ``nmpc`` the
 NMPCOptions fields (e.g. ``--gain horizon=30 --gain solver=ipopt``; docs/nmpc.md).
 
+    robofish sweep DESIGN.toml [--out FOLDER.parquet] [--scheduler tcp://HOST:PORT] [--workers N] [--chunk N]
+    robofish sweep --report FOLDER.parquet [--report-out DIR] [--sampled-grid N]
+    robofish robustness [--out DIR] [--trials N] [--duration S] [--controller C ...] [--family F ...] [--workers N]
+
 ``--pil TARGET`` runs the backstepping controller (either law, with its governor) on the emulated target (processor
 in the loop, runtime/pil.py;
 needs a source checkout and the cross toolchain, see docs/embedded.md) instead of on the host.
@@ -99,13 +103,13 @@ def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog="robofish", formatter_class=fmt,
         description="Backstepping vs PI trajectory tracking for a tail-actuated robotic fish (Castano & Tan): "
-                    "reproduce the paper's study, simulate one run, check a gain set.",
+                    "reproduce the paper's study, simulate one run, check a gain set, run sweeps and the robustness study.",
         epilog="examples:\n  robofish reproduce --out results/reproduce\n  robofish simulate --trajectory circle "
                "--controller pi_tail --duration 60 --output run.png\n  robofish gains --controller "
                "backstepping_integral\n\nunits: SI in files and flags (m, s, rad; tail limits in deg); "
                "position errors are printed, tabulated and drawn in cm.\n\n" + EXIT_STATUS)
     ap.add_argument("--version", action="version", version=_version())
-    sub = ap.add_subparsers(dest="cmd", metavar="{reproduce,simulate,gains}")
+    sub = ap.add_subparsers(dest="cmd", metavar="{reproduce,simulate,gains,sweep,robustness}")
 
     sd = StudyConfig()
     r = sub.add_parser("reproduce", parents=[common], formatter_class=fmt, epilog=EXIT_STATUS,
@@ -181,7 +185,51 @@ def _parser() -> argparse.ArgumentParser:
                    help="gain, integral gain or governor setting, repeatable (as in simulate)")
     g.add_argument("--plant", choices=("resolved", "averaged"), default="resolved", help="plant model (default resolved)")
     g.add_argument("--path", action="append", choices=("line", "circle"), help="paths, repeatable (default: line and circle)")
+    _add_sweep_parser(sub, common, fmt)
+    _add_robustness_parser(sub, common, fmt)
     return ap
+
+
+def _add_sweep_parser(sub, common: argparse.ArgumentParser, fmt) -> None:
+    """``robofish sweep DESIGN.toml [--out FOLDER.parquet] ...`` and ``robofish sweep --report FOLDER.parquet``."""
+    w = sub.add_parser("sweep", parents=[common], formatter_class=fmt, epilog=EXIT_STATUS,
+                       help="run a sweep (TOML design) on Dask into Parquet rows, or report on one",
+                       description="A parameter/gain/start sweep (docs/sweeps.md): a TOML design of grid, random and "
+                                   "seed axes over Scenario fields, run on a Dask LocalCluster or an existing "
+                                   "scheduler into resumable Parquet rows; --report draws the basin and gain maps.")
+    w.add_argument("design", nargs="?", type=Path, help="sweep design (TOML: [base], [grid], [random], seeds)")
+    w.add_argument("--out", type=Path, help="Parquet folder of the rows (default: DESIGN with suffix .parquet)")
+    w.add_argument("--scheduler", help="address of an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
+    w.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
+    w.add_argument("--chunk", type=int, help="trials per task (default: about 2 s of work)")
+    w.add_argument("--report", type=Path, metavar="FOLDER.parquet", help="write the reports of this sweep folder instead of running a design (default: run DESIGN)")
+    w.add_argument("--report-out", type=Path, help="report folder (default: FOLDER_report beside it)")
+    w.add_argument("--sampled-grid", type=int, default=7, help="points per axis of the sampled-data boundary in the gain map (0: skip; default 7)")
+    w.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
+
+
+def _add_robustness_parser(sub, common: argparse.ArgumentParser, fmt) -> None:
+    """``robofish robustness --out DIR`` (runtime/robustness.py)."""
+    b = sub.add_parser("robustness", parents=[common], formatter_class=fmt, epilog=EXIT_STATUS,
+                       help="robustness study: mismatch, sensing, current, actuation",
+                       description="Every controller under model mismatch, noisy/delayed sensing, water currents and "
+                                   "actuator limits/delay, on line, circle and lemniscate (docs/robustness.md); "
+                                   "writes the first failure per perturbation and the verdicts.")
+    b.add_argument("--out", type=Path, default=Path("results/robustness"), help="output folder (default results/robustness)")
+    b.add_argument("--trials", type=int, help="trials per setting (default 5)")
+    b.add_argument("--duration", type=float, help="simulated time per trial (s, default 150)")
+    b.add_argument("--controller", action="append",
+                   help="controller label (repeat; default: the backstepping variants and both PIs; nmpc by name)")
+    b.add_argument("--trajectory", action="append", help="line, circle, lemniscate (repeat; default: all three)")
+    b.add_argument("--perturbation", action="append", help="perturbation name (repeat; default: all)")
+    b.add_argument("--family", action="append", choices=("mismatch", "sensing", "current", "actuation"),
+                   help="perturbation family (repeat; default: all)")
+    b.add_argument("--estimator", action="append", choices=("beat_mean", "ekf"), help="estimators of the sensing family")
+    b.add_argument("--scheduler", help="address of an existing Dask scheduler (default: a LocalCluster)")
+    b.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
+    b.add_argument("--chunk", type=int, help="trials per task (default: about 2 s of work)")
+    b.add_argument("--no-figures", action="store_true", help="tables only (no matplotlib needed)")
+    b.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
 
 
 def _load_toml(path: Path) -> dict:
@@ -403,6 +451,70 @@ def _gains(args: argparse.Namespace, router: messages.WarningRouter) -> int:
     return 0 if rep.sampled_stable else 1
 
 
+def _sweep(args: argparse.Namespace, router: messages.WarningRouter) -> int:
+    from . import sweep_design, sweep_engine
+
+    if args.report is not None:
+        from .sweep_report import write_report
+
+        if args.design is not None:
+            raise UsageError("give either a design to run or --report FOLDER, not both")
+        if args.sampled_grid < 0:
+            raise UsageError(f"--sampled-grid must be >= 0, got {args.sampled_grid}")
+        paths = write_report(args.report, args.report_out, sampled_grid=args.sampled_grid)
+        print(f"wrote {len(paths)} files to {paths[0].parent}")
+        return 0
+    if args.design is None:
+        raise UsageError("give a sweep design (TOML) to run, or --report FOLDER.parquet")
+    design = sweep_design.SweepDesign.from_dict(_load_toml(args.design))
+    trials = design.trials()
+    design.check_scenarios(trials)  # every setting, before anything runs
+    out = args.out or args.design.with_suffix(".parquet")
+    durations = [t.get("duration") for t in trials if isinstance(t.get("duration"), (int, float))]
+    duration = max(durations) if durations else float(design.base.get("duration", 120.0))
+    run = sweep_engine.run_sweep(sweep_design.scenario_for, design.base, trials, out,
+                                 {"digest": design.digest(), "design": design.to_dict()}, chunk=args.chunk,
+                                 scheduler=args.scheduler, workers=args.workers,
+                                 progress=messages.progress_enabled(args.no_progress, args.verbosity), duration=duration)
+    print(run.line())
+    print(f"rows: {out} (robofish sweep --report {out})")
+    return 0
+
+
+def _robustness(args: argparse.Namespace, router: messages.WarningRouter) -> int:
+    import dataclasses
+
+    from . import robustness, sweep_engine
+    from .atomic import check_writable_dir
+
+    cfg = robustness.RobustnessConfig()
+    for flag, key in (("trials", "trials"), ("duration", "duration")):
+        if getattr(args, flag) is not None:
+            setattr(cfg, key, getattr(args, flag))
+    for flag, key in (("controller", "controllers"), ("trajectory", "trajectories"), ("perturbation", "perturbations"),
+                      ("estimator", "estimators")):
+        if getattr(args, flag):
+            setattr(cfg, key, tuple(getattr(args, flag)))
+    if args.family:
+        cfg.perturbations = tuple(n for n in cfg.perturbations if robustness.PERTURBATIONS[n].family in args.family)
+    cfg.validate()
+    out = args.out.absolute()
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out} exists and is not a folder")
+    check_writable_dir(out.parent, f"--out {out}")
+    trials = cfg.trials_inputs()
+    run = sweep_engine.run_sweep(robustness.build_trial, cfg.context(), trials, out / "trials.parquet",
+                                 {"digest": cfg.digest(), "design": {"robustness": dataclasses.asdict(cfg)}},
+                                 chunk=args.chunk, scheduler=args.scheduler, workers=args.workers,
+                                 progress=messages.progress_enabled(args.no_progress, args.verbosity),
+                                 duration=cfg.duration)
+    print(run.line())
+    paths = robustness.write_report(sweep_engine.read_rows(out / "trials.parquet"), cfg, out, with_figures=not args.no_figures)
+    print((out / "verdict.md").read_text())
+    print(f"wrote {len(paths)} files to {out}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``robofish`` command."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -416,13 +528,16 @@ def main(argv: list[str] | None = None) -> int:
     messages.setup_logging(args.verbosity)
     try:
         with messages.WarningRouter() as router:
-            run = {"simulate": _simulate, "gains": _gains, "reproduce": _reproduce}[args.cmd]
+            run = {"simulate": _simulate, "gains": _gains, "reproduce": _reproduce, "sweep": _sweep,
+                   "robustness": _robustness}[args.cmd]
             return run(args, router)
     except ValueError as exc:  # includes UsageError
         print(f"robofish {args.cmd}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        where = f"; {args.out} left as it was" if args.cmd == "reproduce" else ""
+        where = {"reproduce": f"; {args.out} left as it was",
+                 "sweep": "; the rows written so far are kept: run it again to resume",
+                 "robustness": "; the rows written so far are kept: run it again to resume"}.get(args.cmd, "")
         print(f"robofish {args.cmd}: interrupted{where}", file=sys.stderr)
         return EXIT_INTERRUPTED
     except OSError as exc:

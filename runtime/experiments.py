@@ -312,18 +312,20 @@ def _run_trial(sc: Scenario) -> Result:
                       config={"title": sc.title, "seed": sc.seed})
 
 
-def csv_column(key: str, band: float, band2: float) -> tuple[str, float]:
+def csv_column(key: str, band: float | None = None, band2: float | None = None) -> tuple[str, float]:
     """(header, factor) of a metric column: the unit in the name, position errors in cm, times in s, shares in
-    %, the bands named (e.g. ``final_error_mean_cm``, ``t_converge_5cm_mean_s``, ``converged_7cm``)."""
-    b1, b2 = f"{band * 100:g}cm", f"{band2 * 100:g}cm"
+    %, the bands (m) named (e.g. ``final_error_mean_cm``, ``t_converge_5cm_mean_s``, ``converged_7cm``); the
+    convergence columns need their band."""
     base, _, stat = key.rpartition("_") if key.endswith(("_mean", "_std", "_max")) else (key, "", "")
     stat = f"_{stat}" if stat else ""
     if base in ("final_error", "rms_error", "max_error"):
         return f"{base}{stat}_cm", 100.0
-    if base in ("t_converge", "t_converge2"):
-        return f"t_converge_{b2 if base.endswith('2') else b1}{stat}_s", 1.0
-    if base in ("converged", "converged2"):
-        return f"converged_{b2 if base.endswith('2') else b1}", 1.0
+    if base in ("t_converge", "t_converge2", "converged", "converged2"):
+        b = band2 if base.endswith("2") else band
+        if b is None:
+            raise ValueError(f"column {key!r} needs its convergence band")
+        name = f"{base.rstrip('2')}_{b * 100:g}cm"
+        return (f"{name}{stat}_s", 1.0) if base.startswith("t_") else (name, 1.0)
     if base in ("last_away", "last_saturated", "fail_time"):
         return f"{base}{stat}_s", 1.0
     if base in ("eta_small_share", "governed_share", "saturated_share"):
@@ -331,7 +333,8 @@ def csv_column(key: str, band: float, band2: float) -> tuple[str, float]:
     return key, 1.0
 
 
-def _csv(rows: list[dict], band: float, band2: float) -> str:
+def _csv(rows: list[dict], band: float | None = None, band2: float | None = None) -> str:
+    """``rows`` as CSV with csv_column's headers and units (bands in m, for the convergence columns)."""
     buf = io.StringIO()
     if rows:
         cols = {k: csv_column(k, band, band2) for k in rows[0]}

@@ -23,6 +23,7 @@ from . import trajectories as trj
 from .actuation import TailLimits
 from .estimator import StateEstimator, resolve_mode
 from .loop import DivergenceLimits, check_budget, simulate
+from .perturbations import Perturbation, build_plant
 from .pi_controller import PIController, PIGains
 from .plants import make_plant
 from .result import Result
@@ -168,6 +169,7 @@ class Scenario:
     initial: dict = field(default_factory=dict)  # InitialConditionSpec fields
     n_sub: int | None = None  # plant integration steps (None: plant default)
     title: str = ""
+    perturbation: dict = field(default_factory=dict)  # perturbations.Perturbation fields: sensing, current, actuation
 
     def build_trajectory(self) -> trj.Trajectory:
         if isinstance(self.trajectory, trj.Trajectory):
@@ -187,7 +189,7 @@ class Scenario:
             val = getattr(self, name)
             if not _is_number(val) or not math.isfinite(val) or val <= 0:
                 raise ValueError(f"{name} must be a positive number of seconds, got {val!r}")
-        for name in ("gains", "params", "plant_params", "trajectory_options", "limits", "initial"):
+        for name in ("gains", "params", "plant_params", "trajectory_options", "limits", "initial", "perturbation"):
             val = getattr(self, name)
             if not isinstance(val, dict) or not all(isinstance(k, str) for k in val):
                 raise ValueError(f"{name} must be a table of NAME = value, got {val!r}")
@@ -202,6 +204,7 @@ class Scenario:
                 raise ValueError(f"x0 must be 6 finite numbers [X, Y, psi, V_cx, V_cy, omega_z], got {self.x0!r}")
         _options(TailLimits, self.limits, "tail limits")
         _options(InitialConditionSpec, self.initial, "initial-condition")
+        _options(Perturbation, self.perturbation, "perturbation")
         if kind == "pi":
             _options(PIGains, {**preset, **self.gains}, "PI gain")
         if kind == "nmpc":
@@ -254,8 +257,15 @@ class Scenario:
         limits = TailLimits(**self.limits)
         p_plant = (_vector(G.make_params, G.PARAM_NAMES, {**self.params, **self.plant_params},
                            "plant parameter(s)") if self.plant_params else p)
-        plant = make_plant(self.plant, p_plant, self.n_sub)
-        est = StateEstimator(resolve_mode(self.estimator, self.plant))
+        pert = Perturbation(**self.perturbation)
+        plant = build_plant(make_plant(self.plant, p_plant, self.n_sub), pert, p_plant, self.plant, self.n_sub)
+        mode = resolve_mode(self.estimator, self.plant)
+        if mode == "ekf" or pert.senses:
+            from .sensing import make_estimator
+
+            est = make_estimator(mode, pert, self.seed, p)
+        else:
+            est = StateEstimator(mode)
         if kind == "nmpc":
             from .nmpc import build_nmpc
 
@@ -282,6 +292,7 @@ class Scenario:
             x0_used=x0.tolist(),
             hold_period=plant.hold_period(self.t_s),
             estimator_used=est.mode,
+            perturbation_used=dataclasses.asdict(pert),
             title=self.title or f"{self.controller} / {traj.name} / {self.plant}",
         )
         configure = getattr(ctrl, "configure", None)  # controllers that validate their hold period

@@ -90,3 +90,20 @@ def test_engine_selection():
         simulate(make_plant("averaged", G.DEFAULT_PARAMS), ctrl, trj.line(), np.zeros(6), 5.0, engine="c")
     with pytest.raises(ValueError, match="engine must be"):
         simulate(make_plant("resolved", G.DEFAULT_PARAMS), ctrl, trj.line(), np.zeros(6), 5.0, engine="fortran")
+
+
+@pytest.mark.parametrize("perturbation,estimator", [
+    ({"position_noise": 0.002}, "beat_mean"),  # a sensed estimator with mode "beat_mean"
+    ({}, "ekf"),
+    ({"current_speed": 0.01}, "beat_mean"),  # the plant in a current (a ResolvedPlant subclass)
+    ({"alpha_a_max_deg": 20.0}, "beat_mean"),  # the actuator wrapper
+])
+def test_perturbed_runs_take_the_python_loop(perturbation, estimator):
+    """The C loop runs only the unperturbed plant and the paper's estimator; anything else stays in Python."""
+    from robofish.runtime.scenario import Scenario
+
+    plant, ctrl, _traj, _x0, est, _cfg = Scenario(trajectory="line", duration=4.0, perturbation=perturbation,
+                                                  estimator=estimator).build()
+    assert not c_loop.eligible(plant, ctrl, est)
+    plant, ctrl, _traj, _x0, est, _cfg = Scenario(trajectory="line", duration=4.0).build()
+    assert c_loop.eligible(plant, ctrl, est)
