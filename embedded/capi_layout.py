@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import ctypes
 
-ERR_MASK = 0xFFF0  # robofish.h ROBOFISH_ERR_MASK
-SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = 0x1, 0x2, 0x4, 0x8
+from robofish.generated import _spec
+
+ERR_MASK = _spec.ERR_MASK  # robofish.h ROBOFISH_ERR_MASK (derivation/codegen/api_tables.py STATUS)
+SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = (_spec.STATUS[n][0] for n in ("SATURATED", "REF_SLOW", "ETA_SINGULAR", "GOVERNED"))
 OUTPUT_FIELDS = (("tail", 2), ("u", 2), ("v", 2), ("lam_next", 4), ("xi_next", 2), ("eta", 1), ("g", 1))
 
 

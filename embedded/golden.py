@@ -31,12 +31,19 @@ import sys
 import numpy as np
 
 from robofish.derivation.codegen.c_api import TOLERANCES
+from robofish.generated import _spec
+from robofish.runtime import trajectories
 
-N_IN = (6, 4, 11, 16, 10, 4)
-N_OUT = (2, 2, 2, 4, 3)
-ST_SAT, ST_SLOW, ST_ETA = 0x1, 0x2, 0x4
-ERR_X, ERR_REF, ERR_DT, ERR_LAM = 0x20, 0x40, 0x80, 0x100
-ERR_PARAM, ERR_GAIN, ERR_CFG = 0x400, 0x800, 0x1000
+_STEP = _spec.FUNCTIONS["controller_step"]
+# Element counts of the line format, from the generated function's spec: inputs x lam ref p k cfg, outputs
+# tail u v lam_next flags (eta is not compared).
+GOLDEN_OUTPUTS = ("tail", "u", "v", "lam_next", "flags")
+N_IN = tuple(rows * cols for _name, rows, cols, _doc, _els in _STEP["inputs"])
+N_OUT = tuple(next(r * c for n, r, c, _d, _e in _STEP["outputs"] if n == name) for name in GOLDEN_OUTPUTS)
+_BIT = {name: bit for name, (bit, _msg, _err) in _spec.STATUS.items()}
+ST_SAT, ST_SLOW, ST_ETA = _BIT["SATURATED"], _BIT["REF_SLOW"], _BIT["ETA_SINGULAR"]
+ERR_X, ERR_REF, ERR_DT, ERR_LAM = _BIT["ERR_X"], _BIT["ERR_REF"], _BIT["ERR_DT"], _BIT["ERR_LAM"]
+ERR_PARAM, ERR_GAIN, ERR_CFG = _BIT["ERR_PARAM"], _BIT["ERR_GAIN"], _BIT["ERR_CFG"]
 # Not a robofish status bit: marks a case whose outputs are not determined to float32 precision (the double
 # result at float32-rounded inputs differs from the double result by more than half the float32
 # tolerance, in the same metric, e.g. at the sign decision of the eta guard). float32 checks skip the numeric
@@ -88,16 +95,11 @@ def reference(kind: str, t: float) -> np.ndarray:
 
     line and circle are the paper's eq. 61 (u_r = 0.02 m/s; R1 = 0.2 m, omega_r = 0.09 rad/s); sine and fast are
     extra paths (a weave, and a 0.05 m/s line that keeps the controller saturated); rest is a parked reference."""
-    if kind == "line":
-        V = 0.02
-        X = [V * t, V, 0.0, 0.0]
-        Y = [0.0, 0.0, 0.0, 0.0]
-    elif kind == "circle":
-        R, w = 0.2, 0.09
-        s, c = math.sin(w * t), math.cos(w * t)
-        X = [R * s, R * w * c, -R * w * w * s, -R * w**3 * c]
-        Y = [R * c, -R * w * s, -R * w * w * c, R * w**3 * s]
-    elif kind == "sine":
+    if kind in ("line", "circle"):  # eq. 61 with the paper's values (runtime.trajectories' defaults)
+        ref = trajectories.make(kind).jet(t)
+        ref[8:11] = 0.0
+        return ref
+    if kind == "sine":
         V, A, w = 0.02, 0.05, 0.05
         s, c = math.sin(w * t), math.cos(w * t)
         X = [V * t, V, 0.0, 0.0]

@@ -87,9 +87,9 @@ _RULE_TESTS = {
 _RULE_TEXT = {"any": "finite", "positive": "> 0", "nonnegative": ">= 0", "negative_or_zero": "<= 0", "negative": "< 0"}
 # (condition on the dict `p` of parameter values, message); the same expressions as robofish_check_params.
 _PARAM_COMBINATIONS = (
-    (lambda p: p['m_b'] - p['m_ax'] > 0, "m1 = m_b - m_ax must be positive"),
-    (lambda p: p['m_b'] - p['m_ay'] > 0, "m2 = m_b - m_ay must be positive"),
-    (lambda p: p['J_bz'] - p['J_az'] > 0, "J3 = J_bz - J_az must be positive"),
+    (lambda p: (-p['m_ax'] + p['m_b'] > 0), "m1 = m_b - m_ax must be positive"),
+    (lambda p: (-p['m_ay'] + p['m_b'] > 0), "m2 = m_b - m_ay must be positive"),
+    (lambda p: (-p['J_az'] + p['J_bz'] > 0), "J3 = J_bz - J_az must be positive"),
 )
 # (cfg element, comparisons that must all hold, message): derivation/codegen/domain.py, the table
 # robofish_check_cfg is rendered from. Operands: cfg element names, guard names (leading "-": negated), numbers.
@@ -98,6 +98,11 @@ CFG_RULES = (
     ('alpha0_min', (('alpha0_min', '>=', '-HALF_PI'),), 'cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)'),
     ('alpha0_max', (('alpha0_max', '>', 'alpha0_min'), ('alpha0_max', '<=', 'HALF_PI')), 'cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)'),
     ('alpha_a_max', (('alpha_a_max', '>', '0'), ('alpha_a_max', '<=', 'HALF_PI')), "cfg 'alpha_a_max' must be in (0, pi/2] rad"),
+)
+# The same for the desired-surge governor's settings (robofish_check_governor).
+GOV_RULES = (
+    ('rho_min', (('rho_min', '>', '0'), ('rho_min', '<', '1')), "governor 'rho_min' must be in (0, 1)"),
+    ('g_min', (('g_min', '>', '0'), ('g_min', '<=', '1')), "governor 'g_min' must be in (0, 1]"),
 )
 _GUARD_VALUES = {"DT_MAX": DT_MAX, "ZETA_DT_MAX": ZETA_DT_MAX, "HALF_PI": HALF_PI}
 _OPS = {">": operator.gt, ">=": operator.ge, "<": operator.lt, "<=": operator.le}
@@ -294,15 +299,13 @@ def make_integral_gains(**overrides: float) -> np.ndarray:
 
 
 def validate_governor(gov: np.ndarray, dtype: type = np.float64) -> np.ndarray:
-    """Check the governor settings [rho_min, g_min]: 0 < rho_min < 1, 0 < g_min <= 1 (in ``dtype``), else ValueError."""
+    """Check the governor settings [rho_min, g_min]: 0 < rho_min < 1, 0 < g_min <= 1 (GOV_RULES, the table
+    robofish_check_governor is rendered from; evaluated in ``dtype``), else ValueError."""
     gov = np.asarray(gov, dtype=np.float64)
     if gov.shape != (len(GOVERNOR_NAMES),):
         raise ValueError(f"governor vector must have shape ({len(GOVERNOR_NAMES)},) in order {GOVERNOR_NAMES}, got {gov.shape}")
-    rho_min, g_min = _scalars(_in_precision(gov, GOVERNOR_NAMES, "governor settings", dtype), dtype)
-    if not 0 < rho_min < 1:
-        raise ValueError(f"governor 'rho_min' must be in (0, 1), got {rho_min}")
-    if not 0 < g_min <= 1:
-        raise ValueError(f"governor 'g_min' must be in (0, 1], got {g_min}")
+    q = _scalars(_in_precision(gov, GOVERNOR_NAMES, "governor settings", dtype), dtype)
+    _apply_rules(q, gov, GOVERNOR_NAMES, GOV_RULES, dtype)
     return gov
 
 
@@ -319,36 +322,42 @@ def validate_cfg(cfg: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     if c.shape != (len(CFG_NAMES),):
         raise ValueError(f"cfg must have shape ({len(CFG_NAMES)},) in order {CFG_NAMES}, got {c.shape}")
     q = _scalars(_in_precision(c, CFG_NAMES, "cfg entries", dtype), dtype)
-    for comparisons, msg, used in _cfg_rules(dtype):
-        if not all(op(q[a] if ca else a, q[b] if cb else b) for ca, a, op, cb, b in comparisons):
-            got = ", ".join(f"{n} = {c[CFG_NAMES.index(n)]}" for n in used)
-            raise ValueError(f"{msg.format(**_GUARD_VALUES)}, got {got}")
+    _apply_rules(q, c, CFG_NAMES, CFG_RULES, dtype)
     return c
 
 
-_CFG_COMPILED: dict[type, list] = {}
+_COMPILED: dict[tuple[tuple[str, ...], type], list] = {}
 
 
-def _cfg_rules(dtype: type) -> list:
-    """CFG_RULES with each operand resolved once per precision: (is_cfg_index, index or constant) pairs."""
-    if dtype not in _CFG_COMPILED:
+def _apply_rules(q: list, values: np.ndarray, names: tuple[str, ...], rules: tuple, dtype: type) -> None:
+    """Raise ValueError with the message of the first rule of ``rules`` that the scalars ``q`` fail."""
+    for comparisons, msg, used in _compiled_rules(names, rules, dtype):
+        if not all(op(q[a] if ca else a, q[b] if cb else b) for ca, a, op, cb, b in comparisons):
+            got = ", ".join(f"{n} = {values[names.index(n)]}" for n in used)
+            raise ValueError(f"{msg.format(**_GUARD_VALUES)}, got {got}")
+
+
+def _compiled_rules(names: tuple[str, ...], rules: tuple, dtype: type) -> list:
+    """``rules`` with each operand resolved once per precision: (is_element_index, index or constant) pairs."""
+    key = (names, dtype)
+    if key not in _COMPILED:
 
         def operand(tok: str) -> tuple[bool, object]:
             neg, name = (tok[0] == "-", tok.lstrip("-"))
-            if name in CFG_NAMES:
+            if name in names:
                 if neg:
-                    raise ValueError(f"negated cfg operand {tok!r} is not supported")
-                return True, CFG_NAMES.index(name)
+                    raise ValueError(f"negated operand {tok!r} is not supported")
+                return True, names.index(name)
             x = _const(_GUARD_VALUES[name] if name in _GUARD_VALUES else float(name), dtype)
             return False, -x if neg else x
 
         compiled = []
-        for _element, comparisons, msg in CFG_RULES:
+        for _element, comparisons, msg in rules:
             cmps = [(*operand(a), _OPS[op], *operand(b)) for a, op, b in comparisons]
-            used = tuple(dict.fromkeys(t for cmp in comparisons for t in (cmp[0], cmp[2]) if t in CFG_NAMES))
+            used = tuple(dict.fromkeys(t for cmp in comparisons for t in (cmp[0], cmp[2]) if t in names))
             compiled.append((cmps, msg, used))
-        _CFG_COMPILED[dtype] = compiled
-    return _CFG_COMPILED[dtype]
+        _COMPILED[key] = compiled
+    return _COMPILED[key]
 
 
 def check_hold(k: np.ndarray, dt: float, dtype: type = np.float64) -> None:

@@ -20,7 +20,7 @@ from typing import Any, Iterator
 import numpy as np
 
 # Outputs that are 0/1 flags (bool, or a bool array for a vector).
-FLAG_OUTPUTS = frozenset({"ref_slow", "eta_singular", "saturated", "governed", "flags"})
+FLAG_OUTPUTS = frozenset({"ref_slow", "eta_singular", "saturated", "flags", "governed"})
 
 
 class Result:
@@ -53,20 +53,20 @@ class Result:
 class BacksteppingLawResult(Result):
     """Outputs of ``backstepping_law``: Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of eq. 46.
 
-    ``v`` (2,): [v1, v2] nominal inputs, eqs. 58-59 (eq. 46 at lam = 0)
+    ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs (eq. 46 at lam = 0), eqs. 58-59
     ``Xe`` (scalar): X_e (m), eq. 16
     ``Ye`` (scalar): Y_e (m), eq. 16
-    ``psie`` (scalar): psi_bar_e (rad) wrapped to (-pi, pi]
+    ``psie`` (scalar): psi_bar_e wrapped to (-pi, pi] (rad)
     ``Ze`` (scalar): Z_e (rad), eq. 24
-    ``mu`` (scalar): mu, eq. 31
+    ``mu`` (scalar): mu (1), eq. 31
     ``tau`` (scalar): tau (1/s), eq. 30
-    ``eta`` (scalar): eta, eq. 43 incl. omega_a^2 (true value, before the floor)
-    ``delta`` (scalar): delta (1/s^2), eq. 40 (corrected G)
+    ``eta`` (scalar): eta incl. omega_a^2 (true value, before the floor), eq. 43
+    ``delta`` (scalar): delta (corrected G) (1/s^2), eq. 40
     ``Z1`` (scalar): Zbar_1 (m/s), eq. 50
     ``Z2`` (scalar): Zbar_2 (rad/s), eq. 51
     ``V2`` (scalar): Vbar_2, eq. 56
-    ``ref_slow`` (scalar): 1 if V_r < V_MIN (reference lifted)
-    ``eta_singular`` (scalar): 1 if |eta| below its floor
+    ``ref_slow`` (scalar): 1 if V_r < V_MIN (reference lifted) (0/1)
+    ``eta_singular`` (scalar): 1 if |eta| below its floor (0/1)
     """
 
     v: np.ndarray
@@ -89,7 +89,7 @@ class BacksteppingLawResult(Result):
 class AuxRhsResult(Result):
     """Outputs of ``aux_rhs``: Auxiliary system right-hand side (second eq. 38, corrected).
 
-    ``lam_dot`` (4,): [lambda_1' .. lambda_4'] (derived input terms; see errata)
+    ``lam_dot`` (4,): [lambda_1', lambda_2', lambda_3', lambda_4'] (m/s, m/s^2, rad/s, rad/s^2): auxiliary system rates (derived input terms; docs/errata.md), eq. 38
     """
 
     lam_dot: np.ndarray
@@ -99,7 +99,7 @@ class AuxRhsResult(Result):
 class LawRatesResult(Result):
     """Outputs of ``law_rates``: Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).
 
-    ``rates`` (9,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] along the averaged model with inputs u, nominal v
+    ``rates`` (9,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] (m/s, m/s, rad/s, rad/s, 1/s, 1/s^2, m/s^2, rad/s^2, ): along the averaged model with inputs u, nominal v
     """
 
     rates: np.ndarray
@@ -109,7 +109,7 @@ class LawRatesResult(Result):
 class TailMapResult(Result):
     """Outputs of ``tail_map``: Tail-beat map (alpha_0, alpha_a) -> (u1, u2).
 
-    ``u`` (2,): [u1, u2], eqs. 22-23 (alpha_a^2 form)
+    ``u`` (2,): [u1, u2] (rad^2, rad^3): inputs of the tail parameters (alpha_a^2 form), eqs. 22-23
     """
 
     u: np.ndarray
@@ -119,7 +119,7 @@ class TailMapResult(Result):
 class TailMapJacobianResult(Result):
     """Outputs of ``tail_map_jacobian``: Jacobian of the tail-beat map.
 
-    ``J`` (2x2): d(u1, u2)/d(alpha_0, alpha_a)
+    ``J`` (2x2): d(u1, u2)/d(alpha_0, alpha_a) (2 x 2)
     """
 
     J: np.ndarray
@@ -138,9 +138,9 @@ class TailInverseResult(Result):
     alpha_a = sqrt(A) (<= alpha_a_max). u is recomputed from the clipped tail parameters.
     
 
-    ``tail`` (2,): [alpha_0, alpha_a] feasible tail parameters (rad)
-    ``u`` (2,): [u1, u2] implementable inputs
-    ``saturated`` (scalar): 1 if u != v
+    ``tail`` (2,): [alpha_0, alpha_a] (rad): feasible tail parameters, eqs. 22-23
+    ``u`` (2,): [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23
+    ``saturated`` (scalar): 1 if u != v (0/1)
     """
 
     tail: np.ndarray
@@ -152,12 +152,12 @@ class TailInverseResult(Result):
 class ControllerStepResult(Result):
     """Outputs of ``controller_step``: One controller period: law (eqs. 48-59) -> inversion of eqs. 22-23 -> saturation -> auxiliary update.
 
-    ``tail`` (2,): [alpha_0, alpha_a] to apply over the next period (rad)
-    ``u`` (2,): [u1, u2] implementable inputs
-    ``v`` (2,): [v1, v2] nominal inputs
-    ``lam_next`` (4,): lambda after dt (exact zero-order-hold discretisation, x and u - v held)
-    ``flags`` (3,): [saturated, ref_slow, eta_singular] (0/1)
-    ``eta`` (scalar): eta, eq. 43 incl. omega_a^2 (true value, before the floor)
+    ``tail`` (2,): [alpha_0, alpha_a] (rad): tail bias and amplitude to apply over the next period, eqs. 22-23
+    ``u`` (2,): [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23
+    ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs, eqs. 58-59
+    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact zero-order-hold discretisation, x and u - v held), eqs. 48-51
+    ``flags`` (3,): [saturated, ref_slow, eta_singular] (0/1): status flags
+    ``eta`` (scalar): eta incl. omega_a^2 (true value, before the floor), eq. 43
     """
 
     tail: np.ndarray
@@ -172,7 +172,7 @@ class ControllerStepResult(Result):
 class AveragedDynamicsResult(Result):
     """Outputs of ``averaged_dynamics``: Averaged model (consistent variant).
 
-    ``xdot`` (6,): state derivative, eqs. 2-4, 11-13
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative, eqs. 2-4, 11-13
     """
 
     xdot: np.ndarray
@@ -182,8 +182,8 @@ class AveragedDynamicsResult(Result):
 class AveragedDynamicsJacobianResult(Result):
     """Outputs of ``averaged_dynamics_jacobian``: Jacobians of the averaged model.
 
-    ``A`` (6x6): d xdot / d x (6x6)
-    ``B`` (6x2): d xdot / d u (6x2)
+    ``A`` (6x6): d xdot / d x (6 x 6)
+    ``B`` (6x2): d xdot / d u (6 x 2)
     """
 
     A: np.ndarray
@@ -194,7 +194,7 @@ class AveragedDynamicsJacobianResult(Result):
 class AveragedDynamicsPrintedResult(Result):
     """Outputs of ``averaged_dynamics_printed``: Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.
 
-    ``xdot`` (6,): state derivative, eqs. 2-4, 11-13 exactly as printed
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative exactly as printed, eqs. 2-4, 11-13
     """
 
     xdot: np.ndarray
@@ -204,7 +204,7 @@ class AveragedDynamicsPrintedResult(Result):
 class AveragedRk4Result(Result):
     """Outputs of ``averaged_rk4``: One classical RK4 step of the averaged model, u held.
 
-    ``x_next`` (6,): state after one RK4 step
+    ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one RK4 step
     """
 
     x_next: np.ndarray
@@ -214,7 +214,7 @@ class AveragedRk4Result(Result):
 class PathSpeedJetResult(Result):
     """Outputs of ``path_speed_jet``: Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).
 
-    ``ur`` (3,): [V_r, V_r', V_r''] (m/s, m/s^2, m/s^3)
+    ``ur`` (3,): [V_r, V_r', V_r''] (m/s, m/s^2, m/s^3): path speed and its derivatives
     """
 
     ur: np.ndarray
@@ -224,7 +224,7 @@ class PathSpeedJetResult(Result):
 class ResolvedDynamicsResult(Result):
     """Outputs of ``resolved_dynamics``: Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant).
 
-    ``xdot`` (6,): state derivative
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative
     """
 
     xdot: np.ndarray
@@ -234,7 +234,7 @@ class ResolvedDynamicsResult(Result):
 class ResolvedRk4Result(Result):
     """Outputs of ``resolved_rk4``: One RK4 step (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
 
-    ``x_next`` (6,): state after one RK4 step
+    ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one RK4 step
     """
 
     x_next: np.ndarray
@@ -244,9 +244,9 @@ class ResolvedRk4Result(Result):
 class ResolvedBeatResult(Result):
     """Outputs of ``resolved_beat``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) from t0, 64 RK4 steps (a loop in C).
 
-    ``x_end`` (6,): state after one beat
-    ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x N)
-    ``x_mean`` (6,): beat mean of the state (trapezoid)
+    ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
+    ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x 64; units of x)
+    ``x_mean`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): beat mean of the state (trapezoid)
     """
 
     x_end: np.ndarray
@@ -258,9 +258,9 @@ class ResolvedBeatResult(Result):
 class ResolvedBeatSensitivityResult(Result):
     """Outputs of ``resolved_beat_sensitivity``: One beat (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) as resolved_beat, with the exact Jacobians of x_end and x_mean (variational RK4).
 
-    ``x_end`` (6,): state after one beat
-    ``x_mean`` (6,): beat mean of the state (trapezoid)
-    ``J_end`` (6x8): d x_end / d(x, tail) (6 x 8: columns X..omega_z, alpha_0, alpha_a)
+    ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
+    ``x_mean`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): beat mean of the state (trapezoid)
+    ``J_end`` (6x8): d x_end / d(x, tail); columns X..omega_z, alpha_0, alpha_a (6 x 8)
     ``J_mean`` (6x8): d x_mean / d(x, tail) (6 x 8)
     """
 
@@ -274,7 +274,7 @@ class ResolvedBeatSensitivityResult(Result):
 class ResolvedDynamicsTipResult(Result):
     """Outputs of ``resolved_dynamics_tip``: Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term).
 
-    ``xdot`` (6,): state derivative
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative
     """
 
     xdot: np.ndarray
@@ -284,7 +284,7 @@ class ResolvedDynamicsTipResult(Result):
 class ResolvedRk4TipResult(Result):
     """Outputs of ``resolved_rk4_tip``: One RK4 step (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
 
-    ``x_next`` (6,): state after one RK4 step
+    ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one RK4 step
     """
 
     x_next: np.ndarray
@@ -294,9 +294,9 @@ class ResolvedRk4TipResult(Result):
 class ResolvedBeatTipResult(Result):
     """Outputs of ``resolved_beat_tip``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) from t0, 64 RK4 steps (a loop in C).
 
-    ``x_end`` (6,): state after one beat
-    ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x N)
-    ``x_mean`` (6,): beat mean of the state (trapezoid)
+    ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
+    ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x 64; units of x)
+    ``x_mean`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): beat mean of the state (trapezoid)
     """
 
     x_end: np.ndarray
@@ -308,22 +308,22 @@ class ResolvedBeatTipResult(Result):
 class BacksteppingLawIntegralResult(Result):
     """Outputs of ``backstepping_law_integral``: Integral backstepping law (beyond the paper, docs/derivation.md): the design of eqs. 48-59 on E_x = X_e + k_ix xi_x and Z_e = psi_bar_e + phi + k_iy xi_y, xi' = g(e; band), re-derived.
 
-    ``v`` (2,): [v1, v2] nominal inputs, eqs. 58-59 (eq. 46 at lam = 0)
+    ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs (eq. 46 at lam = 0), eqs. 58-59
     ``Xe`` (scalar): X_e (m), eq. 16
     ``Ye`` (scalar): Y_e (m), eq. 16
-    ``psie`` (scalar): psi_bar_e (rad) wrapped to (-pi, pi]
+    ``psie`` (scalar): psi_bar_e wrapped to (-pi, pi] (rad)
     ``Ex`` (scalar): E_x = X_e + k_ix xi_x (m)
-    ``Ze`` (scalar): Z_e (rad), eq. 24 + k_iy xi_y
-    ``mu`` (scalar): mu, eq. 31
-    ``tau`` (scalar): tau (1/s), eq. 30 + k_iy xi_y'
-    ``eta`` (scalar): eta, eq. 43 incl. omega_a^2 (true value, before the floor)
-    ``delta`` (scalar): delta (1/s^2), eq. 40 (corrected G)
+    ``Ze`` (scalar): Z_e + k_iy xi_y (rad), eq. 24
+    ``mu`` (scalar): mu (1), eq. 31
+    ``tau`` (scalar): tau + k_iy xi_y' (1/s), eq. 30
+    ``eta`` (scalar): eta incl. omega_a^2 (true value, before the floor), eq. 43
+    ``delta`` (scalar): delta (corrected G) (1/s^2), eq. 40
     ``Z1`` (scalar): Zbar_1 (m/s), eq. 50
     ``Z2`` (scalar): Zbar_2 (rad/s), eq. 51
     ``V2`` (scalar): Vbar_2, eq. 56
-    ``xi_dot`` (2,): [xi_x', xi_y'] = [g(X_e; band_x), g(Y_e; band_y)] (m)
-    ``ref_slow`` (scalar): 1 if V_r < V_MIN (reference lifted)
-    ``eta_singular`` (scalar): 1 if |eta| below its floor
+    ``xi_dot`` (2,): [xi_x', xi_y'] (m): integrands g(X_e; band_x), g(Y_e; band_y)
+    ``ref_slow`` (scalar): 1 if V_r < V_MIN (reference lifted) (0/1)
+    ``eta_singular`` (scalar): 1 if |eta| below its floor (0/1)
     """
 
     v: np.ndarray
@@ -348,7 +348,7 @@ class BacksteppingLawIntegralResult(Result):
 class LawRatesIntegralResult(Result):
     """Outputs of ``law_rates_integral``: Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).
 
-    ``rates`` (10,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2', E_x'] along the averaged model with inputs u, nominal v
+    ``rates`` (10,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2', E_x'] (m/s, m/s, rad/s, rad/s, 1/s, 1/s^2, m/s^2, rad/s^2, , m/s): along the averaged model with inputs u, nominal v
     """
 
     rates: np.ndarray
@@ -358,13 +358,13 @@ class LawRatesIntegralResult(Result):
 class ControllerStepIntegralResult(Result):
     """Outputs of ``controller_step_integral``: One controller period: integral law -> inversion of eqs. 22-23 -> saturation -> auxiliary update -> integral update.
 
-    ``tail`` (2,): [alpha_0, alpha_a] to apply over the next period (rad)
-    ``u`` (2,): [u1, u2] implementable inputs
-    ``v`` (2,): [v1, v2] nominal inputs
-    ``lam_next`` (4,): lambda after dt (exact zero-order-hold discretisation, x and u - v held)
-    ``xi_next`` (2,): xi after dt: xi + dt g(e) (rectangle rule), frozen while saturated, clamped to |k_ix xi_x| <= band_x, |k_iy xi_y| <= angle_max
-    ``flags`` (3,): [saturated, ref_slow, eta_singular] (0/1)
-    ``eta`` (scalar): eta, eq. 43 incl. omega_a^2 (true value, before the floor)
+    ``tail`` (2,): [alpha_0, alpha_a] (rad): tail bias and amplitude to apply over the next period, eqs. 22-23
+    ``u`` (2,): [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23
+    ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs, eqs. 58-59
+    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact zero-order-hold discretisation, x and u - v held), eqs. 48-51
+    ``xi_next`` (2,): [xi_x, xi_y] (m s): xi after dt: xi + dt g(e) (rectangle rule), frozen while saturated, clamped to |k_ix xi_x| <= band_x, |k_iy xi_y| <= angle_max
+    ``flags`` (3,): [saturated, ref_slow, eta_singular] (0/1): status flags
+    ``eta`` (scalar): eta incl. omega_a^2 (true value, before the floor), eq. 43
     """
 
     tail: np.ndarray
@@ -388,11 +388,11 @@ class ReferenceGovernorResult(Result):
     rho(1) >= rho_min. The law itself is untouched; the path X_r, Y_r and its timing are unchanged.
     
 
-    ``ref_gov`` (11,): the reference jet with [u_r, u_r', u_r''] scaled by g (same order as ref)
-    ``g`` (scalar): scale of the desired surge u_r (1: unchanged)
-    ``rho`` (scalar): eta(X_e, Y_e, g u_r) / eta(u_r = 0) at the chosen g (eta = 0 at rho = 0)
-    ``rho_nominal`` (scalar): the same at g = 1 (the jet as given)
-    ``governed`` (scalar): 1 if g < 1
+    ``ref_gov`` (11,): [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3): the reference jet with [u_r, u_r', u_r''] scaled by g
+    ``g`` (scalar): scale of the desired surge u_r (1: unchanged) (1)
+    ``rho`` (scalar): eta(X_e, Y_e, g u_r) / eta(u_r = 0) at the chosen g (eta = 0 at rho = 0) (1)
+    ``rho_nominal`` (scalar): the same at g = 1 (the jet as given) (1)
+    ``governed`` (scalar): 1 if g < 1 (0/1)
     """
 
     ref_gov: np.ndarray
@@ -406,7 +406,7 @@ class ReferenceGovernorResult(Result):
 class AuxUpdateResult(Result):
     """Outputs of ``aux_update``: Exact zero-order-hold update of the auxiliary system over cfg[0] = dt with its input terms held (the last stage of controller_step).
 
-    ``lam_next`` (4,): lambda after dt (the update controller_step applies)
+    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (the update controller_step applies), eqs. 48-51
     """
 
     lam_next: np.ndarray
@@ -416,7 +416,7 @@ class AuxUpdateResult(Result):
 class EkfPredictResult(Result):
     """Outputs of ``ekf_predict``: EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.
 
-    ``x_next`` (6,): predicted state (one RK4 step of the averaged model)
+    ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): predicted state (one RK4 step of the averaged model)
     ``cov_next`` (6x6): predicted covariance (6 x 6)
     ``F`` (6x6): d x_next / d x (6 x 6)
     """
@@ -430,10 +430,10 @@ class EkfPredictResult(Result):
 class EkfUpdateResult(Result):
     """Outputs of ``ekf_update``: EKF measurement update with the pose z = [X, Y, psi] (heading innovation wrapped).
 
-    ``x_upd`` (6,): updated state
-    ``cov_upd`` (6x6): updated covariance (6 x 6, Joseph form)
-    ``innovation`` (3,): z - [X, Y, psi] (heading wrapped)
-    ``nis`` (scalar): normalised innovation squared
+    ``x_upd`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): updated state
+    ``cov_upd`` (6x6): updated covariance (Joseph form) (6 x 6)
+    ``innovation`` (3,): [y_X, y_Y, y_psi] (m, m, rad): z - [X, Y, psi] (heading wrapped)
+    ``nis`` (scalar): normalised innovation squared (1)
     """
 
     x_upd: np.ndarray
@@ -446,7 +446,7 @@ class EkfUpdateResult(Result):
 class ResolvedDynamicsCurrentResult(Result):
     """Outputs of ``resolved_dynamics_current``: Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current.
 
-    ``xdot`` (6,): state derivative (velocities relative to the water)
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative (velocities relative to the water)
     """
 
     xdot: np.ndarray
@@ -456,9 +456,9 @@ class ResolvedDynamicsCurrentResult(Result):
 class ResolvedBeatCurrentResult(Result):
     """Outputs of ``resolved_beat_current``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current) from t0, 64 RK4 steps (a loop in C), current w(t) = cur[0:2] + cur[2:4] (t - t0).
 
-    ``x_end`` (6,): state after one beat
-    ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x N)
-    ``x_mean`` (6,): beat mean of the state (trapezoid)
+    ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
+    ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x 64; units of x)
+    ``x_mean`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): beat mean of the state (trapezoid)
     """
 
     x_end: np.ndarray
@@ -470,7 +470,7 @@ class ResolvedBeatCurrentResult(Result):
 class ControllerStepJacobianResult(Result):
     """Outputs of ``controller_step_jacobian``: Jacobian of controller_step (sampled-data linearisation, robofish.runtime.sampled_data).
 
-    ``J`` (8x10): d(tail, u, lam_next) / d(x, lam) (8 x 10; x is the state the controller sees)
+    ``J`` (8x10): d(tail, u, lam_next) / d(x, lam); x is the state the controller sees (8 x 10)
     """
 
     J: np.ndarray
@@ -490,7 +490,7 @@ class AveragedRk4JacobianResult(Result):
 class ControllerStepIntegralJacobianResult(Result):
     """Outputs of ``controller_step_integral_jacobian``: Jacobian of controller_step_integral (sampled-data linearisation, robofish.runtime.sampled_data).
 
-    ``J`` (10x12): d(tail, u, lam_next, xi_next) / d(x, lam, xi) (10 x 12; x is the state the controller sees)
+    ``J`` (10x12): d(tail, u, lam_next, xi_next) / d(x, lam, xi); x is the state the controller sees (10 x 12)
     """
 
     J: np.ndarray

@@ -23,12 +23,14 @@ from pathlib import Path
 import numpy as np
 
 from robofish import generated as G
+from robofish.generated import _spec
 
 from .actuation import TailLimits
 from .control import ControlOutput
 
 MAGIC, VERSION = 0x4C495046, 2
-ERR_MASK, SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = 0xFFF0, 0x1, 0x2, 0x4, 0x8  # robofish.h status bits
+ERR_MASK = _spec.ERR_MASK  # robofish.h status bits (the one table: derivation/codegen/api_tables.py)
+SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = (_spec.STATUS[n][0] for n in ("SATURATED", "REF_SLOW", "ETA_SINGULAR", "GOVERNED"))
 _DIM_NAMES = ("x", "lam", "ref", "p", "k", "cfg", "tail", "u", "xi", "ki", "gov")
 _HELLO_WORDS = 6 + len(_DIM_NAMES)  # magic, version, sizeof(real), dims, calibration num, den, read overhead
 

@@ -23,7 +23,7 @@ import casadi as ca
 import numpy as np
 
 from robofish import generated as G
-from robofish.derivation.codegen.functions import _law_specs
+from robofish.derivation.codegen.functions import law_functions
 from robofish.derivation.tracking import derive
 from robofish.runtime import trajectories as trj
 from robofish.runtime.backstepping import BacksteppingController
@@ -42,7 +42,7 @@ class ChannelIntegralController(BacksteppingController):
 
     def __init__(self, ki: np.ndarray) -> None:
         super().__init__(P, K, law="integral", ki=ki, ref_at_estimate_time=True, governor=G.DEFAULT_GOVERNOR)
-        fn = _law_specs(derive("consistent", "integral_channel"))["controller_step"].function
+        fn = law_functions(derive("consistent", "integral_channel"))["controller_step"].function
         self._vm = fn
         self.name = "integral_channel"
 

@@ -37,22 +37,20 @@ def test_render_is_deterministic_marked_and_relocatable(tmp_path):
         assert str(tmp_path) not in ta and str(ROOT) not in ta, f"absolute path in {pa.name}"
 
 
-def test_render_tolerates_extra_keys_and_missing_rules(tmp_path):
+def test_render_tolerates_extra_keys_but_not_missing_rules(tmp_path):
     ctx = make_ctx()
     ctx["something_new"] = {"x": 1}
     ctx["functions"]["other"] = {"c_name": "robofish_other"}
     for e in ctx["params"]:
-        e.pop("rule", None)
         e["new_field"] = 3
     paths = _render(tmp_path, ctx)
-    h = (tmp_path / "robofish.c").read_text()
-    import re
-
-    m = re.search(r"robofish_p_rule\[ROBOFISH_NP\] = \{ ([0-9, ]+) \}", h)
-    assert m and m.group(1).split(", ")[0] == "1"  # m_b positive: rule recovered from derivation.params
     from robofish.derivation.codegen.c_api import TEMPLATES
 
-    assert len(paths) == len(TEMPLATES) == 9
+    assert len(paths) == len(TEMPLATES) == 10
+    # no fallback: an entry without its rule is an error, not a rule looked up elsewhere
+    ctx["params"][0].pop("rule")
+    with pytest.raises(KeyError, match="rule"):
+        _render(tmp_path / "b", ctx)
 
 
 def test_render_rejects_reordered_interface(tmp_path):
@@ -83,8 +81,9 @@ def test_header_documents_layout_and_status(tmp_path):
     assert re.search(r"#define ROBOFISH_STATIC_ASSERT\(cond, tag\) typedef char robofish_static_assert_##tag\[\(cond\) \? 1 : -1\]", c)
     for w in ("ARG", "RES", "IW", "W"):
         assert f"ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_{w} <= ROBOFISH_SZ_{w}_BOUND" in c, w
-    # parameter combination rules go through the same translator as the gain conditions (numbers wrapped)
-    assert "p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AX] > ROBOFISH_R(0)" in c
+    # parameter combination rules and gain conditions are printed by SymPy's C printer (printers.py), numbers wrapped
+    assert "-p[ROBOFISH_P_M_AX] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0)" in c
+    assert "k[ROBOFISH_K_K_1]*k[ROBOFISH_K_K_XE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0)" in c
 
 
 def test_guards_rendered_from_ctx(tmp_path):
@@ -110,11 +109,13 @@ def test_golden_tolerances_have_one_source(tmp_path):
     from robofish.derivation.codegen.c_api import TOLERANCES
 
     _render(tmp_path, make_ctx())
-    for f in ("robofish_test_harness.c", "robofish_fw_main.c"):
-        t = (tmp_path / f).read_text()
-        for prec in ("float32", "double"):
-            for key in ("tail", "other", "floor_tail", "floor_other"):
-                assert str(TOLERANCES[prec][key]) in t, (f, prec, key)
+    t = (tmp_path / "robofish_golden_check.h").read_text()
+    for prec in ("float32", "double"):
+        for key in ("tail", "other", "floor_tail", "floor_other"):
+            assert str(TOLERANCES[prec][key]) in t, (prec, key)
+    for f in ("robofish_test_harness.c", "robofish_fw_main.c"):  # one metric, included by both
+        src = (tmp_path / f).read_text()
+        assert '#include "robofish_golden_check.h"' in src and "static double rel_err" not in src, f
     import golden
 
     assert golden.TOLERANCES is TOLERANCES

@@ -5,6 +5,8 @@ It renders, deterministically (no timestamps, no absolute paths):
 
 - ``robofish.h`` / ``robofish.c``: the allocation-free, name-prefixed C99 API wrapping the CasADi
   function ``controller_step`` (double, or float32 with ``-DROBOFISH_FLOAT32``);
+- ``robofish_golden_check.h``: the golden-vector metric and tolerances, shared by the host harness and the test
+  firmware (one definition, one NaN rule);
 - ``robofish_test_harness.c``: host golden-vector harness (reads a text file, may use stdio);
 - ``robofish_fw_main.c``, ``robofish_startup.c``, ``robofish_mps2_an386.ld``: the test firmware (QEMU,
   semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385, RISC-V virt) that checks golden vectors compiled in
@@ -13,36 +15,33 @@ It renders, deterministically (no timestamps, no absolute paths):
   received over semihosting from robofish.runtime.pil);
 - ``robofish.mk``: a Makefile fragment listing sources and flags for firmware projects.
 
-Context keys read (others are ignored): ``prefix``, ``casadi_version``,
-``functions.controller_step.{c_name, c_name_f32, header, header_f32, inputs, outputs, sz_arg, sz_res,
-sz_iw, sz_w, n_instructions}``, ``params``/``gains``/``cfg`` entries ``{name, default, unit?, doc?, rule?}``.
-``gain_conditions`` (optional: ``[{text, why}]``, the Lyapunov gain conditions) become
-``robofish_check_gain_conditions``. Validity rules missing from the context are taken from ``derivation.params`` (by name); the
-parameter combination rules (``m_b - m_ax > 0`` ...) from ``ctx["param_rules"]`` if present, else from
-``derivation.params.PARAM_COMBINATION_RULES``; both kinds of rule go through ``_expr_to_c`` (numbers as
-``PREFIX_R(n)``). ``guards`` (the generator's GUARDS) supplies ``DT_MAX``, ``ZETA_DT_MAX`` and ``HALF_PI``, rendered
-as header macros and enforced by init/step together with the gains ``zeta_1..zeta_4`` (max(zeta) * dt rule).
-The cfg rules come from ``ctx["cfg_rules"]`` if present, else ``domain.CFG_RULES`` (the table the Python
-validated call is rendered from too).
-``TOLERANCES`` is the one definition of the golden-vector tolerances (harness, firmware, embedded/golden.py).
+The context is the generator's (``generate.c_api_context``), plain data: ``functions`` (per generated function
+its ports with element names, C identifiers and units, from the typed spec), ``params`` / ``gains`` /
+``integral_gains`` / ``governor`` / ``cfg`` entries (every one with its rule), ``guards``, ``cfg_rules``,
+``gov_rules``, ``param_rules`` and ``gain_conditions`` (SymPy relations / expressions, printed here with SymPy's C
+printer, printers.py). Nothing is taken from elsewhere when missing: a missing key is an error. Status codes,
+the API version and the golden tolerances are the tables of api_tables.py.
 """
 
 from __future__ import annotations
 
 import math
 import pathlib
-import re
 from typing import Any
 
 import jinja2
+import sympy as sp
 
-from .domain import CFG_RULES, cfg_rule_text, translate
+from . import api_tables as T
+from .domain import rule_text
+from .printers import c_code
 
 TEMPLATE_DIR = "c"
 # (template, output file) in render order.
 TEMPLATES: tuple[tuple[str, str], ...] = (
     ("robofish.h.jinja", "{prefix}.h"),
     ("robofish.c.jinja", "{prefix}.c"),
+    ("robofish_golden_check.h.jinja", "{prefix}_golden_check.h"),
     ("robofish_test_harness.c.jinja", "{prefix}_test_harness.c"),
     ("robofish_fw_port.h.jinja", "{prefix}_fw_port.h"),
     ("robofish_fw_main.c.jinja", "{prefix}_fw_main.c"),
@@ -52,288 +51,170 @@ TEMPLATES: tuple[tuple[str, str], ...] = (
     ("robofish.mk.jinja", "{prefix}.mk"),
 )
 
-# Expected order of the controller_step arguments/results (docs/interfaces.md); checked against ctx.
+# The ports of the generated functions the hand-written parts of the templates rely on (checked against ctx).
 STEP_INPUTS = ("x", "lam", "ref", "p", "k", "cfg")
 STEP_OUTPUTS = ("tail", "u", "v", "lam_next", "flags", "eta")
-# Per-element names for the vectors whose names are not in ctx (docs/interfaces.md).
-ELEMENT_NAMES = {
-    "x": ("X", "Y", "psi", "V_cx", "V_cy", "omega_z"),
-    "lam": ("lambda_1", "lambda_2", "lambda_3", "lambda_4"),
-    "ref": ("X_r", "X_r1", "X_r2", "X_r3", "Y_r", "Y_r1", "Y_r2", "Y_r3", "u_r", "u_r1", "u_r2"),
-    "tail": ("alpha_0", "alpha_a"),
-    "u": ("u_1", "u_2"),
-    "v": ("v_1", "v_2"),
-    "lam_next": ("lambda_1", "lambda_2", "lambda_3", "lambda_4"),
-    "flags": ("saturated", "ref_slow", "eta_singular"),
-}
-ELEMENT_UNITS = {
-    "x": "m, m, rad, m/s, m/s, rad/s",
-    "lam": "m, m/s, rad, rad/s",
-    "ref": "m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3",
-    "tail": "rad, rad",
-    "u": "1 (rad^2, rad^3)",
-    "v": "1 (rad^2, rad^3)",
-    "lam_next": "m, m/s, rad, rad/s",
-    "flags": "0.0/1.0",
-}
-# Accepted-domain guards the C API enforces (the generator's GUARDS; defaults only for stand-alone rendering).
+INTEGRAL_STEP_INPUTS = ("x", "lam", "xi", "ref", "p", "k", "ki", "cfg")
+INTEGRAL_STEP_OUTPUTS = ("tail", "u", "v", "lam_next", "xi_next", "flags", "eta")
+GOVERNOR_INPUTS = ("x", "ref", "p", "k", "gov")
+GOVERNOR_OUTPUTS = ("ref_gov", "g", "rho", "rho_nominal", "governed")
+# Accepted-domain guards the C API enforces (rendered as exact ROBOFISH_R(hex) macros).
 GUARD_NAMES = ("DT_MAX", "ZETA_DT_MAX", "HALF_PI")
-GUARD_DEFAULTS = {"DT_MAX": 5.0, "ZETA_DT_MAX": 16.0, "HALF_PI": math.pi / 2}
 ZETA_GAINS = ("zeta_1", "zeta_2", "zeta_3", "zeta_4")
-
-# Golden-vector tolerances: the one source, rendered into the host harness and the test firmware and imported
-# by embedded/golden.py. Per output element err = |c - e| / max(|e|, floor): relative, with an absolute floor
-# (rad for the tail, the outputs' units for u, v, lam_next) below which the allowance is tol * floor.
-# u, v, lam_next: floor 1e-3 in both precisions (their elements are O(0.01..1); lambda elements that are 0 up to
-# roundoff come out as +-1e-18 on the target, whose newlib libm differs from glibc by an ulp).
-TOLERANCES = {
-    "double": {"tail": 1e-12, "floor_tail": 1e-9, "other": 1e-12, "floor_other": 1e-3},
-    # float32 tail floor 1e-3 rad (0.057 deg; allowance 1e-7 rad below it): alpha_0 = v2 / A where v2 comes from a
-    # cancellation in the law, so tiny alpha_0 carry float32 errors of ~1e-8 rad absolute (docs/embedded.md).
-    "float32": {"tail": 1e-4, "floor_tail": 1e-3, "other": 1e-4, "floor_other": 1e-3},
-}
+TOLERANCES = T.TOLERANCES  # re-exported: embedded/golden.py and the PIL comparison read it from here
+ENTRY_VECTORS = ("p", "k", "cfg", "ki", "gov")  # index macros from their parameter tables (with defaults, rules)
+RULE_CODE = {"any": 0, "positive": 1, "nonnegative": 2, "negative_or_zero": 3, "negative": 4}
 
 
-_RULE_CODE = {"any": 0, "positive": 1, "nonnegative": 2, "negative_or_zero": 3, "negative": 4}
-
-
-def _c_literal(value: float) -> str:
+def c_literal(value: float) -> str:
     """Exact C99 literal of a double (hex float), valid for both precisions via ROBOFISH_R()."""
     if not math.isfinite(value):
-        raise ValueError(f"non-finite default {value!r}")
+        raise ValueError(f"non-finite value {value!r}")
     return float(value).hex()
 
 
-def _derivation_params():
-    """derivation.params (the source of the fallback validity rules), or None when not importable."""
-    try:
-        from robofish.derivation import params as dp  # type: ignore
-    except Exception:  # pragma: no cover - package not importable
-        try:
-            from derivation import params as dp  # type: ignore
-        except Exception:
-            return None
-    return dp
+def _comment(text: str) -> str:
+    return " ".join(str(text).split()).replace("*/", "* /")
 
 
-def _fallback_rules(kind: str) -> dict[str, str]:
-    dp = _derivation_params()
-    if dp is None:
-        return {}
-    return {e.name: e.rule for e in (dp.PARAMS if kind == "params" else dp.GAINS)}
+def _port(p: dict[str, Any]) -> dict[str, Any]:
+    """A port of the generator's function context, for the templates (element identifiers for the macros)."""
+    units = list(p["units"])
+    return {"name": p["name"], "size": int(p["size"]), "doc": _comment(p["doc"]), "macro": p["name"].upper(),
+            "elements": list(p["idents"]) if p["size"] > 1 and p["name"] not in ENTRY_VECTORS else [],
+            "units": units[0] if len(set(units)) == 1 else ", ".join(units)}
 
 
-def _fallback_combination_rules() -> list[tuple[str, str]]:
-    dp = _derivation_params()
-    return list(getattr(dp, "PARAM_COMBINATION_RULES", ())) if dp is not None else []
-
-
-def _macro(name: str) -> str:
-    return re.sub(r"[^A-Za-z0-9]", "_", name).upper()
-
-
-def _entries(kind: str, raw: list[dict[str, Any]], prefix: str, vec: str) -> list[dict[str, Any]]:
-    fallback = _fallback_rules(kind) if kind in ("params", "gains") else {}
+def _entries(raw: list[dict[str, Any]], prefix: str, vec: str) -> list[dict[str, Any]]:
     out = []
-    seen = set()
     for i, e in enumerate(raw):
-        name = str(e["name"])
-        macro = f"{prefix.upper()}_{vec.upper()}_{_macro(name)}"
-        if macro in seen:
-            raise ValueError(f"duplicate {kind} macro {macro}")
-        seen.add(macro)
-        rule = e.get("rule", fallback.get(name, "positive" if kind == "gains" else "any"))
-        if rule not in _RULE_CODE:
-            raise ValueError(f"unknown rule {rule!r} for {kind} entry {name}")
-        out.append(
-            {
-                "index": i,
-                "name": name,
-                "macro": macro,
-                "default": float(e["default"]),
-                "literal": _c_literal(float(e["default"])),
-                "unit": str(e.get("unit", "")),
-                "doc": " ".join(str(e.get("doc", "")).split()).replace("*/", "* /"),
-                "rule": rule,
-                "rule_code": _RULE_CODE[rule],
-            }
-        )
+        rule = e["rule"]
+        if rule not in RULE_CODE:
+            raise ValueError(f"unknown rule {rule!r} for {vec} entry {e['name']}")
+        out.append({"index": i, "name": e["name"], "macro": f"{prefix.upper()}_{vec.upper()}_{e['ident'].upper()}",
+                    "default": float(e["default"]), "literal": c_literal(float(e["default"])), "unit": str(e["unit"]),
+                    "doc": _comment(e["doc"]), "rule": rule, "rule_code": RULE_CODE[rule]})
+    if len({e["macro"] for e in out}) != len(out):
+        raise ValueError(f"duplicate {vec} macros")
     return out
 
 
-def _combination_rules(ctx: dict[str, Any], params: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
-    rules = ctx.get("param_rules")
-    if rules is None:
-        rules = _fallback_combination_rules()
-    names = {p["name"]: p["macro"] for p in params}
-    out = []
-    for rule in rules:
-        expr, msg = (rule["expr"], rule.get("doc", "")) if isinstance(rule, dict) else (rule[0], rule[1])
-        out.append({"expr": expr, "c_expr": _expr_to_c(expr, names, "p", prefix),
-                    "doc": " ".join(str(msg).split()).replace("*/", "* /")})
-    return out
+def _symbols(vec: str, entries: list[dict[str, Any]]) -> dict[sp.Symbol, str]:
+    return {sp.Symbol(e["name"], real=True): f"{vec}[{e['macro']}]" for e in entries}
 
 
-def _expr_to_c(expr: str, names: dict[str, str], vec: str, prefix: str) -> str:
-    """Translate a rule like 'K_1*K_Xe - 1/4 > 0' into C on vec[MACRO], numerals as PREFIX_R(n) (float-safe)."""
-
-    def name(tok: str) -> str:
-        if tok not in names:
-            raise ValueError(f"unknown name {tok!r} in rule {expr!r}")
-        return f"{vec}[{names[tok]}]"
-
-    try:
-        return translate(expr, name, lambda tok: f"{prefix.upper()}_R({tok})")
-    except ValueError as exc:
-        raise ValueError(f"cannot translate rule {expr!r} to C: {exc}") from None
-
-
-def _cfg_rules(ctx: dict[str, Any], cfg: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
-    """The cfg rules (ctx["cfg_rules"], else domain.CFG_RULES) as C conditions on cfg[MACRO] and guard macros."""
-    rules = ctx.get("cfg_rules") or CFG_RULES
-    macros = {c["name"]: c["macro"] for c in cfg}
+def _element_rules(vec: str, rules: Any, entries: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
+    """A rule table (domain.CFG_RULES, GOV_RULES) as C conditions on vec[MACRO] and the guard macros."""
+    macros = {e["name"]: e["macro"] for e in entries}
     P = prefix.upper()
 
     def operand(tok: str) -> str:
-        neg, tok = (tok[0] == "-", tok[1:]) if tok.startswith("-") else (False, tok)
-        if tok in macros:
-            text = f"cfg[{macros[tok]}]"
-        elif tok in GUARD_NAMES:
-            text = f"{P}_{tok}"
-        elif re.fullmatch(r"\d+\.?\d*(?:[eE][+-]?\d+)?", tok):
-            text = f"{P}_R({tok})"
+        neg, name = (True, tok[1:]) if tok.startswith("-") else (False, tok)
+        if name in macros:
+            text = f"{vec}[{macros[name]}]"
+        elif name in GUARD_NAMES:
+            text = f"{P}_{name}"
         else:
-            raise ValueError(f"unknown operand {tok!r} in cfg rule")
+            x = float(name)  # a number (ValueError otherwise)
+            text = f"{P}_R({int(x) if x == int(x) else x!r})"
         return f"-{text}" if neg else text
 
     out = []
     for element, comparisons, _msg in rules:
         if element not in macros:
-            raise ValueError(f"cfg rule for unknown element {element!r}")
-        c_expr = " && ".join(f"{operand(a)} {op} {operand(b)}" for a, op, b in comparisons)
-        out.append({"element": element, "macro": macros[element], "c_expr": c_expr, "text": cfg_rule_text(comparisons)})
+            raise ValueError(f"{vec} rule for unknown element {element!r}")
+        out.append({"element": element, "macro": macros[element], "text": rule_text(comparisons),
+                    "c_expr": " && ".join(f"{operand(a)} {op} {operand(b)}" for a, op, b in comparisons)})
     return out
 
 
-def _gain_conditions(ctx: dict[str, Any], gains: list[dict[str, Any]], prefix: str) -> list[dict[str, str]]:
-    names = {g["name"]: g["macro"] for g in gains}
-    out = []
-    for c in ctx.get("gain_conditions", ()) or ():
-        text = c["text"] if isinstance(c, dict) else str(c[0])
-        why = c.get("why", "") if isinstance(c, dict) else (str(c[1]) if len(c) > 1 else "")
-        if not re.search(r"[<>=]", text):  # the generator passes the expression that must be positive
-            text = f"{text} > 0"
-        out.append({"expr": text, "c_expr": _expr_to_c(text, names, "k", prefix),
-                    "doc": " ".join(str(why).split()).replace("*/", "* /")})
-    if len(out) > 30:
-        raise ValueError("more than 30 gain conditions do not fit the int bitmask")
-    return out
-
-
-# The integral law and the governor behind robofish_init_integral / robofish_set_governor (compiled in with
-# -DROBOFISH_WITH_INTEGRAL): their generated functions' argument / result orders, checked against ctx.
-INTEGRAL_STEP_INPUTS = ("x", "lam", "xi", "ref", "p", "k", "ki", "cfg")
-INTEGRAL_STEP_OUTPUTS = ("tail", "u", "v", "lam_next", "xi_next", "flags", "eta")
-GOVERNOR_INPUTS = ("x", "ref", "p", "k", "gov")
-GOVERNOR_OUTPUTS = ("ref_gov", "g", "rho", "rho_nominal", "governed")
-
-
-def _function_binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: tuple[str, ...]) -> dict[str, Any] | None:
-    """C names and work sizes of the generated function ``name`` (None if the generator did not make it)."""
-    fn = (ctx.get("functions") or {}).get(name)
-    if fn is None:
-        return None
+def _binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: tuple[str, ...]) -> dict[str, Any]:
+    """C names and work sizes of the generated function ``name``, whose ports must be ``inputs -> outputs``."""
+    fn = ctx["functions"][name]
     got_in, got_out = tuple(i["name"] for i in fn["inputs"]), tuple(o["name"] for o in fn["outputs"])
     if got_in != inputs or got_out != outputs:
-        raise ValueError(f"{name}: ports {got_in} -> {got_out} differ from the C API's {inputs} -> {outputs}")
+        raise ValueError(f"{name}: ports {got_in} -> {got_out} differ from the C API's inputs {inputs} -> {outputs}")
     return {
-        "c_name": fn["c_name"], "c_name_f32": fn["c_name_f32"],
-        "header": fn.get("header", fn["c_name"] + ".h"), "header_f32": fn.get("header_f32", fn["c_name_f32"] + ".h"),
-        "source": fn.get("source", fn["c_name"] + ".c"), "source_f32": fn.get("source_f32", fn["c_name_f32"] + ".c"),
+        "c_name": fn["c_name"], "c_name_f32": fn["c_name_f32"], "header": fn["header"], "header_f32": fn["header_f32"],
+        "source": fn["c_name"] + ".c", "source_f32": fn["c_name_f32"] + ".c",
         "sz_arg": int(fn["sz_arg"]), "sz_res": int(fn["sz_res"]), "sz_iw": int(fn["sz_iw"]), "sz_w": int(fn["sz_w"]),
-        "n_in": len(inputs), "n_out": len(outputs), "sizes": {p["name"]: int(p["size"]) for p in (*fn["inputs"], *fn["outputs"])},
+        "n_instructions": int(fn["n_instructions"]), "n_in": len(inputs), "n_out": len(outputs),
+        "sizes": {p["name"]: int(p["size"]) for p in (*fn["inputs"], *fn["outputs"])},
+    }
+
+
+def _status() -> dict[str, Any]:
+    by_name = {s.name: s for s in T.STATUS}
+    return {
+        "status": [{"name": s.name, "bit": f"0x{s.bit:04X}", "doc": _comment(s.doc)} for s in sorted(T.STATUS, key=lambda s: s.bit)],
+        "status_messages": [{"name": n, "message": by_name[n].message} for n in T.STATUS_PRIORITY],
+        "flag_mask": f"0x{T.FLAG_MASK:04X}", "err_mask": f"0x{T.ERR_MASK:04X}", "nonfinite": list(T.NONFINITE),
+        "api_version": T.API_VERSION,
     }
 
 
 def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     """Normalise the generator's ctx into the template context (pure function of ctx)."""
-    prefix = str(ctx.get("prefix", "robofish"))
-    fn = ctx["functions"]["controller_step"]
-    ins = [dict(i) for i in fn["inputs"]]
-    outs = [dict(o) for o in fn["outputs"]]
-    if tuple(i["name"] for i in ins) != STEP_INPUTS:
-        raise ValueError(f"controller_step inputs {[i['name'] for i in ins]} != {list(STEP_INPUTS)}")
-    if tuple(o["name"] for o in outs) != STEP_OUTPUTS:
-        raise ValueError(f"controller_step outputs {[o['name'] for o in outs]} != {list(STEP_OUTPUTS)}")
-    for v in ins + outs:
-        v["size"] = int(v["size"])
-        v["doc"] = " ".join(str(v.get("doc", "")).split()).replace("*/", "* /")
-        v["elements"] = list(ELEMENT_NAMES.get(v["name"], ()))
-        v["units"] = ELEMENT_UNITS.get(v["name"], "")
-        v["macro"] = _macro(v["name"])
-    sizes = {v["name"]: v["size"] for v in ins + outs}
-    params = _entries("params", ctx["params"], prefix, "p")
-    gains = _entries("gains", ctx["gains"], prefix, "k")
-    cfg = _entries("cfg", ctx["cfg"], prefix, "cfg")
+    prefix = str(ctx["prefix"])
+    fn = _binding(ctx, "controller_step", STEP_INPUTS, STEP_OUTPUTS)
+    step = ctx["functions"]["controller_step"]
+    ins, outs = [_port(p) for p in step["inputs"]], [_port(p) for p in step["outputs"]]
+    sizes = fn["sizes"]
+    params = _entries(ctx["params"], prefix, "p")
+    gains = _entries(ctx["gains"], prefix, "k")
+    cfg = _entries(ctx["cfg"], prefix, "cfg")
     for name, n in (("p", len(params)), ("k", len(gains)), ("cfg", len(cfg))):
         if sizes[name] != n:
             raise ValueError(f"input {name} has size {sizes[name]} but ctx lists {n} entries")
-    cfg_names = [c["name"] for c in cfg]
-    if cfg_names[:4] != ["dt", "alpha0_min", "alpha0_max", "alpha_a_max"]:
-        raise ValueError(f"cfg order {cfg_names} != dt, alpha0_min, alpha0_max, alpha_a_max")
-    by_name = {g["name"]: g["macro"] for g in gains}
+    if [c["name"] for c in cfg][:4] != ["dt", "alpha0_min", "alpha0_max", "alpha_a_max"]:
+        raise ValueError(f"cfg order {[c['name'] for c in cfg]} != dt, alpha0_min, alpha0_max, alpha_a_max")
+    by_name = {g["name"]: g for g in gains}
     if any(n not in by_name for n in ZETA_GAINS):
         raise ValueError(f"gains must include {ZETA_GAINS} (the max(zeta) * dt rule)")
-    zeta = [by_name[n] for n in ZETA_GAINS]
-    zeta_idx = [next(g["index"] for g in gains if g["name"] == n) for n in ZETA_GAINS]
+    zeta_idx = [by_name[n]["index"] for n in ZETA_GAINS]
     if sizes["tail"] != 2 or sizes["flags"] != 3 or sizes["lam"] != sizes["lam_next"]:
         raise ValueError("unexpected controller_step output sizes")
-    step_int = _function_binding(ctx, "controller_step_integral", INTEGRAL_STEP_INPUTS, INTEGRAL_STEP_OUTPUTS)
-    governor = _function_binding(ctx, "reference_governor", GOVERNOR_INPUTS, GOVERNOR_OUTPUTS)
-    integral = None
-    if step_int is not None and governor is not None:
-        ki = _entries("integral_gains", ctx["integral_gains"], prefix, "ki")
-        gov = _entries("governor", ctx["governor"], prefix, "gov")
-        if step_int["sizes"]["ki"] != len(ki) or governor["sizes"]["gov"] != len(gov) or step_int["sizes"]["xi"] != 2:
-            raise ValueError("integral-law port sizes differ from the ki / governor entries")
-        preset = (ctx.get("gain_presets") or {}).get("sampled_data", {})
-        integral = {
-            "step": step_int, "governor": governor, "ki": ki, "gov": gov,
-            "sampled_data_gains": [{"name": g["name"], "literal": _c_literal(float(preset.get(g["name"], g["default"])))} for g in gains],
-            "n_xi": step_int["sizes"]["xi"],
-        }
+    step_int = _binding(ctx, "controller_step_integral", INTEGRAL_STEP_INPUTS, INTEGRAL_STEP_OUTPUTS)
+    governor = _binding(ctx, "reference_governor", GOVERNOR_INPUTS, GOVERNOR_OUTPUTS)
+    ki = _entries(ctx["integral_gains"], prefix, "ki")
+    gov = _entries(ctx["governor"], prefix, "gov")
+    if step_int["sizes"]["ki"] != len(ki) or governor["sizes"]["gov"] != len(gov) or step_int["sizes"]["xi"] != 2:
+        raise ValueError("integral-law port sizes differ from the ki / governor entries")
+    preset = ctx["gain_presets"]["sampled_data"]
+    integral = {
+        "step": step_int, "governor": governor, "ki": ki, "gov": gov, "n_xi": step_int["sizes"]["xi"],
+        "sampled_data_gains": [{"name": g["name"], "literal": c_literal(float(preset.get(g["name"], g["default"])))} for g in gains],
+    }
+    p_sym, k_sym = _symbols("p", params), _symbols("k", gains)
+    param_rules = [{"expr": text, "c_expr": c_code(rel, p_sym), "doc": _comment(msg)} for text, rel, msg in ctx["param_rules"]]
+    gain_conditions = [{"expr": f"{c['expr']} > 0", "c_expr": c_code(sp.StrictGreaterThan(c["expr"], 0), k_sym),
+                        "doc": _comment(c["why"])} for c in ctx["gain_conditions"]]
+    if len(gain_conditions) > 30:
+        raise ValueError("more than 30 gain conditions do not fit the int bitmask")
+    guards = ctx["guards"]
     return {
         "prefix": prefix,
         "PREFIX": prefix.upper(),
-        "casadi_version": str(ctx.get("casadi_version", "unknown")),
-        "fn": {
-            "c_name": fn["c_name"],
-            "c_name_f32": fn["c_name_f32"],
-            "header": fn.get("header", fn["c_name"] + ".h"),
-            "header_f32": fn.get("header_f32", fn["c_name_f32"] + ".h"),
-            "source": fn.get("source", fn["c_name"] + ".c"),
-            "source_f32": fn.get("source_f32", fn["c_name_f32"] + ".c"),
-            "sz_arg": int(fn["sz_arg"]),
-            "sz_res": int(fn["sz_res"]),
-            "sz_iw": int(fn["sz_iw"]),
-            "sz_w": int(fn["sz_w"]),
-            "n_instructions": int(fn.get("n_instructions", -1)),
-        },
+        "casadi_version": str(ctx["casadi_version"]),
+        "fn": fn,
         "inputs": ins,
         "outputs": outs,
         "sizes": sizes,
         "params": params,
         "gains": gains,
         "cfg": cfg,
-        "param_rules": _combination_rules(ctx, params, prefix),
-        "cfg_rules": _cfg_rules(ctx, cfg, prefix),
-        "gain_conditions": _gain_conditions(ctx, gains, prefix),
-        "guards": {n: _c_literal(float((ctx.get("guards") or {}).get(n, GUARD_DEFAULTS[n]))) for n in GUARD_NAMES},
-        "guard_values": {n: float((ctx.get("guards") or {}).get(n, GUARD_DEFAULTS[n])) for n in GUARD_NAMES},
-        "zeta_macros": zeta,
+        "param_rules": param_rules,
+        "cfg_rules": _element_rules("cfg", ctx["cfg_rules"], cfg, prefix),
+        "gov_rules": _element_rules("gov", ctx["gov_rules"], gov, prefix),
+        "gain_conditions": gain_conditions,
+        "guards": {n: c_literal(float(guards[n])) for n in GUARD_NAMES},
+        "guard_values": {n: float(guards[n]) for n in GUARD_NAMES},
+        "zeta_macros": [by_name[n]["macro"] for n in ZETA_GAINS],
         "zeta_contiguous": zeta_idx == list(range(zeta_idx[0], zeta_idx[0] + len(zeta_idx))),
-        "tol": TOLERANCES,
+        "tol": T.TOLERANCES,
+        "ill_conditioned": f"0x{T.GOLDEN_ILL_CONDITIONED_F32:X}",
         "integral": integral,
+        **_status(),
     }
 
 

@@ -17,7 +17,7 @@ from pathlib import Path
 import casadi as ca
 import jinja2
 
-from .functions import GenSpec
+from .spec import FunctionSpec
 
 _LIBM = "sin cos tan asin acos atan atan2 sinh cosh tanh exp expm1 log log1p sqrt fabs fmax fmin pow floor ceil fmod erf".split()
 _LIBM_RE = re.compile(r"(?<![\w.])(" + "|".join(_LIBM) + r")\(")
@@ -119,7 +119,7 @@ def _rename(fn: ca.Function, name: str) -> ca.Function:
     return ca.Function(name, mx_in, fn.call(mx_in), fn.name_in(), fn.name_out())
 
 
-def emit(spec: GenSpec, precision: str, banner: jinja2.Template) -> EmittedC:
+def emit(spec: FunctionSpec, precision: str, banner: jinja2.Template) -> EmittedC:
     """C source + header for ``spec`` in ``precision`` ("double" or "float32")."""
     fn = spec.function
     if precision == "float32":

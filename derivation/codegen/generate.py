@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import difflib
-import math
 import hashlib
 import shutil
 import sys
@@ -24,20 +23,20 @@ import jinja2
 import sympy as sp
 
 from ..lyapunov import gain_conditions, integral_gain_conditions
-from ..params import GAIN_NAMES, GAIN_PRESET_NOTES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAM_COMBINATION_RULES, PARAMS
+from ..params import GAIN_NAMES, GAIN_PRESET_NOTES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAMS, Entry
+from . import api_tables
 from .c_api import render_c_api
-from .domain import CFG_RULES, checks_for, translate
+from .domain import CFG_RULES, GOV_RULES, checks_for, combination_rules
 from .emit_c import emit
-from .functions import CFG, DT_MAX, ETA_FLOOR_REL, EXPM_DEGREE, EXPM_SQUARINGS, GOVERNOR_BISECTIONS, N_SUB_BEAT, NEWTON_ITERATIONS, SAT_TOL, V_MIN, ZETA_DT_MAX, build_functions
+from .functions import build_functions
+from .guards import GUARDS, N_SUB_BEAT
+from .ports import CFG, INPUTS, Port
+from .printers import py_code
+from .spec import FunctionSpec
 
 PINNED = {"casadi": "3.8.2", "sympy": "1.14.0", "jinja2": "3.1.6"}
 REPO = Path(__file__).resolve().parents[2]
 TEMPLATES = REPO / "templates"
-# The tail-beat-resolved model is the host simulator's plant: double only.
-# So are the Jacobians of the sampled-data linearisation (host analysis).
-NO_F32 = {"resolved_dynamics", "resolved_rk4", "resolved_beat", "resolved_dynamics_tip", "resolved_rk4_tip", "resolved_beat_tip",
-          "resolved_beat_sensitivity", "controller_step_jacobian", "controller_step_integral_jacobian", "averaged_rk4_jacobian",
-          "resolved_dynamics_current", "resolved_beat_current", "ekf_predict", "ekf_update"}
 
 
 def _check_versions() -> None:
@@ -60,18 +59,16 @@ def environment() -> jinja2.Environment:
     return env
 
 
-def _elements(doc: str, n: int) -> list[str]:
-    if doc.startswith("[") and "]" in doc:
-        names = [s.strip() for s in doc[1 : doc.index("]")].split(",")]
-        if len(names) == n:
-            return names
-    return [str(i) for i in range(n)]
-
-
 _RULE_SIZES = {"p": len(PARAMS), "k": len(GAINS), "cfg": len(CFG), "ki": len(INTEGRAL_GAINS), "gov": len(GOVERNOR)}
 
 
-def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
+def _port_context(p: Port) -> dict:
+    """A port as plain template data: shape, doc, element names, their C identifiers and units, flag."""
+    return {"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.size, "doc": p.doc, "elements": list(p.names),
+            "idents": [e.ident for e in p.elements], "units": list(p.units), "flag": p.flag}
+
+
+def _function_context(spec: FunctionSpec) -> dict:
     """Template context of one generated function: names, ports, CasADi work sizes, op counts."""
     f = spec.function
     return {
@@ -81,87 +78,84 @@ def _function_context(spec) -> dict:  # type: ignore[no-untyped-def]
         "header": f"{f.name()}.h",
         "header_f32": f"{f.name()}_f32.h",
         "doc": spec.doc,
-        "inputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc, "elements": _elements(p.doc, p.rows * p.cols)} for p in spec.inputs],
-        "outputs": [{"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.rows * p.cols, "doc": p.doc, "elements": _elements(p.doc, p.rows * p.cols)} for p in spec.outputs],
-        "checks": checks_for(spec.name, [(p.name, p.rows * p.cols) for p in spec.inputs], _RULE_SIZES),
+        "inputs": [_port_context(p) for p in spec.inputs],
+        "outputs": [_port_context(p) for p in spec.outputs],
+        "checks": checks_for(spec.name, [(p.name, p.size) for p in spec.inputs], _RULE_SIZES),
         "sz_arg": f.sz_arg(),
         "sz_res": f.sz_res(),
         "sz_iw": f.sz_iw(),
         "sz_w": f.sz_w(),
         "n_instructions": spec.op_count,
         "sympy_size": spec.sympy_size,
-        "has_f32": spec.name not in NO_F32,
+        "has_f32": "float32" in spec.precisions,
     }
 
 
 def _combination_context() -> list[tuple[str, str]]:
-    """Parameter combination rules as Python code over the dict ``p`` (same expressions as the C API)."""
-    names = set(e.name for e in PARAMS)
-
-    def name(tok: str) -> str:
-        if tok not in names:
-            raise ValueError(f"unknown parameter {tok!r} in a combination rule")
-        return f"p[{tok!r}]"
-
-    return [(translate(expr, name, lambda tok: tok), msg) for expr, msg in PARAM_COMBINATION_RULES]
+    """Parameter combination rules as Python code over the dict ``p`` (SymPy's Python printer; the C API prints
+    the same relations with its C printer)."""
+    names = {sp.Symbol(e.name, real=True): f"p[{e.name!r}]" for e in PARAMS}
+    return [(py_code(rel, names), msg) for _text, rel, msg in combination_rules()]
 
 
 def _gain_condition_context(conditions=None) -> list[dict[str, str]]:  # type: ignore[no-untyped-def]
-    """Derived gain conditions as text, Python code over k[i] (and ki[i]), and the reason."""
+    """Derived gain conditions as text, Python code over k[i] (and ki[i]) and the reason."""
+    names = {sp.Symbol(n, real=True): f"k[{i}]" for i, n in enumerate(GAIN_NAMES)}
+    names.update({sp.Symbol(e.name, real=True): f"ki[{i}]" for i, e in enumerate(INTEGRAL_GAINS)})
     out = []
-    sub = {sp.Symbol(n, real=True): sp.Symbol(f"k[{i}]") for i, n in enumerate(GAIN_NAMES)}
-    sub.update({sp.Symbol(e.name, real=True): sp.Symbol(f"ki[{i}]") for i, e in enumerate(INTEGRAL_GAINS)})
     for c in gain_conditions() if conditions is None else conditions:
-        out.append({"text": str(c.expr), "why": c.why, "code": str(c.expr.subs(sub))})
+        used = {s: n for s, n in names.items() if s in c.expr.free_symbols}
+        out.append({"text": str(c.expr), "why": c.why, "code": py_code(c.expr, used)})
     return out
 
 
-GUARDS = {
-    "V_MIN": V_MIN,
-    "ETA_FLOOR_REL": ETA_FLOOR_REL,
-    "NEWTON_ITERATIONS": NEWTON_ITERATIONS,
-    "GOVERNOR_BISECTIONS": GOVERNOR_BISECTIONS,
-    "EXPM_DEGREE": EXPM_DEGREE,
-    "EXPM_SQUARINGS": EXPM_SQUARINGS,
-    "ZETA_DT_MAX": ZETA_DT_MAX,
-    "DT_MAX": DT_MAX,
-    "SAT_TOL": SAT_TOL,
-    "N_SUB_BEAT": N_SUB_BEAT,
-    "HALF_PI": math.pi / 2,
-}
+def _entries(vector: str, table: tuple[Entry, ...]) -> list[dict]:
+    """A parameter table with the C identifiers of its port's elements (ports.INPUTS)."""
+    port = INPUTS[vector]
+    if port.names != tuple(e.name for e in table):
+        raise ValueError(f"port {vector} {port.names} differs from its parameter table")
+    return [{"name": e.name, "ident": el.ident, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule}
+            for e, el in zip(table, port.elements)]
 
 
-def c_api_context(fn_ctx: list[dict] | None = None, conds: list[dict[str, str]] | None = None) -> dict:
-    """The context render_c_api (derivation/codegen/c_api.py) receives."""
+def c_api_context(fn_ctx: list[dict] | None = None) -> dict:
+    """The context render_c_api (derivation/codegen/c_api.py) receives (plain data; tests vary it)."""
     if fn_ctx is None:
         fn_ctx = [_function_context(s) for s in build_functions()]
     return {
         "prefix": "robofish",
         "casadi_version": ca.__version__,
         "functions": {f["name"]: f for f in fn_ctx},
-        "params": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in PARAMS],
-        "gains": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in GAINS],
-        "integral_gains": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in INTEGRAL_GAINS],
-        "governor": [{"name": e.name, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule} for e in GOVERNOR],
+        "params": _entries("p", PARAMS),
+        "gains": _entries("k", GAINS),
+        "integral_gains": _entries("ki", INTEGRAL_GAINS),
+        "governor": _entries("gov", GOVERNOR),
+        "cfg": _entries("cfg", CFG),
         "gain_presets": GAIN_PRESETS,
-        "cfg": [{"name": c[0], "default": c[1], "unit": c[2], "doc": c[3]} for c in CFG],
         "guards": GUARDS,
         "cfg_rules": CFG_RULES,
-        "gain_conditions": _gain_condition_context() if conds is None else conds,
+        "gov_rules": GOV_RULES,
+        "param_rules": combination_rules(),
+        "gain_conditions": [{"expr": c.expr, "why": c.why} for c in gain_conditions()],
     }
 
 
-# Outputs that are 0/1 flags: bools (bool arrays for vectors) in the Python results (templates/python/results.py.jinja).
-FLAG_OUTPUTS = ("ref_slow", "eta_singular", "saturated", "governed", "flags")
-
-
-def _check_flags(fn_ctx: list[dict]) -> None:
-    """Every flag output documents itself as 0/1 ("1 if ..." or "(0/1)"): a renamed or new output cannot be
-    turned into a bool by accident."""
+def _flag_outputs(fn_ctx: list[dict]) -> list[str]:
+    """Names of the 0/1 outputs (Port.flag): bools (bool arrays for vectors) in the Python results. A name is a
+    flag in every function or in none."""
+    flags: dict[str, bool] = {}
     for f in fn_ctx:
         for o in f["outputs"]:
-            if o["name"] in FLAG_OUTPUTS and not (o["doc"].startswith("1 if") or "(0/1)" in o["doc"]):
-                raise ValueError(f"{f['name']}: output {o['name']!r} is treated as a flag but its doc says {o['doc']!r}")
+            if flags.setdefault(o["name"], o["flag"]) != o["flag"]:
+                raise ValueError(f"output {o['name']!r} is a flag in one function and not in another")
+    return [n for n, is_flag in flags.items() if is_flag]
+
+
+def _status_context() -> dict:
+    return {"status": [(s.name, s.bit, s.message, s.error) for s in api_tables.STATUS],
+            "status_priority": api_tables.STATUS_PRIORITY, "api_version": api_tables.API_VERSION,
+            "tolerances": api_tables.TOLERANCES, "flag_mask": f"0x{api_tables.FLAG_MASK:04X}",
+            "err_mask": f"0x{api_tables.ERR_MASK:04X}"}
 
 
 def _write(path: Path, text: str) -> Path:
@@ -184,8 +178,7 @@ def generate(out: Path) -> list[Path]:
     fn_ctx = []
     c_sources, c_sources_f32 = [], []
     for spec in build_functions():
-        precisions = ["double"] if spec.name in NO_F32 else ["double", "float32"]
-        for prec in precisions:
+        for prec in spec.precisions:
             e = emit(spec, prec, banner)
             written.append(_write(out / "c" / f"{e.c_name}.c", e.source))
             written.append(_write(out / "c" / f"{e.c_name}.h", e.header))
@@ -215,7 +208,6 @@ def generate(out: Path) -> list[Path]:
         return h.hexdigest()
 
     conds = _gain_condition_context()
-    _check_flags(fn_ctx)
     ctx = {
         "casadi_version": ca.__version__,
         "sympy_version": sp.__version__,
@@ -230,13 +222,15 @@ def generate(out: Path) -> list[Path]:
         "governor": GOVERNOR,
         "gain_presets": GAIN_PRESETS,
         "gain_preset_notes": GAIN_PRESET_NOTES,
-        "cfg": CFG,
+        "cfg": [(e.name, e.default, e.unit, e.doc) for e in CFG],
         "param_combinations": _combination_context(),
         "cfg_rules": CFG_RULES,
+        "gov_rules": GOV_RULES,
         "gain_conditions": conds,
         "integral_gain_conditions": _gain_condition_context(integral_gain_conditions()),
         "guards": GUARDS,
-        "flag_outputs": FLAG_OUTPUTS,
+        "flag_outputs": _flag_outputs(fn_ctx),
+        **_status_context(),
     }
     for template, target in (
         ("python/init.py.jinja", "__init__.py"),
@@ -248,7 +242,7 @@ def generate(out: Path) -> list[Path]:
     ):
         text = env.get_template(template).render(**ctx, template=template.split("/", 1)[1])
         written.append(_write(out / target, text))
-    written += render_c_api(env, c_api_context(fn_ctx, conds), out / "c")
+    written += render_c_api(env, c_api_context(fn_ctx), out / "c")
     return written
 
 

@@ -160,7 +160,3 @@ class Translator:
             out = ca.if_else(self(cond), self(val), out, True)
         return out
 
-
-def to_sx(exprs: Sequence[sp.Basic], symbols: Mapping[sp.Symbol, ca.SX]) -> ca.SX:
-    """One-shot translation of ``exprs`` into a column SX."""
-    return Translator(symbols).many(list(exprs))

@@ -236,9 +236,9 @@ int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad)
     if (bad) *bad = -1;
     if (!p) return ROBOFISH_ERR_NULL;
     where = robofish_first_bad(p, robofish_p_rule, ROBOFISH_NP);
-    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AX] > ROBOFISH_R(0))) where = ROBOFISH_NP + 0; /* m_b - m_ax > 0: m1 = m_b - m_ax must be positive */
-    if (where < 0 && !(p[ROBOFISH_P_M_B] - p[ROBOFISH_P_M_AY] > ROBOFISH_R(0))) where = ROBOFISH_NP + 1; /* m_b - m_ay > 0: m2 = m_b - m_ay must be positive */
-    if (where < 0 && !(p[ROBOFISH_P_J_BZ] - p[ROBOFISH_P_J_AZ] > ROBOFISH_R(0))) where = ROBOFISH_NP + 2; /* J_bz - J_az > 0: J3 = J_bz - J_az must be positive */
+    if (where < 0 && !(-p[ROBOFISH_P_M_AX] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0))) where = ROBOFISH_NP + 0; /* m_b - m_ax > 0: m1 = m_b - m_ax must be positive */
+    if (where < 0 && !(-p[ROBOFISH_P_M_AY] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0))) where = ROBOFISH_NP + 1; /* m_b - m_ay > 0: m2 = m_b - m_ay must be positive */
+    if (where < 0 && !(-p[ROBOFISH_P_J_AZ] + p[ROBOFISH_P_J_BZ] > ROBOFISH_R(0))) where = ROBOFISH_NP + 2; /* J_bz - J_az > 0: J3 = J_bz - J_az must be positive */
     if (bad) *bad = where;
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_PARAM;
 }
@@ -280,14 +280,14 @@ int robofish_check_integral_gains(const robofish_real ki[ROBOFISH_NKI], int *bad
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_GAIN;
 }
 
-/* The rules of the Python validate_governor: 0 < rho_min < 1, 0 < g_min <= 1 (false for NaN, fail for +-inf). */
+/* The rules of the Python validate_governor (derivation/codegen/domain.py GOV_RULES; false for NaN, fail for +-inf). */
 int robofish_check_governor(const robofish_real gov[ROBOFISH_NGOV], int *bad)
 {
     int where = -1;
     if (bad) *bad = -1;
     if (!gov) return ROBOFISH_ERR_NULL;
-    if (!(gov[ROBOFISH_GOV_RHO_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_RHO_MIN] < ROBOFISH_R(1))) where = ROBOFISH_GOV_RHO_MIN;
-    else if (!(gov[ROBOFISH_GOV_G_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_G_MIN] <= ROBOFISH_R(1))) where = ROBOFISH_GOV_G_MIN;
+    if (!(gov[ROBOFISH_GOV_RHO_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_RHO_MIN] < ROBOFISH_R(1))) where = ROBOFISH_GOV_RHO_MIN; /* rho_min > 0 and rho_min < 1 */
+    else if (!(gov[ROBOFISH_GOV_G_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_G_MIN] <= ROBOFISH_R(1))) where = ROBOFISH_GOV_G_MIN; /* g_min > 0 and g_min <= 1 */
     if (bad) *bad = where;
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
 }

@@ -35,6 +35,12 @@
 #ifndef ROBOFISH_H
 #define ROBOFISH_H
 
+/* Version of this API (functions, struct layouts, vector orders): minor bumps add, major bumps change. */
+#define ROBOFISH_API_VERSION_MAJOR 1
+#define ROBOFISH_API_VERSION_MINOR 0
+#define ROBOFISH_API_VERSION_PATCH 0
+#define ROBOFISH_API_VERSION "1.0.0"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -71,19 +77,19 @@ typedef double robofish_real;
 #define ROBOFISH_HALF_PI ROBOFISH_R(0x1.921fb54442d18p+0)     /* pi/2 rad: tail-limit bound */
 
 /* ---- Array layouts (element index macros) ---- */
-/* x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s) Units: m, m, rad, m/s, m/s, rad/s. */
+/* x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): plant state: position and heading in {I}, velocities in {B}, eqs. 2-4, 11-13 */
 #define ROBOFISH_X_X 0
 #define ROBOFISH_X_Y 1
 #define ROBOFISH_X_PSI 2
 #define ROBOFISH_X_V_CX 3
 #define ROBOFISH_X_V_CY 4
 #define ROBOFISH_X_OMEGA_Z 5
-/* lam[4]: [lambda_1, lambda_2, lambda_3, lambda_4] (auxiliary system, eqs. 48-51) Units: m, m/s, rad, rad/s. */
+/* lam[4]: [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): auxiliary system state, eqs. 48-51 */
 #define ROBOFISH_LAM_LAMBDA_1 0
 #define ROBOFISH_LAM_LAMBDA_2 1
 #define ROBOFISH_LAM_LAMBDA_3 2
 #define ROBOFISH_LAM_LAMBDA_4 3
-/* ref[11]: [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, ...) Units: m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3. */
+/* ref[11]: [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3): reference jet: path X_r, Y_r and desired surge u_r with their derivatives, eq. 19 */
 #define ROBOFISH_REF_X_R 0
 #define ROBOFISH_REF_X_R1 1
 #define ROBOFISH_REF_X_R2 2
@@ -95,21 +101,21 @@ typedef double robofish_real;
 #define ROBOFISH_REF_U_R 8
 #define ROBOFISH_REF_U_R1 9
 #define ROBOFISH_REF_U_R2 10
-/* tail[2]: [alpha_0, alpha_a] to apply over the next period (rad) Units: rad, rad. */
+/* tail[2]: [alpha_0, alpha_a] (rad): tail bias and amplitude to apply over the next period, eqs. 22-23 */
 #define ROBOFISH_TAIL_ALPHA_0 0
 #define ROBOFISH_TAIL_ALPHA_A 1
-/* u[2]: [u1, u2] implementable inputs Units: 1 (rad^2, rad^3). */
+/* u[2]: [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23 */
 #define ROBOFISH_U_U_1 0
 #define ROBOFISH_U_U_2 1
-/* v[2]: [v1, v2] nominal inputs Units: 1 (rad^2, rad^3). */
+/* v[2]: [v1, v2] (rad^2, rad^3): nominal inputs, eqs. 58-59 */
 #define ROBOFISH_V_V_1 0
 #define ROBOFISH_V_V_2 1
-/* lam_next[4]: lambda after dt (exact zero-order-hold discretisation, x and u - v held) Units: m, m/s, rad, rad/s. */
+/* lam_next[4]: [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact zero-order-hold discretisation, x and u - v held), eqs. 48-51 */
 #define ROBOFISH_LAM_NEXT_LAMBDA_1 0
 #define ROBOFISH_LAM_NEXT_LAMBDA_2 1
 #define ROBOFISH_LAM_NEXT_LAMBDA_3 2
 #define ROBOFISH_LAM_NEXT_LAMBDA_4 3
-/* flags[3]: [saturated, ref_slow, eta_singular] (0/1) Units: 0.0/1.0. */
+/* flags[3]: [saturated, ref_slow, eta_singular] (0/1): status flags */
 #define ROBOFISH_FLAGS_SATURATED 0
 #define ROBOFISH_FLAGS_REF_SLOW 1
 #define ROBOFISH_FLAGS_ETA_SINGULAR 2
@@ -169,26 +175,26 @@ typedef double robofish_real;
 
 /* ---- Status: an int bitmask. Bits 0..2 are informational (the output is valid), bits 4..14 are errors
  * (the input was rejected or the result was unusable; the safe output was written). ---- */
-#define ROBOFISH_OK              0x0000 /* valid output, no flag */
-#define ROBOFISH_SATURATED       0x0001 /* tail-beat parameters were clipped to the actuator limits */
-#define ROBOFISH_REF_SLOW        0x0002 /* reference speed V_r ~ 0: heading reference held (guarded) */
-#define ROBOFISH_ETA_SINGULAR    0x0004 /* eta ~ 0 in the law: guarded division (sign-preserving eps) */
-#define ROBOFISH_GOVERNED        0x0008 /* the governor scaled the desired surge u_r (g < 1): eta near its zero */
-#define ROBOFISH_ERR_NULL        0x0010 /* a required pointer argument is NULL */
-#define ROBOFISH_ERR_X           0x0020 /* measured state x has a NaN/inf element */
-#define ROBOFISH_ERR_REF         0x0040 /* reference jet has a NaN/inf element */
-#define ROBOFISH_ERR_DT          0x0080 /* dt is NaN/inf, <= 0, > ROBOFISH_DT_MAX or max(zeta) * dt > ROBOFISH_ZETA_DT_MAX */
-#define ROBOFISH_ERR_LAM         0x0100 /* lambda or xi in the struct (or lambda passed to reset) is NaN/inf */
-#define ROBOFISH_ERR_NOT_INIT    0x0200 /* struct not initialised by a successful init (or its cfg no longer valid) */
-#define ROBOFISH_ERR_PARAM       0x0400 /* init: a parameter is non-finite or violates a physical rule */
-#define ROBOFISH_ERR_GAIN        0x0800 /* init: a gain is non-finite or violates its rule */
-#define ROBOFISH_ERR_CFG         0x1000 /* init: configuration invalid, or max(zeta) * cfg[dt] too large (cfg rules) */
-#define ROBOFISH_ERR_WORK        0x2000 /* generated code's sizes do not fit the fixed buffers */
-#define ROBOFISH_ERR_NUMERIC     0x4000 /* finite inputs, but a result overflowed to NaN/inf */
-#define ROBOFISH_ERR_NOT_BUILT   0x8000 /* the integral law / governor was not compiled in (-DROBOFISH_WITH_INTEGRAL) */
-#define ROBOFISH_FLAG_MASK       0x000F
-#define ROBOFISH_ERR_MASK        0xFFF0
-#define ROBOFISH_ERR_NONFINITE   (ROBOFISH_ERR_X | ROBOFISH_ERR_REF | ROBOFISH_ERR_DT | ROBOFISH_ERR_LAM)
+#define ROBOFISH_OK 0x0000 /* valid output, no flag */
+#define ROBOFISH_SATURATED 0x0001 /* tail-beat parameters were clipped to the actuator limits */
+#define ROBOFISH_REF_SLOW 0x0002 /* reference speed V_r ~ 0: heading reference held (guarded) */
+#define ROBOFISH_ETA_SINGULAR 0x0004 /* eta ~ 0 in the law: guarded division (sign-preserving eps) */
+#define ROBOFISH_GOVERNED 0x0008 /* the governor scaled the desired surge u_r (g < 1): eta near its zero */
+#define ROBOFISH_ERR_NULL 0x0010 /* a required pointer argument is NULL */
+#define ROBOFISH_ERR_X 0x0020 /* measured state x has a NaN/inf element */
+#define ROBOFISH_ERR_REF 0x0040 /* reference jet has a NaN/inf element */
+#define ROBOFISH_ERR_DT 0x0080 /* dt is NaN/inf, <= 0, > ROBOFISH_DT_MAX or max(zeta) * dt > ROBOFISH_ZETA_DT_MAX */
+#define ROBOFISH_ERR_LAM 0x0100 /* lambda or xi in the struct (or lambda passed to reset) is NaN/inf */
+#define ROBOFISH_ERR_NOT_INIT 0x0200 /* struct not initialised by a successful init (or its cfg no longer valid) */
+#define ROBOFISH_ERR_PARAM 0x0400 /* init: a parameter is non-finite or violates a physical rule */
+#define ROBOFISH_ERR_GAIN 0x0800 /* init: a gain is non-finite or violates its rule */
+#define ROBOFISH_ERR_CFG 0x1000 /* init: configuration invalid, or max(zeta) * cfg[dt] too large (cfg rules) */
+#define ROBOFISH_ERR_WORK 0x2000 /* generated code's sizes do not fit the fixed buffers */
+#define ROBOFISH_ERR_NUMERIC 0x4000 /* finite inputs, but a result overflowed to NaN/inf */
+#define ROBOFISH_ERR_NOT_BUILT 0x8000 /* the integral law / governor was not compiled in (-DROBOFISH_WITH_INTEGRAL) */
+#define ROBOFISH_FLAG_MASK 0x000F
+#define ROBOFISH_ERR_MASK 0xFFF0
+#define ROBOFISH_ERR_NONFINITE (ROBOFISH_ERR_X | ROBOFISH_ERR_REF | ROBOFISH_ERR_DT | ROBOFISH_ERR_LAM)
 
 /* Safe output, written on any error (every field of robofish_output; step writes its tail part):
  *   tail[0] = alpha_0 = 0 clipped into [alpha0_min, alpha0_max] (0 if the struct is not initialised or its cfg

@@ -8,9 +8,9 @@
  * Op count: 1865 CasADi instructions per call (1817 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
- *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)
- *   arg[1] u[2]: [u1, u2] implementable inputs of eqs. 22-23
- *   arg[2] p[16]: [m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)
+ *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): plant state: position and heading in {I}, velocities in {B}, eqs. 2-4, 11-13
+ *   arg[1] u[2]: [u1, u2] (rad^2, rad^3): implementable inputs, eqs. 22-23
+ *   arg[2] p[16]: [m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (kg, kg, kg, kg m^2, kg m^2, kg/m^3, m^2, 1, 1, kg m^2, m, m, m, 1, 1, rad/s): model parameters, Table I
  *   arg[3] h[1]: step (s)
  * Outputs (res[i], column-major; NULL entries are skipped):
  *   res[0] J[48] (6x8): d x_next / d(x, u) (6 x 8)

@@ -9,14 +9,14 @@
  * Op count: 2005 CasADi instructions per call (1927 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
- *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)
- *   arg[1] cov[36]: state covariance (6 x 6, symmetric; units of x squared)
- *   arg[2] u[2]: [u1, u2] implementable inputs of eqs. 22-23
- *   arg[3] p[16]: [m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)
+ *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): plant state: position and heading in {I}, velocities in {B}, eqs. 2-4, 11-13
+ *   arg[1] cov[36]: state covariance, symmetric (6 x 6; units of x squared)
+ *   arg[2] u[2]: [u1, u2] (rad^2, rad^3): implementable inputs, eqs. 22-23
+ *   arg[3] p[16]: [m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (kg, kg, kg, kg m^2, kg m^2, kg/m^3, m^2, 1, 1, kg m^2, m, m, m, 1, 1, rad/s): model parameters, Table I
  *   arg[4] h[1]: step (s)
- *   arg[5] q[6]: [q_X, q_Y, q_psi, q_Vcx, q_Vcy, q_omega] (process noise spectral densities (units of x squared per s))
+ *   arg[5] q[6]: [q_X, q_Y, q_psi, q_Vcx, q_Vcy, q_omega] (m^2/s, m^2/s, rad^2/s, m^2/s^3, m^2/s^3, rad^2/s^3): process noise spectral densities
  * Outputs (res[i], column-major; NULL entries are skipped):
- *   res[0] x_next[6]: predicted state (one RK4 step of the averaged model)
+ *   res[0] x_next[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): predicted state (one RK4 step of the averaged model)
  *   res[1] cov_next[36] (6x6): predicted covariance (6 x 6)
  *   res[2] F[36] (6x6): d x_next / d x (6 x 6)
  * Work: sz_arg=6 sz_res=3 sz_iw=0 sz_w=140

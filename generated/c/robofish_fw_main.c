@@ -27,41 +27,13 @@
 #include <stdint.h>
 #include <stdio.h>
 
-/* Tolerances: rendered from derivation/codegen/c_api.py TOLERANCES (the one source, as the host harness). */
-#ifdef ROBOFISH_FLOAT32
-#define FABS(v) fabsf(v)
-#define TOL_SET_TAIL 0.0001f
-#define TOL_SET 0.0001f
-#define FLOOR_TAIL 0.001f
-#define FLOOR_OTHER 0.001f
-#else
-#define FABS(v) fabs(v)
-#define TOL_SET_TAIL 1e-12
-#define TOL_SET 1e-12
-#define FLOOR_TAIL 1e-09
-#define FLOOR_OTHER 0.001
-#endif
-#ifndef ROBOFISH_TOL
-#define ROBOFISH_TOL TOL_SET
-#endif
-#ifndef ROBOFISH_TOL_TAIL
-#define ROBOFISH_TOL_TAIL TOL_SET_TAIL
-#endif
-#define INIT_ERRORS (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG)
+#include "robofish_golden_check.h" /* tolerances, rel_err (shared with the host harness) */
 
 #define PAINT_BYTES 8192u
 #define PAINT_WORD 0xDEADBEEFu
 #define REPEAT 3
 
 typedef robofish_real real;
-
-/* |c - e| / max(|e|, floor): relative, with an absolute floor (same metric as the host harness). */
-static real rel_err(real c, real e, real floor)
-{
-    real s = FABS(e) > floor ? FABS(e) : floor;
-    if (c != c) return (real)INFINITY;
-    return FABS(c - e) / s;
-}
 
 static void split(const gv_case *g, real *x, real *lam, real *ref, real *p, real *k, real *cfg)
 {
@@ -107,7 +79,7 @@ static int run_integral(double ipt, uint32_t overhead)
                                    ROBOFISH_NK, ROBOFISH_NKI, ROBOFISH_NGOV, ROBOFISH_NCFG };
     robofish_output o;
     int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_gov_steps = 0, n_setup = 0, n_governed = 0;
-    real max_tail = 0, max_other = 0;
+    double max_tail = 0, max_other = 0;
     uint64_t sum_gov = 0;
     uint32_t min_gov = 0xFFFFFFFFu, max_gov = 0, stack_max = 0;
     parts[0] = x; parts[1] = lam; parts[2] = xi; parts[3] = ref; parts[4] = p; parts[5] = k; parts[6] = ki; parts[7] = gov;
@@ -115,7 +87,7 @@ static int run_integral(double ipt, uint32_t overhead)
     for (ic = 0; ic < GVI_N_CASES; ++ic) {
         const gvi_case *g = &gvi_cases[ic];
         int st, i, j, kk = 0, bad = 0, q = 0, timed = g->law && g->governor && !(g->status & ROBOFISH_ERR_MASK);
-        real et = 0, eo = 0, worst = -1, worst_c = 0;
+        double et = 0, eo = 0, worst = -1, worst_c = 0;
         int worst_k = 0;
         const real *outs[7];
         int sizes[7];
@@ -184,8 +156,8 @@ static int run_integral(double ipt, uint32_t overhead)
 #endif
         for (i = 0; i < 7; ++i)
             for (j = 0; j < sizes[i]; ++j, ++kk) {
-                real e = rel_err(outs[i][j], g->out[kk], i == 0 ? FLOOR_TAIL : FLOOR_OTHER);
-                if (e > worst) { worst = e; worst_k = kk; worst_c = outs[i][j]; }
+                double e = rel_err((double)outs[i][j], g->out[kk], i == 0 ? FLOOR_TAIL : FLOOR_OTHER);
+                if (e > worst) { worst = e; worst_k = kk; worst_c = (double)outs[i][j]; }
                 if (i == 0) { if (e > et) et = e; }
                 else if (e > eo) eo = e;
             }
@@ -232,7 +204,7 @@ int main(void)
     real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
     robofish_output o;
     int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_err_cases = 0, n_init_rej = 0;
-    real max_tail = 0, max_other = 0;
+    double max_tail = 0, max_other = 0;
     uint32_t t0, t1, overhead, stack_max = 0, stack_err = 0;
     fw_calibration cal;
     uint64_t sum_valid = 0, sum_err = 0;
@@ -247,7 +219,7 @@ int main(void)
     for (ic = 0; ic < GV_N_CASES; ++ic) {
         const gv_case *g = &gv_cases[ic];
         int st, i, j, kk = 0, bad = 0, is_err = (g->status & ROBOFISH_ERR_MASK) != 0;
-        real et = 0, eo = 0, worst = -1, worst_c = 0;
+        double et = 0, eo = 0, worst = -1, worst_c = 0;
         int worst_k = 0;
         const real *outs[4];
         int sizes[4];
@@ -307,8 +279,8 @@ int main(void)
         }
         for (i = 0; i < 4; ++i)
             for (j = 0; j < sizes[i]; ++j, ++kk) {
-                real e = rel_err(outs[i][j], g->out[kk], i == 0 ? FLOOR_TAIL : FLOOR_OTHER);
-                if (e > worst) { worst = e; worst_k = kk; worst_c = outs[i][j]; }
+                double e = rel_err((double)outs[i][j], g->out[kk], i == 0 ? FLOOR_TAIL : FLOOR_OTHER);
+                if (e > worst) { worst = e; worst_k = kk; worst_c = (double)outs[i][j]; }
                 if (i == 0) { if (e > et) et = e; }
                 else if (e > eo) eo = e;
             }

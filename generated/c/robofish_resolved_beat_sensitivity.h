@@ -9,14 +9,14 @@
  * Op count: 840064 CasADi instructions per call (41 graph nodes); un-shared SymPy source: 0 ops.
  *
  * Inputs (arg[i], column-major):
- *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s)
+ *   arg[0] x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): plant state: position and heading in {I}, velocities in {B}, eqs. 2-4, 11-13
  *   arg[1] t0[1]: start time of the beat (s)
- *   arg[2] tail[2]: [alpha_0, alpha_a] tail bias and amplitude (rad)
- *   arg[3] p[16]: [m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (Table I; omega_a in rad/s)
+ *   arg[2] tail[2]: [alpha_0, alpha_a] (rad): tail bias and amplitude, eqs. 22-23
+ *   arg[3] p[16]: [m_b, m_ax, m_ay, J_bz, J_az, rho, S, C_D, C_L, K_D, L, d, c, K_f, K_m, omega_a] (kg, kg, kg, kg m^2, kg m^2, kg/m^3, m^2, 1, 1, kg m^2, m, m, m, 1, 1, rad/s): model parameters, Table I
  * Outputs (res[i], column-major; NULL entries are skipped):
- *   res[0] x_end[6]: state after one beat
- *   res[1] x_mean[6]: beat mean of the state (trapezoid)
- *   res[2] J_end[48] (6x8): d x_end / d(x, tail) (6 x 8: columns X..omega_z, alpha_0, alpha_a)
+ *   res[0] x_end[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
+ *   res[1] x_mean[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): beat mean of the state (trapezoid)
+ *   res[2] J_end[48] (6x8): d x_end / d(x, tail); columns X..omega_z, alpha_0, alpha_a (6 x 8)
  *   res[3] J_mean[48] (6x8): d x_mean / d(x, tail) (6 x 8)
  * Work: sz_arg=19 sz_res=13 sz_iw=0 sz_w=9726
  */

@@ -37,24 +37,7 @@
 #include <string.h>
 #include <time.h>
 
-#ifdef ROBOFISH_FLOAT32
-#define TOL_SET_TAIL 0.0001
-#define TOL_SET 0.0001
-#define FLOOR_TAIL 0.001
-#define FLOOR_OTHER 0.001
-#else
-#define TOL_SET_TAIL 1e-12
-#define TOL_SET 1e-12
-#define FLOOR_TAIL 1e-09
-#define FLOOR_OTHER 0.001
-#endif
-#ifndef ROBOFISH_TOL
-#define ROBOFISH_TOL TOL_SET
-#endif
-#ifndef ROBOFISH_TOL_TAIL
-#define ROBOFISH_TOL_TAIL TOL_SET_TAIL
-#endif
-#define INIT_ERRORS (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG)
+#include "robofish_golden_check.h" /* tolerances, rel_err (shared with the test firmware) */
 
 #define N_IN (ROBOFISH_NX + ROBOFISH_NLAM + ROBOFISH_NREF + ROBOFISH_NP + ROBOFISH_NK + ROBOFISH_NCFG)
 #define N_OUT (ROBOFISH_NTAIL + 2 * ROBOFISH_NU + ROBOFISH_NLAM + ROBOFISH_NFLAGS)
@@ -186,13 +169,6 @@ static void fail(const char *what, const char *name)
 {
     ++n_fail;
     if (n_fail <= 50) fprintf(stderr, "FAIL %s: %s\n", name, what);
-}
-
-static double rel_err(double c, double e, double floor)
-{
-    double s = fabs(e) > floor ? fabs(e) : floor;
-    if (isnan(c) || isnan(e)) return (isnan(c) && isnan(e)) ? 0.0 : HUGE_VAL;
-    return fabs(c - e) / s;
 }
 
 static void check_invariants(const robofish_ctrl *c, const robofish_output *o, int st, const char *name)
