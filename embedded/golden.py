@@ -18,7 +18,8 @@ element else 0, flags 0). ERR_PARAM/ERR_GAIN/ERR_CFG mean init must reject the c
 ERR_NOT_INIT, tail (0, 0)); ERR_LAM means the case's non-finite lambda is written into the struct directly.
 Every rejection is cross-checked against the Python runtime (its controller_step must raise ValueError for the
 same inputs, and accept the valid ones), so the C rules and the Python rules are the same.
-Tolerances and the metric come from derivation/codegen/c_api.py (TOLERANCES), the one source.
+Tolerances come from derivation/codegen/api_tables.py (TOLERANCES), the one source; sizes and status bits from the
+generated spec (robofish.generated._spec); the paper's line and circle (eq. 61) from robofish.runtime.trajectories.
 """
 
 from __future__ import annotations

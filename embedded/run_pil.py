@@ -19,7 +19,7 @@ per trial by ``float32_bound`` (first order, below). Reported: the double PIL's 
 ulps), instructions and stack per step measured inside the loop. Writes build/embedded/pil_<target>.txt/.json.
 
 float32 bound (first order): the float32 controller is the double one plus a per-step error of each output within
-the golden float32 specification (derivation/codegen/c_api.py TOLERANCES, checked on every target by ``make
+the golden float32 specification (derivation/codegen/api_tables.py TOLERANCES, checked on every target by ``make
 embedded``): |d tail_i| <= tol * max(|tail_i|, floor_tail), |d lambda_i| <= tol * max(|lambda_i|, floor_other)
 (and the same for xi_i of the integral law), inputs rounded to float32 included. To first order the final-error
 change is sum_k g_k . d_k with the sensitivities g_k of the final error to the outputs of hold k. The host loop

@@ -42,7 +42,7 @@ HALF_PI = 1.5707963267948966
 CFG_NAMES = ("dt", "alpha0_min", "alpha0_max", "alpha_a_max", )
 CFG_UNITS = ("s", "rad", "rad", "rad", )
 DEFAULT_CFG = np.array([0.66, -0.8726646259971648, 0.8726646259971648, 0.5235987755982988, ])
-_ZETA_INDEX = tuple(GAIN_NAMES.index(n) for n in ("zeta_1", "zeta_2", "zeta_3", "zeta_4"))
+_ZETA_INDEX = tuple(GAIN_NAMES.index(n) for n in ('zeta_1', 'zeta_2', 'zeta_3', 'zeta_4'))  # the gains of the hold rule (domain.HOLD)
 for _a in (DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_INTEGRAL_GAINS, DEFAULT_GOVERNOR, DEFAULT_CFG, *GAIN_PRESETS.values()):
     _a.flags.writeable = False
 

@@ -16,13 +16,15 @@ import numpy as np
 import pytest
 
 import robofish.generated as G
+from robofish.generated import _spec
 from _c_api_fixtures import HostCApi, have_generated
 
 pytestmark = [pytest.mark.skipif(not have_generated(), reason="generated/c not present (make generate)"),
               pytest.mark.skipif(shutil.which("gcc") is None, reason="no host gcc")]
 
-ERR_X, ERR_REF, ERR_DT, ERR_LAM = 0x20, 0x40, 0x80, 0x100
-ERR_PARAM, ERR_GAIN, ERR_CFG, ERR_NUMERIC = 0x400, 0x800, 0x1000, 0x4000
+_BIT = {name: bit for name, (bit, _msg, _err) in _spec.STATUS.items()}  # robofish.h (api_tables.STATUS)
+ERR_X, ERR_REF, ERR_DT, ERR_LAM = _BIT["ERR_X"], _BIT["ERR_REF"], _BIT["ERR_DT"], _BIT["ERR_LAM"]
+ERR_PARAM, ERR_GAIN, ERR_CFG, ERR_NUMERIC = _BIT["ERR_PARAM"], _BIT["ERR_GAIN"], _BIT["ERR_CFG"], _BIT["ERR_NUMERIC"]
 PORTS = ("x", "lam", "ref", "p", "k", "cfg")
 PORT_BIT = {"x": ERR_X, "ref": ERR_REF, "lam": ERR_LAM, "p": ERR_PARAM, "k": ERR_GAIN, "cfg": ERR_CFG}
 SPECIALS = (0.0, np.inf, -np.inf, np.nan, 1e300, -1e300, 1e-300, -1e-300, 1e308, -1e308, 1e39, -1e39)

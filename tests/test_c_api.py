@@ -115,7 +115,7 @@ def test_golden_tolerances_have_one_source(tmp_path):
             assert str(TOLERANCES[prec][key]) in t, (prec, key)
     for f in ("robofish_test_harness.c", "robofish_fw_main.c"):  # one metric, included by both
         src = (tmp_path / f).read_text()
-        assert '#include "robofish_golden_check.h"' in src and "static double rel_err" not in src, f
+        assert '#include "robofish_golden_check.h"' in src and "rel_err(double c" not in src, f
     import golden
 
     assert golden.TOLERANCES is TOLERANCES

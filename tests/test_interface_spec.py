@@ -53,7 +53,7 @@ def test_header_macros_are_the_spec(specs, macros):
     governor = specs["reference_governor"]
     checked = 0
     # the C API's vectors: controller_step's ports, and the ki / gov settings of the integral law and governor
-    ports = [*step.inputs, *step.outputs, integral.port("ki"), governor.port("gov")]
+    ports = [*step.inputs, *step.outputs, integral.port("xi"), integral.port("ki"), governor.port("gov")]
     for p in ports:
         if p.size == 1 or not p.elements:
             continue

@@ -33,7 +33,7 @@ import jinja2
 import sympy as sp
 
 from . import api_tables as T
-from .domain import rule_text
+from .domain import HOLD, rule_text
 from .printers import c_code
 
 TEMPLATE_DIR = "c"
@@ -60,7 +60,7 @@ GOVERNOR_INPUTS = ("x", "ref", "p", "k", "gov")
 GOVERNOR_OUTPUTS = ("ref_gov", "g", "rho", "rho_nominal", "governed")
 # Accepted-domain guards the C API enforces (rendered as exact ROBOFISH_R(hex) macros).
 GUARD_NAMES = ("DT_MAX", "ZETA_DT_MAX", "HALF_PI")
-ZETA_GAINS = ("zeta_1", "zeta_2", "zeta_3", "zeta_4")
+ZETA_GAINS = HOLD.zeta  # the gains of the max(zeta) * dt rule (domain.HOLD, also the Python check_hold)
 TOLERANCES = T.TOLERANCES  # re-exported: embedded/golden.py and the PIL comparison read it from here
 ENTRY_VECTORS = ("p", "k", "cfg", "ki", "gov")  # index macros from their parameter tables (with defaults, rules)
 RULE_CODE = {"any": 0, "positive": 1, "nonnegative": 2, "negative_or_zero": 3, "negative": 4}
@@ -129,16 +129,18 @@ def _element_rules(vec: str, rules: Any, entries: list[dict[str, Any]], prefix: 
 
 
 def _binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: tuple[str, ...]) -> dict[str, Any]:
-    """C names and work sizes of the generated function ``name``, whose ports must be ``inputs -> outputs``."""
+    """C names and work sizes of the generated function ``name``. Its inputs must be ``inputs`` (the C passes
+    them); its outputs must start with ``outputs`` (the C reads those positions; outputs appended after them are
+    skipped with NULL result pointers, so a new output needs no change here: append, never reorder)."""
     fn = ctx["functions"][name]
     got_in, got_out = tuple(i["name"] for i in fn["inputs"]), tuple(o["name"] for o in fn["outputs"])
-    if got_in != inputs or got_out != outputs:
+    if got_in != inputs or got_out[: len(outputs)] != outputs:
         raise ValueError(f"{name}: ports {got_in} -> {got_out} differ from the C API's inputs {inputs} -> {outputs}")
     return {
         "c_name": fn["c_name"], "c_name_f32": fn["c_name_f32"], "header": fn["header"], "header_f32": fn["header_f32"],
         "source": fn["c_name"] + ".c", "source_f32": fn["c_name_f32"] + ".c",
         "sz_arg": int(fn["sz_arg"]), "sz_res": int(fn["sz_res"]), "sz_iw": int(fn["sz_iw"]), "sz_w": int(fn["sz_w"]),
-        "n_instructions": int(fn["n_instructions"]), "n_in": len(inputs), "n_out": len(outputs),
+        "n_instructions": int(fn["n_instructions"]), "n_in": len(got_in), "n_out": len(got_out),
         "sizes": {p["name"]: int(p["size"]) for p in (*fn["inputs"], *fn["outputs"])},
     }
 
@@ -159,6 +161,7 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     fn = _binding(ctx, "controller_step", STEP_INPUTS, STEP_OUTPUTS)
     step = ctx["functions"]["controller_step"]
     ins, outs = [_port(p) for p in step["inputs"]], [_port(p) for p in step["outputs"]]
+    xi = next(_port(p) for p in ctx["functions"]["controller_step_integral"]["inputs"] if p["name"] == "xi")
     sizes = fn["sizes"]
     params = _entries(ctx["params"], prefix, "p")
     gains = _entries(ctx["gains"], prefix, "k")
@@ -199,6 +202,7 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         "fn": fn,
         "inputs": ins,
         "outputs": outs,
+        "extra_vectors": [xi],  # vectors of the integral law with index macros (ki, gov: their entry tables)
         "sizes": sizes,
         "params": params,
         "gains": gains,

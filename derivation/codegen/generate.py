@@ -26,7 +26,7 @@ from ..lyapunov import gain_conditions, integral_gain_conditions
 from ..params import GAIN_NAMES, GAIN_PRESET_NOTES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAMS, Entry
 from . import api_tables
 from .c_api import render_c_api
-from .domain import CFG_RULES, GOV_RULES, checks_for, combination_rules
+from .domain import CFG_RULES, GOV_RULES, HOLD, checks_for, combination_rules
 from .emit_c import emit
 from .functions import build_functions
 from .guards import GUARDS, N_SUB_BEAT
@@ -226,6 +226,7 @@ def generate(out: Path) -> list[Path]:
         "param_combinations": _combination_context(),
         "cfg_rules": CFG_RULES,
         "gov_rules": GOV_RULES,
+        "hold_zeta": HOLD.zeta,
         "gain_conditions": conds,
         "integral_gain_conditions": _gain_condition_context(integral_gain_conditions()),
         "guards": GUARDS,

@@ -119,6 +119,9 @@ typedef double robofish_real;
 #define ROBOFISH_FLAGS_SATURATED 0
 #define ROBOFISH_FLAGS_REF_SLOW 1
 #define ROBOFISH_FLAGS_ETA_SINGULAR 2
+/* xi[2]: [xi_x, xi_y] (m s): integral states of the integral law */
+#define ROBOFISH_XI_XI_X 0
+#define ROBOFISH_XI_XI_Y 1
 
 /* p[16]: model parameters (Table I of the paper). */
 #define ROBOFISH_P_M_B 0  /* m_b [kg] body mass; default 0.725; must be positive */

@@ -174,7 +174,7 @@ static int run_integral(double ipt, uint32_t overhead)
             bad = 1;
 #endif
         }
-        if (et > ROBOFISH_TOL_TAIL || eo > ROBOFISH_TOL) bad = 1;
+        if (et > (double)ROBOFISH_TOL_TAIL || eo > (double)ROBOFISH_TOL) bad = 1;
         if (bad) {
             ++n_fail;
             if (n_fail <= 20)
@@ -300,7 +300,7 @@ int main(void)
             bad = 1;
 #endif
         }
-        if (et > ROBOFISH_TOL_TAIL || eo > ROBOFISH_TOL) bad = 1;
+        if (et > (double)ROBOFISH_TOL_TAIL || eo > (double)ROBOFISH_TOL) bad = 1;
         if (bad) {
             ++n_fail;
             if (n_fail <= 20)

@@ -33,8 +33,8 @@
 #endif
 #define INIT_ERRORS (ROBOFISH_ERR_PARAM | ROBOFISH_ERR_GAIN | ROBOFISH_ERR_CFG)
 
-/* |c - e| / max(|e|, floor); 0 if both are NaN, +inf if only one is */
-static double rel_err(double c, double e, double floor)
+/* |c - e| / max(|e|, floor); 0 if both are NaN, +inf if only one is (inline: no warning where unused) */
+static inline double rel_err(double c, double e, double floor)
 {
     double s = fabs(e) > floor ? fabs(e) : floor;
     if (isnan(c) || isnan(e)) return (isnan(c) && isnan(e)) ? 0.0 : HUGE_VAL;

@@ -8,7 +8,7 @@
  *    init(p, k, cfg) -> reset(lam) -> step_full(x, ref, dt) and compare. A case whose expected status has
  *    ERR_PARAM/ERR_GAIN/ERR_CFG expects init to reject with exactly those bits (then step: ERR_NOT_INIT, safe
  *    output); a case expecting ERR_LAM writes its non-finite lambda into the struct directly (reset refuses it).
- *    Metric per element (tolerances rendered from derivation/codegen/c_api.py TOLERANCES, the one source):
+ *    Metric per element (robofish_golden_check.h, tolerances from derivation/codegen/api_tables.py TOLERANCES, the one source):
  *    err = |c - e| / max(|e|, floor): relative, with an absolute floor.
  *    double:  tail err <= 1e-12 (floor 1e-09 rad), u/v/lam_next <= 1e-12 (floor 0.001),
  *             status identical.
