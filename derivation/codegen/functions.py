@@ -20,7 +20,7 @@ from .. import symbols as S
 from ..model import averaged_model
 from ..params import PARAMS
 from ..reference import path_quantities, path_speed_jet as _path_speed_jet
-from ..tracking import BacksteppingDesign, aux_rhs_expressions, derive, error_definitions
+from ..tracking import BacksteppingDesign, aux_rhs_expressions, error_definitions
 from .guards import N_SUB_BEAT, guarded_jet
 from .law import LawGraph, StepGraph, Symbols, governor_graph, law_graph, step_graph, step_of, zeta_of
 from .numerics import aux_zoh, inv3, rk4, u_of_tail
