@@ -89,7 +89,41 @@ def _study() -> tuple[dict, object, object]:
     n = sum(len(r) for _c, res in study.cases() for r in res.values())
     print(f"== 2. the study: {n} trials x {cfg.duration:g} s: run_study {t_run:.2f} s; write_outputs tables {t_tables:.2f} s, "
           f"figures {t_all - t_tables:.2f} s ==")
-    return {"trials": n, "run_s": t_run, "tables_s": t_tables, "figures_s": t_all - t_tables}, cfg, study
+    out = {"trials": n, "run_s": t_run, "tables_s": t_tables, "figures_s": t_all - t_tables}
+    out.update(_figure_cost(study))
+    return out, cfg, study
+
+
+def _figure_cost(study) -> dict:
+    """CPU time of the study's figures as drawn now (fixed margins, fixed legend places) and with the layout they
+    had before (tight_layout on every figure, legends placed by matplotlib's "best" search), same figures, same
+    run, best of 3 each."""
+    import matplotlib.axes
+
+    from robofish.runtime import experiments as E
+
+    def cost() -> float:
+        best = math.inf
+        with tempfile.TemporaryDirectory() as tmp:
+            for _ in range(3):
+                t0 = time.process_time()
+                paths = E._figures(study, Path(tmp))
+                best = min(best, time.process_time() - t0)
+        cost.n = len(paths)
+        return best
+
+    now = cost()
+    margins, legend = E._margins, matplotlib.axes.Axes.legend
+    E._margins = lambda fig, *a, **k: fig.tight_layout()
+    matplotlib.axes.Axes.legend = lambda self, *a, **k: legend(self, *a, **{**k, "loc": "best"})
+    try:
+        before = cost()
+    finally:
+        E._margins, matplotlib.axes.Axes.legend = margins, legend
+    r = before / now
+    print(f"  figures ({cost.n} files, CPU, best of 3): {now:.2f} s now vs {before:.2f} s with the previous layout "
+          f"(tight_layout, legends at 'best') -> {r:.2f}x cheaper; target >= 2x: {'met' if r >= 2 else 'NOT met'}")
+    return {"figures_cpu_s": now, "figures_cpu_previous_layout_s": before, "figures_ratio": r}
 
 
 def _reproduce_end_to_end() -> float:
@@ -242,26 +276,36 @@ def _baseline(mode: str, cfg, study, study_wall: float) -> dict | None:
         return None
     base = _Baseline()
     t0 = time.perf_counter()
-    n_done, sim, checks = 0, 0.0, []
+    n_done, sim, checks, own, own_all, n_all = 0, 0.0, [], 0.0, 0.0, 0
     fast = {(case, tr, ctrl): rs for case, res in study.cases() for (tr, ctrl), rs in res.items()}
+    skipped = sorted({ctrl for _c, _t, ctrl, _i, sc in cfg.scenarios() if sc.controller not in ("pi",) and
+                      not sc.controller.startswith("backstepping")})
     for case, tr, ctrl, i, sc in cfg.scenarios():
+        if ctrl in skipped:
+            continue
+        g = fast[(case, tr, ctrl)][i]
+        own_all += g.wall_time
+        n_all += 1
         if mode == "subset" and i > 0:
             continue
         r = base.run(sc)
         n_done += 1
         sim += sc.duration
-        g = fast[(case, tr, ctrl)][i]
+        own += g.wall_time
         checks.append(abs(r["end_error"] - float(g.position_error()[-1])) if g.ok else float("nan"))
     wall = time.perf_counter() - t0
-    n_all = sum(len(r) for _c, res in study.cases() for r in res.values())
-    full = wall if mode == "full" else wall * n_all / n_done
+    full = wall if mode == "full" else wall * own_all / own
     err = np.array(checks)
     print(f"== 4. baseline solve_ivp + lambdify(cse=True): {n_done} trials in {wall:.0f} s"
-          + ("" if mode == "full" else f" (subset; x{n_all / n_done:.0f} -> {full:.0f} s for the study)")
-          + f" (+{base.setup_time:.1f} s lambdify setup); the study's own run: {study_wall:.2f} s -> {full / study_wall:.0f}x faster ==")
+          + ("" if mode == "full" else f" (subset; scaled by the study's own time to {full:.0f} s for its {n_all} trials)")
+          + f" (+{base.setup_time:.1f} s lambdify setup); the study's own time for the same {n_all} trials "
+          f"(sum of their wall times, whole study {study_wall:.2f} s): {own_all:.2f} s -> {full / own_all:.0f}x faster ==")
+    if skipped:
+        print(f"  (not in the baseline, no lambdify counterpart: {', '.join(skipped)})")
     print(f"  check: |end error baseline - generated| median {np.nanmedian(err) * 1e3:.3f} mm, max {np.nanmax(err) * 1e3:.3f} mm "
           f"over {np.isfinite(err).sum()} trials")
-    return {"trials": n_done, "wall_s": wall, "full_study_s": full, "speedup": full / study_wall, "setup_s": base.setup_time,
+    return {"trials": n_done, "wall_s": wall, "full_study_s": full, "own_s": own_all, "speedup": full / own_all,
+            "skipped": skipped, "setup_s": base.setup_time,
             "end_error_diff_median_m": float(np.nanmedian(err)), "end_error_diff_max_m": float(np.nanmax(err)), "mode": mode}
 
 

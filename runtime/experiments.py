@@ -493,6 +493,20 @@ def _error_matrix(rs: list[Result]) -> tuple[np.ndarray, np.ndarray]:
     return t, E
 
 
+def _margins(fig, left: float, right: float, bottom: float, top: float, wspace: float = 0.0, hspace: float = 0.0) -> None:
+    """Fixed margins and gaps between the panels of ``fig``'s grid, in inches (``subplots_adjust``).
+
+    The study's figures are regular grids whose labels have known sizes, so fixed margins give tight_layout's
+    result without its extra layout pass (a full text layout of every tick label: about 40 % of the figures'
+    CPU time, ``make bench-runtime``)."""
+    w, h = fig.get_size_inches()
+    nrow, ncol = fig.axes[0].get_subplotspec().get_gridspec().get_geometry()
+    aw = (w - left - right - (ncol - 1) * wspace) / ncol
+    ah = (h - bottom - top - (nrow - 1) * hspace) / nrow
+    fig.subplots_adjust(left=left / w, right=1 - right / w, bottom=bottom / h, top=1 - top / h,
+                        wspace=wspace / aw, hspace=hspace / ah)
+
+
 def _error_figure(results: dict, tr: str, ctrls: list[str], bands: tuple[float, ...], n_trials: int, title: str):
     """Mean +- std of |C - P_r| (cm) over the successful trials of each controller, with every band reported."""
     from matplotlib.figure import Figure  # no pyplot: figures of studies in parallel threads do not share state
@@ -516,8 +530,8 @@ def _error_figure(results: dict, tr: str, ctrls: list[str], bands: tuple[float, 
     ax.set_ylabel("position error |C − Pᵣ| (cm)")
     ax.set_ylim(bottom=0)
     ax.set_title(f"{tr}: {title}, mean ± std over the successful trials (of {n_trials})")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
+    ax.legend(fontsize=7, loc="upper right", ncol=2, framealpha=0.85)  # the errors decay: the upper right is freest
+    _margins(fig, left=0.75, right=0.15, bottom=0.55, top=0.4)
     return fig
 
 
@@ -557,9 +571,8 @@ def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
         for i, r in enumerate(rs):
             ax.plot(r.x_fine[0], r.x_fine[1], lw=0.8, color=COLORS.get(ctrl), alpha=0.8 if r.ok else 0.3,
                     ls="-" if r.ok else ":", label="fish C (one line per trial)" if i == 0 else None)
-            if r.x.shape[1]:
-                ax.plot(r.x[0, 0], r.x[1, 0], "D", color="tab:purple", ms=5,
-                        label="start of a trial" if i == 0 else None)
+        starts = np.array([r.x[:2, 0] for r in rs if r.x.shape[1]]).reshape(-1, 2)
+        ax.plot(starts[:, 0], starts[:, 1], "D", color="tab:purple", ms=5, ls="none", label="start of a trial")
         if ref.ref.shape[1]:
             ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start Pᵣ(0)")
         ok = sum(r.ok for r in rs)
@@ -570,7 +583,7 @@ def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
         ax.set_ylim(y0, y1)
         ax.set_aspect("equal", adjustable="box")
         ax.legend(fontsize=7, loc="best", ncol=4 if wide else 1)
-    fig.tight_layout()
+    _margins(fig, left=0.7, right=0.15, bottom=0.55, top=0.35, wspace=0.8, hspace=0.95)
     return fig
 
 
@@ -606,7 +619,7 @@ def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
     axes[2, 0].set_ylim(-5, 105)
     axes[0, 0].plot([], [], color="gray", ls="--", lw=0.8, label="tail limits")
     axes[0, 0].legend(fontsize=7, loc="lower right")
-    fig.tight_layout()
+    _margins(fig, left=0.75, right=0.15, bottom=0.55, top=0.55, wspace=0.15, hspace=0.15)
     return fig
 
 
