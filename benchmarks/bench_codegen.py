@@ -16,6 +16,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import shutil
 import subprocess
 import sys
@@ -108,14 +109,16 @@ def callgrind_instructions(exe: Path, variant: str, n: int = 20000) -> float | N
         return (total - (base or 0)) / n
 
 
-def part1(pts) -> dict:
-    with tempfile.TemporaryDirectory() as tmp:
-        exe, names = build_anchor_binary(Path(tmp), pts, n_calls=200_000)
-        ns = dict(line.split() for line in subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.splitlines())
-        ns = {k: float(v) for k, v in ns.items()}
-        instr = {k: callgrind_instructions(exe, k) for k in ns}
-        loops = {n: float(subprocess.run([str(exe), "loop", str(n)], check=True, capture_output=True, text=True).stdout)
-                 for n in (10_000, 100_000, 1_000_000)}
+def plain_loop_ns(exe: Path, n: int) -> float:
+    """ns per state of the anchor binary's plain C loop over ``n`` states (best of 3 inside the binary)."""
+    return float(subprocess.run([str(exe), "loop", str(n)], check=True, capture_output=True, text=True).stdout)
+
+
+def part1(pts, tmp: Path) -> dict:
+    exe, names = build_anchor_binary(tmp, pts, n_calls=200_000)
+    ns = dict(line.split() for line in subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.splitlines())
+    ns = {k: float(v) for k, v in ns.items()}
+    instr = {k: callgrind_instructions(exe, k) for k in ns}
     print("== 1. generated C vs the anchors (one binary, -O2; ns/call best of 7 interleaved rounds; instructions/call by callgrind) ==")
     res = {}
     for what in ("law", "step"):
@@ -135,7 +138,7 @@ def part1(pts) -> dict:
               + f"; target <= 0.9: {'met' if ratio <= 0.9 else 'NOT met'}")
         res[label] = {"ns": {n: v for n, v in rows}, "instructions": {n: instr.get(f'{what}:{n}') for n, _ in rows},
                       "ratio_time": ratio, "ratio_instructions": ir_ratio, "fastest_anchor": fastest_name}
-    res["plain_loop_ns"] = loops
+    res["exe"] = exe
     if "anchor_symforce" not in names:
         print("  (SymForce not installed: pip install -e '.[bench]' adds it)")
     return res
@@ -186,7 +189,7 @@ def part2(pts) -> dict:
     return {k: v * 1e6 for k, v in t.items()}
 
 
-def part3(c_loop_ns: dict[int, float]) -> dict:
+def part3(exe: Path) -> dict:
     import sympy as sp
     from sympy_reference import random_points
 
@@ -204,7 +207,13 @@ def part3(c_loop_ns: dict[int, float]) -> dict:
         pts = random_points(min(n, 100_000), seed=5)
         rep = n // len(pts.x)
         x, lam, ref = (np.tile(a, (rep, 1)) for a in (pts.x, pts.lam, pts.ref))
-        t_b1 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n
+        # the plain C loop and .batch interleaved (3 rounds, best of each), so that a change of the machine's load
+        # between the two does not enter their ratio
+        t_b1, t_c = math.inf, math.inf
+        for _ in range(3):
+            t_c = min(t_c, plain_loop_ns(exe, n))
+            t_b1 = min(t_b1, best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 2) / n)
+        c_loop_ns = {n: t_c}
         t_b2 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS, threads=2), 1, 3) / n
         t_val = best_per_call(lambda: backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n
         cols = [*x.T, *lam.T, *ref.T, *[np.full(n, v) for v in DEFAULT_PARAMS], *[np.full(n, v) for v in DEFAULT_GAINS]]
@@ -235,10 +244,11 @@ def main(argv: list[str] | None = None) -> None:
     spec = FUNCTIONS["backstepping_law"]
     print(f"backstepping_law: {spec['n_instructions']} CasADi instructions; un-shared SymPy expressions: {spec['sympy_size']} ops")
     pts = random_points(200, seed=3)
-    r1 = part1(pts)
-    r2 = part2(pts)
-    if not args.skip_batch:
-        part3(r1["plain_loop_ns"])
+    with tempfile.TemporaryDirectory() as tmp_bin:
+        r1 = part1(pts, Path(tmp_bin))
+        r2 = part2(pts)
+        if not args.skip_batch:
+            part3(r1["exe"])
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         subprocess.run([sys.executable, "-m", "robofish.derivation.codegen.generate", "--out", str(Path(tmp) / "generated")], check=True, capture_output=True)
