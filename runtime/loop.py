@@ -139,10 +139,8 @@ def _simulate_c(plant, controller, trajectory, x0, n, hold, t_grid, refs, refs_c
     n_x = n + 1
     if fail in (c_loop.FAIL_COMMAND, c_loop.FAIL_STATE, c_loop.FAIL_ETA):
         status, fail_time, n_x = "failed", float(t_grid[k_fail]), k_fail + 1
-        cause = {c_loop.FAIL_COMMAND: "non-finite control command",
-                 c_loop.FAIL_STATE: "non-finite nominal input / controller state"}.get(fail) or (
-            f"diverged: eta (eq. 43) changed sign {raw['eta_changes']} times (more than "
-            f"{limits.max_eta_sign_changes}): the law crossed its singularity repeatedly")
+        cause = {c_loop.FAIL_COMMAND: NONFINITE_COMMAND, c_loop.FAIL_STATE: NONFINITE_CTRL_STATE}.get(fail) or (
+            _eta_cause(raw["eta_changes"], limits))
     idx = _fine_indices(raw["m"], fine_per_hold)
     t_sub_all = t_grid[:n, None] + offsets[None, :]
     # the holds' fine samples in one gather each (the failed hold of a sub-step failure: its truncated selection)
@@ -156,17 +154,11 @@ def _simulate_c(plant, controller, trajectory, x0, n, hold, t_grid, refs, refs_c
         x_fine.append(raw["x_sub"][k_fail, sel].T)
         r_fine.append(positions[:, k_fail, sel])
     if fail >= 4:
-        tests = _CHECK_CAUSES(limits, err0)
-        status, fail_time, cause = "failed", float(t_sub_all[k_fail, first]), tests[fail - 4]
+        status, fail_time, cause = "failed", float(t_sub_all[k_fail, first]), _CHECK_CAUSES(limits, err0)[fail - 4]
         n_x = k_fail + 1
         if first > 0:
-            last = first - 1
-            try:
-                REF[:, k_fail + 1] = trajectory.jet(float(t_sub_all[k_fail, last]))
-                T[k_fail + 1], X[:, k_fail + 1] = t_sub_all[k_fail, last], raw["x_sub"][k_fail, last]
-                n_x = k_fail + 2
-            except TRIAL_ERRORS:
-                pass
+            n_x = _keep_last_valid(trajectory, T, X, REF, k_fail, float(t_sub_all[k_fail, first - 1]),
+                                   raw["x_sub"][k_fail, first - 1])
     q = raw["q"]
     diag_names = c_loop.DIAG if q > 4 else tuple(d for d in c_loop.DIAG if not d.startswith("xi"))
     diag = {name: raw["diag"][:n_u, c_loop.DIAG.index(name)].copy() for name in diag_names}
@@ -189,6 +181,54 @@ def _CHECK_CAUSES(lim: DivergenceLimits, err0: float) -> tuple[str, ...]:  # noq
 # Errors a failing trial may raise (generated code: ValueError from validation, RuntimeError from .fast;
 # numpy: ArithmeticError incl. FloatingPointError; user trajectories: wrapped into ValueError).
 TRIAL_ERRORS = (ValueError, ArithmeticError, RuntimeError)
+
+# Causes of the update-time checks, shared with the C engine (c_loop.FAIL_COMMAND, FAIL_STATE).
+NONFINITE_COMMAND = "non-finite control command"
+NONFINITE_CTRL_STATE = "non-finite nominal input / controller state"
+
+
+def _eta_cause(changes: int, lim: DivergenceLimits) -> str:
+    """Cause of a trial stopped because eta (eq. 43) changed sign ``changes`` times."""
+    return (f"diverged: eta (eq. 43) changed sign {changes} times (more than "
+            f"{lim.max_eta_sign_changes}): the law crossed its singularity repeatedly")
+
+
+class _TrialFailed(Exception):
+    """A trial stops: ``cause`` (Result.fail_cause) at ``time`` (s; None: the update time)."""
+
+    def __init__(self, cause: str, time: float | None = None) -> None:
+        super().__init__(cause)
+        self.cause, self.time = cause, time
+
+
+class _FailAs:
+    """Context: a TRIAL_ERRORS exception in the block stops the trial with cause ``"<what>: <exception>"``."""
+
+    def __init__(self, what: str) -> None:
+        self.what = what
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, typ, exc, tb) -> None:  # type: ignore[no-untyped-def]
+        if typ is not None and issubclass(typ, TRIAL_ERRORS):
+            raise _TrialFailed(f"{self.what}: {exc}") from exc
+
+
+_TRAJECTORY_ERROR, _CONTROLLER_ERROR, _PLANT_ERROR = (_FailAs(w) for w in ("trajectory error", "controller error",
+                                                                            "plant error"))
+
+
+def _keep_last_valid(trajectory: Trajectory, T: np.ndarray, X: np.ndarray, REF: np.ndarray, k: int, t_last: float,
+                     x_last: np.ndarray) -> int:
+    """After a divergence inside hold ``k``: record its last valid sub-step (time ``t_last``, state ``x_last``)
+    as column k + 1 and return the valid column count, k + 2 (k + 1 if the reference fails there)."""
+    try:
+        REF[:, k + 1] = trajectory.jet(t_last)
+    except TRIAL_ERRORS:
+        return k + 1
+    T[k + 1], X[:, k + 1] = t_last, x_last
+    return k + 2
 
 
 def simulate(
@@ -287,86 +327,64 @@ def simulate(
     for k in it:
         t = float(t_grid[k])
         try:
-            REF[:, k] = trajectory.jet(t) if refs is None else refs[:, k]
-        except TRIAL_ERRORS as exc:
-            status, fail_time, cause = "failed", t, f"trajectory error: {exc}"
-            break
-        n_x = k + 1
-        if k == 0:
-            err0 = float(np.hypot(x0[0] - REF[0, 0], x0[1] - REF[4, 0]))
-            t_fine.append(np.array([0.0]))
-            x_fine.append(x0[:, None])
-            r_fine.append(REF[[0, 4], :1])
-        if k == n:
-            break
-        x_hat = estimator.estimate()
-        try:
-            ref_k = REF[:, k] if not lag else (trajectory.jet(float(t_ctrl[k])) if refs_ctrl is None else refs_ctrl[:, k])
-            t_step = time.perf_counter()
-            out = controller.step(t, x_hat, ref_k, hold)
-            t_step = time.perf_counter() - t_step
-        except TRIAL_ERRORS as exc:
-            status, fail_time, cause = "failed", t, f"controller error: {exc}"
-            break
-        cs = controller.internal_state()
-        if not (np.all(np.isfinite(out.tail)) and np.all(np.isfinite(out.u))):
-            status, fail_time, cause = "failed", t, "non-finite control command"
-            break
-        if not (np.all(np.isfinite(out.v)) and np.all(np.isfinite(cs))):
-            status, fail_time, cause = "failed", t, "non-finite nominal input / controller state"
-            break
-        eta = out.info.get("eta")
-        if eta is not None and math.isfinite(eta) and eta != 0:
-            if eta_sign and math.copysign(1.0, eta) != eta_sign:
-                eta_changes += 1
-            eta_sign = math.copysign(1.0, eta)
-            if eta_changes > limits.max_eta_sign_changes:
-                status, fail_time = "failed", t
-                cause = (f"diverged: eta (eq. 43) changed sign {eta_changes} times (more than "
-                         f"{limits.max_eta_sign_changes}): the law crossed its singularity repeatedly")
+            with _TRAJECTORY_ERROR:
+                REF[:, k] = trajectory.jet(t) if refs is None else refs[:, k]
+            n_x = k + 1
+            if k == 0:
+                err0 = float(np.hypot(x0[0] - REF[0, 0], x0[1] - REF[4, 0]))
+                t_fine.append(np.array([0.0]))
+                x_fine.append(x0[:, None])
+                r_fine.append(REF[[0, 4], :1])
+            if k == n:
                 break
-        if command is not None:
-            command(out.u)
-        try:
-            seg = plant.advance(x, t, out.tail, out.u, hold)
-        except TRIAL_ERRORS as exc:
-            status, fail_time, cause = "failed", t, f"plant error: {exc}"
+            x_hat = estimator.estimate()
+            with _CONTROLLER_ERROR:
+                ref_k = REF[:, k] if not lag else (trajectory.jet(float(t_ctrl[k])) if refs_ctrl is None else refs_ctrl[:, k])
+                t_step = time.perf_counter()
+                out = controller.step(t, x_hat, ref_k, hold)
+                t_step = time.perf_counter() - t_step
+            cs = controller.internal_state()
+            if not (np.all(np.isfinite(out.tail)) and np.all(np.isfinite(out.u))):
+                raise _TrialFailed(NONFINITE_COMMAND)
+            if not (np.all(np.isfinite(out.v)) and np.all(np.isfinite(cs))):
+                raise _TrialFailed(NONFINITE_CTRL_STATE)
+            eta = out.info.get("eta")
+            if eta is not None and math.isfinite(eta) and eta != 0:
+                if eta_sign and math.copysign(1.0, eta) != eta_sign:
+                    eta_changes += 1
+                eta_sign = math.copysign(1.0, eta)
+                if eta_changes > limits.max_eta_sign_changes:
+                    raise _TrialFailed(_eta_cause(eta_changes, limits))
+            if command is not None:
+                command(out.u)
+            with _PLANT_ERROR:
+                seg = plant.advance(x, t, out.tail, out.u, hold)
+            with _TRAJECTORY_ERROR:
+                pr_all = positions[:, k] if positions is not None else trajectory.positions(seg.t_sub)
+            XH[:, k], TAIL[:, k], U[:, k], V[:, k], SAT[k] = x_hat, out.tail, out.u, out.v, out.saturated
+            for name, val in out.info.items():
+                DIAG.setdefault(name, np.full(n, np.nan))[k] = val
+            DIAG.setdefault("step_s", np.full(n, np.nan))[k] = t_step  # wall time of the controller's step (s)
+            CS.append(cs)
+            n_u = k + 1
+            err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])
+            bad = _check(seg.x_sub, err_all, limits, err0)
+            idx = _fine_indices(seg.x_sub.shape[1], fine_per_hold)
+            if bad is not None:  # keep only the valid sub-steps: the fine samples before it and the last valid one
+                idx = _truncated(idx, bad[1])
+                if bad[1] > 0:
+                    n_x = _keep_last_valid(trajectory, T, X, REF, k, float(seg.t_sub[bad[1] - 1]), seg.x_sub[:, bad[1] - 1])
+            t_fine.append(seg.t_sub[idx])
+            x_fine.append(seg.x_sub[:, idx])
+            r_fine.append(pr_all[:, idx])
+            if bad is not None:
+                raise _TrialFailed(bad[0], float(seg.t_sub[bad[1]]))
+            x = seg.x_end
+            X[:, k + 1] = x
+            estimator.update(seg)
+        except _TrialFailed as failure:
+            status, fail_time, cause = "failed", (t if failure.time is None else failure.time), failure.cause
             break
-        try:
-            pr_all = positions[:, k] if positions is not None else trajectory.positions(seg.t_sub)
-        except TRIAL_ERRORS as exc:
-            status, fail_time, cause = "failed", t, f"trajectory error: {exc}"
-            break
-        XH[:, k], TAIL[:, k], U[:, k], V[:, k], SAT[k] = x_hat, out.tail, out.u, out.v, out.saturated
-        for name, val in out.info.items():
-            DIAG.setdefault(name, np.full(n, np.nan))[k] = val
-        DIAG.setdefault("step_s", np.full(n, np.nan))[k] = t_step  # wall time of the controller's step (s)
-        CS.append(cs)
-        n_u = k + 1
-        err_all = np.hypot(seg.x_sub[0] - pr_all[0], seg.x_sub[1] - pr_all[1])
-        bad = _check(seg.x_sub, err_all, limits, err0)
-        idx = _fine_indices(seg.x_sub.shape[1], fine_per_hold)
-        if bad is not None:
-            cause, first = bad
-            status, fail_time = "failed", float(seg.t_sub[first])
-            # keep only the valid sub-steps: the fine samples before the failure and the last valid one
-            idx = _truncated(idx, first)
-            if first > 0:
-                last = first - 1
-                try:
-                    REF[:, k + 1] = trajectory.jet(float(seg.t_sub[last]))
-                    T[k + 1], X[:, k + 1] = seg.t_sub[last], seg.x_sub[:, last]
-                    n_x = k + 2
-                except TRIAL_ERRORS:
-                    pass
-        t_fine.append(seg.t_sub[idx])
-        x_fine.append(seg.x_sub[:, idx])
-        r_fine.append(pr_all[:, idx])
-        if bad is not None:
-            break
-        x = seg.x_end
-        X[:, k + 1] = x
-        estimator.update(seg)
     empty = (np.zeros(0), np.zeros((6, 0)), np.zeros((2, 0)))
     res = Result(
         t=T[:n_x],

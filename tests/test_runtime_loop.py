@@ -180,6 +180,33 @@ def test_divergence_and_controller_errors_are_reported():
     assert ok.ok and ok.t[-1] == pytest.approx(20.0) and ok.tail.shape == (2, 40)
 
 
+class _RaisingPlant(_Kinematic):
+    """The stand-in plant raising ``exc`` in the hold that starts after ``t_raise``."""
+
+    def __init__(self, t_raise, exc):
+        super().__init__()
+        self.t_raise, self.exc = t_raise, exc
+
+    def advance(self, x, t, tail, u, period):
+        if t > self.t_raise:
+            raise self.exc
+        return super().advance(x, t, tail, u, period)
+
+
+@pytest.mark.parametrize("exc", [ValueError("bad tail"), FloatingPointError("overflow"), RuntimeError("work")])
+def test_errors_raised_by_the_controller_or_the_plant_name_their_source(exc):
+    """A trial error (ValueError, ArithmeticError, RuntimeError) stops the trial at the update time, its cause
+    "<source> error: <message>"; the samples up to that update are kept."""
+    r = simulate(_RaisingPlant(2.2, exc), _Hold(), T.line(), np.zeros(6), 20.0, 0.5)
+    assert (r.status, r.fail_cause, r.fail_time) == ("failed", f"plant error: {exc}", 2.5)
+    assert r.t[-1] == 2.5 and r.tail.shape[1] == 5  # the holds before the failing one
+    _only_valid_samples(r)
+    r = simulate(_Kinematic(), _Hold("raise"), T.line(), np.zeros(6), 20.0, 0.5)
+    assert (r.fail_cause, r.fail_time) == ("controller error: eta crossed zero", 3.5)
+    with pytest.raises(KeyError):  # anything else is a bug, not a failed trial: it propagates
+        simulate(_RaisingPlant(2.2, KeyError("bug")), _Hold(), T.line(), np.zeros(6), 20.0, 0.5)
+
+
 def test_loop_rejects_bad_arguments():
     with pytest.raises(ValueError, match="x0"):
         simulate(_Kinematic(), _Hold(), T.line(), np.zeros(5), 10.0)
