@@ -1,0 +1,63 @@
+"""The generated plant models and the tail map against a SymPy evaluation of the derivation they were built from.
+
+The law (tests/test_generated_vs_sympy.py) and the resolved model in a current
+(tests/test_current_and_ekf_generated.py) have their own comparisons; these are the functions that had none:
+averaged_dynamics (eqs. 2-13, default variant), averaged_dynamics_printed (as printed), resolved_dynamics and
+resolved_dynamics_tip (the tail-beat-resolved model, both variants) and tail_map (eqs. 22-23).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from robofish import generated as G
+from robofish.derivation.functions import NUMPY_FUNCTIONS
+from robofish.derivation.model import averaged_model
+from robofish.derivation.resolved_model import resolved_dynamics
+from robofish.derivation.symbols import ALPHA_JET, P_VECTOR, STATE, TAIL, U
+
+# numpy evaluates both branches of the model's regularised Piecewise (V_cx guard): harmless 1/0 warnings.
+pytestmark = pytest.mark.filterwarnings("ignore:divide by zero:RuntimeWarning")
+N = 200
+RNG = np.random.default_rng(13)
+X = np.column_stack([RNG.uniform(-1, 1, (N, 2)), RNG.uniform(-np.pi, np.pi, N), RNG.uniform(-0.02, 0.1, N),
+                     RNG.uniform(-0.03, 0.03, N), RNG.uniform(-1, 1, N)])
+P = np.asarray(G.DEFAULT_PARAMS) * RNG.uniform(0.8, 1.2, (N, len(G.DEFAULT_PARAMS)))
+
+
+def _lambdify(args, exprs):  # type: ignore[no-untyped-def]
+    f = sp.lambdify(args, list(exprs), modules=[NUMPY_FUNCTIONS, "numpy"], cse=True)
+    return lambda *a: np.array(f(*a), dtype=float)
+
+
+def _compare(name, reference, second):  # type: ignore[no-untyped-def]
+    fn = getattr(G, name)
+    for i in range(N):
+        want = reference(X[i], second[i], P[i])
+        got = fn(X[i], second[i], P[i])
+        np.testing.assert_allclose(got.xdot, want, rtol=1e-11, atol=1e-14, err_msg=f"{name} at point {i}")
+
+
+@pytest.mark.parametrize("variant,name", [("consistent", "averaged_dynamics"), ("printed", "averaged_dynamics_printed")])
+def test_averaged_dynamics_is_the_derived_model(variant, name):
+    m = averaged_model(variant)
+    v = m.velocity_rates
+    reference = _lambdify([STATE, U, P_VECTOR], [*m.kinematics(), *(v[s] for s in STATE[3:])])
+    u = np.column_stack([RNG.uniform(0, 0.8, N), RNG.uniform(-0.2, 0.2, N)])
+    _compare(name, reference, u)
+
+
+@pytest.mark.parametrize("variant,name", [("added_mass", "resolved_dynamics"), ("tip", "resolved_dynamics_tip")])
+def test_resolved_dynamics_is_the_derived_model(variant, name):
+    reference = _lambdify([STATE, ALPHA_JET, P_VECTOR], resolved_dynamics(variant))
+    jet = RNG.uniform(-1, 1, (N, 3)) * [0.9, 5.0, 40.0]  # alpha, alpha', alpha'' of eq. 1's range
+    _compare(name, reference, jet)
+
+
+def test_tail_map_is_eqs_22_23():
+    m = averaged_model("consistent")
+    reference = _lambdify([TAIL], [m.u1_of_tail, m.u2_of_tail])
+    for tail in RNG.uniform([-0.9, 0.0], [0.9, 0.55], (N, 2)):
+        np.testing.assert_allclose(G.tail_map(tail).u, reference(tail), rtol=1e-14, atol=1e-16)
