@@ -1,4 +1,5 @@
-"""controller_step = law -> tail inversion -> saturation -> auxiliary update, checked piece by piece."""
+"""controller_step = law -> tail inversion -> saturation -> auxiliary update, checked piece by piece (the last
+stage is also generated alone as aux_update)."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import numpy as np
 from scipy.linalg import expm
 from sympy_reference import random_points
 
-from robofish.generated import DEFAULT_CFG, aux_rhs, backstepping_law, controller_step, tail_inverse
+from robofish.generated import DEFAULT_CFG, aux_rhs, aux_update, backstepping_law, controller_step, tail_inverse
 
 
 def _exact_zoh(lam: np.ndarray, delta: np.ndarray, zeta: np.ndarray, dt: float) -> np.ndarray:
@@ -33,6 +34,7 @@ def test_step_composes_law_inversion_and_exact_aux_update():
         assert s.flags[0] == inv.saturated and s.flags[1] == law.ref_slow and s.flags[2] == law.eta_singular
         delta = aux_rhs(x, np.zeros(4), ref, s.u, s.v, p, k).lam_dot
         exact = _exact_zoh(lam, delta, k[4:8], DEFAULT_CFG[0])
+        np.testing.assert_allclose(aux_update(lam, delta[[1, 3]], k, DEFAULT_CFG).lam_next, s.lam_next, rtol=1e-13, atol=1e-16)
         err = np.max(np.abs(s.lam_next - exact) / (np.abs(exact) + 1e-3 * np.max(np.abs(exact)) + 1e-300))
         worst = max(worst, err)
     assert worst < 1e-10, f"auxiliary update deviates from the exact ZOH discretisation by {worst:.2e}"
