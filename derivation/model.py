@@ -3,7 +3,7 @@
 Two variants (``docs/model.md`` gives the evidence):
 
 - ``"consistent"`` (default): f3's Munk-moment term divided by J3, and u1 = alpha_a^2 (3 - 1.5 alpha_0^2 -
-  0.375 alpha_a^2). Both follow from averaging the Lighthill tip force (model-notes 2.2) and agree with the
+  0.375 alpha_a^2). Both follow from averaging the Lighthill tip force (docs/model.md §3) and agree with the
   authors' robot code; the printed forms are dimensionally inconsistent (f3) or odd in alpha_a (u1).
 - ``"printed"``: eqs. 7 and 8/22 exactly as printed.
 

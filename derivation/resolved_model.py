@@ -4,7 +4,7 @@ This is the plant the paper simulates on (Sec. IV, "original dynamic model"); th
 its average (eqs. 2-10). It is driven by the instantaneous tail angle jet ``alpha_jet = [alpha, alpha',
 alpha'']`` (eq. 1: alpha = alpha_0 + alpha_a sin(omega_a t)) instead of the tail-beat parameters.
 
-Body (Kirchhoff equations with added masses, model-notes Sec. 1.2; dividing by m1, m2, J3 gives f1..f3 of
+Body (Kirchhoff equations with added masses, docs/model.md §6; dividing by m1, m2, J3 gives f1..f3 of
 eqs. 5-7 with the /J3 of f3 restored)::
 
     m1 Vcx' =  m2 Vcy wz - c1 |V| Vcx + c2 |V| Vcy beta + F_x
@@ -24,7 +24,7 @@ moment about the body centre C from Lighthill's large-amplitude elongated-body t
   velocity of the tip in body components and m = (pi/4) rho d^2 the displaced mass per unit length.
   At zero body velocity this reduces to (1/2) m L^2 alpha'^2 (cos a, sin a) and
   M = -(1/2) c m L^2 alpha'^2 sin a, whose beat averages are m1 c7 wa^2 u1, m2 c8 wa^2 u2 and
-  J3 c9 wa^2 u2 of eqs. 8-10 (with the alpha_a^2 fix of eq. 22, model-notes Sec. 2.3(b)).
+  J3 c9 wa^2 u2 of eqs. 8-10 (with the alpha_a^2 fix of eq. 22, docs/model.md §4(b)).
   This fixes the sign convention (c8 > 0, c9 < 0).
 
 * optional "integral" (tail added-mass) term, the reaction to the rate of change of the fluid momentum
@@ -40,7 +40,7 @@ Variants (``resolved_dynamics(variant)``):
 * ``"added_mass"`` (DEFAULT): tip term + integral term. Its beat-mean steady speeds match the averaged model
   with the paper's K_f = 0.7 to within 13 % (effective K_f = 0.7 (V_resolved/V_averaged)^2 = 0.61-0.72 over
   alpha_0 = 0-40 deg; tests/test_resolved_model.py, docs/runtime.md), i.e.
-  it is the model the published K_f was fitted to, as far as we can tell (model-notes Sec. 1.5).
+  it is the model the published K_f was fitted to, as far as we can tell (docs/model.md §6).
 * ``"tip"``: tip term only. 22-37 % too fast (effective K_f = 1.01-1.31), kept for comparison.
 """
 

@@ -1,4 +1,4 @@
-"""How the controller sees the plant state (model-notes Sec. 5).
+"""How the controller sees the plant state (docs/model.md §8).
 
 On the resolved model the body velocities, above all the yaw rate, oscillate at the tail-beat frequency.
 The controller samples once per beat, always at the same beat phase, so a raw sample turns that
@@ -7,7 +7,7 @@ velocity. The estimator therefore reports (mode ``beat_mean``) the mean over the
 state (trapezoid rule over the beat, from the generated ``resolved_beat``):
 
 * velocities V_cx, V_cy, omega_z: the beat mean is what the averaged (design) model describes; raw samples
-  made the law diverge (model-notes Sec. 5; ``latest`` below: on the line the run wanders, 23.5 cm final
+  made the law diverge (docs/model.md §8; ``latest`` below: on the line the run wanders, 23.5 cm final
   error for seed 1 and up to 1 m; docs/runtime.md);
 * pose X, Y, psi: also the beat mean, not the latest sample. Measured (docs/runtime.md): with the latest
   pose the intra-beat sway, which depends on the alpha_0 just applied, feeds back into the next update and

@@ -29,7 +29,7 @@ K = {name: float(getattr(derived_constants(), name).subs(_SUBS)) for name in ("m
 
 
 def _u(a0, aa):
-    """u1, u2 of eqs. 22-23 with the alpha_a^2 fix (model-notes Sec. 2.3(b))."""
+    """u1, u2 of eqs. 22-23 with the alpha_a^2 fix (docs/model.md §4(b))."""
     return aa**2 * (3 - 1.5 * a0**2 - 0.375 * aa**2), aa**2 * a0
 
 
@@ -83,7 +83,7 @@ def test_bad_variant():
 
 
 def _averaged_rhs(x, u1, u2, K_f=0.7, K_m=0.45):
-    """Averaged model of model-notes Sec. 2.1 (eqs. 2-7 with the /J3 fix), vectorised over columns."""
+    """Averaged model of docs/model.md §2 (eqs. 2-7 with the /J3 fix), vectorised over columns."""
     vx, vy, wz = x
     sp_ = np.hypot(vx, vy)
     beta = np.arctan2(vy, vx)
@@ -133,7 +133,7 @@ def _steady_averaged(t_end=40.0, h=0.01):
 
 def test_mean_steady_speeds_close_to_averaged_model():
     """Default variant: beat-mean steady surge within 10 % of the averaged model (K_f = 0.7); yaw rate of
-    the same sign, within 40 % for |alpha_0| >= 20 deg (K_m is affine in alpha_0, model-notes Sec. 2.4);
+    the same sign, within 40 % for |alpha_0| >= 20 deg (K_m is affine in alpha_0, docs/model.md §5);
     the tip-only variant is > 15 % too fast (why it is not the default)."""
     avg = _steady_averaged()
     res = _steady_resolved("added_mass")
@@ -144,3 +144,21 @@ def test_mean_steady_speeds_close_to_averaged_model():
     np.testing.assert_allclose(res[5][big], avg[2][big], rtol=0.40)
     tip = _steady_resolved("tip", beats=30)
     assert np.all(tip[3] > 1.15 * avg[0])
+
+
+def test_tip_thrust_small_amplitude_limit_is_lighthills():
+    """Swimming straight at V_cx = U: to second order in the tail angle the tip force's thrust is
+    (1/2) m (L^2 alpha'^2 - U^2 alpha^2) (Lighthill's small-amplitude thrust; the body's speed lowers it) and its
+    lateral force -m U w_tip, w_tip = -(U alpha + L alpha') (docs/model.md §6)."""
+    from robofish.derivation.resolved_model import tip_force
+
+    U, eps = sp.Symbol("U", positive=True), sp.Symbol("epsilon", positive=True)
+    a, ad, add = ALPHA_JET
+    small = {a: eps * a, ad: eps * ad}
+    straight = dict(zip(STATE[3:], (U, 0, 0)))
+    F = tip_force().subs(straight).subs(small, simultaneous=True)
+    m, L = derived_constants().m_tail, P["L"]
+    thrust = sp.series(F[0], eps, 0, 3).removeO()
+    assert sp.simplify(thrust - eps**2 * m * (L**2 * ad**2 - U**2 * a**2) / 2) == 0
+    lateral = sp.series(F[1], eps, 0, 2).removeO()
+    assert sp.simplify(lateral - eps * m * U * (U * a + L * ad)) == 0

@@ -79,7 +79,7 @@ def test_backstepping_tracks_on_both_plants(trajectory, bound):
 
 
 def test_raw_samples_alias_on_resolved_plant():
-    """The estimator matters (model-notes Sec. 5): raw samples track far worse than beat means."""
+    """The estimator matters (docs/model.md §8): raw samples track far worse than beat means."""
     good = Scenario(trajectory="line", duration=90, seed=1, estimator="beat_mean").run()
     raw = Scenario(trajectory="line", duration=90, seed=1, estimator="latest").run()
     assert good.metrics()["final_error"] < 0.01

@@ -20,7 +20,7 @@ def _mean_surge(name: str, tail: np.ndarray, beats: int = 90) -> float:
 
 
 def test_tip_variant_is_faster_than_added_mass_variant():
-    """model-notes 1.5: at alpha_a = 30 deg the tip-only model swims ~0.052 m/s, with added mass ~0.040 m/s."""
+    """docs/model.md §6: at alpha_a = 30 deg the tip-only model swims ~0.052 m/s, with added mass ~0.040 m/s."""
     tail = np.array([0.0, np.deg2rad(30)])
     v_am, v_tip = _mean_surge("resolved", tail), _mean_surge("resolved_tip", tail)
     assert v_am == pytest.approx(0.0397, rel=0.03)
