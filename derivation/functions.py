@@ -25,9 +25,6 @@ class wrap_angle(sp.Function):  # noqa: N801  (SymPy function naming)
             return sp.atan2(sp.sin(arg), sp.cos(arg))
         return None
 
-    def _eval_rewrite_as_atan2(self, arg: sp.Expr, **kwargs: object) -> sp.Expr:
-        return sp.atan2(sp.sin(arg), sp.cos(arg))
-
 
 def _wrap_angle_numpy(a: np.ndarray) -> np.ndarray:
     return np.arctan2(np.sin(a), np.cos(a))

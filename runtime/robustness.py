@@ -262,10 +262,6 @@ def summarise(table, config: RobustnessConfig) -> list[dict]:
     return out
 
 
-def _family_of(pert: str) -> str:
-    return "sensing" if pert == "sensing_nominal" else ("nominal" if pert == "nominal" else PERTURBATIONS[pert].family)
-
-
 def first_failures(summary: list[dict]) -> dict:
     """(controller, estimator) -> {perturbation: (size, trajectory) of the smallest |size| that fails on any path}."""
     out: dict = {}
