@@ -277,6 +277,7 @@ def _baseline(mode: str, cfg, study, study_wall: float) -> dict | None:
     base = _Baseline()
     t0 = time.perf_counter()
     n_done, sim, checks, own, own_all, n_all = 0, 0.0, [], 0.0, 0.0, 0
+    by_row: dict[str, list[float]] = {}
     fast = {(case, tr, ctrl): rs for case, res in study.cases() for (tr, ctrl), rs in res.items()}
     skipped = sorted({ctrl for _c, _t, ctrl, _i, sc in cfg.scenarios() if sc.controller not in ("pi",) and
                       not sc.controller.startswith("backstepping")})
@@ -293,6 +294,7 @@ def _baseline(mode: str, cfg, study, study_wall: float) -> dict | None:
         sim += sc.duration
         own += g.wall_time
         checks.append(abs(r["end_error"] - float(g.position_error()[-1])) if g.ok else float("nan"))
+        by_row.setdefault(f"{case}/{tr}/{ctrl}", []).append(checks[-1])
     wall = time.perf_counter() - t0
     full = wall if mode == "full" else wall * own_all / own
     err = np.array(checks)
@@ -303,10 +305,13 @@ def _baseline(mode: str, cfg, study, study_wall: float) -> dict | None:
     if skipped:
         print(f"  (not in the baseline, no lambdify counterpart: {', '.join(skipped)})")
     print(f"  check: |end error baseline - generated| median {np.nanmedian(err) * 1e3:.3f} mm, max {np.nanmax(err) * 1e3:.3f} mm "
-          f"over {np.isfinite(err).sum()} trials")
+          f"over {np.isfinite(err).sum()} trials (failed trials left out: {int(np.isnan(err).sum())})")
+    for row, vals in sorted(by_row.items(), key=lambda kv: -np.nanmax(kv[1]) if np.isfinite(kv[1]).any() else 0.0)[:4]:
+        print(f"    largest: {row:45s} max {np.nanmax(vals) * 1e3:8.3f} mm over {np.isfinite(vals).sum()} trials")
     return {"trials": n_done, "wall_s": wall, "full_study_s": full, "own_s": own_all, "speedup": full / own_all,
             "skipped": skipped, "setup_s": base.setup_time,
-            "end_error_diff_median_m": float(np.nanmedian(err)), "end_error_diff_max_m": float(np.nanmax(err)), "mode": mode}
+            "end_error_diff_median_m": float(np.nanmedian(err)), "end_error_diff_max_m": float(np.nanmax(err)), "mode": mode,
+            "end_error_diff_max_m_by_row": {k: float(np.nanmax(v)) if np.isfinite(v).any() else None for k, v in by_row.items()}}
 
 
 def _realtime_factor(duration: float = 600.0) -> float:
