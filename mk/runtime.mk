@@ -6,7 +6,7 @@ reproduce: ## run the paper's study -> results/reproduce/ (REPRODUCE_OUT=)
 	$(PYTHON) -m robofish.runtime.cli reproduce --out $(REPRODUCE_OUT)
 
 bench-runtime: ## study wall time vs a solve_ivp + lambdify baseline, realtime factor
-	$(PYTHON) benchmarks/bench_runtime.py --json $(REPRODUCE_OUT)/bench_runtime.json
+	$(PYTHON) benchmarks/bench_runtime.py --json results/bench_runtime.json
 
 test-runtime: ## the runtime tests only
 	$(PYTHON) -m pytest -q tests/test_resolved_model.py tests/test_runtime_*.py
