@@ -29,11 +29,16 @@ def test_render_is_deterministic_marked_and_relocatable(tmp_path):
     assert [p.name for p in a] == [p.name for p in b]
     assert {"robofish.h", "robofish.c", "robofish_test_harness.c", "robofish_fw_main.c", "robofish_startup.c",
             "robofish_mps2_an386.ld", "robofish.mk"} <= {p.name for p in a}
+    from robofish.derivation.codegen.c_api import HAND_WRITTEN
+
     for pa, pb in zip(a, b):
         ta = pa.read_text()
         assert ta == pb.read_text(), pa.name
         head = "\n".join(ta.splitlines()[:3])
-        assert "GENERATED FILE - DO NOT EDIT" in head and "templates/c/" in head, pa.name
+        if pa.name in HAND_WRITTEN:  # hand-written C copied from csrc/ (no template, no generated content)
+            assert ta.startswith(f"/* COPIED by `make generate` from csrc/{pa.name} ") and "{{" not in ta, pa.name
+        else:
+            assert "GENERATED FILE - DO NOT EDIT" in head and "templates/c/" in head, pa.name
         assert str(tmp_path) not in ta and str(ROOT) not in ta, f"absolute path in {pa.name}"
 
 
@@ -46,7 +51,9 @@ def test_render_tolerates_extra_keys_but_not_missing_rules(tmp_path):
     paths = _render(tmp_path, ctx)
     from robofish.derivation.codegen.c_api import TEMPLATES
 
-    assert len(paths) == len(TEMPLATES) == 10
+    from robofish.derivation.codegen.c_api import HAND_WRITTEN
+
+    assert len(paths) == len(TEMPLATES) + len(HAND_WRITTEN) == 10
     # no fallback: an entry without its rule is an error, not a rule looked up elsewhere
     ctx["params"][0].pop("rule")
     with pytest.raises(KeyError, match="rule"):

@@ -8,12 +8,13 @@ It renders, deterministically (no timestamps, no absolute paths):
 - ``robofish_golden_check.h``: the golden-vector metric and tolerances, shared by the host harness and the test
   firmware (one definition, one NaN rule);
 - ``robofish_test_harness.c``: host golden-vector harness (reads a text file, may use stdio);
-- ``robofish_fw_main.c``, ``robofish_startup.c``, ``robofish_mps2_an386.ld``: the test firmware (QEMU,
-  semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385, RISC-V virt) that checks golden vectors compiled in
-  as a C array; ``robofish_fw_port.h``: its per-architecture instruction counter and semihosting call;
-- ``robofish_pil_main.c``: the processor-in-the-loop firmware (robofish_init / robofish_step_full per frame
-  received over semihosting from robofish.runtime.pil);
-- ``robofish.mk``: a Makefile fragment listing sources and flags for firmware projects.
+- ``robofish_fw_main.c``: the test firmware (QEMU, semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385,
+  RISC-V virt) that checks golden vectors compiled in as a C array;
+- ``robofish.mk``: a Makefile fragment listing sources and flags for firmware projects;
+- copied from the hand-written ``csrc/`` (no generated content, plain lintable C): ``robofish_startup.c`` and
+  ``robofish_mps2_an386.ld`` (the firmware's startup and linker script), ``robofish_fw_port.h`` (its
+  per-architecture instruction counter and semihosting call), ``robofish_pil_main.c`` (the processor-in-the-loop
+  firmware: robofish_init / robofish_step_full per frame received over semihosting from robofish.runtime.pil).
 
 The context is the generator's (``generate.c_api_context``), plain data: ``functions`` (per generated function
 its ports with element names, C identifiers and units, from the typed spec), ``params`` / ``gains`` /
@@ -43,13 +44,13 @@ TEMPLATES: tuple[tuple[str, str], ...] = (
     ("robofish.c.jinja", "{prefix}.c"),
     ("robofish_golden_check.h.jinja", "{prefix}_golden_check.h"),
     ("robofish_test_harness.c.jinja", "{prefix}_test_harness.c"),
-    ("robofish_fw_port.h.jinja", "{prefix}_fw_port.h"),
     ("robofish_fw_main.c.jinja", "{prefix}_fw_main.c"),
-    ("robofish_pil_main.c.jinja", "{prefix}_pil_main.c"),
-    ("robofish_startup.c.jinja", "{prefix}_startup.c"),
-    ("robofish_mps2_an386.ld.jinja", "{prefix}_mps2_an386.ld"),
     ("robofish.mk.jinja", "{prefix}.mk"),
 )
+# Hand-written C without generated content (csrc/, installed as robofish/csrc): copied verbatim under a one-line
+# banner that names the source. They use the API only through robofish.h's macros.
+CSRC = pathlib.Path(__file__).resolve().parents[2] / "csrc"
+HAND_WRITTEN: tuple[str, ...] = ("robofish_fw_port.h", "robofish_pil_main.c", "robofish_startup.c", "robofish_mps2_an386.ld")
 
 # The ports of the generated functions the hand-written parts of the templates rely on (checked against ctx).
 STEP_INPUTS = ("x", "lam", "ref", "p", "k", "cfg")
@@ -223,7 +224,8 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
 
 
 def render_c_api(env: jinja2.Environment, ctx: dict[str, Any], out_dir: pathlib.Path) -> list[pathlib.Path]:
-    """Render every template of ``templates/c`` into ``out_dir``; return the written paths (sorted by render order)."""
+    """Render every template of ``templates/c`` into ``out_dir`` and copy the hand-written C of ``csrc/``; return
+    the written paths (render order, then the copies)."""
     tctx = build_context(ctx)
     # Our templates are written for trim_blocks/lstrip_blocks; overlay so the caller's choice does not matter.
     env = env.overlay(trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, undefined=jinja2.StrictUndefined)
@@ -236,6 +238,9 @@ def render_c_api(env: jinja2.Environment, ctx: dict[str, Any], out_dir: pathlib.
         if not text.endswith("\n"):
             text += "\n"
         rendered.append((out_dir / oname.format(prefix=tctx["prefix"]), text))
+    for name in HAND_WRITTEN:
+        banner = f"/* COPIED by `make generate` from csrc/{name} (hand-written; edit that file, not this copy). */\n"
+        rendered.append((out_dir / name, banner + (CSRC / name).read_text(encoding="utf-8")))
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
     for path, text in rendered:

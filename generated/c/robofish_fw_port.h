@@ -1,5 +1,5 @@
-/* GENERATED FILE - DO NOT EDIT.
- * Rendered from templates/c/robofish_fw_port.h.jinja by derivation/codegen/c_api.py (robofish).
+/* COPIED by `make generate` from csrc/robofish_fw_port.h (hand-written; edit that file, not this copy). */
+/* robofish_fw_port.h: hand-written (no generated content); `make generate` copies it into generated/c.
  *
  * Target port of the test firmware (robofish_fw_main.c) and the processor-in-the-loop firmware
  * (robofish_pil_main.c): an instruction counter, a calibration loop of known length, the stack pointer and

@@ -1,5 +1,4 @@
-/* GENERATED FILE - DO NOT EDIT.
- * Rendered from {{ template_name }} by derivation/codegen/c_api.py (robofish).
+/* robofish_fw_port.h: hand-written (no generated content); `make generate` copies it into generated/c.
  *
  * Target port of the test firmware (robofish_fw_main.c) and the processor-in-the-loop firmware
  * (robofish_pil_main.c): an instruction counter, a calibration loop of known length, the stack pointer and
@@ -11,8 +10,8 @@
  *     reads the instruction count, calibrated the same way). Semihosting: the slli/ebreak/srai sequence.
  * Counters are read as 32-bit values; fw_elapsed() gives the ticks between two reads (wrap-safe).
  */
-#ifndef {{ PREFIX }}_FW_PORT_H
-#define {{ PREFIX }}_FW_PORT_H
+#ifndef ROBOFISH_FW_PORT_H
+#define ROBOFISH_FW_PORT_H
 
 #include <stdint.h>
 
@@ -131,4 +130,4 @@ static inline uint32_t fw_instructions(const fw_calibration *cal, uint32_t ticks
     return (uint32_t)((t * cal->num + cal->den / 2u) / cal->den);
 }
 
-#endif /* {{ PREFIX }}_FW_PORT_H */
+#endif /* ROBOFISH_FW_PORT_H */
