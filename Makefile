@@ -6,7 +6,7 @@ VENV ?= .venv
 PYTHON := $(abspath $(VENV))/bin/python
 APT_PACKAGES := $(shell cat .ci/apt-packages.txt 2>/dev/null)
 
-.PHONY: help setup setup-python setup-system lock generate check-generated test bench clean
+.PHONY: help setup setup-python setup-system lock generate check-generated test lint bench clean
 help: ## list the targets
 	@echo "robofish: make TARGET (README.md has the two main commands)"
 	@grep -hE '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-zA-Z_-]+):.*## (.*)/\1\t\2/' | \
@@ -14,13 +14,13 @@ help: ## list the targets
 
 setup: setup-system setup-python ## set up everything: Debian toolchains (when root) and the Python venv
 
-# Python 3.11 virtual environment: robofish (editable) with the test extra, every package at the version
-# constraints.txt pins (pip freeze of a working set-up; `make lock` rewrites it).
-setup-python: $(VENV)/.installed ## create .venv with robofish[test], versions from constraints.txt
+# Python 3.11 virtual environment: robofish (editable) with the test and lint extras, every package at the
+# version constraints.txt pins (pip freeze of a working set-up; `make lock` rewrites it).
+setup-python: $(VENV)/.installed ## create .venv with robofish[test,lint], versions from constraints.txt
 $(VENV)/.installed: pyproject.toml constraints.txt
-	@echo "setting up $(VENV): robofish[test] (editable) with the versions of constraints.txt; first time about a minute"
+	@echo "setting up $(VENV): robofish[test,lint] (editable) with the versions of constraints.txt; first time about a minute"
 	python3 -m venv $(VENV)
-	$(VENV)/bin/pip install -q --progress-bar off -c constraints.txt -e ".[test]"
+	$(VENV)/bin/pip install -q --progress-bar off -c constraints.txt -e ".[test,lint]"
 	@echo "$(VENV) ready: $$($(VENV)/bin/robofish --version)"
 	touch $@
 
@@ -56,12 +56,19 @@ check-generated: setup-python ## fail with a diff if generated/ is stale
 test: setup ## set up, then run the whole test suite (a few minutes)
 	$(PYTHON) -m pytest -q
 
+# ruff ([tool.ruff]) and mypy ([tool.mypy]) over the whole tree; both always run, either failing fails the target.
+lint: setup-python ## ruff check and mypy over the tree (config in pyproject.toml; about 20 s, 1 s cached)
+	@status=0; \
+	echo "ruff check ."; $(VENV)/bin/ruff check . || status=1; \
+	echo "mypy"; $(VENV)/bin/mypy || status=1; \
+	exit $$status
+
 bench: setup-python ## codegen benchmark vs SymPy/SymForce C, lambdify, CasADi (installs robofish[bench] once)
 	@$(PYTHON) -c "import symforce" 2>/dev/null || $(VENV)/bin/pip install -q --progress-bar off -c constraints.txt -e ".[bench]"
 	$(PYTHON) benchmarks/bench_codegen.py
 
 clean: ## remove build/, results/ and caches (the compiled library cache lives in the user cache)
-	rm -rf build results generated/_build .pytest_cache
+	rm -rf build results generated/_build .pytest_cache .mypy_cache .ruff_cache
 
 -include mk/*.mk
 

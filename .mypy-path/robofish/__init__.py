@@ -1,0 +1,1 @@
+../../robofish/__init__.py

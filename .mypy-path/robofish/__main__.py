@@ -1,0 +1,1 @@
+../../robofish/__main__.py
