@@ -57,7 +57,8 @@ def sympy_c(name: str, expand_pow: bool) -> str:
         reps = [(s, opt(e)) for s, e in reps]
         reduced = [opt(e) for e in reduced]
     rename = {sym: sp.Symbol(_c_name(sym)) for _n, vec in INPUTS for sym in vec}
-    lines = ["#include <math.h>", "#ifndef M_PI", "#define M_PI 3.14159265358979323846", "#endif", f"void {name}({SIGNATURE})", "{"]
+    lines = ["#include <math.h>", "#ifndef M_PI", "#define M_PI 3.14159265358979323846", "#endif",
+             f"void {name}({SIGNATURE})", "{"]
     for vname, vec in INPUTS:
         for i, sym in enumerate(vec):
             lines.append(f"    const double {_c_name(sym)} = {vname}[{i}];")
@@ -92,7 +93,8 @@ def symforce_cpp(name: str, out_dir: Path) -> str | None:
     data = cg.generate_function(output_dir=out_dir, skip_directory_nesting=True)
     header = next(Path(p) for p in data.generated_files if str(p).endswith(".h"))
     sizes = [len(vec) for _n, vec in INPUTS]
-    maps = "\n".join(f"    Eigen::Map<const Eigen::Matrix<double, {n}, 1>> m_{v}({v});" for (v, _), n in zip(INPUTS, sizes))
+    maps = "\n".join(f"    Eigen::Map<const Eigen::Matrix<double, {n}, 1>> m_{v}({v});"
+                     for (v, _), n in zip(INPUTS, sizes))
     return (f'#include "{header.name}"\n#include <Eigen/Core>\nextern "C" void {name}({SIGNATURE})\n{{\n{maps}\n'
             f"    Eigen::Matrix<double, {len(OUTPUTS)}, 1> o;\n"
             f"    sym::SymforceLaw<double>({', '.join('m_' + v for v, _ in INPUTS)}, &o);\n"

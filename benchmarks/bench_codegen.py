@@ -8,8 +8,8 @@
 2. One call from Python: the validated call and `.fast` against CasADi Function (numpy and DM arguments),
    `casadi.external` on the same compiled library, `sympy.lambdify` (numpy, and `cse=True` with numpy and math).
 3. Batches (N = 10^4, 10^5, 10^6): the validated batch, `.batch` with 1 and 2 threads, a plain C loop over N
-   states in memory writing N fresh output rows (in the part-1 binary), vectorised `lambdify(cse=True)` (numpy). Targets: `.batch` within 1.5x of
-   the plain C loop per state; >= 5x faster than vectorised lambdify at every N.
+   states in memory writing N fresh output rows (in the part-1 binary), vectorised `lambdify(cse=True)` (numpy).
+   Targets: `.batch` within 1.5x of the plain C loop per state; >= 5x faster than vectorised lambdify at every N.
 4. `make generate` wall time from a clean tree (target < 30 s).
 """
 
@@ -23,6 +23,7 @@ import tempfile
 import time
 import timeit
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -57,10 +58,11 @@ def build_anchor_binary(tmp: Path, pts, n_calls: int) -> tuple[Path, list[str]]:
     objs = []
     if sf is not None:
         (tmp / "anchor_symforce.cc").write_text(sf)
-        core = next(q for q in Path(__import__("casadi").__file__).parent.rglob("Eigen/Core") if q.is_file())
+        core = next(q for q in Path(str(__import__("casadi").__file__)).parent.rglob("Eigen/Core") if q.is_file())
         eigen = core.parent.parent  # the directory holding Eigen/ (casadi's wheel ships Eigen's headers)
-        subprocess.run(["g++", "-O2", "-std=c++14", f"-I{tmp}", f"-I{eigen}", "-c", str(tmp / "anchor_symforce.cc"), "-o",
-                        str(tmp / "anchor_symforce.o")], check=True, capture_output=True)
+        subprocess.run(["g++", "-O2", "-std=c++14", f"-I{tmp}", f"-I{eigen}", "-c",
+                        str(tmp / "anchor_symforce.cc"), "-o", str(tmp / "anchor_symforce.o")],
+                       check=True, capture_output=True)
         objs.append(tmp / "anchor_symforce.o")
         names.append("anchor_symforce")
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(ROOT / "templates")), undefined=jinja2.StrictUndefined,
@@ -68,7 +70,8 @@ def build_anchor_binary(tmp: Path, pts, n_calls: int) -> tuple[Path, list[str]]:
     r = lambda a: [repr(float(v)) for v in a]  # noqa: E731
     out_names = anchors.OUTPUTS
     src = env.get_template("bench/bench_anchors.c.jinja").render(
-        anchors=names, n_points=len(pts.x), x=[r(v) for v in pts.x], lam=[r(v) for v in pts.lam], ref=[r(v) for v in pts.ref],
+        anchors=names, n_points=len(pts.x), x=[r(v) for v in pts.x], lam=[r(v) for v in pts.lam],
+        ref=[r(v) for v in pts.ref],
         p=r(G.DEFAULT_PARAMS), k=r(G.DEFAULT_GAINS), cfg=r(G.DEFAULT_CFG), n_calls=n_calls, n_count=20000, rounds=7,
         n_out=len(out_names), b00=out_names.index("B00"), b01=out_names.index("B01"), eta=out_names.index("eta"),
     )
@@ -78,7 +81,8 @@ def build_anchor_binary(tmp: Path, pts, n_calls: int) -> tuple[Path, list[str]]:
     c_objs = []
     for s in [tmp / "bench.c", *srcs, *gen]:
         o = tmp / (s.stem + ".o")
-        subprocess.run(["gcc", "-O2", "-std=c99", f"-I{GEN_C}", "-c", str(s), "-o", str(o)], check=True, capture_output=True)
+        subprocess.run(["gcc", "-O2", "-std=c99", f"-I{GEN_C}", "-c", str(s), "-o", str(o)], check=True,
+                       capture_output=True)
         c_objs.append(o)
     link = "g++" if objs else "gcc"
     subprocess.run([link, *map(str, c_objs + objs), "-lm", "-o", str(exe)], check=True, capture_output=True)
@@ -111,13 +115,15 @@ def callgrind_instructions(exe: Path, variant: str, n: int = 20000) -> float | N
 def part1(pts) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         exe, names = build_anchor_binary(Path(tmp), pts, n_calls=200_000)
-        ns = dict(line.split() for line in subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout.splitlines())
-        ns = {k: float(v) for k, v in ns.items()}
+        raw = dict(line.split() for line in subprocess.run([str(exe)], check=True, capture_output=True,
+                                                           text=True).stdout.splitlines())
+        ns = {k: float(v) for k, v in raw.items()}
         instr = {k: callgrind_instructions(exe, k) for k in ns}
         loops = {n: float(subprocess.run([str(exe), "loop", str(n)], check=True, capture_output=True, text=True).stdout)
                  for n in (10_000, 100_000, 1_000_000)}
-    print("== 1. generated C vs the anchors (one binary, -O2; ns/call best of 7 interleaved rounds; instructions/call by callgrind) ==")
-    res = {}
+    print("== 1. generated C vs the anchors (one binary, -O2; ns/call best of 7 interleaved rounds; instructions/call "
+          "by callgrind) ==")
+    res: dict[str, Any] = {}
     for what in ("law", "step"):
         ours = ns[f"{what}:ours"]
         rows = [(k.split(":", 1)[1], v) for k, v in ns.items() if k.startswith(what + ":")]
@@ -155,25 +161,32 @@ def part2(pts) -> dict:
     it = iter(range(10**9))
     nxt = lambda: args[next(it) % len(args)]  # noqa: E731
     fast = backstepping_law.fast
-    t = {"fast": best_per_call(lambda: fast(*nxt()), 20000), "validated": best_per_call(lambda: backstepping_law(*nxt()), 5000)}
+    t = {"fast": best_per_call(lambda: fast(*nxt()), 20000),
+         "validated": best_per_call(lambda: backstepping_law(*nxt()), 5000)}  # noqa: B023
     f_ca = casadi_function("backstepping_law")
     t["casadi_numpy"] = best_per_call(lambda: f_ca(*nxt()), 2000)
     dm_args = [[casadi.DM(a) for a in row] for row in args]
     it2 = iter(range(10**9))
     t["casadi_dm"] = best_per_call(lambda: f_ca(*dm_args[next(it2) % len(dm_args)]), 2000)
-    with tempfile.TemporaryDirectory() as tmp:  # CasADi's own codegen (default options) + casadi.external, as a user would
+    # CasADi's own codegen (default options) + casadi.external, as a user would
+    with tempfile.TemporaryDirectory() as tmp:
         cg = casadi.CodeGenerator("law_external.c")
         cg.add(f_ca)
         cg.generate(tmp + "/")
         so = Path(tmp) / "law_external.so"
-        subprocess.run(["gcc", "-O2", "-fPIC", "-shared", str(Path(tmp) / "law_external.c"), "-o", str(so), "-lm"], check=True)
+        subprocess.run(["gcc", "-O2", "-fPIC", "-shared", str(Path(tmp) / "law_external.c"), "-o", str(so), "-lm"],
+                       check=True)
         ext = casadi.external(f_ca.name(), str(so))
         t["casadi_external_dm"] = best_per_call(lambda: ext(*dm_args[next(it2) % len(dm_args)]), 2000)
     exprs = composed_law_outputs(derive())
     sig = [S.STATE, S.LAM, S.REF, S.P_VECTOR, S.K_VECTOR]
     lam_np = sp.lambdify(sig, exprs, modules=[NUMPY_FUNCTIONS, "numpy"])
     lam_cse = sp.lambdify(sig, exprs, modules=[NUMPY_FUNCTIONS, "numpy"], cse=True)
-    lam_math = sp.lambdify(sig, exprs, modules=[{"wrap_angle": lambda a: __import__("math").atan2(__import__("math").sin(a), __import__("math").cos(a))}, "math"], cse=True)
+    lam_math = sp.lambdify(
+        sig, exprs,
+        modules=[{"wrap_angle": lambda a: __import__("math").atan2(__import__("math").sin(a),
+                                                                   __import__("math").cos(a))},
+                 "math"], cse=True)
     t["lambdify_numpy"] = best_per_call(lambda: lam_np(*nxt()), 300)
     t["lambdify_cse_numpy"] = best_per_call(lambda: lam_cse(*nxt()), 1000)
     t["lambdify_cse_math"] = best_per_call(lambda: lam_math(*[list(map(float, a)) for a in nxt()]), 1000)
@@ -181,7 +194,8 @@ def part2(pts) -> dict:
     for k, v in t.items():
         print(f"  {k:22s} {v * 1e6:9.2f} us   .fast is {v / t['fast']:6.1f}x faster")
     strongest = min((v, k) for k, v in t.items() if k not in ("fast", "validated"))
-    print(f"  -> strongest baseline: {strongest[1]} ({strongest[0] * 1e6:.1f} us); .fast is {strongest[0] / t['fast']:.1f}x faster, "
+    print(f"  -> strongest baseline: {strongest[1]} ({strongest[0] * 1e6:.1f} us); .fast is "
+          f"{strongest[0] / t['fast']:.1f}x faster, "
           f"the validated call {strongest[0] / t['validated']:.1f}x")
     return {k: v * 1e6 for k, v in t.items()}
 
@@ -197,27 +211,33 @@ def part3(c_loop_ns: dict[int, float]) -> dict:
     from robofish.generated import DEFAULT_GAINS, DEFAULT_PARAMS, backstepping_law
 
     exprs = composed_law_outputs(derive())
-    lam_vec = sp.lambdify([*S.STATE, *S.LAM, *S.REF, *S.P_VECTOR, *S.K_VECTOR], exprs, modules=[NUMPY_FUNCTIONS, "numpy"], cse=True)
+    lam_vec = sp.lambdify([*S.STATE, *S.LAM, *S.REF, *S.P_VECTOR, *S.K_VECTOR], exprs,
+                          modules=[NUMPY_FUNCTIONS, "numpy"], cse=True)
     print("== 3. batches of backstepping_law (ns per state) ==")
     out = {}
     for n in (10_000, 100_000, 1_000_000):
         pts = random_points(min(n, 100_000), seed=5)
         rep = n // len(pts.x)
         x, lam, ref = (np.tile(a, (rep, 1)) for a in (pts.x, pts.lam, pts.ref))
-        t_b1 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n
-        t_b2 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS, threads=2), 1, 3) / n
-        t_val = best_per_call(lambda: backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n
+        # (B023: each timed lambda runs within this iteration, on this iteration's arrays)
+        t_b1 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n  # noqa: B023
+        t_b2 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS, threads=2),  # noqa: B023
+                             1, 3) / n
+        t_val = best_per_call(lambda: backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n  # noqa: B023
         cols = [*x.T, *lam.T, *ref.T, *[np.full(n, v) for v in DEFAULT_PARAMS], *[np.full(n, v) for v in DEFAULT_GAINS]]
-        t_lam = best_per_call(lambda: lam_vec(*cols), 1, 2) / n
-        print(f"  N = {n:>9,}: .batch {t_b1 * 1e9:7.1f} ns ({t_b1 * 1e9 / c_loop_ns[n]:4.2f}x the plain C loop's {c_loop_ns[n]:.0f} ns), "
-              f"2 threads {t_b2 * 1e9:7.1f} ns, validated batch {t_val * 1e9:7.1f} ns, lambdify(cse=True) numpy {t_lam * 1e9:7.1f} ns "
-              f"-> .batch {t_lam / t_b1:5.1f}x faster")
-        out[n] = {"batch_ns": t_b1 * 1e9, "batch_2threads_ns": t_b2 * 1e9, "validated_ns": t_val * 1e9, "lambdify_cse_ns": t_lam * 1e9,
+        t_lam = best_per_call(lambda: lam_vec(*cols), 1, 2) / n  # noqa: B023
+        print(f"  N = {n:>9,}: .batch {t_b1 * 1e9:7.1f} ns ({t_b1 * 1e9 / c_loop_ns[n]:4.2f}x the plain C loop's "
+              f"{c_loop_ns[n]:.0f} ns), "
+              f"2 threads {t_b2 * 1e9:7.1f} ns, validated batch {t_val * 1e9:7.1f} ns, "
+              f"lambdify(cse=True) numpy {t_lam * 1e9:7.1f} ns -> .batch {t_lam / t_b1:5.1f}x faster")
+        out[n] = {"batch_ns": t_b1 * 1e9, "batch_2threads_ns": t_b2 * 1e9, "validated_ns": t_val * 1e9,
+                  "lambdify_cse_ns": t_lam * 1e9,
                   "ratio_to_c_loop": t_b1 * 1e9 / c_loop_ns[n], "speedup_vs_lambdify": t_lam / t_b1}
     worst_c = max(v["ratio_to_c_loop"] for v in out.values())
     worst_l = min(v["speedup_vs_lambdify"] for v in out.values())
-    print(f"  -> targets: within 1.5x of the plain C loop: {'met' if worst_c <= 1.5 else 'NOT met'} (worst {worst_c:.2f}x); "
-          f">= 5x faster than lambdify(cse=True): {'met' if worst_l >= 5 else 'NOT met'} (worst {worst_l:.1f}x)")
+    print(f"  -> targets: within 1.5x of the plain C loop: {'met' if worst_c <= 1.5 else 'NOT met'} "
+          f"(worst {worst_c:.2f}x); >= 5x faster than lambdify(cse=True): {'met' if worst_l >= 5 else 'NOT met'} "
+          f"(worst {worst_l:.1f}x)")
     return out
 
 
@@ -233,7 +253,8 @@ def main(argv: list[str] | None = None) -> None:
     args = ap.parse_args(argv)
     warnings.simplefilter("ignore")
     spec = FUNCTIONS["backstepping_law"]
-    print(f"backstepping_law: {spec['n_instructions']} CasADi instructions; un-shared SymPy expressions: {spec['sympy_size']} ops")
+    print(f"backstepping_law: {spec['n_instructions']} CasADi instructions; un-shared SymPy expressions: "
+          f"{spec['sympy_size']} ops")
     pts = random_points(200, seed=3)
     r1 = part1(pts)
     r2 = part2(pts)
@@ -241,7 +262,8 @@ def main(argv: list[str] | None = None) -> None:
         part3(r1["plain_loop_ns"])
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "robofish.derivation.codegen.generate", "--out", str(Path(tmp) / "generated")], check=True, capture_output=True)
+        subprocess.run([sys.executable, "-m", "robofish.derivation.codegen.generate", "--out",
+                        str(Path(tmp) / "generated")], check=True, capture_output=True)
         t_gen = time.perf_counter() - t0
     print(f"== 4. make generate from a clean tree: {t_gen:.1f} s (target < 30 s) ==")
     del r2

@@ -72,7 +72,7 @@ def backstepping_host_c(build: Path) -> dict:
     out = {}
     for v in VARIANTS:
         exe = c_test.build_host(DEFAULT_GEN, build / "host", v, sanitize=False, opt="-O2")
-        p = run([exe, build / "golden.txt", "--bench", "300"], timeout=300)
+        p = run([str(exe), str(build / "golden.txt"), "--bench", "300"], timeout=300)
         import re
 
         m = re.search(r"(\d+) steps, ([\d.]+) ns/step", p.stdout)
@@ -120,13 +120,14 @@ def main(argv=None) -> int:
         print(f"| backstepping controller_step (C API) | {prec} | {ns:.0f} ns (mean) | | | checked by make c-test |")
     for prec, r in res["host_c_nmpc"].items():
         s = r["ns_per_step"]
-        print(f"| nmpc rti N={r.get('horizon', '')} qrqp (generated C) | {prec} | {_fmt(s['median'] * 1e-9)} | {_fmt(s['p99'] * 1e-9)} | "
-              f"{_fmt(s['max'] * 1e-9)} | {r.get('NMPC_AGREE', {}).get('max_err_tail')} |")
+        print(f"| nmpc rti N={r.get('horizon', '')} qrqp (generated C) | {prec} | {_fmt(s['median'] * 1e-9)} | "
+              f"{_fmt(s['p99'] * 1e-9)} | {_fmt(s['max'] * 1e-9)} | {r.get('NMPC_AGREE', {}).get('max_err_tail')} |")
     ratio = res["host_c_nmpc"]["double"]["ns_per_step"]["median"] / res["host_c_backstepping_ns"]["double"]
     print(f"\nhost C, double: NMPC rti median / backstepping mean = {ratio:.0f}x")
     rep_n, rep_b = build / "report_m4f.json", ROOT / "build" / "embedded" / "report_m4f.json"
     if rep_n.exists():
-        print("\n## Cortex-M4F (QEMU -icount shift=0), from make nmpc-embedded" + (" and make embedded" if rep_b.exists() else ""))
+        print("\n## Cortex-M4F (QEMU -icount shift=0), from make nmpc-embedded"
+              + (" and make embedded" if rep_b.exists() else ""))
         import run_nmpc
 
         rep = json.loads(rep_n.read_text())

@@ -25,6 +25,7 @@ import sys
 import tempfile
 import time
 import warnings
+from typing import Any
 from pathlib import Path
 
 import numpy as np
@@ -37,7 +38,7 @@ def _trial_speed() -> dict:
     from robofish.runtime.scenario import Scenario
 
     print("== 1. one 150 s trial (circle, resolved plant): Python loop vs C loop, same run (CPU time, best of 7) ==")
-    out = {}
+    out: dict[str, dict[str, Any]] = {}
     for ctrl in ("backstepping", "backstepping_integral", "pi"):
         sc = Scenario(trajectory="circle", controller=ctrl, duration=150.0, seed=3)
         times = {}
@@ -46,9 +47,9 @@ def _trial_speed() -> dict:
                 continue
             orig = loop.simulate
 
-            def sim(*a, _e=engine, **k):
+            def sim(*a, _e=engine, _orig=orig, **k):
                 k["engine"] = _e
-                return orig(*a, **k)
+                return _orig(*a, **k)
 
             import robofish.runtime.scenario as scm
 
@@ -87,16 +88,16 @@ def _study() -> tuple[dict, object, object]:
         write_outputs(study, Path(tmp) / "all", figures=True)
         t_all = time.perf_counter() - t0
     n = sum(len(r) for _c, res in study.cases() for r in res.values())
-    print(f"== 2. the study: {n} trials x {cfg.duration:g} s: run_study {t_run:.2f} s; write_outputs tables {t_tables:.2f} s, "
-          f"figures {t_all - t_tables:.2f} s ==")
+    print(f"== 2. the study: {n} trials x {cfg.duration:g} s: run_study {t_run:.2f} s; "
+          f"write_outputs tables {t_tables:.2f} s, figures {t_all - t_tables:.2f} s ==")
     return {"trials": n, "run_s": t_run, "tables_s": t_tables, "figures_s": t_all - t_tables}, cfg, study
 
 
 def _reproduce_end_to_end() -> float:
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "reproduce", "--out", str(Path(tmp) / "out"), "--no-progress"],
-                       check=True, capture_output=True)
+        subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "reproduce", "--out", str(Path(tmp) / "out"),
+                        "--no-progress"], check=True, capture_output=True)
         wall = time.perf_counter() - t0
     print(f"== 3. robofish reproduce end to end (process start to the last file): {wall:.2f} s ==")
     return wall
@@ -116,14 +117,17 @@ class _Baseline:
         t0 = time.perf_counter()
         mods = [NUMPY_FUNCTIONS, "math"]
         self.rhs = sp.lambdify([S.STATE, S.ALPHA_JET, S.P_VECTOR], list(resolved_dynamics()), mods, cse=True)
-        base = [S.Xe, S.Ye, S.psie, S.Vcx, S.Vcy, S.wz, S.LAM, S.psir, S.Vr, S.Vr1, S.wr, S.wr1, S.ur, S.ur1, S.ur2, S.P_VECTOR, S.K_VECTOR]
+        base = [S.Xe, S.Ye, S.psie, S.Vcx, S.Vcy, S.wz, S.LAM, S.psir, S.Vr, S.Vr1, S.wr, S.wr1, S.ur, S.ur1, S.ur2,
+                S.P_VECTOR, S.K_VECTOR]
         d, di = derive(), derive("consistent", "integral")
         self.law = sp.lambdify(base, list(d.v_solution), mods, cse=True)
-        self.law_i = sp.lambdify(base + [S.XI, S.KI_VECTOR], [*di.v_solution, di.xi_rates[S.XI[0]], di.xi_rates[S.XI[1]]], mods, cse=True)
+        self.law_i = sp.lambdify(base + [S.XI, S.KI_VECTOR],
+                                 [*di.v_solution, di.xi_rates[S.XI[0]], di.xi_rates[S.XI[1]]], mods, cse=True)
         self.aux = sp.lambdify(base + [S.U, S.V], aux_rhs_expressions(d), mods, cse=True)
         g = sp.Symbol("g", positive=True)
         eta_g = d.eta.subs(S.ur, g * S.ur)
-        self.rho = sp.lambdify([S.Xe, S.Ye, S.ur, g, S.P_VECTOR, S.K_VECTOR], eta_g / eta_g.subs(S.ur, 0), mods, cse=True)
+        self.rho = sp.lambdify([S.Xe, S.Ye, S.ur, g, S.P_VECTOR, S.K_VECTOR], eta_g / eta_g.subs(S.ur, 0), mods,
+                               cse=True)
         self.setup_time = time.perf_counter() - t0
 
     @staticmethod
@@ -186,7 +190,8 @@ class _Baseline:
         wa = p_plant[-1]
         Tb = 2 * math.pi / wa
         lim = TailLimits(**sc.limits)
-        pi, ctrl = None, None
+        pi: PIController | None = None
+        ctrl: Any = None  # the BacksteppingController unless pi
         if sc.controller == "pi":
             pi = PIController(p, PIGains(**sc.gains), lim, inverse=self.inverse)
         else:
@@ -213,7 +218,7 @@ class _Baseline:
                     out = self.law_i(*args, xi, ctrl.ki)
                     v, xi_dot = np.array(out[:2], dtype=float), np.array(out[2:], dtype=float)
                 cmd = self.inverse(v, cfg)
-                lam = solve_ivp(lambda _t, l: np.array(self.aux(*args[:6], l, *args[7:], cmd.u, v), dtype=float),
+                lam = solve_ivp(lambda _t, z: np.array(self.aux(*args[:6], z, *args[7:], cmd.u, v), dtype=float),  # noqa: B023
                                 (0, Tb), lam, rtol=1e-6, atol=1e-9).y[:, -1]
                 if ctrl.ki is not None:
                     ki = dict(zip(G.INTEGRAL_GAIN_NAMES, ctrl.ki))
@@ -223,7 +228,9 @@ class _Baseline:
 
             def f(tt, xx, a0=a0, aa=aa):
                 th = wa * tt
-                return np.array(self.rhs(xx, [a0 + aa * math.sin(th), aa * wa * math.cos(th), -aa * wa * wa * math.sin(th)], p_plant),
+                return np.array(self.rhs(xx,
+                                         [a0 + aa * math.sin(th), aa * wa * math.cos(th),
+                                          -aa * wa * wa * math.sin(th)], p_plant),
                                 dtype=float)
 
             ts = t + Tb * np.arange(65) / 64
@@ -258,11 +265,14 @@ def _baseline(mode: str, cfg, study, study_wall: float) -> dict | None:
     err = np.array(checks)
     print(f"== 4. baseline solve_ivp + lambdify(cse=True): {n_done} trials in {wall:.0f} s"
           + ("" if mode == "full" else f" (subset; x{n_all / n_done:.0f} -> {full:.0f} s for the study)")
-          + f" (+{base.setup_time:.1f} s lambdify setup); the study's own run: {study_wall:.2f} s -> {full / study_wall:.0f}x faster ==")
-    print(f"  check: |end error baseline - generated| median {np.nanmedian(err) * 1e3:.3f} mm, max {np.nanmax(err) * 1e3:.3f} mm "
-          f"over {np.isfinite(err).sum()} trials")
-    return {"trials": n_done, "wall_s": wall, "full_study_s": full, "speedup": full / study_wall, "setup_s": base.setup_time,
-            "end_error_diff_median_m": float(np.nanmedian(err)), "end_error_diff_max_m": float(np.nanmax(err)), "mode": mode}
+          + f" (+{base.setup_time:.1f} s lambdify setup); the study's own run: {study_wall:.2f} s -> "
+            f"{full / study_wall:.0f}x faster ==")
+    print(f"  check: |end error baseline - generated| median {np.nanmedian(err) * 1e3:.3f} mm, "
+          f"max {np.nanmax(err) * 1e3:.3f} mm over {np.isfinite(err).sum()} trials")
+    return {"trials": n_done, "wall_s": wall, "full_study_s": full, "speedup": full / study_wall,
+            "setup_s": base.setup_time,
+            "end_error_diff_median_m": float(np.nanmedian(err)), "end_error_diff_max_m": float(np.nanmax(err)),
+            "mode": mode}
 
 
 def _realtime_factor(duration: float = 600.0) -> float:
@@ -286,7 +296,7 @@ def main(argv=None) -> int:
     from robofish.runtime.scenario import Scenario
 
     Scenario(duration=2).run()  # warm-up: load the compiled library
-    out = {"trial": _trial_speed()}
+    out: dict[str, Any] = {"trial": _trial_speed()}
     out["study"], cfg, study = _study()
     out["reproduce_end_to_end_s"] = _reproduce_end_to_end()
     out["baseline"] = _baseline(args.baseline, cfg, study, out["study"]["run_s"])

@@ -4,8 +4,9 @@ overhead share, and the time of a 10^4-trial sweep of 150 s trials.
 The trials are the paper's: 150 s on the resolved plant, the paper's law and the integral variant on the line and
 the circle, random starts. Baselines: the same trials in a plain serial loop in this process (what a user without
 a cluster would write), and the same chunks on a plain ``multiprocessing`` pool of 1 and 2 processes (the
-strongest a user could pick on one machine, and the ceiling of the cores' scaling at the moment of the run). All numbers come from one run, so the ratios share the machine's load (printed: the
-1-minute load average before and after; the machine is shared).
+strongest a user could pick on one machine, and the ceiling of the cores' scaling at the moment of the run).
+All numbers come from one run, so the ratios share the machine's load (printed: the 1-minute load average
+before and after; the machine is shared).
 
     python benchmarks/bench_sweep.py [--trials 160] [--repeat 2] [--full] [--json FILE]
 
@@ -22,6 +23,7 @@ import sys
 import tempfile
 import time
 import warnings
+from typing import Any
 from pathlib import Path
 
 from robofish.runtime import sweep_design as sd
@@ -88,8 +90,9 @@ def main() -> int:
         pairs.append((a, b, pool(d, 1, b.chunk), pool(d, 2, b.chunk)))
     ratios = [b.rate / a.rate for a, b, _p1, _p2 in pairs]
     r1, r2, p1, p2 = pairs[sorted(range(len(ratios)), key=lambda i: ratios[i])[len(ratios) // 2]]  # the median pair
-    out = {
-        "cores": os.cpu_count(), "trials": n, "trial": "150 s, resolved plant, paper's law / integral variant, line / circle",
+    out: dict[str, Any] = {
+        "cores": os.cpu_count(), "trials": n,
+        "trial": "150 s, resolved plant, paper's law / integral variant, line / circle",
         "serial_trials_per_s": rate_serial,
         "w1_trials_per_s": r1.rate, "w1_overhead": r1.overhead, "w1_chunk": r1.chunk,
         "w2_trials_per_s": r2.rate, "w2_overhead": r2.overhead, "w2_chunk": r2.chunk,
@@ -97,7 +100,8 @@ def main() -> int:
         "speedups_2_vs_1_all": ratios,
         "pool1_trials_per_s": p1, "pool2_trials_per_s": p2, "pool_speedup_2_vs_1": p2 / p1,
         "pool_speedups_all": [q2 / q1 for _a, _b, q1, q2 in pairs],
-        "w1_compute_ms_per_trial": 1000 * r1.compute / r1.n_run, "w2_compute_ms_per_trial": 1000 * r2.compute / r2.n_run,
+        "w1_compute_ms_per_trial": 1000 * r1.compute / r1.n_run,
+        "w2_compute_ms_per_trial": 1000 * r2.compute / r2.n_run,
         "w1_client_cpu_share": r1.client_cpu / r1.wall, "w2_client_cpu_share": r2.client_cpu / r2.wall,
     }
     full = sd.SweepDesign.from_dict({**d.to_dict(), "random": {**d.random, "n": 2500}})
@@ -109,8 +113,10 @@ def main() -> int:
     out["load_before"], out["load_after"] = load0, os.getloadavg()[0]
     print(f"sweep benchmark on {out['cores']} cores, {n} trials of {out['trial']}")
     print(f"  serial loop (no Dask):  {rate_serial:6.2f} trials/s")
-    print(f"  LocalCluster 1 worker:  {r1.rate:6.2f} trials/s, scheduling overhead {100 * r1.overhead:4.1f} % (chunk {r1.chunk})")
-    print(f"  LocalCluster 2 workers: {r2.rate:6.2f} trials/s, scheduling overhead {100 * r2.overhead:4.1f} % (chunk {r2.chunk})")
+    print(f"  LocalCluster 1 worker:  {r1.rate:6.2f} trials/s, scheduling overhead {100 * r1.overhead:4.1f} % "
+          f"(chunk {r1.chunk})")
+    print(f"  LocalCluster 2 workers: {r2.rate:6.2f} trials/s, scheduling overhead {100 * r2.overhead:4.1f} % "
+          f"(chunk {r2.chunk})")
     print(f"  2 workers / 1 worker:   {out['speedup_2_vs_1']:.2f}x (target >= 1.7x; median of "
           f"{', '.join(f'{r:.2f}' for r in ratios)}); 2 workers / serial loop: {out['speedup_2_vs_serial']:.2f}x")
     print(f"  plain multiprocessing pool, same chunks: {p1:.2f} trials/s (1 process), {p2:.2f} (2): "
@@ -120,8 +126,10 @@ def main() -> int:
           f"{out['w2_compute_ms_per_trial']:.1f} ms (2 workers); the client process (with the LocalCluster's "
           f"scheduler) used {100 * out['w2_client_cpu_share']:.1f} % of one core during the 2-worker run")
     what = "measured" if out["full_measured"] else "extrapolated from the 2-worker rate"
-    print(f"  10^4 trials of 150 s on 2 workers: {out['full_seconds']:.0f} s = {out['full_seconds'] / 60:.1f} min ({what})")
-    print(f"  load average (1 min) before / after: {load0:.2f} / {out['load_after']:.2f} (machine shared with other jobs)")
+    print(f"  10^4 trials of 150 s on 2 workers: {out['full_seconds']:.0f} s = {out['full_seconds'] / 60:.1f} min "
+          f"({what})")
+    print(f"  load average (1 min) before / after: {load0:.2f} / {out['load_after']:.2f} "
+          "(machine shared with other jobs)")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(out, indent=2) + "\n")

@@ -32,7 +32,8 @@ def averaged_step() -> None:
     lim = DivergenceLimits()
     v = np.linspace(-lim.max_speed, lim.max_speed, 9)
     w = np.linspace(-lim.max_yaw_rate, lim.max_yaw_rate, 7)
-    grid = [np.array([0.1, -0.05, 0.3, a, b, c]) for a, b, c in itertools.product(v, v, w) if np.hypot(a, b) <= lim.max_speed]
+    grid = [np.array([0.1, -0.05, 0.3, a, b, c]) for a, b, c in itertools.product(v, v, w)
+            if np.hypot(a, b) <= lim.max_speed]
     us = (np.zeros(2), np.array([0.8, 0.0]), np.array([0.3, 0.12]), np.array([0.3, -0.12]))
     plant = AveragedPlant(G.DEFAULT_PARAMS)
     fixed_bad, adaptive_bad, steps, worst, worst_fixed, n_ref = 0, 0, [], 0.0, 0.0, 0
@@ -90,8 +91,8 @@ def divergence_bounds(seeds: int) -> None:
                 e = r.position_error()
                 rows.append((r.ok, e.max() - e[0], _eta_sign_changes(r), r.metrics()["final_error"]))
             conv = [x for x in rows if x[0] and x[3] < 0.05]
-            print(f"  start ahead (0-0.6 m), {plant:8s} {tr:6s}: converged < 5 cm {len(conv)}/{seeds}; eta sign changes "
-                  f"{sorted(x[2] for x in rows)}; max growth {max(x[1] for x in rows):.3f} m")
+            print(f"  start ahead (0-0.6 m), {plant:8s} {tr:6s}: converged < 5 cm {len(conv)}/{seeds}; "
+                  f"eta sign changes {sorted(x[2] for x in rows)}; max growth {max(x[1] for x in rows):.3f} m")
 
 
 def main() -> None:

@@ -5,11 +5,12 @@ starts, resolved plant, 150 s, hold one tail beat).
     python benchmarks/nmpc_tuning.py --group horizon [--trials 10] [--json out.json]
 
 Groups: horizon, solver, weights, delay, disturbance, precision (the generated C in the loop, double vs
-float32), ahead (the study's starts ahead at any heading: the cold guess), all; and ``rk4``: the prediction error of n_rk4 = 1, 2, 4
-RK4 steps per hold against 64, over 20 holds of random tail commands (why one step per hold is enough). Prints one markdown table per group: per option set and
-path, final and RMS error (mean over the trials), convergence within 5 cm (trials, mean time), failed trials,
-failed solves, saturated share and the solver-call time per step (median, p99, max; this machine, shared: the
-times move with its load, the ratios within one table are what the docs use).
+float32), ahead (the study's starts ahead at any heading: the cold guess), all; and ``rk4``: the prediction
+error of n_rk4 = 1, 2, 4 RK4 steps per hold against 64, over 20 holds of random tail commands (why one step per
+hold is enough). Prints one markdown table per group: per option set and path, final and RMS error (mean over
+the trials), convergence within 5 cm (trials, mean time), failed trials, failed solves, saturated share and
+the solver-call time per step (median, p99, max; this machine, shared: the times move with its load, the
+ratios within one table are what the docs use).
 """
 
 from __future__ import annotations
@@ -66,14 +67,16 @@ def scan(options: dict, trials: int, trajectories=("line", "circle"), ahead: boo
 
 
 def table(rows: list[dict]) -> str:
-    lines = ["| options | path | final (cm) | RMS (cm) | converged 5 cm | t conv. (s) | failed trials | failed solves | "
-             "saturated | solve median | p99 | max |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| options | path | final (cm) | RMS (cm) | converged 5 cm | t conv. (s) | failed trials | "
+             "failed solves | saturated | solve median | p99 | max |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         opt = ", ".join(f"{k}={v}" for k, v in r["options"].items()) or "defaults"
-        lines.append(f"| {opt} | {r['trajectory']} | {r['final_cm']:.3f} | {r['rms_cm']:.2f} | {r['converged']}/{r['trials']} | "
+        lines.append(f"| {opt} | {r['trajectory']} | {r['final_cm']:.3f} | {r['rms_cm']:.2f} | "
+                     f"{r['converged']}/{r['trials']} | "
                      f"{r['t_converge_s']:.1f} | {r['failed_trials']} | {r['failed_solves']:.0f} | "
-                     f"{100 * r['saturated_share']:.1f} % | {r['solve_ms_median']:.2f} ms | {r['solve_ms_p99']:.2f} ms | "
-                     f"{r['solve_ms_max']:.2f} ms |")
+                     f"{100 * r['saturated_share']:.1f} % | {r['solve_ms_median']:.2f} ms | "
+                     f"{r['solve_ms_p99']:.2f} ms | {r['solve_ms_max']:.2f} ms |")
     return "\n".join(lines)
 
 
@@ -88,7 +91,8 @@ def rk4_accuracy(n_sequences: int = 5, holds: int = 20) -> str:
     rng = np.random.default_rng(0)
     err = {n: np.zeros(3) for n in (1, 2, 4)}
     for _ in range(n_sequences):
-        us = [tail_map(np.array([rng.uniform(-0.87, 0.87), rng.uniform(0.05, 0.52)])).u for _ in range(holds)]
+        # the generated call is typed to return the base Result (typed per function by issue 13 part B)
+        us = [tail_map(np.array([rng.uniform(-0.87, 0.87), rng.uniform(0.05, 0.52)])).u for _ in range(holds)]  # type: ignore[attr-defined]
         traj = {}
         for n in (1, 2, 4, 64):
             x, xs = np.array([0.0, 0.0, 0.3, 0.0, 0.0, 0.0]), []
@@ -116,7 +120,8 @@ def main(argv=None) -> int:
     warnings.simplefilter("ignore")
     out = {}
     if a.group in ("rk4", "all"):
-        print(f"## rk4 (prediction over {20} holds of {2 * np.pi / (3 * np.pi):.4f} s)\n\n{rk4_accuracy()}\n", flush=True)
+        print(f"## rk4 (prediction over {20} holds of {2 * np.pi / (3 * np.pi):.4f} s)\n\n{rk4_accuracy()}\n",
+              flush=True)
     for g in (GROUPS if a.group == "all" else [] if a.group == "rk4" else [a.group]):
         rows = [row for opts in GROUPS[g] for row in scan(opts, a.trials, ahead=g == "ahead")]
         out[g] = rows

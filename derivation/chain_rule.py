@@ -26,7 +26,7 @@ class TimeDerivative:
         if both:
             raise ValueError(f"symbols declared both constant and time-varying: {sorted(map(str, both))}")
 
-    def with_rates(self, extra: Mapping[sp.Symbol, sp.Expr]) -> "TimeDerivative":
+    def with_rates(self, extra: Mapping[sp.Symbol, sp.Expr]) -> TimeDerivative:
         """A new operator with additional (or replaced) rates."""
         merged = dict(self.rates)
         merged.update(extra)

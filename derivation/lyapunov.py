@@ -53,7 +53,8 @@ def gain_conditions() -> list[GainCondition]:
     for (i, j), name in (((0, 2), "X_e/Z_1"), ((1, 3), "Z_e/Z_2")):
         block = sp.Matrix([[q[i, i], q[i, j]], [q[j, i], q[j, j]]])
         out.append(GainCondition(sp.simplify(block[0, 0]), f"V2' < 0 needs the {name} block of Q positive (eq. 45/60)"))
-        out.append(GainCondition(sp.expand(block.det()), f"V2' < 0 needs det of the {name} block of Q positive (eq. 45/60)"))
+        out.append(GainCondition(sp.expand(block.det()),
+                                 f"V2' < 0 needs det of the {name} block of Q positive (eq. 45/60)"))
     design = derive()
     lam = list(design.lam_rates)
     jac = sp.Matrix([design.lam_rates[s] for s in lam]).jacobian(lam)
@@ -97,6 +98,7 @@ def integral_gain_conditions() -> list[GainCondition]:
     pos = sp.Symbol("V_r_pos", positive=True)
     out = [GainCondition(sp.simplify(-zd["along"][0, 0]), "along-track integral (X_e, xi_x) decays on E_x = 0")]
     jy = zd["lateral"].subs(Vr, pos)
-    out.append(GainCondition(sp.simplify(-jy.trace() / pos**2), "lateral (Y_e, xi_y) on Z_e = 0: trace < 0 (per unit V_r^2)"))
+    out.append(GainCondition(sp.simplify(-jy.trace() / pos**2),
+                             "lateral (Y_e, xi_y) on Z_e = 0: trace < 0 (per unit V_r^2)"))
     out.append(GainCondition(sp.simplify(jy.det() / pos), "lateral (Y_e, xi_y) on Z_e = 0: det > 0 (per unit V_r)"))
     return out

@@ -22,6 +22,7 @@ psibar_r, omegabar_r, d omegabar_r/dt -> ``psir``, ``wr``, ``wr1``.
 from __future__ import annotations
 
 import math
+from typing import TypeAlias
 
 import sympy as sp
 
@@ -55,7 +56,7 @@ from .symbols import (  # noqa: F401  (re-exported for the tests' convenience)
     wz,
 )
 
-Expr = sp.Expr
+Expr: TypeAlias = sp.Expr  # an alias, so the annotations below are types (sympy has no stubs)
 
 # Placeholder symbols for the "given" inputs of the printed relations (convenience only; every
 # function takes these as explicit arguments).

@@ -66,7 +66,8 @@ INTEGRAL_GAINS: tuple[Entry, ...] = (
     Entry("k_iy", 0.23, "rad/(m s)", "lateral integral weight (Z_e = psi_bar_e + phi + k_iy xi_y)", "positive"),
     Entry("band_x", 0.05, "m", "along-track integration band (xi_x' = g(X_e; band_x))", "positive"),
     Entry("band_y", 0.05, "m", "lateral integration band (xi_y' = g(Y_e; band_y))", "positive"),
-    Entry("angle_max", 0.5, "rad", "bound of the integral heading correction |k_iy xi_y| (and |k_ix xi_x| <= band_x)", "positive"),
+    Entry("angle_max", 0.5, "rad", "bound of the integral heading correction |k_iy xi_y| (and |k_ix xi_x| <= band_x)",
+          "positive"),
 )
 
 # Desired-surge governor (derivation/codegen/functions.py ``reference_governor``, docs/derivation.md): u_r (and

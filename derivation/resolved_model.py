@@ -12,8 +12,9 @@ eqs. 5-7 with the /J3 of f3 restored)::
     J3 wz'  = (m1 - m2) Vcx Vcy - K_D wz |wz|            + M
 
 with |V| and beta = atan(Vcy/Vcx) taken from ``derivation.model.speed_and_attack_angle`` (the averaged
-model's regularised forms, finite at rest and at Vcx = 0), so both plants share the body terms exactly, and (F_x, F_y, M) the tail's hydrodynamic force and
-moment about the body centre C from Lighthill's large-amplitude elongated-body theory (LAEBT):
+model's regularised forms, finite at rest and at Vcx = 0), so both plants share the body terms exactly, and
+(F_x, F_y, M) the tail's hydrodynamic force and moment about the body centre C from Lighthill's large-amplitude
+elongated-body theory (LAEBT):
 
 * tip ("wake-shedding") term, at the tail tip T (derived here from the vectors, not copied)::
 

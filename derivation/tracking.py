@@ -48,7 +48,6 @@ from .reference import reference_rates
 from .symbols import (
     LAM,
     Vcx,
-    Vcy,
     Vr,
     X,
     Xe,

@@ -42,7 +42,8 @@ class TailLimits:
         if not (math.isfinite(dt) and dt > 0):
             raise ValueError(f"hold period dt must be positive, got {dt!r}")
         return np.array(
-            [dt, math.radians(self.alpha0_min_deg), math.radians(self.alpha0_max_deg), math.radians(self.alpha_a_max_deg)]
+            [dt, math.radians(self.alpha0_min_deg), math.radians(self.alpha0_max_deg),
+             math.radians(self.alpha_a_max_deg)]
         )
 
 

@@ -11,8 +11,8 @@ from __future__ import annotations
 import io
 import os
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 
 def umask() -> int:
@@ -56,7 +56,7 @@ def check_output_file(path: str | os.PathLike, what: str) -> Path:
     return check_writable_dir(path.parent, f"{what} {path}") / path.name
 
 
-def _write_atomic(path: str | os.PathLike, write: Callable[[io.BufferedWriter], None]) -> Path:
+def _write_atomic(path: str | os.PathLike, write: Callable[[io.BufferedWriter], object]) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)

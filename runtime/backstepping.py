@@ -54,6 +54,7 @@ class BacksteppingController:
         self.k = np.ascontiguousarray(k, dtype=float)
         self.limits = limits
         self.ref_at_estimate_time = bool(ref_at_estimate_time)
+        self.ki: np.ndarray | None
         if law == "integral":
             self.ki = np.ascontiguousarray(G.DEFAULT_INTEGRAL_GAINS if ki is None else ki, dtype=float)
             G.validate_integral_gains(self.ki)
@@ -80,15 +81,16 @@ class BacksteppingController:
 
     def configure(self, dt: float) -> np.ndarray:
         """cfg for the hold period ``dt`` (s); ValueError if dt is outside the accepted domain (the C API's rules)."""
-        if dt != self._cfg_dt:
+        cfg = self._cfg
+        if cfg is None or dt != self._cfg_dt:
             cfg = G.validate_cfg(self.limits.cfg(dt))
             G.check_hold(self.k, dt)  # the generated auxiliary update is exact only for max(zeta) dt <= 16
             self._cfg, self._cfg_dt = cfg, dt
-        return self._cfg
+        return cfg
 
     def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
         """Generated controller step at t_k; lambda (and xi) advance to t_k + dt."""
-        self.configure(dt)
+        cfg = self.configure(dt)
         ref_gov, g, rho, rho_nominal, governed = self._govern(x_hat, ref, self.p, self.k, self._gov_settings)
         if self.governor is not None:
             ref = ref_gov.copy()
@@ -96,10 +98,10 @@ class BacksteppingController:
         else:
             info = {"g": 1.0, "governed": 0.0, "rho": float(rho_nominal[0])}
         if self.ki is None:
-            tail, u, v, lam_next, flags, eta = self._step(x_hat, self.lam, ref, self.p, self.k, self._cfg)
+            tail, u, v, lam_next, flags, eta = self._step(x_hat, self.lam, ref, self.p, self.k, cfg)
         else:
             tail, u, v, lam_next, xi_next, flags, eta = self._step(
-                x_hat, self.lam, self.xi, ref, self.p, self.k, self.ki, self._cfg
+                x_hat, self.lam, self.xi, ref, self.p, self.k, self.ki, cfg
             )
             self.xi = xi_next.copy()
             info.update(xi_x=float(xi_next[0]), xi_y=float(xi_next[1]))
@@ -113,7 +115,8 @@ class BacksteppingController:
 # governor and the reference at the estimate's time.
 BACKSTEPPING_DEFAULTS: dict[str, dict[str, object]] = {
     "backstepping": {"law": "paper", "preset": "paper", "governor": False, "ref_at_estimate_time": False},
-    "backstepping_integral": {"law": "integral", "preset": "sampled_data", "governor": True, "ref_at_estimate_time": True},
+    "backstepping_integral": {"law": "integral", "preset": "sampled_data", "governor": True,
+                              "ref_at_estimate_time": True},
 }
 _SWITCHES = ("governor", "ref_at_estimate_time")
 
@@ -153,7 +156,7 @@ def build_backstepping(
                 out[n] = float(v)
         return out
 
-    k = G.make_gains(preset=preset, **pick(G.GAIN_NAMES))
+    k = G.make_gains(preset=preset, **pick(G.GAIN_NAMES))  # type: ignore[arg-type]  # keys: gain names only
     ki = G.make_integral_gains(**pick(G.INTEGRAL_GAIN_NAMES)) if law == "integral" else None
     use_gov = bool(options.get("governor", d["governor"]))
     gov = G.make_governor(**pick(G.GOVERNOR_NAMES)) if use_gov else None

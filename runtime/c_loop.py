@@ -41,7 +41,8 @@ class _Setup(ctypes.Structure):
 class _Out(ctypes.Structure):
     _fields_ = [
         ("x", ctypes.c_void_p), ("x_hat", ctypes.c_void_p), ("tail", ctypes.c_void_p), ("u", ctypes.c_void_p),
-        ("v", ctypes.c_void_p), ("saturated", ctypes.c_void_p), ("ctrl_state", ctypes.c_void_p), ("diag", ctypes.c_void_p),
+        ("v", ctypes.c_void_p), ("saturated", ctypes.c_void_p), ("ctrl_state", ctypes.c_void_p),
+        ("diag", ctypes.c_void_p),
         ("x_sub", ctypes.c_void_p), ("fail_update", ctypes.c_long), ("fail_sub", ctypes.c_long), ("fail", ctypes.c_int),
         ("eta_changes", ctypes.c_int),
     ]
@@ -50,7 +51,7 @@ class _Out(ctypes.Structure):
 _FN = None
 
 
-def _function():  # type: ignore[no-untyped-def]
+def _function():
     global _FN
     if _FN is None:
         fn = G.library("double").robofish_sim_loop
@@ -78,7 +79,7 @@ def _c(a: np.ndarray) -> np.ndarray:
 
 def run(plant: ResolvedPlant, controller: BacksteppingController, n: int, hold: float, t_grid: np.ndarray,
         refs: np.ndarray, refs_ctrl: np.ndarray, positions: np.ndarray, x0: np.ndarray, err0: float,
-        estimator: StateEstimator, limits) -> dict:  # type: ignore[no-untyped-def]
+        estimator: StateEstimator, limits) -> dict:
     """Run the C loop. ``refs`` (11, n + 1), ``refs_ctrl`` (11, n), ``positions`` (2, n, m). Returns the raw
     arrays (update-major) and the failure: n_u, fail code, its update and sub-step, eta sign changes."""
     m = plant.beats_per_hold(hold) * plant.n_sub
@@ -86,7 +87,8 @@ def run(plant: ResolvedPlant, controller: BacksteppingController, n: int, hold: 
     cfg = G.validate_cfg(controller.limits.cfg(hold))
     G.check_hold(controller.k, hold)
     keep = {
-        "x0": _c(x0), "p": _c(controller.p), "k": _c(controller.k), "cfg": _c(cfg), "p_plant": _c(plant.p), "t_grid": _c(t_grid),
+        "x0": _c(x0), "p": _c(controller.p), "k": _c(controller.k), "cfg": _c(cfg), "p_plant": _c(plant.p),
+        "t_grid": _c(t_grid),
         "ki": _c(controller.ki if controller.ki is not None else G.DEFAULT_INTEGRAL_GAINS),
         "gov": _c(controller.governor if controller.governor is not None else G.DEFAULT_GOVERNOR),
         "ref": _c(refs.T), "ref_ctrl": _c(refs_ctrl.T), "pos": _c(np.transpose(positions, (1, 2, 0))),
@@ -94,7 +96,8 @@ def run(plant: ResolvedPlant, controller: BacksteppingController, n: int, hold: 
     out = {
         "x": np.full((n + 1, 6), np.nan), "x_hat": np.full((n, 6), np.nan), "tail": np.full((n, 2), np.nan),
         "u": np.full((n, 2), np.nan), "v": np.full((n, 2), np.nan), "saturated": np.zeros(n, dtype=np.uint8),
-        "ctrl_state": np.full((n + 1, q), np.nan), "diag": np.full((n, len(DIAG)), np.nan), "x_sub": np.full((n, m, 6), np.nan),
+        "ctrl_state": np.full((n + 1, q), np.nan), "diag": np.full((n, len(DIAG)), np.nan),
+        "x_sub": np.full((n, m, 6), np.nan),
     }
     setup = _Setup(
         n=n, law=int(controller.ki is not None), use_governor=int(controller.governor is not None),

@@ -97,13 +97,15 @@ def _parser() -> argparse.ArgumentParser:
 
     fmt = argparse.RawDescriptionHelpFormatter
     common = argparse.ArgumentParser(add_help=False)
-    common.add_argument("-q", "--quiet", action="count", default=0, help="errors only: no notes, warnings or progress bar")
+    common.add_argument("-q", "--quiet", action="count", default=0,
+                        help="errors only: no notes, warnings or progress bar")
     common.add_argument("-v", "--verbose", action="count", default=0,
                         help="details on stderr: backend and cache folder, settings used, files written")
     ap = argparse.ArgumentParser(
         prog="robofish", formatter_class=fmt,
         description="Backstepping vs PI trajectory tracking for a tail-actuated robotic fish (Castano & Tan): "
-                    "reproduce the paper's study, simulate one run, check a gain set, run sweeps and the robustness study.",
+                    "reproduce the paper's study, simulate one run, check a gain set, run sweeps and the "
+                    "robustness study.",
         epilog="examples:\n  robofish reproduce --out results/reproduce\n  robofish simulate --trajectory circle "
                "--controller pi_tail --duration 60 --output run.png\n  robofish gains --controller "
                "backstepping_integral\n\nunits: SI in files and flags (m, s, rad; tail limits in deg); "
@@ -127,7 +129,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, default=None, metavar="N",
                    help=f"base seed: trial i starts from seed + i (default {sd.seed})")
     r.add_argument("--plant", choices=PLANTS, default=None, help=f"plant model (default {sd.plant})")
-    r.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
+    r.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (there is none unless stderr is a terminal)")
     r.add_argument("--no-figures", action="store_true",
                    help="write the tables, time series and config only (no matplotlib needed)")
 
@@ -150,11 +153,13 @@ def _parser() -> argparse.ArgumentParser:
                         "backstepping_integral): " + "; ".join(f"{k}: {v}" for k, v in G.GAIN_PRESET_NOTES.items()))
     s.add_argument("--plant", choices=PLANTS, help=f"plant model (default {d.plant})")
     s.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE",
-                   help="gain or controller option, repeatable; backstepping: " + _names(G.parameters.GAIN_UNITS, G.GAIN_NAMES)
+                   help="gain or controller option, repeatable; backstepping: "
+                        + _names(G.parameters.GAIN_UNITS, G.GAIN_NAMES)
                         + "; pi: the PIGains fields (docs/runtime.md); nmpc: the NMPCOptions fields, e.g. horizon=30 "
                         "solver=ipopt (docs/nmpc.md); check a backstepping set with robofish gains")
     s.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                   help="model parameter override (Table I), repeatable: " + _names(G.parameters.PARAM_UNITS, G.PARAM_NAMES))
+                   help="model parameter override (Table I), repeatable: "
+                        + _names(G.parameters.PARAM_UNITS, G.PARAM_NAMES))
     s.add_argument("--x0", type=float, nargs=6, metavar=("X", "Y", "PSI", "VX", "VY", "WZ"),
                    help="initial state (m, m, rad, m/s, m/s, rad/s); default: drawn from --seed as a study trial")
     s.add_argument("--duration", type=float, metavar="S", help=f"simulated time (s, default {d.duration:g})")
@@ -168,8 +173,10 @@ def _parser() -> argparse.ArgumentParser:
                    help="write the figure (path, error, tail angles) to FIG: .png, .pdf, .svg, ... (needs "
                         "matplotlib: pip install 'robofish[plot]'); missing folders are created")
     s.add_argument("--npz", metavar="FILE", help="write the time series (SI, with row labels and units) to FILE")
-    s.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
-    s.add_argument("--pil", choices=("m4f", "m3", "rv32"), help="run the controller on this emulated target (QEMU, source checkout)")
+    s.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (there is none unless stderr is a terminal)")
+    s.add_argument("--pil", choices=("m4f", "m3", "rv32"),
+                   help="run the controller on this emulated target (QEMU, source checkout)")
     s.add_argument("--pil-precision", choices=("float32", "double"), default="float32",
                    help="precision of the PIL firmware (default float32)")
 
@@ -180,11 +187,14 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--controller", choices=tuple(n for n in controller_names() if n.startswith("backstepping")),
                    default="backstepping", help="backstepping controller (default backstepping)")
     g.add_argument("--preset", choices=sorted(G.GAIN_PRESETS),
-                   help="gain preset (default: the controller's): " + "; ".join(f"{k}: {v}" for k, v in G.GAIN_PRESET_NOTES.items()))
+                   help="gain preset (default: the controller's): "
+                        + "; ".join(f"{k}: {v}" for k, v in G.GAIN_PRESET_NOTES.items()))
     g.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE",
                    help="gain, integral gain or governor setting, repeatable (as in simulate)")
-    g.add_argument("--plant", choices=("resolved", "averaged"), default="resolved", help="plant model (default resolved)")
-    g.add_argument("--path", action="append", choices=("line", "circle"), help="paths, repeatable (default: line and circle)")
+    g.add_argument("--plant", choices=("resolved", "averaged"), default="resolved",
+                   help="plant model (default resolved)")
+    g.add_argument("--path", action="append", choices=("line", "circle"),
+                   help="paths, repeatable (default: line and circle)")
     _add_sweep_parser(sub, common, fmt)
     _add_robustness_parser(sub, common, fmt)
     return ap
@@ -199,13 +209,17 @@ def _add_sweep_parser(sub, common: argparse.ArgumentParser, fmt) -> None:
                                    "scheduler into resumable Parquet rows; --report draws the basin and gain maps.")
     w.add_argument("design", nargs="?", type=Path, help="sweep design (TOML: [base], [grid], [random], seeds)")
     w.add_argument("--out", type=Path, help="Parquet folder of the rows (default: DESIGN with suffix .parquet)")
-    w.add_argument("--scheduler", help="address of an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
+    w.add_argument("--scheduler",
+                   help="address of an existing Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
     w.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
     w.add_argument("--chunk", type=int, help="trials per task (default: about 2 s of work)")
-    w.add_argument("--report", type=Path, metavar="FOLDER.parquet", help="write the reports of this sweep folder instead of running a design (default: run DESIGN)")
+    w.add_argument("--report", type=Path, metavar="FOLDER.parquet",
+                   help="write the reports of this sweep folder instead of running a design (default: run DESIGN)")
     w.add_argument("--report-out", type=Path, help="report folder (default: FOLDER_report beside it)")
-    w.add_argument("--sampled-grid", type=int, default=7, help="points per axis of the sampled-data boundary in the gain map (0: skip; default 7)")
-    w.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
+    w.add_argument("--sampled-grid", type=int, default=7,
+                   help="points per axis of the sampled-data boundary in the gain map (0: skip; default 7)")
+    w.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (there is none unless stderr is a terminal)")
 
 
 def _add_robustness_parser(sub, common: argparse.ArgumentParser, fmt) -> None:
@@ -215,7 +229,8 @@ def _add_robustness_parser(sub, common: argparse.ArgumentParser, fmt) -> None:
                        description="Every controller under model mismatch, noisy/delayed sensing, water currents and "
                                    "actuator limits/delay, on line, circle and lemniscate (docs/robustness.md); "
                                    "writes the first failure per perturbation and the verdicts.")
-    b.add_argument("--out", type=Path, default=Path("results/robustness"), help="output folder (default results/robustness)")
+    b.add_argument("--out", type=Path, default=Path("results/robustness"),
+                   help="output folder (default results/robustness)")
     b.add_argument("--trials", type=int, help="trials per setting (default 5)")
     b.add_argument("--duration", type=float, help="simulated time per trial (s, default 150)")
     b.add_argument("--controller", action="append",
@@ -224,12 +239,14 @@ def _add_robustness_parser(sub, common: argparse.ArgumentParser, fmt) -> None:
     b.add_argument("--perturbation", action="append", help="perturbation name (repeat; default: all)")
     b.add_argument("--family", action="append", choices=("mismatch", "sensing", "current", "actuation"),
                    help="perturbation family (repeat; default: all)")
-    b.add_argument("--estimator", action="append", choices=("beat_mean", "ekf"), help="estimators of the sensing family")
+    b.add_argument("--estimator", action="append", choices=("beat_mean", "ekf"),
+                   help="estimators of the sensing family")
     b.add_argument("--scheduler", help="address of an existing Dask scheduler (default: a LocalCluster)")
     b.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
     b.add_argument("--chunk", type=int, help="trials per task (default: about 2 s of work)")
     b.add_argument("--no-figures", action="store_true", help="tables only (no matplotlib needed)")
-    b.add_argument("--no-progress", action="store_true", help="no progress bar (there is none unless stderr is a terminal)")
+    b.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (there is none unless stderr is a terminal)")
 
 
 def _load_toml(path: Path) -> dict:
@@ -435,7 +452,8 @@ def _reproduce(args: argparse.Namespace, router: messages.WarningRouter) -> int:
     print(f"wrote {len(paths)} files to {args.out}")
     unexpected = [r for r in study.rows() if r["status"] != "ok" and r["fail_time"] is None]
     if unexpected:
-        print(f"robofish reproduce: {len(unexpected)} trial(s) raised an unexpected error (see summary.md)", file=sys.stderr)
+        print(f"robofish reproduce: {len(unexpected)} trial(s) raised an unexpected error (see summary.md)",
+              file=sys.stderr)
         return EXIT_FAILED
     return 0
 
@@ -470,12 +488,13 @@ def _sweep(args: argparse.Namespace, router: messages.WarningRouter) -> int:
     trials = design.trials()
     design.check_scenarios(trials)  # every setting, before anything runs
     out = args.out or args.design.with_suffix(".parquet")
-    durations = [t.get("duration") for t in trials if isinstance(t.get("duration"), (int, float))]
+    durations = [t["duration"] for t in trials if isinstance(t.get("duration"), (int, float))]
     duration = max(durations) if durations else float(design.base.get("duration", 120.0))
     run = sweep_engine.run_sweep(sweep_design.scenario_for, design.base, trials, out,
                                  {"digest": design.digest(), "design": design.to_dict()}, chunk=args.chunk,
                                  scheduler=args.scheduler, workers=args.workers,
-                                 progress=messages.progress_enabled(args.no_progress, args.verbosity), duration=duration)
+                                 progress=messages.progress_enabled(args.no_progress, args.verbosity),
+                                 duration=duration)
     print(run.line())
     print(f"rows: {out} (robofish sweep --report {out})")
     return 0
@@ -509,7 +528,8 @@ def _robustness(args: argparse.Namespace, router: messages.WarningRouter) -> int
                                  progress=messages.progress_enabled(args.no_progress, args.verbosity),
                                  duration=cfg.duration)
     print(run.line())
-    paths = robustness.write_report(sweep_engine.read_rows(out / "trials.parquet"), cfg, out, with_figures=not args.no_figures)
+    paths = robustness.write_report(sweep_engine.read_rows(out / "trials.parquet"), cfg, out,
+                                    with_figures=not args.no_figures)
     print((out / "verdict.md").read_text())
     print(f"wrote {len(paths)} files to {out}")
     return 0

@@ -13,7 +13,8 @@ class ControlOutput:
     """One controller update.
 
     tail: (alpha_0, alpha_a) rad, held until the next update; u: implementable (u1, u2) of eqs. 22-23;
-    v: nominal (pre-saturation) command (the controller's own channel outputs); saturated: the limits were active; info: scalar diagnostics.
+    v: nominal (pre-saturation) command (the controller's own channel outputs); saturated: the limits were active;
+    info: scalar diagnostics.
     """
 
     tail: np.ndarray

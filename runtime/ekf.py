@@ -75,7 +75,8 @@ class EKFEstimator:
         n = max(1, int(np.ceil(span / self.settings.max_step - 1e-12)))
         h = np.float64(span / n)
         for _ in range(n):
-            x, P, _F = self._predict(self.x, self.P.reshape(-1, order="F"), self.u, self.p, h, self.q)
+            # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
+            x, P, _F = self._predict(self.x, self.P.reshape(-1, order="F"), self.u, self.p, h, self.q)  # type: ignore[arg-type]
             self.x, self.P = x.copy(), P.copy()
         self.t = t
 

@@ -14,8 +14,9 @@ folder (``write_outputs``):
 * ``fig8_line_inputs.png``, ``fig9_circle_inputs.png``: the control inputs alpha_0, alpha_a (deg) of every trial
   against time with the tail limits, and the share of trials saturated at each update, per controller;
 * ``fig6_line_ahead_error.png``, ``fig7_circle_ahead_error.png``: the same for the starts ahead;
-* ``summary.csv`` / ``summary.md``: (units: position errors in cm, times in s, named in every column header) per case, trajectory and controller, final error, RMS error, time to
-  converge within ``band`` and within ``band2`` (mean +- std over the successful trials) and the failures; the
+* ``summary.csv`` / ``summary.md``: (units: position errors in cm, times in s, named in every column header)
+  per case, trajectory and controller, final error, RMS error, time to converge within ``band`` and within
+  ``band2`` (mean +- std over the successful trials) and the failures; the
   claim verdict for each PI structure; for the starts ahead the last time away from the path and saturated
   and the share of updates with a small eta margin;
 * ``trials.csv``: the same per trial (status, failure time and cause); both CSVs hold results only, the same in
@@ -81,7 +82,8 @@ class StudyConfig:
     """Configuration of the reproduction study (all of it is written to config.json)."""
 
     trajectories: tuple[str, ...] = ("line", "circle")
-    controllers: tuple[str, ...] = ("backstepping", "backstepping_integral", "pi", "pi_tail", "nmpc")  # CONTROLLER_PRESETS labels
+    # CONTROLLER_PRESETS labels
+    controllers: tuple[str, ...] = ("backstepping", "backstepping_integral", "pi", "pi_tail", "nmpc")
     n_trials: int = 10
     seed: int = 2019
     duration: float = 150.0
@@ -107,7 +109,8 @@ class StudyConfig:
             val = getattr(self, key)
             if isinstance(val, str) or not isinstance(val, (list, tuple)) or not all(isinstance(v, str) for v in val) \
                     or (not val and key != "ahead_controllers"):
-                raise ValueError(f"{key} must be a {'non-empty ' if key != 'ahead_controllers' else ''}list of names, got {val!r}")
+                raise ValueError(f"{key} must be a {'non-empty ' if key != 'ahead_controllers' else ''}list of names, "
+                                 f"got {val!r}")
             if len(set(val)) != len(val):
                 raise ValueError(f"{key} lists a name twice: {list(val)}")
         if not _is_int(self.n_trials) or not 1 <= self.n_trials <= MAX_TRIALS:
@@ -128,10 +131,12 @@ class StudyConfig:
         for key in ("controllers", "ahead_controllers"):
             unknown = sorted(set(getattr(self, key)) - set(CONTROLLER_PRESETS))
             if unknown:
-                raise ValueError(f"{key}: unknown study controller(s) {unknown}; expected some of {sorted(CONTROLLER_PRESETS)}")
+                raise ValueError(f"{key}: unknown study controller(s) {unknown}; expected some of "
+                                 f"{sorted(CONTROLLER_PRESETS)}")
         unknown = sorted(set(self.trajectories) - set(trj.BUILTIN))
         if unknown:
-            raise ValueError(f"trajectories: unknown trajectory name(s) {unknown}; expected some of {sorted(trj.BUILTIN)}")
+            raise ValueError(f"trajectories: unknown trajectory name(s) {unknown}; expected some of "
+                             f"{sorted(trj.BUILTIN)}")
         unknown = sorted(set(self.gains) - set(self.controllers) - set(self.ahead_controllers))
         if unknown:
             raise ValueError(f"gains given for controller(s) not in the study's controllers {list(self.controllers)} "
@@ -209,8 +214,8 @@ def compute_metrics(rs: list[Result]) -> dict[str, float]:
     out["failed_solves"] = (float(sum(np.nansum(r.diagnostics.get("nmpc_failed", [])) for r in rs)) if has_solver
                             else float("nan"))
     for key, diag in (("step_ms", "step_s"), ("solve_ms", "nmpc_solve_s")):
-        v = [r.diagnostics[diag] for r in rs if diag in r.diagnostics]
-        v = np.concatenate(v) * 1e3 if v else np.zeros(0)
+        parts = [r.diagnostics[diag] for r in rs if diag in r.diagnostics]
+        v = np.concatenate(parts) * 1e3 if parts else np.zeros(0)
         v = v[np.isfinite(v)]
         for name, f in (("median", np.median), ("p99", lambda a: np.percentile(a, 99)), ("max", np.max)):
             out[f"{key}_{name}"] = float(f(v)) if v.size else float("nan")
@@ -278,8 +283,10 @@ class StudyResult:
         return row
 
 
-def run_study(config: StudyConfig = StudyConfig(), progress: bool = True) -> StudyResult:
-    """Run every trial (serially); failed trials are recorded, the others still run."""
+def run_study(config: StudyConfig | None = None, progress: bool = True) -> StudyResult:
+    """Run every trial (serially); failed trials are recorded, the others still run. ``config``: default
+    ``StudyConfig()``, the paper's study."""
+    config = StudyConfig() if config is None else config
     config.validate()
     jobs = list(config.scenarios())
     it = jobs
@@ -289,7 +296,7 @@ def run_study(config: StudyConfig = StudyConfig(), progress: bool = True) -> Stu
         it = tqdm(jobs, desc="reproduce", unit="trial")
     t0 = time.perf_counter()
     results: dict = {"paper": {}, "ahead": {}}
-    for case, tr, ctrl, i, sc in it:
+    for case, tr, ctrl, _i, sc in it:
         results[case].setdefault((tr, ctrl), []).append(_run_trial(sc))
     return StudyResult(config, results["paper"], time.perf_counter() - t0, results["ahead"])
 
@@ -376,9 +383,9 @@ def _ahead_table(study: StudyResult) -> list[str]:
     c = study.config
     rho_min = float(G.DEFAULT_GOVERNOR[0])
     lines = [
-        f"| trajectory | controller | ok/trials | final error (cm) | t to converge, {c.band * 100:g} cm (s) | converged | "
-        f"last time away > {c.band * 100:g} cm, max (s) | last saturated update, max (s) | updates with rho < {rho_min:g} | "
-        "updates governed |",
+        f"| trajectory | controller | ok/trials | final error (cm) | t to converge, {c.band * 100:g} cm (s) | "
+        f"converged | last time away > {c.band * 100:g} cm, max (s) | last saturated update, max (s) | "
+        f"updates with rho < {rho_min:g} | updates governed |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in study.summary():
@@ -412,7 +419,8 @@ def _compute_table(study: StudyResult) -> list[str]:
         lines.append(
             f"| {r['trajectory']} | {r['controller']} | {100 * r['saturated_share']:.1f} % | "
             f"{'—' if not math.isfinite(fs) else f'{fs:.0f}'} | {_ms(r['step_ms_median'])} | {_ms(r['step_ms_p99'])} | "
-            f"{_ms(r['step_ms_max'])} | {_ms(r['solve_ms_median'])} | {_ms(r['solve_ms_p99'])} | {_ms(r['solve_ms_max'])} |")
+            f"{_ms(r['step_ms_max'])} | {_ms(r['solve_ms_median'])} | {_ms(r['solve_ms_p99'])} | "
+            f"{_ms(r['solve_ms_max'])} |")
     return lines
 
 
@@ -466,7 +474,8 @@ def summary_markdown(study: StudyResult) -> str:
     if fails:
         lines += ["", "Failed trials:", ""]
         lines += [f"- {r['case']}: {r['trajectory']}/{r['controller']} trial {r['trial']} (seed {r['seed']}): "
-                  f"{r['fail_cause']} " + (f"at t = {r['fail_time']:.1f} s" if r["fail_time"] is not None else "(time unknown)")
+                  f"{r['fail_cause']} "
+                  + (f"at t = {r['fail_time']:.1f} s" if r["fail_time"] is not None else "(time unknown)")
                   for r in fails]
     lines += ["", f"Mean ± std over the successful trials (failed trials, if any, are listed above and left out). "
               f"Final error: mean over the last 10 s. t to converge: first time after which |C - P_r| stays "
@@ -598,7 +607,8 @@ def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
         if n:
             S = np.array([r.saturated[:n] for r in rs], dtype=float)
             axes[2, j].step(rs[0].t[:n], 100 * S.mean(axis=0), where="post", color=COLORS.get(ctrl), lw=1)
-        axes[0, j].set_title(f"{tr}: {ctrl} ({len(rs)} trials)\nsaturated in {100 * share:.0f} % of the updates", fontsize=9)
+        axes[0, j].set_title(f"{tr}: {ctrl} ({len(rs)} trials)\nsaturated in {100 * share:.0f} % of the updates",
+                             fontsize=9)
         axes[2, j].set_xlabel("time t (s)")
     axes[0, 0].set_ylabel("tail bias α₀ (deg)")
     axes[1, 0].set_ylabel("tail amplitude αₐ (deg)")
@@ -622,7 +632,8 @@ def _figures(study: StudyResult, out: Path) -> list[Path]:
         written.append(atomic.save_figure(out / names[1], fig, dpi=120))
         ahead = [k for k in c.ahead_controllers if (tr, k) in study.ahead]
         if ahead:
-            fig = _error_figure(study.ahead, tr, ahead, (c.band, c.band2), c.ahead_trials, "starts ahead, position error")
+            fig = _error_figure(study.ahead, tr, ahead, (c.band, c.band2), c.ahead_trials,
+                                "starts ahead, position error")
             written.append(atomic.save_figure(out / names[2], fig, dpi=120))
         written.append(atomic.save_figure(out / names[3], _inputs_figure(study, tr, ctrls), dpi=110))
     return written
@@ -634,7 +645,8 @@ def _replaceable(out: Path) -> bool:
         return False
     names = {p.name for p in out.iterdir()}
     known = {"summary.csv", "summary.md", "trials.csv", "compute.csv", "timeseries.npz", "config.json", STUDY_MARKER}
-    return not names or STUDY_MARKER in names or all(n in known or n.startswith("fig") or n.startswith(".") for n in names)
+    return not names or STUDY_MARKER in names or all(n in known or n.startswith("fig") or n.startswith(".")
+                                                     for n in names)
 
 
 def check_output_dir(out_dir: str | os.PathLike) -> Path:
@@ -687,7 +699,8 @@ def _swap_in(tmp: Path, out: Path) -> None:
         os.rename(tmp, out)
 
 
-def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True, command: list[str] | None = None) -> list[Path]:
+def write_outputs(study: StudyResult, out_dir: str | Path, figures: bool = True,
+                  command: list[str] | None = None) -> list[Path]:
     """Write every output file into ``out_dir``, atomically as a whole (see the module docstring); returns the
     paths written. ValueError (before writing) if ``out_dir`` cannot take a study (``check_output_dir``).
     ``command``: the command line recorded in config.json (default sys.argv)."""
@@ -720,7 +733,8 @@ def _write_files(study: StudyResult, out: Path, figures: bool, command: list[str
         atomic.write_text(out / "summary.csv", _csv(_results_only(study.summary()), c.band, c.band2)),
         atomic.write_text(out / "summary.md", summary_markdown(study)),
         atomic.write_text(out / "trials.csv", _csv(_results_only(study.rows()), c.band, c.band2)),
-        atomic.write_text(out / "compute.csv", _csv([{k: r[k] for k in ("case", "trajectory", "controller", *TIMING_KEYS)}
+        atomic.write_text(out / "compute.csv",
+                          _csv([{k: r[k] for k in ("case", "trajectory", "controller", *TIMING_KEYS)}
                                                      for r in study.summary()], c.band, c.band2)),
     ]
     arrays = series_labels()

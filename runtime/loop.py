@@ -69,8 +69,8 @@ class RunBudget:
 _SECONDS_PER_STEP_MIN = 1.5e-7
 
 
-def estimate_run(plant, duration: float, t_s: float, fine_per_hold: int = 8) -> tuple[int, float, float]:
-    """(hold periods, plant RK4 steps, bytes) a run of ``duration`` s would need.
+def estimate_run(plant, duration: float, t_s: float, fine_per_hold: int = 8) -> tuple[float, float, float]:
+    """(hold periods, plant RK4 steps, bytes) a run of ``duration`` s would need (inf for a zero hold period).
 
     Bytes: per update the recorded series, the per-hold array objects and the fine samples (twice: the list
     and its concatenation), ~2.5 kB at 8 fine samples; plus the plant's sub-step buffers of one hold
@@ -127,7 +127,7 @@ def _truncated(idx: np.ndarray, first: int) -> np.ndarray:
 
 
 def _simulate_c(plant, controller, trajectory, x0, n, hold, t_grid, refs, refs_ctrl, positions, offsets, estimator,
-                limits, fine_per_hold) -> Result:  # type: ignore[no-untyped-def]
+                limits, fine_per_hold) -> Result:
     """The C engine and the Python loop's bookkeeping of its outputs (the same rules as ``simulate``)."""
     from . import c_loop
 
@@ -301,7 +301,8 @@ def simulate(
             break
         x_hat = estimator.estimate()
         try:
-            ref_k = REF[:, k] if not lag else (trajectory.jet(float(t_ctrl[k])) if refs_ctrl is None else refs_ctrl[:, k])
+            ref_k = (REF[:, k] if not lag
+                     else trajectory.jet(float(t_ctrl[k])) if refs_ctrl is None else refs_ctrl[:, k])
             t_step = time.perf_counter()
             out = controller.step(t, x_hat, ref_k, hold)
             t_step = time.perf_counter() - t_step

@@ -53,11 +53,11 @@ class WarningRouter:
         self._said_gains = False
         self._ctx = warnings.catch_warnings()
 
-    def __enter__(self) -> "WarningRouter":
+    def __enter__(self) -> WarningRouter:
         self._ctx.__enter__()
         if not sys.warnoptions:  # -W / PYTHONWARNINGS given: the user's filters decide what is shown
             warnings.simplefilter("always")
-        warnings.showwarning = self._show  # type: ignore[assignment]
+        warnings.showwarning = self._show
         return self
 
     def __exit__(self, *exc) -> None:

@@ -19,7 +19,8 @@ tracking despite the averaged-vs-resolved model mismatch; the gain and its margi
 
 Failed solve: ``ipopt``/``fatrop``/``sqp`` not converged, the RTI's QP failed, or a non-finite / out-of-box
 result. Then the controller applies the previous plan shifted by one hold (its second tail command; the cold
-guess, a line-of-sight roll-out, if there is none yet), keeps that plan as the next warm start and records ``nmpc_failed = 1``.
+guess, a line-of-sight roll-out, if there is none yet), keeps that plan as the next warm start and records
+``nmpc_failed = 1``.
 ``step``'s info: ``nmpc_failed``, ``nmpc_iter`` (solver iterations), ``nmpc_cost``, ``nmpc_solve_s`` (wall time of
 the solver call, s). ``u`` = tail_map(tail) (eqs. 22-23); ``v`` = u (there is no pre-saturation command: the
 tail parameters are the decision variables and respect the box by construction); ``saturated``: a box limit is
@@ -30,7 +31,9 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
+from typing import Any
 
 import numpy as np
 
@@ -66,7 +69,8 @@ class NMPCOptions:
     delay_compensation: bool = True  # predict the estimate forward by its lag with the command already applied
     disturbance_gain: float = 0.05  # observer gain of the additive model-error estimate d per hold (0: off)
     disturbance_states: str = "all"  # the components of d estimated: "all" or "velocity"
-    backend: str = "casadi"  # "casadi": the CasADi solver; "c" / "c_f32": its generated C in double / float32 (nmpc_c.py)
+    # "casadi": the CasADi solver; "c" / "c_f32": its generated C in double / float32 (nmpc_c.py)
+    backend: str = "casadi"
     cold_guess: str = "los"  # first plan: "los" (line-of-sight roll-out) or "straight" (full amplitude, alpha_0 = 0)
 
     def __post_init__(self) -> None:
@@ -87,10 +91,11 @@ class NMPCOptions:
         if self.backend not in BACKENDS:
             raise ValueError(f"nmpc option backend must be one of {BACKENDS}, got {self.backend!r}")
         if self.backend != "casadi" and (self.solver not in ("rti", "sqp") or self.qpsol != "qrqp"):
-            raise ValueError(f"nmpc backend {self.backend!r} (generated C) exists for the solvers rti and sqp with qpsol 'qrqp' "
-                             f"(got solver {self.solver!r}, qpsol {self.qpsol!r})")
+            raise ValueError(f"nmpc backend {self.backend!r} (generated C) exists for the solvers rti and sqp with "
+                             f"qpsol 'qrqp' (got solver {self.solver!r}, qpsol {self.qpsol!r})")
         if self.disturbance_states not in ("velocity", "all"):
-            raise ValueError(f"nmpc option disturbance_states must be 'all' or 'velocity', got {self.disturbance_states!r}")
+            raise ValueError("nmpc option disturbance_states must be 'all' or 'velocity', got "
+                             f"{self.disturbance_states!r}")
         if not self.disturbance_gain <= 1:
             raise ValueError(f"nmpc option disturbance_gain must be in [0, 1], got {self.disturbance_gain!r}")
         if self.cold_guess not in COLD_GUESSES:
@@ -99,7 +104,7 @@ class NMPCOptions:
             raise ValueError(f"nmpc option delay_compensation must be true or false, got {self.delay_compensation!r}")
 
     @classmethod
-    def from_dict(cls, options: dict) -> "NMPCOptions":
+    def from_dict(cls, options: dict) -> NMPCOptions:
         """From a dict (TOML, ``--gain``): unknown names raise ValueError listing the valid ones; integral floats
         (``--gain horizon=30`` parses as 30.0) are accepted for the integer fields."""
         valid = [f.name for f in fields(cls)]
@@ -149,7 +154,7 @@ class NMPCController:
             from .nmpc_c import NMPCCode, load_host, load_host_f32
 
             code = NMPCCode(o.horizon, o.solver, o.n_rk4, o.max_iter, float(o.tol))
-            load = load_host if o.backend == "c" else load_host_f32
+            load: Callable[[NMPCCode], tuple[Any, Any, Any]] = load_host if o.backend == "c" else load_host_f32
             self._solver, self._initial_stage, self._disturbance = load(code)
         else:
             self._solver = O.build_solver(o.horizon, o.n_rk4, o.solver, o.max_iter, float(o.tol), o.qpsol)
@@ -195,7 +200,8 @@ class NMPCController:
         xk = np.array(x, dtype=float)
         n = self.options.n_rk4
         for _ in range(n):
-            (xn,) = self._rk4(xk, u, self.p, span / n)
+            # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
+            (xn,) = self._rk4(xk, u, self.p, span / n)  # type: ignore[arg-type]
             xk = xn.copy()
         return xk
 
@@ -231,15 +237,15 @@ class NMPCController:
 
     def _shift_duals(self, lam_g: np.ndarray, lam_x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Multipliers moved like the plan (dynamics blocks of 8 per stage, bound multipliers of a_j)."""
-        lg = lam_g.reshape(self.horizon, O.NZ)
-        lg = np.vstack([lg[1:], lg[-1:]]).ravel()
+        blocks = lam_g.reshape(self.horizon, O.NZ)
+        lg = np.vstack([blocks[1:], blocks[-1:]]).ravel()
         lx = lam_x.copy()
         ia = self._ia
         lx[ia[:-1].ravel()] = lam_x[ia[1:].ravel()]
         return lg, lx
 
     @staticmethod
-    def _call(fn, *args) -> np.ndarray:  # type: ignore[no-untyped-def]
+    def _call(fn, *args) -> np.ndarray:
         """The single output of a CasADi Function (or of the float32 C wrapper) as a float64 vector."""
         out = fn(*args)
         if isinstance(out, dict):
@@ -287,11 +293,11 @@ class NMPCController:
         nodes = reference_nodes(self.trajectory, t, dt, self.horizon)
         first = self._a_prev is None
         lag = self.estimate_lag if (self.options.delay_compensation and not first) else 0.0
-        a_prev = np.zeros(2) if first else self._a_prev
+        a_prev = np.zeros(2) if self._a_prev is None else self._a_prev  # (None: first)
         self._update_disturbance(x_hat, lag, dt)
         z0 = self._call(self._initial_stage, x_hat, a_prev, lag, dt, self.p, self.d)
         x0 = z0[:O.NX]
-        if self._w is None:
+        if self._w is None or self._lam_g is None or self._lam_x is None:  # (set together)
             guess = self._cold_guess(x0, a_prev, dt, nodes)
             lam_g0 = np.zeros(O.NZ * self.horizon)
             lam_x0 = np.zeros_like(guess)
@@ -305,7 +311,7 @@ class NMPCController:
             out, stats = self._solve(guess, lam_g0, lam_x0, P)
             ok = self._usable(out, stats)
         except RuntimeError as exc:  # a solver that raises (e.g. a plugin error) is a failed solve too
-            out, stats, ok = None, {"return_status": f"error: {exc}"}, False
+            out, stats, ok = {}, {"return_status": f"error: {exc}"}, False
         solve_s = time.perf_counter() - t0
         if ok:
             self._w, self._lam_g, self._lam_x = out["x"], out["lam_g"], out["lam_x"]

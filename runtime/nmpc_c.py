@@ -158,8 +158,9 @@ def load_host(code: NMPCCode) -> tuple[ca.Function, ca.Function, ca.Function]:
     """(solver, initial_stage, disturbance_update) from the compiled double library, as CasADi Functions
     (``casadi.external``)."""
     lib = str(build_host(code, "double"))
-    return tuple(ca.external(name, lib) for name in (code.function_name, "robofish_nmpc_initial_stage",
-                                                      "robofish_nmpc_disturbance_update"))
+    solver, initial_stage, disturbance_update = (ca.external(name, lib) for name in (
+        code.function_name, "robofish_nmpc_initial_stage", "robofish_nmpc_disturbance_update"))
+    return solver, initial_stage, disturbance_update
 
 
 class _F32Function:
@@ -218,5 +219,6 @@ def load_host_f32(code: NMPCCode) -> tuple[_F32Function, _F32Function, _F32Funct
     """(solver, initial_stage, disturbance_update) of the compiled float32 library (what an FPU-single MCU runs),
     for the host closed loop; called by name like the CasADi Functions, float64 in and out."""
     lib = ctypes.CDLL(str(build_host(code, "float32")))
-    return tuple(_F32Function(lib, name) for name in (code.function_name, "robofish_nmpc_initial_stage",
-                                                       "robofish_nmpc_disturbance_update"))
+    solver, initial_stage, disturbance_update = (_F32Function(lib, name) for name in (
+        code.function_name, "robofish_nmpc_initial_stage", "robofish_nmpc_disturbance_update"))
+    return solver, initial_stage, disturbance_update

@@ -35,6 +35,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -112,7 +113,7 @@ class OCP:
     layout: ParamLayout
 
 
-def _flow(x, a, span, p, n_rk4: int):  # type: ignore[no-untyped-def]
+def _flow(x, a, span, p, n_rk4: int):
     """The averaged model over ``span`` s with tail ``a`` held: n_rk4 generated RK4 steps, u = tail_map(a)."""
     rk4 = G.casadi_function("averaged_rk4")
     u = G.casadi_function("tail_map")(a)
@@ -158,7 +159,8 @@ def _stage_functions(n_rk4: int) -> tuple[ca.Function, ca.Function]:
     x, node, q_pos, q_psi = ca.SX.sym("x", NZ), ca.SX.sym("node", 4), ca.SX.sym("q_pos"), ca.SX.sym("q_psi")
     res = ca.vertcat(ca.sqrt(q_pos) * (x[0:2] - node[0:2]),
                      ca.sqrt(q_psi) * ca.vertcat(ca.cos(x[2]) - node[2], ca.sin(x[2]) - node[3]))
-    track = ca.Function("robofish_nmpc_tracking", [x, node, q_pos, q_psi], [res], ["z", "node", "q_pos", "q_psi"], ["r"])
+    track = ca.Function("robofish_nmpc_tracking", [x, node, q_pos, q_psi], [res], ["z", "node", "q_pos", "q_psi"],
+                        ["r"])
     return step, track
 
 
@@ -203,7 +205,8 @@ def gauss_newton_hessian(ocp: OCP) -> ca.Function:
     sigma, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", ocp.g.shape[0])
     J = ca.jacobian(ocp.r, ocp.w)
     H = sigma * (ca.mtimes(J.T, J) + GN_REGULARISATION * ca.MX.eye(ocp.w.shape[0]))
-    return ca.Function("nlp_hess_l", [ocp.w, ocp.P, sigma, lam_g], [H], ["x", "p", "lam_f", "lam_g"], ["hess_gamma_x_x"])
+    return ca.Function("nlp_hess_l", [ocp.w, ocp.P, sigma, lam_g], [H], ["x", "p", "lam_f", "lam_g"],
+                       ["hess_gamma_x_x"])
 
 
 def bounds(horizon: int, cfg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -219,7 +222,7 @@ def bounds(horizon: int, cfg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 # QP solver options: quiet, and no exception inside the QP (CasADi then prints the whole QP); sqpmethod
 # itself raises on a failed QP (error_on_fail), which the controller counts as a failed solve.
-_QUIET_QP = {
+_QUIET_QP: dict[str, dict[str, Any]] = {
     "qrqp": {"print_iter": False, "print_header": False, "print_info": False, "print_problem": False},
     "hpipm": {},
     "daqp": {},
@@ -238,7 +241,7 @@ def solver_options(solver: str, horizon: int, max_iter: int, tol: float, qpsol: 
         return {"print_time": False, "structure_detection": "auto", "equality": [True] * ng,
                 "fatrop.print_level": 0, "fatrop.max_iter": max_iter, "fatrop.tol": tol, "fatrop.mu_init": 1e-3}
     if solver in ("sqp", "rti"):
-        qp_opts = {**_QUIET_QP[qpsol], "error_on_fail": False}
+        qp_opts: dict[str, Any] = {**_QUIET_QP[qpsol], "error_on_fail": False}
         if qpsol == "hpipm":
             qp_opts.update(N=horizon, nx=[NZ] * (horizon + 1), nu=[NA] * horizon + [0], ng=[0] * (horizon + 1))
         opts = {"print_time": False, "print_header": False, "print_iteration": False, "print_status": False,

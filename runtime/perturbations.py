@@ -48,7 +48,8 @@ class Perturbation:
     heading_noise_deg: float = 0.0  # deg, sigma of the measured heading
     velocity: str = "true"  # "true" (beat mean of the plant's velocities) or "differentiated" (from measured poses)
     sensor_delay: int = 0  # holds of measurement delay
-    samples_per_hold: int = 0  # pose measurements per hold, evenly spaced, the last at the hold's end (0: every sub-step)
+    # pose measurements per hold, evenly spaced, the last at the hold's end (0: every sub-step)
+    samples_per_hold: int = 0
     noise_seed: int = -1  # seed of the measurement noise (-1: the scenario's seed)
     current_speed: float = 0.0  # m/s
     current_heading_deg: float = 0.0  # deg, direction the water flows to, in {I}
@@ -73,7 +74,8 @@ class Perturbation:
             if getattr(self, name) < 0:
                 raise ValueError(f"perturbation {name} must be >= 0, got {getattr(self, name)!r}")
         if self.noise_seed < -1:
-            raise ValueError(f"perturbation noise_seed must be >= 0 (or -1: the scenario's seed), got {self.noise_seed}")
+            raise ValueError("perturbation noise_seed must be >= 0 (or -1: the scenario's seed), "
+                             f"got {self.noise_seed}")
         if self.alpha_a_max_deg > 90 or self.alpha0_max_deg > 90:
             raise ValueError("perturbation actuator limits must be <= 90 deg")
         for name in ("sensor_delay", "actuation_delay"):
@@ -155,7 +157,8 @@ class CurrentResolvedPlant(ResolvedPlant):
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         w0, w1 = self.current.velocity(t0), self.current.velocity(t0 + self.t_beat)
         self._cur[:2], self._cur[2:] = w0, (w1 - w0) / self.t_beat
-        _, x_sub, x_mean = self._beat_w(x, np.float64(t0), tail, self.p, self._cur)
+        # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
+        _, x_sub, x_mean = self._beat_w(x, np.float64(t0), tail, self.p, self._cur)  # type: ignore[arg-type]
         return x_sub.copy(), x_mean.copy()
 
 

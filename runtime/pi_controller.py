@@ -28,8 +28,8 @@ term to the achievable range of its input.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -78,11 +78,13 @@ def thrust_feedforward_gain(p: np.ndarray) -> float:
     f = G.averaged_dynamics
     x = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0])
     p = np.asarray(p, dtype=float)
-    d0 = f(x, np.zeros(2), p).xdot
-    d1 = f(x, np.array([1.0, 0.0]), p).xdot
+    # the generated call is typed to return the base Result (typed per function by issue 13 part B)
+    d0 = f(x, np.zeros(2), p).xdot  # type: ignore[attr-defined]
+    d1 = f(x, np.array([1.0, 0.0]), p).xdot  # type: ignore[attr-defined]
     b1 = d1[3] - d0[3]  # K_f c7 w_a^2
     if not b1 > 0:
-        used = ", ".join(f"{n} = {p[G.PARAM_NAMES.index(n)]:g}" for n in ("K_f", "rho", "d", "L", "m_b", "m_ax", "omega_a"))
+        used = ", ".join(f"{n} = {p[G.PARAM_NAMES.index(n)]:g}"
+                         for n in ("K_f", "rho", "d", "L", "m_b", "m_ax", "omega_a"))
         raise ValueError("averaged model has no positive thrust gain K_f c7 omega_a^2, c7 = (pi/4) rho d^2 L^2 / "
                          f"(12 (m_b - m_ax)), for {used}: the PI feed-forward needs one")
     return float(-d0[3] / b1)
@@ -104,7 +106,8 @@ class PIController:
         self.g = gains
         self.limits = limits
         self._inverse = inverse or tail_inverse
-        self.k_ff = (thrust_feedforward_gain(p) if thrust_ff is None else float(thrust_ff)) if gains.feedforward else 0.0
+        self.k_ff = ((thrust_feedforward_gain(p) if thrust_ff is None else float(thrust_ff))
+                     if gains.feedforward else 0.0)
         a2 = math.radians(limits.alpha_a_max_deg) ** 2
         a0 = max(abs(math.radians(limits.alpha0_min_deg)), abs(math.radians(limits.alpha0_max_deg)))
         if gains.outputs == "u":
@@ -151,9 +154,10 @@ class PIController:
     def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float) -> ControlOutput:
         g = self.g
         e1, e2 = self.errors(x_hat, ref)
-        if dt != self._cfg_dt:
-            self._cfg, self._cfg_dt = self.limits.cfg(dt), dt
         cfg = self._cfg
+        if cfg is None or dt != self._cfg_dt:
+            cfg = self._cfg = self.limits.cfg(dt)
+            self._cfg_dt = dt
         ff = self.k_ff * max(ref[8], 0.0) ** 2  # u1 for steady surge u_r
         if g.outputs == "tail" and ff > 0:
             ff = float(self._inverse(np.array([ff, 0.0]), cfg).tail[1])  # the alpha_a giving it

@@ -19,6 +19,7 @@ import subprocess
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO, Any
 
 import numpy as np
 
@@ -38,7 +39,7 @@ def expected_dims() -> tuple[int, ...]:
     controller_step_integral and reference_governor (the firmware must match)."""
     sizes = {}
     for fn in ("reference_governor", "controller_step_integral", "controller_step"):
-        spec = G.FUNCTIONS[fn]
+        spec: dict[str, Any] = G.FUNCTIONS[fn]
         sizes.update({n: s for n, s, *_ in (*spec["inputs"], *spec["outputs"])})
     return tuple(sizes[n] for n in _DIM_NAMES)
 
@@ -63,6 +64,13 @@ class StepReply:
     g: float  # the governor's scale of u_r (1 without governor)
 
 
+def _pipe(stream: IO[bytes] | None) -> IO[bytes]:
+    """A stream of a process started with subprocess.PIPE (never None; the standard library types it Optional)."""
+    if stream is None:
+        raise PILError("PIL link: a pipe to the firmware is missing")
+    return stream
+
+
 class PILLink:
     """Host end of the serial link: starts ``cmd`` (QEMU with the PIL firmware) and exchanges frames.
 
@@ -76,6 +84,8 @@ class PILLink:
                                          stderr=subprocess.PIPE, bufsize=0)
         except OSError as exc:
             raise PILError(f"cannot start {self.cmd[0]}: {exc}") from exc
+        self._stdin, self._stdout, self._stderr_pipe = (_pipe(s) for s in (self.proc.stdin, self.proc.stdout,
+                                                                           self.proc.stderr))
         hello = struct.unpack(f"<{_HELLO_WORDS}I", self._read(4 * _HELLO_WORDS))
         if hello[0] != MAGIC or hello[1] != VERSION:
             self.close()
@@ -97,7 +107,7 @@ class PILLink:
         d = self._dim
         self._n_reply = d["tail"] + 2 * d["u"] + d["lam"] + d["xi"] + 2
 
-    def __enter__(self) -> "PILLink":
+    def __enter__(self) -> PILLink:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -105,7 +115,7 @@ class PILLink:
 
     def _read(self, n: int) -> bytes:
         buf = b""
-        fd = self.proc.stdout.fileno()
+        fd = self._stdout.fileno()
         while len(buf) < n:
             ready, _, _ = select.select([fd], [], [], self.timeout)
             if not ready:
@@ -120,14 +130,14 @@ class PILLink:
 
     def _stderr(self) -> str:
         try:
-            return self.proc.stderr.read().decode(errors="replace").strip()[:500]
+            return self._stderr_pipe.read().decode(errors="replace").strip()[:500]
         except (OSError, ValueError):
             return ""
 
     def _send(self, cmd: bytes, *arrays: np.ndarray) -> None:
         payload = b"".join(np.ascontiguousarray(a, dtype=self.dtype).tobytes() for a in arrays)
         try:
-            self.proc.stdin.write(cmd + payload)
+            self._stdin.write(cmd + payload)
         except (BrokenPipeError, ValueError) as exc:
             raise PILError(f"PIL firmware is gone (status {self.proc.poll()})") from exc
 
@@ -161,8 +171,8 @@ class PILLink:
         """Send 'Q' and wait for QEMU (killed after ``wait`` s); returns its exit status."""
         if self.proc.poll() is None:
             try:
-                self.proc.stdin.write(b"Q")
-                self.proc.stdin.close()
+                self._stdin.write(b"Q")
+                self._stdin.close()
             except (BrokenPipeError, ValueError, OSError):
                 pass
             try:
@@ -208,7 +218,8 @@ class CApiController:
         self.governor = None if governor is None else G.validate_governor(np.array(governor, dtype=float))
         self.ref_at_estimate_time = bool(ref_at_estimate_time)
         self.lam, self.xi = np.zeros(4), np.zeros(2)
-        self._initialised, self._checked_dt = False, None
+        self._initialised = False
+        self._checked_dt: float | None = None
         self.instructions: list[int] = []
         self.stack: list[int] = []
 

@@ -97,7 +97,8 @@ class AveragedPlant:
             rho = float(np.max(np.abs(np.linalg.eigvals(a[3:, 3:])))) if np.all(np.isfinite(a)) else math.inf
         need = period * rho / self.STIFFNESS_STEP
         if not need <= self.MAX_STEPS_PER_HOLD:
-            raise ValueError(f"averaged plant: the state (V = ({x[3]:.3g}, {x[4]:.3g}) m/s, omega_z = {x[5]:.3g} rad/s) "
+            raise ValueError(f"averaged plant: the state (V = ({x[3]:.3g}, {x[4]:.3g}) m/s, "
+                             f"omega_z = {x[5]:.3g} rad/s) "
                              f"needs {need:.3g} RK4 steps per hold (limit {self.MAX_STEPS_PER_HOLD})")
         return max(self.n_sub, int(math.ceil(need)))
 
@@ -106,7 +107,8 @@ class AveragedPlant:
         xs = np.empty((6, n))
         xk = x
         for i in range(n):
-            (xk,) = self._rk4(xk, u, self.p, h)
+            # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
+            (xk,) = self._rk4(xk, u, self.p, h)  # type: ignore[arg-type]
             xs[:, i] = xk  # copies out of the generated buffer
             xk = xs[:, i]
         return xs

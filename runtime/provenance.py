@@ -53,5 +53,5 @@ def provenance(command: list[str] | None = None) -> dict:
         "backend": {p: ("c" if p in _backend._LIBS else "vm" if p in _backend._FAILED else "not loaded")
                     for p in ("double", "float32")}
         | {"cache": str(_backend.cache_dir() or "")},
-        "created_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "created_utc": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
     }

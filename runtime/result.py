@@ -41,7 +41,8 @@ def series_labels() -> dict[str, np.ndarray]:
     """``rows/<name>``, ``units/<name>`` and ``about/<name>`` string arrays for the NPZ files (once per file)."""
     out = {}
     for name, (rows, units, about) in SERIES.items():
-        out[f"rows/{name}"], out[f"units/{name}"], out[f"about/{name}"] = np.array(rows), np.array(units), np.array(about)
+        out[f"rows/{name}"], out[f"units/{name}"], out[f"about/{name}"] = (np.array(rows), np.array(units),
+                                                                           np.array(about))
     return out
 
 

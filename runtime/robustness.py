@@ -16,7 +16,8 @@ Perturbations (``PERTURBATIONS``; the size unit in brackets; size 0 is the unper
 
 Trials run on the sweep engine (Dask, resumable Parquet rows in ``DIR/trials.parquet``). Outputs in ``DIR``:
 ``summary.md`` / ``summary.csv`` (a table per perturbation: final error, RMS error, convergence rate, diverged
-share, mean +- std over the trials; the CSV's units in its headers, errors in cm, as the study's), ``verdict.md`` (per controller: what breaks it first, and at what size),
+share, mean +- std over the trials; the CSV's units in its headers, errors in cm, as the study's),
+``verdict.md`` (per controller: what breaks it first, and at what size),
 ``fig_<perturbation>.png`` (final error against size per controller, mean and +-std band, and the diverged share).
 
 A setting *fails* a controller on a path when more than ``fail_share`` of its trials diverge or the mean final
@@ -29,7 +30,7 @@ import dataclasses
 import hashlib
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -74,7 +75,8 @@ class PerturbationAxis:
             return {"params": params, "plant_params": plant_params}
         if fam == "sensing":
             key = {"position_noise": ("position_noise", size / 1000), "heading_noise": ("heading_noise_deg", size),
-                   "differentiated_velocity": ("velocity", "differentiated"), "sensor_delay": ("sensor_delay", int(size))}[n]
+                   "differentiated_velocity": ("velocity", "differentiated"),
+                   "sensor_delay": ("sensor_delay", int(size))}[n]
             return {"perturbation": {"samples_per_hold": SENSOR_SAMPLES, key[0]: key[1]}}
         if fam == "current":
             heading = float(np.random.default_rng([seed, 0xC0]).uniform(0.0, 360.0))
@@ -95,15 +97,18 @@ class PerturbationAxis:
 
 
 def _axes() -> tuple[PerturbationAxis, ...]:
-    out = [PerturbationAxis("mismatch", f"mismatch_{p}", "%", MISMATCH_SIZES, f"{p} off (plant vs model)") for p in TABLE_I]
+    out = [PerturbationAxis("mismatch", f"mismatch_{p}", "%", MISMATCH_SIZES,
+                            f"{p} off (plant vs model)") for p in TABLE_I]
     out.append(PerturbationAxis("mismatch", "mismatch_all", "%", MISMATCH_SIZES, "all of Table I off (random signs)"))
     out += [
         PerturbationAxis("sensing", "position_noise", "mm", (1.0, 3.0, 10.0), "position noise sigma"),
         PerturbationAxis("sensing", "heading_noise", "deg", (1.0, 3.0, 5.0), "heading noise sigma"),
-        PerturbationAxis("sensing", "differentiated_velocity", "on", (1.0,), "velocities from differentiated positions"),
+        PerturbationAxis("sensing", "differentiated_velocity", "on", (1.0,),
+                         "velocities from differentiated positions"),
         PerturbationAxis("sensing", "sensor_delay", "holds", (1.0,), "measurement delay"),
         PerturbationAxis("current", "current_uniform", "cm/s", (0.5, 1.0, 2.0), "uniform current, random direction"),
-        PerturbationAxis("current", "current_varying", "cm/s", (0.5, 1.0, 2.0), f"current turning once per {CURRENT_PERIOD:g} s"),
+        PerturbationAxis("current", "current_varying", "cm/s", (0.5, 1.0, 2.0),
+                         f"current turning once per {CURRENT_PERIOD:g} s"),
         PerturbationAxis("actuation", "omega_a", "%", (-10.0, 10.0), "tail-beat frequency off"),
         PerturbationAxis("actuation", "tail_limits", "x", (0.9, 0.7, 0.5), "tail limits x those believed"),
         PerturbationAxis("actuation", "actuation_delay", "holds", (1.0,), "actuation delay"),
@@ -140,7 +145,8 @@ class RobustnessConfig:
     def validate(self) -> None:
         for key in ("controllers", "trajectories", "perturbations", "estimators"):
             v = getattr(self, key)
-            if isinstance(v, str) or not isinstance(v, (list, tuple)) or not v or not all(isinstance(s, str) for s in v):
+            if (isinstance(v, str) or not isinstance(v, (list, tuple)) or not v
+                    or not all(isinstance(s, str) for s in v)):
                 raise ValueError(f"robustness {key} must be a non-empty list of names, got {v!r}")
         for c in self.controllers:
             resolve_controller(c)
@@ -258,7 +264,8 @@ def summarise(table, config: RobustnessConfig) -> list[dict]:
         row["fails"] = bool(row["diverged_share"] > config.fail_share or not (fe <= config.fail_error))
         out.append(row)
     order = {n: i for i, n in enumerate(["nominal", "sensing_nominal", *PERTURBATIONS])}
-    out.sort(key=lambda r: (order.get(r["perturbation"], 99), r["estimator"], r["size"], r["trajectory"], r["controller"]))
+    out.sort(key=lambda r: (order.get(r["perturbation"], 99), r["estimator"], r["size"], r["trajectory"],
+                            r["controller"]))
     return out
 
 
@@ -294,7 +301,8 @@ def _fmt_size(pert: str, size: float) -> str:
 def verdicts(summary: list[dict], config: RobustnessConfig) -> list[str]:
     """A short verdict per controller (and estimator for sensing): what breaks it first, and at what size."""
     first = first_failures(summary)
-    nominal_fail = {(r["controller"], r["trajectory"]) for r in summary if r["perturbation"] == "nominal" and r["fails"]}
+    nominal_fail = {(r["controller"], r["trajectory"])
+                    for r in summary if r["perturbation"] == "nominal" and r["fails"]}
     lines = []
     for ctrl in config.controllers:
         for est in ("beat_mean", "ekf") if "ekf" in config.estimators else ("beat_mean",):
@@ -305,7 +313,8 @@ def verdicts(summary: list[dict], config: RobustnessConfig) -> list[str]:
                     continue
             tag = f"{ctrl}" + (" with the EKF (sensing only)" if est == "ekf" else "")
             nf = sorted(tr for c, tr in nominal_fail if c == ctrl)
-            head = f"- **{tag}**: " + (f"fails already unperturbed on {', '.join(nf)}; " if nf and est == "beat_mean" else "")
+            head = f"- **{tag}**: " + (f"fails already unperturbed on {', '.join(nf)}; "
+                                       if nf and est == "beat_mean" else "")
             if not fails:
                 lines.append(head + "no tested perturbation makes it fail.")
                 continue
@@ -333,8 +342,10 @@ def verdicts(summary: list[dict], config: RobustnessConfig) -> list[str]:
 
 def summary_markdown(summary: list[dict], config: RobustnessConfig) -> str:
     lines = [f"# Robustness study: {config.trials} trials per setting, {config.plant} plant, {config.duration:g} s",
-             "", f"Fails: diverged share > {100 * config.fail_share:g} % or mean final error > {100 * config.fail_error:g} cm "
-             "(over the successful trials). Errors in cm, mean ± std over the successful trials; conv. rate = "
+             "",
+             f"Fails: diverged share > {100 * config.fail_share:g} % or mean final error > "
+             f"{100 * config.fail_error:g} cm (over the successful trials). Errors in cm, mean ± std over the "
+             "successful trials; conv. rate = "
              "ln(e0 / e_final) / t_converge (1/s, converged trials).", ""]
     current = None
     for r in summary:
@@ -342,10 +353,12 @@ def summary_markdown(summary: list[dict], config: RobustnessConfig) -> str:
         if key != current:
             current = key
             ax = PERTURBATIONS.get(r["perturbation"])
-            title = ax.label if ax else ("unperturbed" if r["perturbation"] == "nominal" else "sensing, unperturbed (8 samples per hold)")
+            title = ax.label if ax else ("unperturbed" if r["perturbation"] == "nominal"
+                                         else "sensing, unperturbed (8 samples per hold)")
             unit = f" [{ax.unit}]" if ax else ""
             lines += ["", f"## {r['perturbation']}: {title}{unit}, estimator {r['estimator']}", "",
-                      "| size | trajectory | controller | ok | diverged | final error (cm) | RMS error (cm) | conv. rate (1/s) | fails |",
+                      "| size | trajectory | controller | ok | diverged | final error (cm) | RMS error (cm) | "
+                      "conv. rate (1/s) | fails |",
                       "|---|---|---|---|---|---|---|---|---|"]
         lines.append(f"| {r['size']:g} | {r['trajectory']} | {r['controller']} | {r['ok']}/{r['trials']} | "
                      f"{100 * r['diverged_share']:.0f} % | {_pm(r, 'final_error', 100)} | {_pm(r, 'rms_error', 100)} | "
@@ -381,7 +394,8 @@ def figures(summary: list[dict], config: RobustnessConfig, out: Path) -> list[Pa
 
     written = []
     nominal = {(r["trajectory"], r["controller"]): r for r in summary if r["perturbation"] == "nominal"}
-    snominal = {(r["trajectory"], r["controller"], r["estimator"]): r for r in summary if r["perturbation"] == "sensing_nominal"}
+    snominal = {(r["trajectory"], r["controller"], r["estimator"]): r
+                for r in summary if r["perturbation"] == "sensing_nominal"}
     palette = ["tab:purple", "tab:brown", "tab:pink", "tab:gray"]
     for pert in dict.fromkeys(r["perturbation"] for r in summary if r["perturbation"] in PERTURBATIONS):
         ax_def = PERTURBATIONS[pert]
@@ -415,7 +429,8 @@ def figures(summary: list[dict], config: RobustnessConfig, out: Path) -> list[Pa
             axes[1, j].set_ylim(-5, 105)
             axes[1, j].set_xlabel(f"{ax_def.label} ({ax_def.unit})")
         axes[0, 0].legend(fontsize=7)
-        fig.suptitle(f"{pert}: {ax_def.label}\nmean ± std over {config.trials} trials per point (dotted: fail level)", fontsize=10)
+        fig.suptitle(f"{pert}: {ax_def.label}\nmean ± std over {config.trials} trials per point (dotted: fail level)",
+                     fontsize=10)
         fig.tight_layout()
         written.append(atomic.save_figure(out / f"fig_{pert}.png", fig, dpi=100))
     return written
@@ -429,9 +444,11 @@ def write_report(table, config: RobustnessConfig, out: Path, with_figures: bool 
     written = [
         atomic.write_text(out / "summary.md", summary_markdown(summary, config)),
         atomic.write_text(out / "summary.csv", _csv(summary)),
-        atomic.write_text(out / "first_failures.md", "# Smallest failing size per perturbation and controller (any path)\n\n"
+        atomic.write_text(out / "first_failures.md",
+                          "# Smallest failing size per perturbation and controller (any path)\n\n"
                           + first_failure_table(summary, config)),
-        atomic.write_text(out / "verdict.md", "# Verdict per controller\n\n" + "\n".join(verdicts(summary, config)) + "\n"),
+        atomic.write_text(out / "verdict.md",
+                          "# Verdict per controller\n\n" + "\n".join(verdicts(summary, config)) + "\n"),
         atomic.write_text(out / "config.json", json.dumps(dataclasses.asdict(config), indent=2) + "\n"),
     ]
     if with_figures:

@@ -80,7 +80,8 @@ def path_symmetry(traj: trj.Trajectory) -> PathSymmetry:
         return PathSymmetry(0.0, velocity=(s * math.cos(h), s * math.sin(h)))
     if traj.name == "circle":
         return PathSymmetry(-prm["rate"] if prm["clockwise"] else prm["rate"], center=tuple(prm["center"]))
-    raise ValueError(f"the sampled-data check needs a path with a rigid-motion symmetry (line, circle), got {traj.name!r}")
+    raise ValueError("the sampled-data check needs a path with a rigid-motion symmetry (line, circle), got "
+                     f"{traj.name!r}")
 
 
 @dataclass(frozen=True)
@@ -108,7 +109,8 @@ class SampledDataMargin:
 class OneHoldMap:
     """The closed loop over one hold, z -> Phi(z), in the frame that follows the reference (t = 0 at each call)."""
 
-    def __init__(self, controller: BacksteppingController, plant: str, p: np.ndarray, traj: trj.Trajectory, t_s: float) -> None:
+    def __init__(self, controller: BacksteppingController, plant: str, p: np.ndarray, traj: trj.Trajectory,
+                 t_s: float) -> None:
         if plant not in PLANTS:
             raise ValueError(f"sampled-data plant must be one of {PLANTS}, got {plant!r}")
         self.ctrl = controller
@@ -151,7 +153,9 @@ class OneHoldMap:
             nb = self.plant.beats_per_hold(self.hold)
             xk, j_end = np.ascontiguousarray(x, float), np.hstack([np.eye(6), np.zeros((6, 2))])
             for b in range(nb):
-                x_end, x_mean, je, jm = (a.copy() for a in self._beat(xk, np.float64(b * self.plant.t_beat), tail, self.p))
+                # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
+                beat = self._beat(xk, np.float64(b * self.plant.t_beat), tail, self.p)  # type: ignore[arg-type]
+                x_end, x_mean, je, jm = (a.copy() for a in beat)
                 # chain: d(end of beat b)/d(x0, tail) = je_x d(start)/d(x0, tail) + [0 | je_tail]
                 j_mean = jm[:, :6] @ j_end + np.hstack([np.zeros((6, 6)), jm[:, 6:]])
                 j_end = je[:, :6] @ j_end + np.hstack([np.zeros((6, 6)), je[:, 6:]])
@@ -162,9 +166,10 @@ class OneHoldMap:
         xk, j = np.ascontiguousarray(x, float), np.hstack([np.eye(6), np.zeros((6, 2))])
         for _ in range(plant.n_sub):
             if jacobian:
-                jk = self._rk4_jac(xk, u, self.p, np.float64(h))[0].copy()
+                # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
+                jk = self._rk4_jac(xk, u, self.p, np.float64(h))[0].copy()  # type: ignore[arg-type]
                 j = jk[:, :6] @ j + np.hstack([np.zeros((6, 6)), jk[:, 6:]])
-            xk = self._rk4(xk, u, self.p, np.float64(h))[0].copy()
+            xk = self._rk4(xk, u, self.p, np.float64(h))[0].copy()  # type: ignore[arg-type]
         return xk, xk, (j, j)
 
     def __call__(self, z: np.ndarray) -> np.ndarray:
@@ -184,8 +189,10 @@ class OneHoldMap:
         info = {"saturated": sat, "governed": gov, "tail": tail.copy()}
         if not jacobian:
             return z_next, None, info
-        ref = self._governor(x_hat, self.ref, self.ctrl.p, self.ctrl.k, self.ctrl.governor)[0].copy() if self.ctrl.governor is not None else self.ref
-        args = (x_hat, cs[:4], cs[4:6], ref, self.ctrl.p, self.ctrl.k, self.ctrl.ki, self.cfg) if self.ctrl.ki is not None else (x_hat, cs[:4], ref, self.ctrl.p, self.ctrl.k, self.cfg)
+        ref = (self._governor(x_hat, self.ref, self.ctrl.p, self.ctrl.k, self.ctrl.governor)[0].copy()
+               if self.ctrl.governor is not None else self.ref)
+        args = ((x_hat, cs[:4], cs[4:6], ref, self.ctrl.p, self.ctrl.k, self.ctrl.ki, self.cfg)
+                if self.ctrl.ki is not None else (x_hat, cs[:4], ref, self.ctrl.p, self.ctrl.k, self.cfg))
         jc = self._jac(*args)[0].copy()  # rows: tail (2), u (2), controller state; columns: x_hat, controller state
         d_in = jc[:2, :] if self.resolved else jc[2:4, :]  # the plant's input: tail (resolved) or u (averaged)
         d_cs = jc[4:, :]
@@ -250,6 +257,7 @@ def spectral_radius(
     residual, converged = float("inf"), False
     for _ in range(newton_steps):
         z_next, M, info = m.step(z)
+        assert M is not None  # jacobian=True
         r = z_next - z
         residual = float(np.max(np.abs(r)))
         if residual < 1e-11:
@@ -258,6 +266,7 @@ def spectral_radius(
         dz = np.linalg.lstsq(M - np.eye(m.n), -r, rcond=None)[0]
         z = z + dz
     _, M, info = m.step(z)
+    assert M is not None  # jacobian=True
     ev = np.linalg.eigvals(M)
     return SampledDataMargin(
         spectral_radius=float(np.max(np.abs(ev))),
@@ -295,10 +304,13 @@ class GainReport:
             lines += ["  continuous-time conditions (Lyapunov, eqs. 45/60): all hold"]
         lines += ["  sampled-data margin (spectral radius of the one-hold map; < 1: locally stable):"]
         for path, m in self.sampled.items():
-            notes = [w for w, on in (("fixed point not converged", not m.converged), ("saturated at the steady state", m.saturated),
+            notes = [w for w, on in (("fixed point not converged", not m.converged),
+                                     ("saturated at the steady state", m.saturated),
                                      ("governed at the steady state", m.governed)) if on]
-            verdict = "stable" if m.spectral_radius < 1 and not notes else "NOT stable" if m.spectral_radius >= 1 else "unclear"
-            lines.append(f"    {path}: {m.spectral_radius:.4f} ({verdict}; steady alpha_0 = {math.degrees(m.tail[0]):.1f} deg, "
+            verdict = ("stable" if m.spectral_radius < 1 and not notes
+                       else "NOT stable" if m.spectral_radius >= 1 else "unclear")
+            lines.append(f"    {path}: {m.spectral_radius:.4f} ({verdict}; steady alpha_0 = "
+                         f"{math.degrees(m.tail[0]):.1f} deg, "
                          f"alpha_a = {math.degrees(m.tail[1]):.1f} deg)" + (f" [{', '.join(notes)}]" if notes else ""))
         return "\n".join(lines)
 
@@ -355,7 +367,8 @@ def plot_gain_map(
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 5.5))
-    mesh = ax.pcolormesh(x_values, y_values, np.ma.masked_invalid(rho), shading="nearest", cmap="coolwarm", vmin=0.85, vmax=1.15)
+    mesh = ax.pcolormesh(x_values, y_values, np.ma.masked_invalid(rho), shading="nearest", cmap="coolwarm", vmin=0.85,
+                         vmax=1.15)
     fig.colorbar(mesh, ax=ax, label="spectral radius of the one-hold map (max over paths)")
     if np.isfinite(rho).sum() > 3:
         ax.contour(x_values, y_values, np.ma.masked_invalid(rho), levels=[1.0], colors="k", linewidths=1.5)

@@ -21,6 +21,7 @@ from robofish import generated as G
 
 from . import trajectories as trj
 from .actuation import TailLimits
+from .control import Controller
 from .estimator import StateEstimator, resolve_mode
 from .loop import DivergenceLimits, check_budget, simulate
 from .perturbations import Perturbation, build_plant
@@ -86,7 +87,8 @@ class InitialConditionSpec:
             if not _is_number(v) or not math.isfinite(v):
                 raise ValueError(f"initial-condition spec {k} must be a finite number, got {v!r}")
         if self.along_min > self.along_max:
-            raise ValueError(f"initial-condition spec: need along_min <= along_max, got {self.along_min} > {self.along_max}")
+            raise ValueError(f"initial-condition spec: need along_min <= along_max, got {self.along_min} > "
+                             f"{self.along_max}")
         for k in ("lateral", "heading_deg"):
             if getattr(self, k) < 0:
                 raise ValueError(f"initial-condition spec {k} must be >= 0, got {getattr(self, k)!r}")
@@ -120,10 +122,12 @@ def _check_start(x0: np.ndarray, ref0: np.ndarray, lim: DivergenceLimits, spec: 
                                (float(np.hypot(x0[3], x0[4])), lim.max_speed, "m/s speed"),
                                (abs(float(x0[5])), lim.max_yaw_rate, "rad/s yaw rate")):
         if not value <= bound:
-            raise ValueError(f"x0: the start {x0.tolist()} has {value:.4g} {what}, beyond the divergence limit {bound:g}")
+            raise ValueError(f"x0: the start {x0.tolist()} has {value:.4g} {what}, beyond the divergence limit "
+                             f"{bound:g}")
 
 
-def random_initial_condition(trajectory: trj.Trajectory, seed: int, spec: InitialConditionSpec = InitialConditionSpec()) -> np.ndarray:
+def random_initial_condition(trajectory: trj.Trajectory, seed: int,
+                             spec: InitialConditionSpec = InitialConditionSpec()) -> np.ndarray:
     """x0 drawn from ``spec`` with ``numpy.random.default_rng(seed)``."""
     rng = np.random.default_rng(seed)
     ref = trajectory.jet(0.0)
@@ -157,7 +161,8 @@ class Scenario:
     trajectory_options: dict = field(default_factory=dict)
     controller: str = "backstepping"  # a name of controller_names(): a CONTROLLERS kind or a CONTROLLER_PRESETS label
     plant: str = "resolved"
-    gains: dict = field(default_factory=dict)  # backstepping*: backstepping.build_backstepping options; pi: PIGains fields; nmpc: NMPCOptions fields
+    # backstepping*: backstepping.build_backstepping options; pi: PIGains fields; nmpc: NMPCOptions fields
+    gains: dict = field(default_factory=dict)
     params: dict = field(default_factory=dict)  # PARAM_NAMES overrides (plant and controller model)
     plant_params: dict = field(default_factory=dict)  # further overrides for the plant only (model mismatch)
     x0: list | None = None
@@ -196,7 +201,8 @@ class Scenario:
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
             raise ValueError(f"seed must be a non-negative integer, got {self.seed!r}")
         resolve_mode(self.estimator, self.plant)
-        if self.n_sub is not None and (not isinstance(self.n_sub, int) or isinstance(self.n_sub, bool) or self.n_sub < 1):
+        if self.n_sub is not None and (not isinstance(self.n_sub, int) or isinstance(self.n_sub, bool)
+                                       or self.n_sub < 1):
             raise ValueError(f"n_sub must be a positive integer (RK4 steps), got {self.n_sub!r}")
         if self.x0 is not None:
             x0 = np.asarray(self.x0, dtype=float)
@@ -220,7 +226,7 @@ class Scenario:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Scenario":
+    def from_dict(cls, d: dict) -> Scenario:
         valid = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(d) - valid)
         if unknown:
@@ -266,6 +272,7 @@ class Scenario:
             est = make_estimator(mode, pert, self.seed, p)
         else:
             est = StateEstimator(mode)
+        ctrl: Controller
         if kind == "nmpc":
             from .nmpc import build_nmpc
 
@@ -274,10 +281,10 @@ class Scenario:
         elif kind.startswith("backstepping"):
             from .backstepping import build_backstepping
 
-            ctrl, gains_rec = build_backstepping(kind, p, options, limits)
-            if make_controller is not None:
-                ctrl = make_controller(p, ctrl.k, limits, law=ctrl.law, ki=ctrl.ki,
-                                       ref_at_estimate_time=ctrl.ref_at_estimate_time, governor=ctrl.governor)
+            bs, gains_rec = build_backstepping(kind, p, options, limits)
+            ctrl = bs if make_controller is None else make_controller(
+                p, bs.k, limits, law=bs.law, ki=bs.ki, ref_at_estimate_time=bs.ref_at_estimate_time,
+                governor=bs.governor)
         else:
             g = PIGains(**options)
             ctrl = PIController(p, g, limits)
@@ -302,7 +309,9 @@ class Scenario:
             except ValueError as exc:
                 detail = getattr(plant, "work_detail", None)
                 why = f" = {detail(self.t_s)}" if detail is not None else ""
-                raise ValueError(f"t_s = {self.t_s:g} s (hold period {config['hold_period']:.4g} s{why}): {exc}") from None
-        _check_start(x0, traj.jet(0.0), DivergenceLimits(), None if self.x0 is not None else InitialConditionSpec(**self.initial))
+                raise ValueError(f"t_s = {self.t_s:g} s (hold period {config['hold_period']:.4g} s{why}): "
+                                 f"{exc}") from None
+        _check_start(x0, traj.jet(0.0), DivergenceLimits(),
+                     None if self.x0 is not None else InitialConditionSpec(**self.initial))
         check_budget(plant, self.duration, self.t_s)
         return plant, ctrl, traj, x0, est, config

@@ -33,7 +33,8 @@ from .plants import Segment
 class PoseSensor:
     """Noisy pose samples of a plant segment."""
 
-    def __init__(self, position_noise: float, heading_noise: float, samples_per_hold: int, rng: np.random.Generator) -> None:
+    def __init__(self, position_noise: float, heading_noise: float, samples_per_hold: int,
+                 rng: np.random.Generator) -> None:
         self.sigma = np.array([position_noise, position_noise, heading_noise], dtype=float)
         self.samples = int(samples_per_hold)
         self.rng = rng

@@ -38,6 +38,7 @@ import itertools
 import json
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -64,13 +65,14 @@ def check_axis(key: str) -> None:
         return
     head, _, tail = key.partition(".")
     if not tail:
-        raise ValueError(f"unknown sweep axis {key!r}; expected one of {list(SCENARIO_AXES)} or TABLE.NAME with TABLE in "
-                         f"{list(TABLE_AXES) + ['mismatch', 'start']}")
+        raise ValueError(f"unknown sweep axis {key!r}; expected one of {list(SCENARIO_AXES)} or TABLE.NAME "
+                         f"with TABLE in {list(TABLE_AXES) + ['mismatch', 'start']}")
     if head == "start":
         if tail not in START_AXES:
             raise ValueError(f"unknown sweep axis {key!r}; start axes: {['start.' + a for a in START_AXES]}")
     elif head not in TABLE_AXES + ("mismatch",):
-        raise ValueError(f"unknown sweep axis {key!r}: {head!r} is not one of {list(TABLE_AXES) + ['mismatch', 'start']}")
+        raise ValueError(f"unknown sweep axis {key!r}: {head!r} is not one of "
+                         f"{list(TABLE_AXES) + ['mismatch', 'start']}")
 
 
 @dataclass
@@ -83,7 +85,7 @@ class SweepDesign:
     seeds: int = 1
 
     @classmethod
-    def from_dict(cls, d: dict) -> "SweepDesign":
+    def from_dict(cls, d: dict) -> SweepDesign:
         if not isinstance(d, dict):
             raise ValueError(f"a sweep design is a table, got {d!r}")
         unknown = sorted(set(d) - {f.name for f in dataclasses.fields(cls)})
@@ -98,7 +100,8 @@ class SweepDesign:
 
     def digest(self) -> str:
         """SHA-256 of the design (canonical JSON): a resumed sweep must have the same."""
-        return hashlib.sha256(json.dumps(self.to_dict(), default=repr).encode()).hexdigest()  # key order matters: it is the trial order
+        # key order matters: it is the trial order
+        return hashlib.sha256(json.dumps(self.to_dict(), default=repr).encode()).hexdigest()
 
     # ---- checks --------------------------------------------------------------------------------------------
     def validate_shape(self) -> None:
@@ -212,7 +215,7 @@ class SweepDesign:
         trials = self.trials() if trials is None else trials
         picks = {0}
         for key in self.axes():
-            vals = [t.get(key) for t in trials]
+            vals: list[Any] = [t.get(key) for t in trials]
             nums = [i for i, v in enumerate(vals) if _is_number(v)]
             if nums:
                 picks.add(min(nums, key=lambda i: vals[i]))
@@ -272,4 +275,5 @@ def start_state(sc: Scenario, start: dict) -> list[float]:
     h = math.atan2(ref[5], ref[1])
     a, b = float(start.get("along", 0.0)), float(start.get("lateral", 0.0))
     dpsi = math.radians(float(start.get("heading_deg", 0.0)))
-    return [ref[0] + a * math.cos(h) - b * math.sin(h), ref[4] + a * math.sin(h) + b * math.cos(h), h + dpsi, 0.0, 0.0, 0.0]
+    return [ref[0] + a * math.cos(h) - b * math.sin(h), ref[4] + a * math.sin(h) + b * math.cos(h), h + dpsi,
+            0.0, 0.0, 0.0]

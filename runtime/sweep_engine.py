@@ -27,9 +27,9 @@ import math
 import os
 import time
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -67,7 +67,8 @@ def _need(module: str):
     try:
         return importlib.import_module(module)
     except ImportError:
-        raise ValueError(f"robofish sweeps need {module.split('.')[0]} (install the extra: pip install -e '.[sweep]')") from None
+        raise ValueError(f"robofish sweeps need {module.split('.')[0]} "
+                         "(install the extra: pip install -e '.[sweep]')") from None
 
 
 def trial_metrics(res) -> dict:
@@ -85,8 +86,10 @@ def trial_metrics(res) -> dict:
         "status": res.status, "ok": bool(res.ok),
         "fail_time": float("nan") if res.fail_time is None else float(res.fail_time),
         "fail_cause": res.fail_cause or "", "initial_error": e0, "final_error": fe, "rms_error": m["rms_error"],
-        "max_error": m["max_error"], "t_converge": tc, "t_converge2": res.metrics(band=BAND2)["t_converge"] if res.ok else float("nan"),
-        "conv_rate": rate, "last_away": float(away[-1]) if (res.ok and away.size) else (0.0 if res.ok else float("nan")),
+        "max_error": m["max_error"], "t_converge": tc,
+        "t_converge2": res.metrics(band=BAND2)["t_converge"] if res.ok else float("nan"),
+        "conv_rate": rate,
+        "last_away": float(away[-1]) if (res.ok and away.size) else (0.0 if res.ok else float("nan")),
         "saturated_share": float(np.mean(res.saturated)) if res.saturated.size else float("nan"),
     }
 
@@ -180,7 +183,8 @@ def prepare_folder(out: Path, manifest: dict) -> set[int]:
     man = out / MANIFEST
     if out.exists() and any(out.iterdir()):
         if not man.exists():
-            raise ValueError(f"sweep output {out} holds files that are not a robofish sweep; choose a new or empty folder")
+            raise ValueError(f"sweep output {out} holds files that are not a robofish sweep; "
+                             "choose a new or empty folder")
         old = json.loads(man.read_text())
         if old.get("digest") != manifest["digest"]:
             raise ValueError(f"sweep output {out} holds another sweep (its design differs); choose another folder or "
@@ -226,7 +230,8 @@ class SweepRun:
 
     def line(self) -> str:
         return (f"{self.n_run} trials in {self.wall:.1f} s ({self.rate:.1f} trials/s) on {self.workers} workers, "
-                f"{self.n_resumed} already written, chunk {self.chunk}, scheduling overhead {100 * self.overhead:.1f} %")
+                f"{self.n_resumed} already written, chunk {self.chunk}, "
+                f"scheduling overhead {100 * self.overhead:.1f} %")
 
 
 def client_for(scheduler: str | None, workers: int | None):
@@ -266,7 +271,8 @@ def run_sweep(builder: Callable, context, trials: list[dict], out: str | os.Path
     if workers is not None and workers < 1:
         raise ValueError(f"--workers must be >= 1, got {workers}")
     schema = _schema(trials)
-    manifest = {**manifest, "n_trials": len(trials), "chunk": int(chunk or auto_chunk(len(trials), duration)), "version": 1}
+    manifest = {**manifest, "n_trials": len(trials), "chunk": int(chunk or auto_chunk(len(trials), duration)),
+                "version": 1}
     if int(manifest["chunk"]) < 1:
         raise ValueError(f"--chunk must be >= 1, got {chunk}")
     done = prepare_folder(out, manifest)

@@ -92,7 +92,8 @@ def _gain_vector(design: SweepDesign, facet: dict) -> tuple[str, dict]:
     return label, opts
 
 
-def _conditions(label: str, opts: dict, gx: str, gy: str, xs: np.ndarray, ys: np.ndarray) -> list[tuple[str, np.ndarray]]:
+def _conditions(label: str, opts: dict, gx: str, gy: str, xs: np.ndarray,
+                ys: np.ndarray) -> list[tuple[str, np.ndarray]]:
     """(text, value on the mesh) of the continuous-time conditions that change sign over the plane."""
     kind, _ = resolve_controller(label)
     if not kind.startswith("backstepping"):
@@ -146,7 +147,8 @@ def gain_map_figure(cols: dict, design: SweepDesign, gains: tuple[str, str], sam
                 cells[np.searchsorted(uy, yi), np.searchsorted(ux, xi)] = 100 * m
             sc = ax.pcolormesh(ux, uy, np.ma.masked_invalid(cells), shading="nearest", cmap="viridis", norm=norm)
         else:
-            sc = ax.scatter(keys[good, 0], keys[good, 1], c=100 * mean[good], cmap="viridis", marker="s", s=60, norm=norm)
+            sc = ax.scatter(keys[good, 0], keys[good, 1], c=100 * mean[good], cmap="viridis", marker="s", s=60,
+                            norm=norm)
         if (~good).any():
             ax.scatter(keys[~good, 0], keys[~good, 1], marker="x", color="k", s=40, label="a trial failed")
         fig.colorbar(sc, ax=ax, label="mean final error (cm)")
@@ -262,7 +264,8 @@ def write_report(folder: str | Path, out: str | Path | None = None, sampled_grid
         for c in fails:
             head = str(c).split(":")[0] + (":" + str(c).split(":")[1] if str(c).count(":") else "")
             causes[head] = causes.get(head, 0) + 1
-        lines += ["## Failures by cause", "", *[f"- {v} x {k}" for k, v in sorted(causes.items(), key=lambda kv: -kv[1])], ""]
+        lines += ["## Failures by cause", "",
+                  *[f"- {v} x {k}" for k, v in sorted(causes.items(), key=lambda kv: -kv[1])], ""]
     written.insert(0, atomic.write_text(out / "report.md", "\n".join(lines) + "\n"))
     return written
 

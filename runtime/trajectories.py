@@ -16,8 +16,8 @@ a ``lemniscate`` (of Gerono), ``waypoints`` (a C^3 piecewise degree-7 Hermite pa
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 
@@ -203,12 +203,11 @@ def waypoints(points, speed: float = 0.02) -> Trajectory:
         if np.linalg.norm(vel[i]) < 1e-9:
             raise ValueError(f"waypoint {i}: the path doubles back on itself (zero Catmull-Rom velocity)")
     zero = np.zeros(2)
-    coef = [
+    coef = np.array([
         _hermite7(np.array([pts[i], vel[i], zero, zero]), np.array([pts[i + 1], vel[i + 1], zero, zero]),
                   knots[i + 1] - knots[i])
         for i in range(n - 1)
-    ]
-    coef = np.array(coef)  # (segments, 8, 2)
+    ])  # (segments, 8, 2)
     powers = np.arange(8)
 
     def xy(t):

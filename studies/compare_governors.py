@@ -18,6 +18,7 @@ import numpy as np
 from robofish import generated as G
 from robofish.runtime import trajectories as trj
 from robofish.runtime.backstepping import BacksteppingController, build_backstepping
+from robofish.runtime.control import Controller
 from robofish.runtime.estimator import StateEstimator
 from robofish.runtime.experiments import transient_metrics
 from robofish.runtime.loop import DivergenceLimits, simulate
@@ -35,7 +36,8 @@ P = G.DEFAULT_PARAMS
 class TimeGoverned:
     """A controller wrapper that follows P(s) instead of P(t) (the loop's reference is ignored)."""
 
-    def __init__(self, inner: BacksteppingController, traj: trj.Trajectory, g_max: float = 1.5, k_rec: float = 0.1) -> None:
+    def __init__(self, inner: BacksteppingController, traj: trj.Trajectory, g_max: float = 1.5,
+                 k_rec: float = 0.1) -> None:
         self.inner, self.traj, self.g_max, self.k_rec = inner, traj, g_max, k_rec
         self.name, self.ref_at_estimate_time = inner.name + "+time_governor", False
         self._gov = G.reference_governor.clone().fast
@@ -58,7 +60,7 @@ class TimeGoverned:
     def _rho(self, x: np.ndarray, g: float, lag: float) -> float:
         return float(self._gov(x, self._jet(self.s, g, lag), self.inner.p, self.inner.k, G.DEFAULT_GOVERNOR)[3][0])
 
-    def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float):  # type: ignore[no-untyped-def]
+    def step(self, t: float, x_hat: np.ndarray, ref: np.ndarray, dt: float):
         lag = dt / 2 if t > 0 else 0.0
         rho_min, g_min = G.DEFAULT_GOVERNOR
         g_nom = min(self.g_max, max(0.0, 1 + self.k_rec * (t - self.s)))
@@ -77,23 +79,26 @@ class TimeGoverned:
 
 def main() -> int:
     warnings.simplefilter("ignore")
-    print("| path | starts | governor | last > 5 cm, mean / max (s) | last saturated, max (s) | final error, max (cm) |\n|---|---|---|---|---|---|")
+    print("| path | starts | governor | last > 5 cm, mean / max (s) | last saturated, max (s) | "
+          "final error, max (cm) |\n|---|---|---|---|---|---|")
     for tname in ("line", "circle"):
         tr = trj.make(tname)
         for label, spec in (("0-0.4 m ahead, ±60°", InitialConditionSpec(along_min=0.0, along_max=0.4)),
-                            ("-0.15-0.4 m, any heading", InitialConditionSpec(along_min=-0.15, along_max=0.4, heading_deg=180))):
+                            ("-0.15-0.4 m, any heading",
+                             InitialConditionSpec(along_min=-0.15, along_max=0.4, heading_deg=180))):
             for gov in ("none", "desired surge", "reference time"):
                 rows = []
                 for i in range(20):
-                    ctrl, _ = build_backstepping("backstepping_integral", P, {"governor": gov == "desired surge"})
-                    if gov == "reference time":
-                        ctrl = TimeGoverned(ctrl, tr)
-                    r = simulate(make_plant("resolved", P), ctrl, tr, random_initial_condition(tr, 100 + i, spec), 150.0, 0.66,
+                    inner, _ = build_backstepping("backstepping_integral", P, {"governor": gov == "desired surge"})
+                    ctrl: Controller = TimeGoverned(inner, tr) if gov == "reference time" else inner
+                    r = simulate(make_plant("resolved", P), ctrl, tr, random_initial_condition(tr, 100 + i, spec),
+                                 150.0, 0.66,
                                  StateEstimator("beat_mean"), limits=TO_THE_END)
                     tm = transient_metrics(r, 0.05, float(G.DEFAULT_GOVERNOR[0]))
                     rows.append((tm["last_away"], tm["last_saturated"], r.metrics()["final_error"]))
                 a = np.array(rows)
-                print(f"| {tname} | {label} | {gov} | {a[:, 0].mean():.0f} / {a[:, 0].max():.0f} | {a[:, 1].max():.0f} | {100 * a[:, 2].max():.2f} |")
+                print(f"| {tname} | {label} | {gov} | {a[:, 0].mean():.0f} / {a[:, 0].max():.0f} | {a[:, 1].max():.0f} "
+                      f"| {100 * a[:, 2].max():.2f} |")
     return 0
 
 

@@ -27,7 +27,6 @@ from robofish.derivation.codegen.functions import _law_specs
 from robofish.derivation.tracking import derive
 from robofish.runtime import trajectories as trj
 from robofish.runtime.backstepping import BacksteppingController
-from robofish.runtime.control import ControlOutput
 from robofish.runtime.estimator import StateEstimator
 from robofish.runtime.loop import simulate
 from robofish.runtime.plants import make_plant
@@ -54,7 +53,8 @@ class ChannelIntegralController(BacksteppingController):
 
 def make(candidate: str, ki: np.ndarray) -> BacksteppingController:
     if candidate == "A":
-        return BacksteppingController(P, K, law="integral", ki=ki, ref_at_estimate_time=True, governor=G.DEFAULT_GOVERNOR)
+        return BacksteppingController(P, K, law="integral", ki=ki, ref_at_estimate_time=True,
+                                      governor=G.DEFAULT_GOVERNOR)
     return ChannelIntegralController(ki)
 
 
@@ -65,7 +65,9 @@ def sine(amp: float = 0.1, wavelength: float = 1.0, speed: float = 0.02) -> trj.
     def xy(t: np.ndarray) -> np.ndarray:
         X, z = speed * t, np.zeros_like(t)
         w = kx * speed
-        return np.array([[X, speed + z, z, z], [amp * np.sin(w * t), amp * w * np.cos(w * t), -amp * w**2 * np.sin(w * t), -amp * w**3 * np.cos(w * t)]])
+        return np.array([[X, speed + z, z, z],
+                         [amp * np.sin(w * t), amp * w * np.cos(w * t), -amp * w**2 * np.sin(w * t),
+                          -amp * w**3 * np.cos(w * t)]])
 
     return trj.Trajectory("sine", xy, params={"amp": amp, "wavelength": wavelength, "speed": speed})
 
@@ -74,7 +76,8 @@ def trials(candidate: str, ki: np.ndarray, tr: trj.Trajectory, n: int, duration:
     fe, t5, rms, ok = [], [], [], 0
     for i in range(n):
         x0 = random_initial_condition(tr, 2019 + i, InitialConditionSpec())
-        r = simulate(make_plant("resolved", P), make(candidate, ki), tr, x0, duration, 0.66, StateEstimator("beat_mean"))
+        r = simulate(make_plant("resolved", P), make(candidate, ki), tr, x0, duration, 0.66,
+                     StateEstimator("beat_mean"))
         ok += r.ok
         if not r.ok:
             continue
@@ -84,19 +87,25 @@ def trials(candidate: str, ki: np.ndarray, tr: trj.Trajectory, n: int, duration:
         t5.append(m["t_converge"])
         rms.append(float(np.sqrt(np.mean(e[r.t_fine > duration / 2] ** 2))))
     nan = float("nan")
-    return {"ok": ok, "n": n, "final_cm": 100 * float(np.mean(fe)) if fe else nan, "t5_s": float(np.mean(t5)) if t5 else nan,
+    return {"ok": ok, "n": n, "final_cm": 100 * float(np.mean(fe)) if fe else nan,
+            "t5_s": float(np.mean(t5)) if t5 else nan,
             "rms_cm": 100 * float(np.mean(rms)) if rms else nan}
 
 
 def score(res: dict[str, dict[str, float]]) -> float:
-    """The tuning score of studies/tune_integral_gains.py: convergence times + 10 x final errors + 5 x RMS (sine, lemniscate)."""
+    """The tuning score of studies/tune_integral_gains.py: convergence times + 10 x final errors + 5 x RMS
+    (sine, lemniscate)."""
     return (res["line"]["t5_s"] + res["circle"]["t5_s"] + 10 * (res["line"]["final_cm"] + res["circle"]["final_cm"])
             + 5 * (res["sine"]["rms_cm"] + res["lemniscate"]["rms_cm"]))
 
 
 def steady_errors(candidate: str | None, ki: np.ndarray | None, tr: trj.Trajectory) -> tuple[float, float, float]:
     """Mean X_e, Y_e (cm) and Z_e of the paper's definition (rad) over the last 20 s, seen by the controller."""
-    ctrl = BacksteppingController(P, G.DEFAULT_GAINS) if candidate is None else make(candidate, ki)
+    if candidate is None:
+        ctrl = BacksteppingController(P, G.DEFAULT_GAINS)
+    else:
+        assert ki is not None, "a candidate needs its integral gains"
+        ctrl = make(candidate, ki)
     x0 = random_initial_condition(tr, 2019, InitialConditionSpec())
     r = simulate(make_plant("resolved", P), ctrl, tr, x0, 300.0, 0.66, StateEstimator("beat_mean"))
     law = G.backstepping_law
@@ -104,14 +113,16 @@ def steady_errors(candidate: str | None, ki: np.ndarray | None, tr: trj.Trajecto
     lag = 2 * math.pi / P[-1] / 2 if ctrl.ref_at_estimate_time else 0.0
     for j in np.nonzero(r.t[:-1] > r.t[-1] - 20)[0]:
         out = law(r.x_hat[:, j], np.zeros(4), tr.jet(r.t[j] - lag), P, G.DEFAULT_GAINS)
-        rows.append((out.Xe, out.Ye, out.Ze))
+        # the generated call is typed to return the base Result (typed per function by issue 13 part B)
+        rows.append((out.Xe, out.Ye, out.Ze))  # type: ignore[attr-defined]
     xe, ye, ze = np.mean(rows, axis=0)
     return 100 * xe, 100 * ye, ze
 
 
 def main() -> int:
     warnings.simplefilter("ignore")
-    tune_paths = {"line": (trj.line(), 4), "circle": (trj.circle(), 4), "sine": (sine(), 2), "lemniscate": (trj.lemniscate(), 2)}
+    tune_paths = {"line": (trj.line(), 4), "circle": (trj.circle(), 4), "sine": (sine(), 2),
+                  "lemniscate": (trj.lemniscate(), 2)}
     grid = list(itertools.product((0.02, 0.05, 0.1, 0.2), (0.1, 0.23, 0.5, 1.0)))
     best = {}
     for cand in ("A", "B"):
@@ -131,17 +142,19 @@ def main() -> int:
         "circle R 0.5 m": trj.circle(radius=0.5, rate=0.04), "circle ccw": trj.circle(clockwise=False),
         "sine A 0.15 L 1.5": sine(0.15, 1.5), "lemniscate 0.4 m / 150 s": trj.lemniscate(size=0.4, period=150),
     }
-    print("\n| path | candidate | ok | final error (cm) | t to 5 cm (s) | RMS, 2nd half (cm) |\n|---|---|---|---|---|---|")
+    print("\n| path | candidate | ok | final error (cm) | t to 5 cm (s) | RMS, 2nd half (cm) |\n"
+          "|---|---|---|---|---|---|")
     for name, tr in held_out.items():
         for cand in ("A", "B"):
             ki = G.make_integral_gains(k_ix=best[cand][1], k_iy=best[cand][2])
             r = trials(cand, ki, tr, 5)
-            print(f"| {name} | {cand} | {r['ok']}/{r['n']} | {r['final_cm']:.3f} | {r['t5_s']:.1f} | {r['rms_cm']:.3f} |")
+            print(f"| {name} | {cand} | {r['ok']}/{r['n']} | {r['final_cm']:.3f} | {r['t5_s']:.1f} | "
+                  f"{r['rms_cm']:.3f} |")
     print("\nSteady errors seen by the controller (circle, resolved plant, mean over the last 20 s of 300 s):\n")
     print("| controller | X_e (cm) | Y_e (cm) | Z_e, paper's definition (rad) |\n|---|---|---|---|")
-    for label, cand in (("paper's law, paper's gains", None), ("candidate A", "A"), ("candidate B", "B")):
-        ki = None if cand is None else G.make_integral_gains(k_ix=best[cand][1], k_iy=best[cand][2])
-        xe, ye, ze = steady_errors(cand, ki, trj.circle())
+    for label, which in (("paper's law, paper's gains", None), ("candidate A", "A"), ("candidate B", "B")):
+        ki_which = None if which is None else G.make_integral_gains(k_ix=best[which][1], k_iy=best[which][2])
+        xe, ye, ze = steady_errors(which, ki_which, trj.circle())
         print(f"| {label} | {xe:.3f} | {ye:.3f} | {ze:.4f} |")
     return 0
 

@@ -17,11 +17,13 @@ from robofish.runtime.sampled_data import gain_map, plot_gain_map
 
 PAPER = dict(zip(G.GAIN_NAMES, G.DEFAULT_GAINS))
 REC = dict(zip(G.GAIN_NAMES, G.GAIN_PRESETS["sampled_data"]))
-MAPS = (
-    # (file, controller, options, x gain, x range, y gain, y range, title, markers)
+# (file, controller, options, x gain, x range, y gain, y range, title, markers)
+_Map = tuple[str, str, dict, str, tuple[float, float], str, tuple[float, float], str, dict[str, tuple[float, float]]]
+MAPS: tuple[_Map, ...] = (
     ("gain_map_paper_K2_KZe.png", "backstepping", {}, "K_Ze", (0.2, 1.3), "K_2", (0.05, 0.8),
      "paper's law, other gains as in the paper",
-     {"paper's gains": (PAPER["K_Ze"], PAPER["K_2"]), "K_2 = 0.37 (chatters)": (0.7, 0.37), "K_2 = 0.6 (chatters)": (0.7, 0.6)}),
+     {"paper's gains": (PAPER["K_Ze"], PAPER["K_2"]), "K_2 = 0.37 (chatters)": (0.7, 0.37),
+      "K_2 = 0.6 (chatters)": (0.7, 0.6)}),
     ("gain_map_paper_K1_KXe.png", "backstepping", {}, "K_Xe", (0.1, 1.2), "K_1", (0.05, 1.0),
      "paper's law, other gains as in the paper", {"paper's gains": (PAPER["K_Xe"], PAPER["K_1"])}),
     ("gain_map_integral_K2_KZe.png", "backstepping_integral", {}, "K_Ze", (0.2, 1.3), "K_2", (0.05, 0.8),
@@ -53,7 +55,8 @@ def main(argv: list[str] | None = None) -> int:
         ok = np.isfinite(rho)
         stable_cond = ok & (rho < 1) & (np.outer(ys, xs) > 0.25)
         print(f"{fname}: {ok.sum()}/{rho.size} points with an unsaturated steady state, {int((rho[ok] < 1).sum())} "
-              f"sampled-data stable, {int(stable_cond.sum())} of them also meet {xg} {yg} > 1/4 ({time.perf_counter() - t0:.0f} s)")
+              f"sampled-data stable, {int(stable_cond.sum())} of them also meet {xg} {yg} > 1/4 "
+              f"({time.perf_counter() - t0:.0f} s)")
     return 0
 
 

@@ -36,7 +36,9 @@ def sine(amp: float = 0.1, wavelength: float = 1.0, speed: float = 0.02) -> trj.
 
     def xy(t: np.ndarray) -> np.ndarray:
         z = np.zeros_like(t)
-        return np.array([[speed * t, speed + z, z, z], [amp * np.sin(w * t), amp * w * np.cos(w * t), -amp * w**2 * np.sin(w * t), -amp * w**3 * np.cos(w * t)]])
+        return np.array([[speed * t, speed + z, z, z],
+                         [amp * np.sin(w * t), amp * w * np.cos(w * t), -amp * w**2 * np.sin(w * t),
+                          -amp * w**3 * np.cos(w * t)]])
 
     return trj.Trajectory("sine", xy)
 
@@ -60,24 +62,28 @@ def sampled_margins(kg: dict, ki: dict) -> list[float] | None:
     return out
 
 
-def performance(kg: dict, ki: dict) -> dict[str, tuple[float, float, float]] | None:
+def performance(kg: dict, ki: dict) -> dict[str, tuple[float, ...]] | None:
     """(final error cm, time to 5 cm s, RMS cm of the second half) per path, or None if a trial fails."""
     out = {}
-    for name, tr, n in (("line", trj.line(), 4), ("circle", trj.circle(), 4), ("sine", sine(), 2), ("lemniscate", trj.lemniscate(), 2)):
+    for name, tr, n in (("line", trj.line(), 4), ("circle", trj.circle(), 4), ("sine", sine(), 2),
+                        ("lemniscate", trj.lemniscate(), 2)):
         rows = []
         for i in range(n):
             x0 = random_initial_condition(tr, 2019 + i, InitialConditionSpec())
-            r = simulate(make_plant("resolved", P), controller(kg, ki), tr, x0, 200.0, 0.66, StateEstimator("beat_mean"))
+            r = simulate(make_plant("resolved", P), controller(kg, ki), tr, x0, 200.0, 0.66,
+                         StateEstimator("beat_mean"))
             if not r.ok:
                 return None
             m, e = r.metrics(), r.position_error()
-            rows.append((100 * m["final_error"], m["t_converge"], 100 * float(np.sqrt(np.mean(e[r.t_fine > 100] ** 2)))))
+            rows.append((100 * m["final_error"], m["t_converge"],
+                         100 * float(np.sqrt(np.mean(e[r.t_fine > 100] ** 2)))))
         out[name] = tuple(float(v) for v in np.mean(rows, axis=0))
     return out
 
 
 def score(pf: dict) -> float:
-    return (pf["line"][1] + pf["circle"][1] + 10 * (pf["line"][0] + pf["circle"][0]) + 5 * (pf["sine"][2] + pf["lemniscate"][2]))
+    return (pf["line"][1] + pf["circle"][1] + 10 * (pf["line"][0] + pf["circle"][0])
+            + 5 * (pf["sine"][2] + pf["lemniscate"][2]))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -106,7 +112,8 @@ def main(argv: list[str] | None = None) -> int:
           f"and the current preset)")
     for sc, rr, kg, ki, pf in rows[:10]:
         print(f"score {sc:.1f}  radii {np.round(rr, 3).tolist()}  K {({k: round(v, 3) for k, v in kg.items()})}  "
-              f"ki {({k: round(v, 3) for k, v in ki.items()})}  {({k: tuple(round(x, 2) for x in v) for k, v in pf.items()})}")
+              f"ki {({k: round(v, 3) for k, v in ki.items()})}  "
+              f"{({k: tuple(round(x, 2) for x in v) for k, v in pf.items()})}")
     return 0
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import sys
 import warnings
+from typing import Any
 
 import numpy as np
 
@@ -24,7 +25,7 @@ from robofish.runtime.scenario import Scenario
 TO_THE_END = DivergenceLimits(max_error_growth=float("inf"), max_eta_sign_changes=10**9)
 
 AHEAD = {"along_min": 0.0, "along_max": 0.4, "lateral": 0.15, "heading_deg": 180.0}
-ROWS = (
+ROWS: tuple[tuple[str, str, dict[str, Any]], ...] = (
     ("paper's law (as published)", "backstepping", {}),
     ("paper's law + ref at estimate time", "backstepping", {"ref_at_estimate_time": True}),
     ("integral law, paper's gains, ref at update time, no governor", "backstepping_integral",
@@ -49,7 +50,8 @@ def run(controller: str, options: dict, traj: str, initial: dict | None, n: int 
         tc.append(m["t_converge"])
         away.append(tm["last_away"])
         sat.append(tm["last_saturated"])
-    return {"ok": True, "final_cm": 100 * np.mean(fe), "t5": np.mean(tc), "away_max": np.max(away), "sat_max": np.max(sat)}
+    return {"ok": True, "final_cm": 100 * np.mean(fe), "t5": np.mean(tc), "away_max": np.max(away),
+            "sat_max": np.max(sat)}
 
 
 def main() -> int:

@@ -58,10 +58,12 @@ class HostCApi:
         sfx = "_f32" if f32 else ""
         casadi = [GEN_C / f"robofish_controller_step{sfx}.c"]
         if integral:  # -DROBOFISH_WITH_INTEGRAL and its two generated functions (robofish.mk's ROBOFISH_INTEGRAL = 1)
-            casadi += [GEN_C / f"robofish_controller_step_integral{sfx}.c", GEN_C / f"robofish_reference_governor{sfx}.c"]
+            casadi += [GEN_C / f"robofish_controller_step_integral{sfx}.c",
+                       GEN_C / f"robofish_reference_governor{sfx}.c"]
         defs = [*(["-DROBOFISH_FLOAT32"] if f32 else []), *(["-DROBOFISH_WITH_INTEGRAL"] if integral else [])]
         subprocess.run(["gcc", "-O2", "-std=c99", "-fPIC", "-shared", *defs,
-                        f"-I{GEN_C}", "-o", str(lib_path), str(GEN_C / "robofish.c"), *map(str, casadi), "-lm"], check=True)
+                        f"-I{GEN_C}", "-o", str(lib_path), str(GEN_C / "robofish.c"), *map(str, casadi), "-lm"],
+                       check=True)
         lib = ctypes.CDLL(str(lib_path))
         pre = "robofish_f32_" if f32 else "robofish_"
 
@@ -76,7 +78,7 @@ class HostCApi:
         self._out = Output()
         self._out_ptr = ctypes.addressof(self._out)
         self._real = real
-        
+
     def _arr(self, v):
         with np.errstate(over="ignore"):
             a = np.ascontiguousarray(v, dtype=self.dtype)
@@ -105,7 +107,8 @@ class HostCApi:
         (_, xp), (_, rp) = self._arr(x), self._arr(ref)
         st = self._step(self._ctrl, xp, rp, self._real(dt), self._out_ptr)
         o = self._out
-        return st, {n: np.array(getattr(o, n)[:] if k > 1 else getattr(o, n), dtype=np.float64) for n, k in OUTPUT_FIELDS}
+        return st, {n: np.array(getattr(o, n)[:] if k > 1 else getattr(o, n), dtype=np.float64)
+                    for n, k in OUTPUT_FIELDS}
 
     def run(self, x, lam, ref, p, k, cfg) -> tuple[int, str, dict | None]:
         """(status bits, stage "init"/"reset"/"step", outputs or None when rejected) for one controller period of

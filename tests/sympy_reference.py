@@ -21,7 +21,7 @@ from robofish.derivation.tracking import derive, error_definitions
 LD = np.longdouble
 
 
-def _lamb(args: list[sp.Symbol], exprs: list[sp.Expr]):  # type: ignore[no-untyped-def]
+def _lamb(args: list[sp.Symbol], exprs: list[sp.Expr]):
     f = sp.lambdify(args, exprs, modules=[NUMPY_FUNCTIONS, "numpy"], cse=False)
     return lambda *a: [np.broadcast_to(np.asarray(r, dtype=LD), np.shape(a[0])) for r in f(*a)]
 
@@ -52,7 +52,8 @@ def random_points(n: int, seed: int = 0) -> Points:
     """Random points covering the operating range (positions ~1 m, speeds <= 0.1 m/s, turn rates <= 1 rad/s)."""
     rng = np.random.default_rng(seed)
     x = np.column_stack(
-        [rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(-np.pi, np.pi, n), rng.uniform(-0.02, 0.1, n), rng.uniform(-0.03, 0.03, n), rng.uniform(-1, 1, n)]
+        [rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(-np.pi, np.pi, n), rng.uniform(-0.02, 0.1, n),
+         rng.uniform(-0.03, 0.03, n), rng.uniform(-1, 1, n)]
     )
     lam = rng.normal(0, [0.05, 0.01, 0.2, 0.1], (n, 4))
     speed = rng.uniform(0.005, 0.1, n)
@@ -94,7 +95,8 @@ class SympyLaw:
             self.names += ["Ex", "xi_dot_x", "xi_dot_y"]
             exprs += [d.Ex, d.xi_rates[S.XI[0]], d.xi_rates[S.XI[1]]]
         self._law = _lamb(law_args, exprs)
-        rates = [d.error_rates[S.Xe], d.error_rates[S.Ye], d.error_rates[S.psie], d.Ze_rate, d.dt(d.mu), d.dt(d.tau), d.dt(d.Z1), d.dt(d.Z2), d.dt(d.V2)]
+        rates = [d.error_rates[S.Xe], d.error_rates[S.Ye], d.error_rates[S.psie], d.Ze_rate, d.dt(d.mu), d.dt(d.tau),
+                 d.dt(d.Z1), d.dt(d.Z2), d.dt(d.V2)]
         if self.integral:
             rates.append(d.dt(d.Ex))
         self._rates = _lamb([*law_args, *S.U, *S.V], rates)
@@ -104,7 +106,8 @@ class SympyLaw:
         x, ref = pts.x.astype(LD), pts.ref.astype(LD)
         path = self._path(*ref.T)
         err = self._err(*x.T, *ref.T)
-        args = [*err, *x[:, 3:].T, *pts.lam.astype(LD).T, *path, *ref[:, 8:].T, *pts.p.astype(LD).T, *pts.k.astype(LD).T]
+        args = [*err, *x[:, 3:].T, *pts.lam.astype(LD).T, *path, *ref[:, 8:].T, *pts.p.astype(LD).T,
+                *pts.k.astype(LD).T]
         if self.integral:
             args += [*pts.xi.astype(LD).T, *pts.ki.astype(LD).T]
         return args
@@ -140,4 +143,5 @@ def assert_close(actual: np.ndarray, expected: np.ndarray, rtol: float, what: st
     floor = max(float(np.median(np.abs(e))), 1e-300)
     err = np.abs(a - e) / np.maximum(np.abs(e), floor)
     worst = int(np.argmax(err))
-    assert err[worst] <= rtol, f"{what}: relative error {err[worst]:.3e} > {rtol:.1e} at sample {worst} (got {a.flat[worst]!r}, expected {e.flat[worst]!r})"
+    assert err[worst] <= rtol, (f"{what}: relative error {err[worst]:.3e} > {rtol:.1e} at sample {worst} "
+                                f"(got {a.flat[worst]!r}, expected {e.flat[worst]!r})")

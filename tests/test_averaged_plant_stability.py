@@ -24,13 +24,15 @@ def box_grid(n_v: int, n_w: int) -> list[np.ndarray]:
     """Starts on a grid over the accepted box: V_cx, V_cy in [-2, 2] with |V| <= 2, omega_z in [-30, 30]."""
     v = np.linspace(-LIM.max_speed, LIM.max_speed, n_v)
     w = np.linspace(-LIM.max_yaw_rate, LIM.max_yaw_rate, n_w)
-    return [np.array([0.1, -0.05, 0.3, a, b, c]) for a, b, c in itertools.product(v, v, w) if np.hypot(a, b) <= LIM.max_speed]
+    return [np.array([0.1, -0.05, 0.3, a, b, c]) for a, b, c in itertools.product(v, v, w)
+            if np.hypot(a, b) <= LIM.max_speed]
 
 
 def _reference(x: np.ndarray, u: np.ndarray, holds: int, n: int = 512) -> np.ndarray:
     rk4 = G.averaged_rk4.fast
     for _ in range(holds * n):
-        (x,) = rk4(x, u, G.DEFAULT_PARAMS, HOLD / n)
+        # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
+        (x,) = rk4(x, u, G.DEFAULT_PARAMS, HOLD / n)  # type: ignore[arg-type]
         x = x.copy()
     return x
 

@@ -55,7 +55,9 @@ def test_non_numeric_and_missing_arguments():
         backstepping_law(X, LAM, REF)
 
 
-@pytest.mark.parametrize("name,value", [("m_b", 0.0), ("J_bz", -1.0), ("d", 0.0), ("L", -0.1), ("S", 0.0), ("rho", -1.0), ("omega_a", 0.0), ("C_D", -0.1)])
+@pytest.mark.parametrize("name,value",
+                         [("m_b", 0.0), ("J_bz", -1.0), ("d", 0.0), ("L", -0.1), ("S", 0.0), ("rho", -1.0),
+                          ("omega_a", 0.0), ("C_D", -0.1)])
 def test_non_physical_parameters_rejected(name, value):
     with pytest.raises(ValueError, match=name):
         make_params(**{name: value})
@@ -105,7 +107,8 @@ def test_eta_singular_is_flagged_and_finite():
     from scipy.optimize import brentq
 
     def eta(xa: float) -> float:
-        return backstepping_law(np.array([xa, 0, 0, 0.02, 0, 0]), LAM, REF, DEFAULT_PARAMS, DEFAULT_GAINS).eta
+        # the generated call is typed to return the base Result (typed per function by issue 13 part B)
+        return backstepping_law(np.array([xa, 0, 0, 0.02, 0, 0]), LAM, REF, DEFAULT_PARAMS, DEFAULT_GAINS).eta  # type: ignore[attr-defined]
 
     xs = brentq(eta, 0.0, 0.5, xtol=1e-15)
     assert 0.1 < xs < 0.15

@@ -65,7 +65,7 @@ def corpus(n_random: int = 9000, seed: int = 8) -> list[tuple[np.ndarray, ...]]:
         case = [x, lam, ref, p, k, cfg]
         for _ in range(rng.integers(0, 4)):
             vec = case[rng.integers(0, len(case))]
-            i = rng.integers(0, vec.size)
+            i = int(rng.integers(0, vec.size))
             r = rng.random()
             if r < 0.5:
                 vec[i] = SPECIALS[rng.integers(0, len(SPECIALS))]

@@ -29,7 +29,8 @@ def test_batch_is_bit_identical_to_single_calls(pts, threads):
     cases = {
         "backstepping_law": ([pts.x, pts.lam, pts.ref, pts.p, pts.k], [0, 1, 2, 3, 4]),
         "controller_step": ([pts.x, pts.lam, pts.ref, pts.p, pts.k, G.DEFAULT_CFG], [0, 1, 2, 3, 4]),
-        "controller_step_integral": ([pts.x, pts.lam, pts.xi, pts.ref, pts.p, pts.k, pts.ki, G.DEFAULT_CFG], [0, 1, 2, 3, 4, 5, 6]),
+        "controller_step_integral": ([pts.x, pts.lam, pts.xi, pts.ref, pts.p, pts.k, pts.ki, G.DEFAULT_CFG],
+                                     [0, 1, 2, 3, 4, 5, 6]),
         "tail_map_jacobian": ([pts.u], [0]),  # a matrix output
         "averaged_rk4": ([pts.x, pts.u, pts.p, np.full(N, 0.05)], [0, 1, 2, 3]),
     }

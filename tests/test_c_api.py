@@ -76,11 +76,13 @@ def test_header_documents_layout_and_status(tmp_path):
     assert not re.search(r"#define ROBOFISH_N_[A-Z]", h)
     assert "flags = 0" not in h and "lam_next[i] = lambda[i] if that" in h
     # extern "C" opens and closes under __cplusplus (that it works is proven by the C++ link test in c-test)
-    assert re.search(r'#ifdef __cplusplus\nextern "C" \{\n#endif', h) and re.search(r'#ifdef __cplusplus\n\} /\* extern "C" \*/\n#endif', h)
+    assert (re.search(r'#ifdef __cplusplus\nextern "C" \{\n#endif', h)
+            and re.search(r'#ifdef __cplusplus\n\} /\* extern "C" \*/\n#endif', h))
     c = (tmp_path / "robofish.c").read_text()
     assert "malloc(" not in c and "<stdio.h>" not in c
     # the static asserts are real declarations (negative array size), one per work size
-    assert re.search(r"#define ROBOFISH_STATIC_ASSERT\(cond, tag\) typedef char robofish_static_assert_##tag\[\(cond\) \? 1 : -1\]", c)
+    assert re.search(r"#define ROBOFISH_STATIC_ASSERT\(cond, tag\) typedef char robofish_static_assert_##tag\[\(cond\) "
+                     r"\? 1 : -1\]", c)
     for w in ("ARG", "RES", "IW", "W"):
         assert f"ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_{w} <= ROBOFISH_SZ_{w}_BOUND" in c, w
     # parameter combination rules go through the same translator as the gain conditions (numbers wrapped)
@@ -165,7 +167,8 @@ def test_gain_conditions_match_python(tmp_path):
 
     gen = render_fresh(tmp_path / "gen")
     rng = np.random.default_rng(0)
-    gains = [np.asarray(g.DEFAULT_GAINS, float)] + [np.asarray(g.DEFAULT_GAINS) * rng.uniform(0.1, 3.0, 10) for _ in range(20)]
+    gains = [np.asarray(g.DEFAULT_GAINS, float)] + [np.asarray(g.DEFAULT_GAINS) * rng.uniform(0.1, 3.0, 10)
+                                                    for _ in range(20)]
     src = tmp_path / "gc.c"
     rows = ",\n".join("{" + ", ".join(float(v).hex() for v in k) + "}" for k in gains)
     src.write_text('#include <stdio.h>\n#include "robofish.h"\nstatic const double K[][ROBOFISH_NK] = {' + rows + '};\n'
@@ -198,7 +201,8 @@ def test_golden_covers_domain_rules_and_perturbed_settings(tmp_path):
               "init_alpha_a_max_above": golden.ERR_CFG}
     for name, bits in expect.items():
         assert status[name] & 0xFFF0 == bits, name
-    for name in ("zeta_dt_at_bound", "zeta_dt_step_ok", "small_alpha_a_max", "asym_alpha0_sat_low", "limits_at_half_pi"):
+    for name in ("zeta_dt_at_bound", "zeta_dt_step_ok", "small_alpha_a_max", "asym_alpha0_sat_low",
+                 "limits_at_half_pi"):
         assert status[name] & 0xFFF0 == 0, name
     assert any(n.startswith("pert_circle_") for n in status) and any(n.startswith("asym_sine_") for n in status)
     # perturbed cases really use non-default p and k
@@ -218,7 +222,8 @@ def test_makefile_fragment_dir_fixed_at_include_time(tmp_path):
     (tmp_path / "other.mk").write_text("OTHER := 1\n")
     (tmp_path / "Makefile").write_text(f"include {gen}/robofish.mk\ninclude other.mk\n"
                                        "show:\n\t@echo $(ROBOFISH_DIR) $(ROBOFISH_API_SRC)\n")
-    out = subprocess.run(["make", "-s", "-C", str(tmp_path), "show"], capture_output=True, text=True, check=True).stdout.split()
+    out = subprocess.run(["make", "-s", "-C", str(tmp_path), "show"], capture_output=True, text=True,
+                         check=True).stdout.split()
     assert out == [str(gen), f"{gen}/robofish.c"]
     out = subprocess.run(["make", "-s", "-C", str(tmp_path), "show", "ROBOFISH_DIR=/x"], capture_output=True, text=True,
                          check=True).stdout.split()

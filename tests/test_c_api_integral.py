@@ -16,14 +16,15 @@ from robofish.runtime.loop import simulate
 from robofish.runtime.plants import make_plant
 from robofish.runtime.scenario import InitialConditionSpec, random_initial_condition
 
-pytestmark = [pytest.mark.skipif(not have_generated(), reason="generated C missing"), pytest.mark.usefixtures("quiet_warnings")]
+pytestmark = [pytest.mark.skipif(not have_generated(), reason="generated C missing"),
+              pytest.mark.usefixtures("quiet_warnings")]
 NOT_BUILT, NOT_INIT, GOVERNED = 0x8000, 0x0200, 0x0008
 
 
 class CApiController:
     """The host-built C API as a runtime Controller (what a firmware does per hold)."""
 
-    def __init__(self, api: HostCApi, like) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, api: HostCApi, like) -> None:
         self.api, self.like = api, like
         self.name, self.ref_at_estimate_time = "c_api", like.ref_at_estimate_time
 
@@ -36,7 +37,7 @@ class CApiController:
     def internal_state(self) -> np.ndarray:
         return self.state.copy()
 
-    def step(self, t, x_hat, ref, dt):  # type: ignore[no-untyped-def]
+    def step(self, t, x_hat, ref, dt):
         st, o = self.api.step(x_hat, ref, dt)
         if st & ERR_MASK:
             raise ValueError(f"C API status {st:#x}")
@@ -63,7 +64,8 @@ def test_c_api_closed_loop_is_bit_identical_to_python(api, name, options, traj, 
     for use_c in (False, True):
         py, _ = build_backstepping(name, G.DEFAULT_PARAMS, dict(options))
         ctrl = CApiController(api, py) if use_c else py
-        runs.append(simulate(make_plant("resolved", G.DEFAULT_PARAMS), ctrl, tr, x0, 80.0, 0.66, StateEstimator("beat_mean")))
+        runs.append(simulate(make_plant("resolved", G.DEFAULT_PARAMS), ctrl, tr, x0, 80.0, 0.66,
+                             StateEstimator("beat_mean")))
     a, b = runs
     assert a.ok and b.ok
     for series in ("tail", "u", "v", "ctrl_state", "x", "x_fine"):
@@ -91,7 +93,8 @@ def test_c_api_integral_rules(api):
     assert api.set_governor(G.DEFAULT_GOVERNOR) == 0 and api.set_governor(None) == 0
     # the governor flags its action in the status
     assert api.set_governor(G.DEFAULT_GOVERNOR) == 0
-    st, o = api.step(np.array([0.35, 0.0, 0.0, 0.0, 0.0, 0.0]), np.array([0, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0.0]), 0.6667)
+    st, o = api.step(np.array([0.35, 0.0, 0.0, 0.0, 0.0, 0.0]), np.array([0, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0.0]),
+                     0.6667)
     assert st & GOVERNED and 0 < o["g"] < 1 and not st & ERR_MASK
 
 

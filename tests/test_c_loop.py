@@ -51,7 +51,8 @@ def _assert_identical(a, b):
     ("backstepping", {}, "circle", "resolved", "beat_mean", InitialConditionSpec(), 0.66),
     ("backstepping", {"governor": True, "ref_at_estimate_time": True}, "line", "resolved", "beat_mean", AHEAD, 0.66),
     ("backstepping_integral", {}, "circle", "resolved", "beat_mean", AHEAD, 0.66),
-    ("backstepping_integral", {"governor": False}, "lemniscate", "resolved_tip", "latest", InitialConditionSpec(), 0.66),
+    ("backstepping_integral", {"governor": False}, "lemniscate", "resolved_tip", "latest",
+     InitialConditionSpec(), 0.66),
     ("backstepping_integral", {}, "line", "resolved", "beat_mean", InitialConditionSpec(), 1.33),  # two beats per hold
 ])
 def test_c_loop_is_bit_identical_to_the_python_loop(name, options, traj, plant, estimator, spec, t_s):

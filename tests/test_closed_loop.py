@@ -34,7 +34,7 @@ def line_reference(t: float) -> np.ndarray:
     return np.array([0.02 * t, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0])
 
 
-def _rhs(k: np.ndarray, ref_of_t, saturate: bool):  # type: ignore[no-untyped-def]
+def _rhs(k: np.ndarray, ref_of_t, saturate: bool):
     law, dyn, aux, inv = backstepping_law.fast, averaged_dynamics.fast, aux_rhs.fast, tail_inverse.fast
 
     def rhs(t: float, z: np.ndarray) -> np.ndarray:
@@ -47,7 +47,7 @@ def _rhs(k: np.ndarray, ref_of_t, saturate: bool):  # type: ignore[no-untyped-de
     return rhs
 
 
-def _errors(sol, ts, k, ref_of_t):  # type: ignore[no-untyped-def]
+def _errors(sol, ts, k, ref_of_t):
     out = []
     for t in ts:
         z = sol.sol(t)
@@ -79,7 +79,8 @@ def test_saturated_compensated_errors_decay_exactly():
     """Large initial error: the tail limits are active; with the auxiliary system Zbar decays as designed."""
     k = GOOD_GAINS
     x0 = np.array([-0.3, 0.25, 1.2, 0.0, 0.0, 0.0])
-    sol = integrate(_rhs(k, line_reference, saturate=True), np.concatenate([x0, np.zeros(4)]), 30.0, rtol=1e-10, atol=1e-12)
+    sol = integrate(_rhs(k, line_reference, saturate=True), np.concatenate([x0, np.zeros(4)]), 30.0, rtol=1e-10,
+                    atol=1e-12)
     ts = np.linspace(0, 30, 121)
     errs = _errors(sol, ts, k, line_reference)
     saturated = [tail_inverse(e[3], DEFAULT_CFG).saturated for e in errs]
@@ -105,7 +106,8 @@ def test_paper_gains_allow_V2_to_increase():
     # choose omega_z so that Zbar_e = Zbar_2/(2 K_Ze), then V_cx so that Zbar_1 = 0 (X_e = 0 already)
     from scipy.optimize import brentq
 
-    wz = brentq(lambda w: backstepping_law(state(w, 0.02), np.zeros(4), ref, P, k).Ze - backstepping_law(state(w, 0.02), np.zeros(4), ref, P, k).Z2 / (2 * kze), -2, 2)
+    wz = brentq(lambda w: backstepping_law(state(w, 0.02), np.zeros(4), ref, P, k).Ze
+                - backstepping_law(state(w, 0.02), np.zeros(4), ref, P, k).Z2 / (2 * kze), -2, 2)
     vcx = brentq(lambda s: backstepping_law(state(wz, s), np.zeros(4), ref, P, k).Z1, -1, 1)
     x = state(wz, vcx)
     r = backstepping_law(x, np.zeros(4), ref, P, k)

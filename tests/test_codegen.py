@@ -36,7 +36,8 @@ def test_generation_is_deterministic(tmp_path):
 
 
 def _casadi_sources():
-    return sorted(p for p in (GEN / "c").glob("robofish_*.c") if p.stem.removesuffix("_f32") .removeprefix("robofish_") in FUNCTIONS)
+    return sorted(p for p in (GEN / "c").glob("robofish_*.c")
+                  if p.stem.removesuffix("_f32") .removeprefix("robofish_") in FUNCTIONS)
 
 
 def test_every_c_file_says_generated_template_and_op_count():
@@ -51,7 +52,8 @@ def test_every_c_file_says_generated_template_and_op_count():
 def test_c_compiles_strict(tmp_path):
     for src in _casadi_sources():
         flags = STRICT + (["-Wdouble-promotion"] if src.stem.endswith("_f32") else [])
-        r = subprocess.run(["gcc", *flags, str(src), "-o", str(tmp_path / (src.stem + ".o"))], capture_output=True, text=True)
+        r = subprocess.run(["gcc", *flags, str(src), "-o", str(tmp_path / (src.stem + ".o"))], capture_output=True,
+                           text=True)
         assert r.returncode == 0, f"{src.name}:\n{r.stderr}"
 
 
@@ -86,7 +88,8 @@ class Block:
 sys.meta_path.insert(0, Block())
 import numpy as np
 import robofish.generated as g
-r = g.backstepping_law(np.array([0, 0.01, 0, 0.02, 0, 0.]), np.zeros(4), np.array([0, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0]), g.DEFAULT_PARAMS, g.DEFAULT_GAINS)
+r = g.backstepping_law(np.array([0, 0.01, 0, 0.02, 0, 0.]), np.zeros(4),
+                       np.array([0, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0]), g.DEFAULT_PARAMS, g.DEFAULT_GAINS)
 assert np.all(np.isfinite(r.v))
 import robofish.runtime as rt
 for m in pkgutil.iter_modules(rt.__path__):

@@ -60,7 +60,8 @@ def _rand_spd(rng, n=6):
 def test_ekf_predict_is_the_rk4_step_and_its_exact_jacobian():
     rng = np.random.default_rng(5)
     for _ in range(20):
-        x = np.concatenate([rng.uniform(-1, 1, 3), rng.uniform(0.01, 0.08, 1), rng.uniform(-0.02, 0.02, 1), rng.uniform(-0.5, 0.5, 1)])  # V_cx away from 0, where beta = atan(V_cy/V_cx) jumps
+        x = np.concatenate([rng.uniform(-1, 1, 3), rng.uniform(0.01, 0.08, 1), rng.uniform(-0.02, 0.02, 1),
+                            rng.uniform(-0.5, 0.5, 1)])  # V_cx away from 0, where beta = atan(V_cy/V_cx) jumps
         u, h = rng.uniform([0, -0.2], [0.6, 0.2]), 0.083
         cov, q = _rand_spd(rng), rng.uniform(1e-8, 1e-3, 6)
         r = G.ekf_predict(x, cov, u, P, h, q)

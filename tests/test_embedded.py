@@ -27,8 +27,8 @@ def test_double_symbol_check():
 
     syms = ["__aeabi_dmul", "__aeabi_i2d", "__aeabi_f2d", "__aeabi_d2f", "__aeabi_fmul", "__aeabi_f2iz", "sinf",
             "atan2f", "sqrt", "cos", "expl", "memset", "floorf", "ldexp"]
-    assert re_.double_symbols(syms) == sorted(["__aeabi_dmul", "__aeabi_i2d", "__aeabi_f2d", "__aeabi_d2f", "sqrt", "cos",
-                                               "expl", "ldexp"])
+    assert re_.double_symbols(syms) == sorted(["__aeabi_dmul", "__aeabi_i2d", "__aeabi_f2d", "__aeabi_d2f",
+                                               "sqrt", "cos", "expl", "ldexp"])
 
 
 def test_make_embedded_report(tmp_path):
@@ -106,7 +106,8 @@ def test_other_targets_report(tmp_path, target):
                         str(build), "--target", target], capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout[-4000:] + p.stderr[-2000:]
     rep = json.loads((build / f"report_{target}.json").read_text())
-    assert set(rep["results"]) == {f"{p} {o}{i}" for p in ("float32", "double") for o in ("-O2", "-Os") for i in ("", " integral")}
+    assert set(rep["results"]) == {f"{p} {o}{i}" for p in ("float32", "double") for o in ("-O2", "-Os")
+                                   for i in ("", " integral")}
     for key, r in rep["results"].items():
         assert r["target"] == target
         assert r["qemu"]["FW_RESULT"] == "PASS" and r["qemu"]["FW_GOLDEN"]["failures"] == 0, key
@@ -144,7 +145,8 @@ def test_firmware_example_builds_and_runs_per_target(tmp_path, target):
     """examples/firmware: one variable (TARGET) selects the core; the float32 build runs under QEMU (exit 0)."""
     if any(shutil.which(t) is None for t in (RV_TOOLS if target == "rv32" else TOOLS)):
         pytest.skip("toolchain / QEMU not installed")
-    p = subprocess.run(["make", "-s", "-C", str(ROOT / "examples" / "firmware"), f"TARGET={target}", f"BUILD={tmp_path}",
+    p = subprocess.run(["make", "-s", "-C", str(ROOT / "examples" / "firmware"), f"TARGET={target}",
+                        f"BUILD={tmp_path}",
                         "run"], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stdout + p.stderr
     assert (tmp_path / "robofish_example.elf").exists() and "robofish_example.elf" in p.stdout  # size output

@@ -30,11 +30,12 @@ def test_averaged_jacobian_matches_fd():
     rng = np.random.default_rng(11)
     p = DEFAULT_PARAMS
     for _ in range(200):
-        x = np.array([rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3), rng.uniform(0.005, 0.1), rng.uniform(-0.03, 0.03), rng.uniform(-1, 1)])
+        x = np.array([rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3), rng.uniform(0.005, 0.1),
+                      rng.uniform(-0.03, 0.03), rng.uniform(-1, 1)])
         u = np.array([rng.uniform(0, 0.8), rng.uniform(-0.2, 0.2)])
         jac = averaged_dynamics_jacobian(x, u, p)
-        fa = _central(lambda z: averaged_dynamics(z, u, p).xdot, x, 1e-6 * np.maximum(np.abs(x), 1e-2))
-        fb = _central(lambda w: averaged_dynamics(x, w, p).xdot, u, np.full(2, 1e-6))
+        fa = _central(lambda z: averaged_dynamics(z, u, p).xdot, x, 1e-6 * np.maximum(np.abs(x), 1e-2))  # noqa: B023
+        fb = _central(lambda w: averaged_dynamics(x, w, p).xdot, u, np.full(2, 1e-6))  # noqa: B023
         np.testing.assert_allclose(jac.A, fa, rtol=1e-6, atol=1e-7 * np.max(np.abs(fa)))
         np.testing.assert_allclose(jac.B, fb, rtol=1e-6, atol=1e-9)
 
@@ -48,7 +49,7 @@ def test_tail_map_jacobian_matches_fd():
     rng = np.random.default_rng(12)
     for _ in range(200):
         tail = np.array([rng.uniform(-0.87, 0.87), rng.uniform(0.01, 0.52)])
-        fd = _central(lambda z: tail_map(z).u, tail, np.full(2, 1e-6))
+        fd = _central(lambda z: tail_map(z).u, tail, np.full(2, 1e-6))  # noqa: B023
         np.testing.assert_allclose(tail_map_jacobian(tail).J, fd, rtol=1e-7, atol=1e-10)
 
 

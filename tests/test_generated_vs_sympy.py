@@ -18,7 +18,9 @@ def reference():
     pts = random_points(N, seed=1)
     ref = sympy_law().law(pts)
     # keep points away from the documented guard bands (eta floor, slow reference)
-    eta_floor = 1e-3 * pts.p[:, 15] ** 2 * np.abs(pts.p[:, 14] * (-pts.p[:, 12] * np.pi / 4 * pts.p[:, 5] * pts.p[:, 11] ** 2 * pts.p[:, 10] ** 2 / (4 * (pts.p[:, 3] - pts.p[:, 4]))))
+    eta_floor = 1e-3 * pts.p[:, 15] ** 2 * np.abs(pts.p[:, 14] * (-pts.p[:, 12] * np.pi / 4 * pts.p[:, 5]
+                                                                  * pts.p[:, 11] ** 2 * pts.p[:, 10] ** 2
+                                                                  / (4 * (pts.p[:, 3] - pts.p[:, 4]))))
     keep = np.abs(np.asarray(ref["eta"], dtype=float)) > 10 * eta_floor
     assert keep.sum() >= 1000
     return pts, ref, keep

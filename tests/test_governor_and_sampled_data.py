@@ -27,7 +27,8 @@ def _rho(x, ref, g):
 
 
 def test_eta_vanishes_on_the_parabola_ahead_of_the_reference():
-    """eta (eq. 43) = 0 on X_e = 1/(k1 k2 u_r) + K_f c8/(K_m c9) + (k2 u_r/k1) Y_e^2 (erratum 9): ~0.124 + 0.253 Y_e^2."""
+    """eta (eq. 43) = 0 on X_e = 1/(k1 k2 u_r) + K_f c8/(K_m c9) + (k2 u_r/k1) Y_e^2 (erratum 9):
+    ~0.124 + 0.253 Y_e^2."""
     for ye in (0.0, 0.1, -0.2):
         xe = 0.1242 + 0.2532 * ye**2
         lo = G.backstepping_law(np.array([xe - 0.002, ye, 0, 0.02, 0, 0]), np.zeros(4), LINE, P, G.DEFAULT_GAINS).eta
@@ -63,7 +64,8 @@ def test_governor_picks_the_largest_admissible_scale():
 
 
 def test_path_symmetry_maps_the_reference_onto_itself():
-    for tr in (trj.line(speed=0.03, heading=0.4), trj.circle(), trj.circle(radius=0.3, rate=0.05, clockwise=False, center=(1, 2))):
+    for tr in (trj.line(speed=0.03, heading=0.4), trj.circle(),
+               trj.circle(radius=0.3, rate=0.05, clockwise=False, center=(1, 2))):
         sym = path_symmetry(tr)
         for t, tau in ((0.0, 0.667), (3.0, 5.0)):
             a, b = tr.jet(t), tr.jet(t + tau)
@@ -75,7 +77,9 @@ def test_path_symmetry_maps_the_reference_onto_itself():
         path_symmetry(trj.lemniscate())
 
 
-@pytest.mark.parametrize("name,plant", [("backstepping", "resolved"), ("backstepping_integral", "resolved"), ("backstepping_integral", "averaged")])
+@pytest.mark.parametrize("name,plant",
+                         [("backstepping", "resolved"), ("backstepping_integral", "resolved"),
+                          ("backstepping_integral", "averaged")])
 def test_one_hold_jacobian_matches_finite_differences(name, plant):
     ctrl, _ = build_backstepping(name, P, {})
     m = OneHoldMap(ctrl, plant, P, trj.circle(), 0.66)
@@ -113,7 +117,8 @@ def test_gain_report_and_the_variants_default_gains():
 
 
 def _trials(controller: str, traj: str, initial: dict | None = None, n: int = 10) -> list:
-    return [Scenario(trajectory=traj, controller=controller, duration=150.0, seed=2019 + i, initial=dict(initial or {})).run()
+    return [Scenario(trajectory=traj, controller=controller, duration=150.0, seed=2019 + i,
+                     initial=dict(initial or {})).run()
             for i in range(n)]
 
 

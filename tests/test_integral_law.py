@@ -40,7 +40,8 @@ def test_integral_law_first_stage_and_V2_rate():
     v2dot = d.dt(d.V2).subs(rates).subs({S.v1: v1, S.v2: v2})
     form = closed_loop_V2_rate().subs({xb: d.Xe_bar, zb: d.Ze_bar, z1: d.Z1, z2: d.Z2})
     pts = random_points(5, seed=3)
-    sub_syms = [*S.ERROR, S.Vcx, S.Vcy, S.wz, *S.LAM, *S.PATH, S.ur, S.ur1, S.ur2, *S.P_VECTOR, *S.K_VECTOR, *S.XI, *S.KI_VECTOR]
+    sub_syms = [*S.ERROR, S.Vcx, S.Vcy, S.wz, *S.LAM, *S.PATH, S.ur, S.ur1, S.ur2, *S.P_VECTOR, *S.K_VECTOR, *S.XI,
+                *S.KI_VECTOR]
     f = sp.lambdify(sub_syms, [v2dot, form], "mpmath")
     law = sympy_law("consistent", "integral")
     for i in range(5):
@@ -64,7 +65,9 @@ def reference():
     pts = random_points(N, seed=5)
     ref = sympy_law("consistent", "integral").law(pts)
     eta = np.abs(np.asarray(ref["eta"], dtype=float))
-    keep = eta > 10 * 1e-3 * pts.p[:, 15] ** 2 * np.abs(pts.p[:, 14] * pts.p[:, 12] * np.pi / 4 * pts.p[:, 5] * pts.p[:, 11] ** 2 * pts.p[:, 10] ** 2 / (4 * (pts.p[:, 3] - pts.p[:, 4])))
+    keep = eta > 10 * 1e-3 * pts.p[:, 15] ** 2 * np.abs(pts.p[:, 14] * pts.p[:, 12] * np.pi / 4 * pts.p[:, 5]
+                                                        * pts.p[:, 11] ** 2 * pts.p[:, 10] ** 2
+                                                        / (4 * (pts.p[:, 3] - pts.p[:, 4])))
     assert keep.sum() >= 500
     return pts, ref, keep
 
@@ -72,7 +75,8 @@ def reference():
 @pytest.mark.parametrize("precision,rtol", [("double", 1e-12), ("float32", 1e-4)])
 def test_integral_law_matches_sympy(reference, precision, rtol):
     pts, ref, keep = reference
-    fn = G.backstepping_law_integral if precision == "double" else G.load("backstepping_law_integral", precision="float32")
+    fn = (G.backstepping_law_integral if precision == "double"
+          else G.load("backstepping_law_integral", precision="float32"))
     rows = [fn(*pts.row_integral(i)) for i in np.flatnonzero(keep)]
     got = {n: np.array([getattr(r, n) for r in rows]) for n in ("Ze", "mu", "tau", "eta", "Z1", "Z2", "V2", "Ex")}
     v = np.array([r.v for r in rows])
@@ -88,17 +92,19 @@ def test_integral_law_matches_sympy(reference, precision, rtol):
 def test_integral_law_rates_match_sympy():
     pts = random_points(N, seed=6)
     ref = sympy_law("consistent", "integral").rates(pts)
-    got = np.array([G.law_rates_integral(pts.x[i], pts.lam[i], pts.xi[i], pts.ref[i], pts.u[i], pts.v[i], pts.p[i], pts.k[i], pts.ki[i]).rates
+    got = np.array([G.law_rates_integral(pts.x[i], pts.lam[i], pts.xi[i], pts.ref[i], pts.u[i], pts.v[i], pts.p[i],
+                                         pts.k[i], pts.ki[i]).rates
                     for i in range(N)])
     for j, name in enumerate(["Xe'", "Ye'", "psie'", "Ze'", "mu'", "tau'", "Z1'", "Z2'", "V2'", "Ex'"]):
         assert_close(got[:, j], ref[:, j], 1e-12, name)
 
 
 # ---- finite differences and exact decay on the averaged model --------------------------------------------
-def _closed_loop_rhs(k, ki, ref_of_t, saturate: bool):  # type: ignore[no-untyped-def]
+def _closed_loop_rhs(k, ki, ref_of_t, saturate: bool):
     """[x (6), lam (4), xi (2)] under the continuous-time integral law (xi' = g(e) as derived)."""
     law, dyn, aux, inv = G.backstepping_law_integral.fast, G.averaged_dynamics.fast, G.aux_rhs.fast, G.tail_inverse.fast
-    idx_v, idx_xi = 0, [o[0] for o in G.FUNCTIONS["backstepping_law_integral"]["outputs"]].index("xi_dot")
+    # the generated call is typed to return the base Result (typed per function by issue 13 part B)
+    idx_v, idx_xi = 0, [o[0] for o in G.FUNCTIONS["backstepping_law_integral"]["outputs"]].index("xi_dot")  # type: ignore[attr-defined]
 
     def rhs(t: float, z: np.ndarray) -> np.ndarray:
         x, lam, xi, ref = z[:6], z[6:10], z[10:], ref_of_t(t)
@@ -115,7 +121,8 @@ def _line(t: float) -> np.ndarray:
     return np.array([0.02 * t, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0])
 
 
-@pytest.mark.parametrize("ref_of_t,saturate", [(_line, False), (wavy_reference, False), (_line, True)], ids=["line", "wavy", "line-saturated"])
+@pytest.mark.parametrize("ref_of_t,saturate", [(_line, False), (wavy_reference, False), (_line, True)],
+                         ids=["line", "wavy", "line-saturated"])
 def test_compensated_errors_decay_exactly(ref_of_t, saturate):
     """Zbar_1(t) = Zbar_1(0) e^{-K_1 t}, Zbar_2(t) = Zbar_2(0) e^{-K_2 t} with the integral states running."""
     x0 = np.array([-0.3, 0.25, 1.2, 0.0, 0.0, 0.0]) if saturate else np.array([-0.03, 0.02, 0.2, 0.01, 0.0, 0.0])
@@ -123,9 +130,11 @@ def test_compensated_errors_decay_exactly(ref_of_t, saturate):
     T = 30.0 if saturate else 20.0
     sol = integrate(_closed_loop_rhs(K, KI, ref_of_t, saturate), z0, T, rtol=1e-11, atol=1e-13)
     ts = np.linspace(0, T, 81)
-    outs = [G.backstepping_law_integral(sol.sol(t)[:6], sol.sol(t)[6:10], sol.sol(t)[10:], ref_of_t(t), P, K, KI) for t in ts]
+    outs = [G.backstepping_law_integral(sol.sol(t)[:6], sol.sol(t)[6:10], sol.sol(t)[10:], ref_of_t(t), P, K, KI)
+            for t in ts]
     if saturate:
-        assert sum(G.tail_inverse(o.v, G.DEFAULT_CFG).saturated for o in outs) >= 10, "the test must exercise saturation"
+        assert sum(G.tail_inverse(o.v, G.DEFAULT_CFG).saturated for o in outs) >= 10, (
+            "the test must exercise saturation")
     k1, k2 = K[G.GAIN_NAMES.index("K_1")], K[G.GAIN_NAMES.index("K_2")]
     z1_0, z2_0 = outs[0].Z1, outs[0].Z2
     assert abs(z1_0) > 1e-3 and abs(z2_0) > 1e-3
@@ -166,7 +175,8 @@ def test_controller_step_integral_composes_law_inverse_and_updates():
     k_ix, k_iy, band_x, angle_max = (KI[names.index(n)] for n in ("k_ix", "k_iy", "band_x", "angle_max"))
     n_sat = 0
     for _ in range(200):
-        x = np.array([rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-1, 1), rng.uniform(0, 0.05), rng.uniform(-0.01, 0.01), rng.uniform(-0.3, 0.3)])
+        x = np.array([rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-1, 1), rng.uniform(0, 0.05),
+                      rng.uniform(-0.01, 0.01), rng.uniform(-0.3, 0.3)])
         lam, xi = rng.normal(0, 0.01, 4), rng.normal(0, 0.2, 2)
         ref = _line(rng.uniform(0, 100))
         law = G.backstepping_law_integral(x, lam, xi, ref, P, K, KI)
@@ -191,7 +201,8 @@ def test_controller_step_integral_float32_matches_double():
     rng = np.random.default_rng(8)
     f32 = G.load("controller_step_integral", precision="float32")
     for _ in range(100):
-        x = np.array([rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5), 0.02, 0.0, rng.uniform(-0.1, 0.1)])
+        x = np.array([rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5), 0.02, 0.0,
+                      rng.uniform(-0.1, 0.1)])
         args = (x, np.zeros(4), rng.normal(0, 0.1, 2), _line(10.0), P, K, KI, G.DEFAULT_CFG)
         a, b = G.controller_step_integral(*args), f32(*args)
         np.testing.assert_allclose(b.tail, a.tail, atol=2e-4)

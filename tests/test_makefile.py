@@ -48,7 +48,8 @@ def test_setup_system_runs_apt_get_only_for_missing_packages(tmp_path):
     (fake / "apt-get").chmod(0o755)
     env = dict(os.environ, PATH=f"{fake}:{os.environ['PATH']}")
     env.pop("ROBOFISH_NO_APT", None)
-    installed = subprocess.run(["dpkg-query", "-W", "-f=${Package}\\n", "make"], capture_output=True, text=True).stdout.split()
+    installed = subprocess.run(["dpkg-query", "-W", "-f=${Package}\\n", "make"], capture_output=True,
+                               text=True).stdout.split()
     if installed:  # every package of the list installed: no apt-get at all
         p = subprocess.run(["make", "-s", "-C", str(REPO), "setup-system", "APT_PACKAGES=make"], env=env,
                            capture_output=True, text=True)
@@ -57,7 +58,8 @@ def test_setup_system_runs_apt_get_only_for_missing_packages(tmp_path):
                        env=env, capture_output=True, text=True)
     assert p.returncode == 0 and "installing Debian packages: robofish-no-such-package" in p.stdout, p.stdout
     calls = log.read_text().splitlines()
-    assert calls[0].startswith("update") and calls[-1].endswith("robofish-no-such-package") and "make" not in calls[-1].split()
+    assert (calls[0].startswith("update") and calls[-1].endswith("robofish-no-such-package")
+            and "make" not in calls[-1].split())
     log.unlink()
     env["ROBOFISH_NO_APT"] = "1"
     p = subprocess.run(["make", "-s", "-C", str(REPO), "setup-system", "APT_PACKAGES=robofish-no-such-package"],

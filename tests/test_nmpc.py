@@ -129,7 +129,8 @@ def test_solvers_agree_at_a_converged_problem():
 @pytest.mark.parametrize("options, match", [({"horizon": 0}, "horizon"), ({"solver": "snopt"}, "solver"),
                                             ({"q_pos": -1.0}, "q_pos"), ({"horizn": 3}, "horizn"),
                                             ({"backend": "c", "solver": "ipopt"}, "backend"),
-                                            ({"disturbance_states": "some"}, "disturbance_states"), ({"cold_guess": "pi"}, "cold_guess")])
+                                            ({"disturbance_states": "some"}, "disturbance_states"),
+                                            ({"cold_guess": "pi"}, "cold_guess")])
 def test_bad_options_are_named(options, match):
     with pytest.raises(ValueError, match=match):
         Scenario.from_dict({"controller": "nmpc", "gains": options}).validate()

@@ -12,7 +12,8 @@ import pytest
 
 HERE = Path(__file__).resolve().parents[1] / "examples" / "notebooks"
 NOTEBOOKS = sorted(p.name for p in HERE.glob("*.ipynb"))
-pytestmark = pytest.mark.skipif(importlib.util.find_spec("nbclient") is None or importlib.util.find_spec("ipykernel") is None,
+pytestmark = pytest.mark.skipif(importlib.util.find_spec("nbclient") is None
+                                or importlib.util.find_spec("ipykernel") is None,
                                 reason="nbclient/ipykernel not installed (pip install 'robofish[test]')")
 
 
@@ -24,7 +25,8 @@ def test_the_four_notebooks_are_there_and_current():
         sys.path.remove(str(HERE))
     assert set(NOTEBOOKS) == set(make_notebooks.NOTEBOOKS) and len(NOTEBOOKS) == 4
     for name in NOTEBOOKS:
-        assert (HERE / name).read_text() == make_notebooks.text(name), f"{name}: run examples/notebooks/make_notebooks.py"
+        assert (HERE / name).read_text() == make_notebooks.text(name), (
+            f"{name}: run examples/notebooks/make_notebooks.py")
 
 
 @pytest.mark.parametrize("name", NOTEBOOKS)
@@ -36,7 +38,8 @@ def test_notebook_runs(name, tmp_path, monkeypatch):
     nb = nbformat.read(HERE / name, as_version=4)
     t0 = time.perf_counter()
     NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
-    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.get("output_type") == "error"]
+    errors = [o for c in nb.cells if c.cell_type == "code"
+              for o in c.get("outputs", []) if o.get("output_type") == "error"]
     assert not errors, errors
     assert any(o.get("output_type") in ("stream", "display_data", "execute_result")
                for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))

@@ -19,7 +19,8 @@ from robofish.derivation.params import DEFAULT_GAINS, DEFAULT_PARAMS, GAIN_NAMES
 from robofish.derivation.tracking import derive
 
 N = 400
-BASE = [*S.ERROR, S.Vcx, S.Vcy, S.wz, *S.LAM, *S.PATH, S.ur, S.ur1, S.ur2, *S.U, *S.V, S.alpha0, S.alpha_a, *S.P_VECTOR, *S.K_VECTOR]
+BASE = [*S.ERROR, S.Vcx, S.Vcy, S.wz, *S.LAM, *S.PATH, S.ur, S.ur1, S.ur2, *S.U, *S.V, S.alpha0, S.alpha_a, *S.P_VECTOR,
+        *S.K_VECTOR]
 
 
 @pytest.fixture(scope="module")
@@ -33,10 +34,13 @@ def values():
     cols = {
         S.Xe: rng.uniform(-0.5, 0.5, N), S.Ye: rng.uniform(-0.3, 0.3, N), S.psie: rng.uniform(-3, 3, N),
         S.Vcx: rng.uniform(-0.02, 0.1, N), S.Vcy: rng.uniform(-0.03, 0.03, N), S.wz: rng.uniform(-1, 1, N),
-        S.lam1: rng.normal(0, 0.05, N), S.lam2: rng.normal(0, 0.01, N), S.lam3: rng.normal(0, 0.2, N), S.lam4: rng.normal(0, 0.1, N),
-        S.psir: rng.uniform(-3, 3, N), S.Vr: rng.uniform(0.005, 0.1, N), S.Vr1: rng.normal(0, 0.01, N), S.wr: rng.normal(0, 0.1, N), S.wr1: rng.normal(0, 0.05, N),
+        S.lam1: rng.normal(0, 0.05, N), S.lam2: rng.normal(0, 0.01, N), S.lam3: rng.normal(0, 0.2, N),
+        S.lam4: rng.normal(0, 0.1, N),
+        S.psir: rng.uniform(-3, 3, N), S.Vr: rng.uniform(0.005, 0.1, N), S.Vr1: rng.normal(0, 0.01, N),
+        S.wr: rng.normal(0, 0.1, N), S.wr1: rng.normal(0, 0.05, N),
         S.ur: rng.uniform(0.005, 0.05, N), S.ur1: rng.normal(0, 0.005, N), S.ur2: rng.normal(0, 0.002, N),
-        S.u1: rng.uniform(0, 0.8, N), S.u2: rng.uniform(-0.2, 0.2, N), S.v1: rng.uniform(-0.5, 1, N), S.v2: rng.uniform(-0.3, 0.3, N),
+        S.u1: rng.uniform(0, 0.8, N), S.u2: rng.uniform(-0.2, 0.2, N), S.v1: rng.uniform(-0.5, 1, N),
+        S.v2: rng.uniform(-0.3, 0.3, N),
         S.alpha0: rng.uniform(-0.87, 0.87, N), S.alpha_a: rng.uniform(0, 0.52, N),
     }
     for s, val in zip(S.P_VECTOR, DEFAULT_PARAMS):
@@ -124,10 +128,16 @@ def test_Gamma_right_hand_sides_agree(d, values):
     g = _given(d)
     lam0 = {s: 0 for s in S.LAM}
     Z1_0, Z2_0 = d.Z1.subs(lam0), d.Z2.subs(lam0)
-    assert_same(d.Gamma[0].subs(lam0), pp.Gamma1_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xdot"], Z1_0), values, "Gamma_1, eq. 38")
-    assert_same(d.Gamma[1].subs(lam0), pp.Gamma2_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zdot"], Z2_0), values, "Gamma_2, eq. 39")
-    assert_same(d.Gamma[0], pp.Gamma1bar_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xbar_dot"], d.Z1), values, "Gamma_1, eq. 58")
-    assert_same(d.Gamma[1], pp.Gamma2bar_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zbar_dot"], d.Z2), values, "Gamma_2, eq. 59")
+    assert_same(d.Gamma[0].subs(lam0),
+                pp.Gamma1_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xdot"], Z1_0), values,
+                "Gamma_1, eq. 38")
+    assert_same(d.Gamma[1].subs(lam0), pp.Gamma2_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zdot"], Z2_0), values,
+                "Gamma_2, eq. 39")
+    assert_same(d.Gamma[0],
+                pp.Gamma1bar_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xbar_dot"], d.Z1),
+                values, "Gamma_1, eq. 58")
+    assert_same(d.Gamma[1], pp.Gamma2bar_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zbar_dot"], d.Z2), values,
+                "Gamma_2, eq. 59")
 
 
 def test_aux_lambda_1_3_agree(d, values):

@@ -88,7 +88,8 @@ def test_pil_line_and_circle_m4f(shared_build):
     run_pil, T, _ = _embedded()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", G.GainConditionWarning)
-        rep = run_pil.run_target(T.TARGETS["m4f"], run_pil.DEFAULT_GEN, shared_build, trials=2, controllers=("backstepping",))
+        rep = run_pil.run_target(T.TARGETS["m4f"], run_pil.DEFAULT_GEN, shared_build, trials=2,
+                                 controllers=("backstepping",))
     _check_report(rep, 2)
     # Arm's soft double (libgcc's __aeabi_dsub) rounds 1.0 - b one ulp low only at exponent difference 33
     assert rep["softdouble_probe_exponent_differences"] == [33]
@@ -126,7 +127,8 @@ def test_pil_integral_law_through_the_link(shared_build):
     """The 'I' frame selects the integral law and the governor: their rejections and the governed status come back."""
     _need(ARM)
     run_pil, T, _ = _embedded()
-    cmd = T.TARGETS["m4f"].qemu_cmd(run_pil.build_firmware(T.TARGETS["m4f"], "float32", run_pil.DEFAULT_GEN, shared_build))
+    cmd = T.TARGETS["m4f"].qemu_cmd(run_pil.build_firmware(T.TARGETS["m4f"], "float32", run_pil.DEFAULT_GEN,
+                                                           shared_build))
     p, k, cfg, ki, gov = (G.DEFAULT_PARAMS, G.GAIN_PRESETS["sampled_data"], G.DEFAULT_CFG, G.DEFAULT_INTEGRAL_GAINS,
                           G.DEFAULT_GOVERNOR)
     with pil.PILLink(cmd, timeout=30) as link:
@@ -179,7 +181,8 @@ def test_pil_link_rejects_foreign_programs():
     dims[5] += 1  # e.g. a firmware built before a cfg element was added
     hello = struct.pack(f"<{6 + len(dims)}I", pil.MAGIC, pil.VERSION, 4, *dims, 1, 1, 0)
     with pytest.raises(pil.PILError, match="rebuild the firmware"):
-        pil.PILLink([sys.executable, "-c", f"import sys; sys.stdout.buffer.write({hello!r}); sys.stdin.read()"], timeout=10)
+        pil.PILLink([sys.executable, "-c", f"import sys; sys.stdout.buffer.write({hello!r}); sys.stdin.read()"],
+                    timeout=10)
     with pytest.raises(pil.PILError, match="no answer"):
         pil.PILLink([sys.executable, "-c", "import time; time.sleep(5)"], timeout=0.5)
 
@@ -187,13 +190,14 @@ def test_pil_link_rejects_foreign_programs():
 def test_cli_simulate_pil():
     """``robofish simulate --pil m4f`` runs and reports the target's instructions per step."""
     _need(ARM)
-    p = subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "simulate", "--trajectory", "line", "--duration", "20",
+    p = subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "simulate", "--trajectory", "line",
+                        "--duration", "20",
                         "--pil", "m4f", "--no-progress"], capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert p.returncode == 0, p.stdout + p.stderr
     assert "backstepping / line / resolved: ok" in p.stdout
     assert "PIL m4f float32: 30 steps on the target, instructions per step mean" in p.stdout
-    p = subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "simulate", "--trajectory", "circle", "--duration",
-                        "20", "--controller", "backstepping_integral", "--pil", "m4f", "--no-progress"],
+    p = subprocess.run([sys.executable, "-m", "robofish.runtime.cli", "simulate", "--trajectory", "circle",
+                        "--duration", "20", "--controller", "backstepping_integral", "--pil", "m4f", "--no-progress"],
                        capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert p.returncode == 0, p.stdout + p.stderr
     assert "backstepping_integral / circle / resolved: ok" in p.stdout and "PIL m4f float32: 30 steps" in p.stdout
@@ -211,7 +215,8 @@ def test_scenario_passes_the_law_settings_to_make_controller():
         seen.append((k, law))
         return BacksteppingController(p, k, limits, **law)
 
-    for name, options in (("backstepping_integral", {"k_iy": 0.3, "rho_min": 0.5}), ("backstepping", {"governor": True})):
+    for name, options in (("backstepping_integral", {"k_iy": 0.3, "rho_min": 0.5}),
+                          ("backstepping", {"governor": True})):
         Scenario(trajectory="line", controller=name, gains=options, duration=5.0).build(make_controller=make)
     (k_i, law_i), (k_p, law_p) = seen
     assert law_i["law"] == "integral" and law_i["ref_at_estimate_time"] is True

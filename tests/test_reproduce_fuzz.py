@@ -12,6 +12,8 @@ import csv
 import dataclasses
 import random
 import re
+from collections.abc import Sequence
+from typing import Any
 
 import pytest
 
@@ -23,20 +25,27 @@ from toml_helpers import dumps
 
 pytestmark = pytest.mark.usefixtures("quiet_warnings")
 
-BASE = {"trajectories": ["line"], "controllers": ["backstepping", "pi"], "n_trials": 1, "seed": 3, "duration": 1.0,
-        "plant": "resolved", "t_s": 0.66, "band": 0.05, "band2": 0.07,
-        "initial": dataclasses.asdict(InitialConditionSpec()), "params": {},
-        "gains": {"backstepping": {}, "pi": {}, "backstepping_integral": {}},
-        "ahead_controllers": ["backstepping_integral"], "ahead_trials": 1,
-        "ahead_initial": {"along_min": 0.0, "along_max": 0.4, "lateral": 0.15, "heading_deg": 180.0}}
+BASE: dict[str, Any] = {
+    "trajectories": ["line"], "controllers": ["backstepping", "pi"], "n_trials": 1, "seed": 3, "duration": 1.0,
+    "plant": "resolved", "t_s": 0.66, "band": 0.05, "band2": 0.07,
+    "initial": dataclasses.asdict(InitialConditionSpec()), "params": {},
+    "gains": {"backstepping": {}, "pi": {}, "backstepping_integral": {}},
+    "ahead_controllers": ["backstepping_integral"], "ahead_trials": 1,
+    "ahead_initial": {"along_min": 0.0, "along_max": 0.4, "lateral": 0.15, "heading_deg": 180.0},
+}
 BACKSTEPPING_OPTIONS = (*G.GAIN_NAMES, *G.GOVERNOR_NAMES, "preset", "governor", "ref_at_estimate_time")
-PATHS = ([(k,) for k in BASE] + [("initial", k) for k in BASE["initial"]] + [("ahead_initial", k) for k in BASE["ahead_initial"]]
-         + [("params", n) for n in G.PARAM_NAMES] + [("gains", "backstepping", n) for n in BACKSTEPPING_OPTIONS]
-         + [("gains", "backstepping_integral", n) for n in (*BACKSTEPPING_OPTIONS, *G.INTEGRAL_GAIN_NAMES)]
-         + [("gains", "pi", f.name) for f in dataclasses.fields(PIGains)])
-VALUES = (-5, -1, 0, 1e-9, 0.3, 2, 7, 1e7, 1e12, float("nan"), float("inf"), float("-inf"), "1", "abc", "", True,
-          [1, 2], [], {"a": 1}, ["line"], ["line", "line"], ["lin"], ["circle"], ["pi_tail"], "averaged", "sampled_data",
-          ["backstepping_governed"])
+PATHS: Sequence[tuple[str, ...]] = (
+    [(k,) for k in BASE] + [("initial", k) for k in BASE["initial"]]
+    + [("ahead_initial", k) for k in BASE["ahead_initial"]]
+    + [("params", n) for n in G.PARAM_NAMES] + [("gains", "backstepping", n) for n in BACKSTEPPING_OPTIONS]
+    + [("gains", "backstepping_integral", n) for n in (*BACKSTEPPING_OPTIONS, *G.INTEGRAL_GAIN_NAMES)]
+    + [("gains", "pi", f.name) for f in dataclasses.fields(PIGains)]
+)
+VALUES: tuple[Any, ...] = (
+    -5, -1, 0, 1e-9, 0.3, 2, 7, 1e7, 1e12, float("nan"), float("inf"), float("-inf"), "1", "abc", "", True,
+    [1, 2], [], {"a": 1}, ["line"], ["line", "line"], ["lin"], ["circle"], ["pi_tail"], "averaged", "sampled_data",
+    ["backstepping_governed"],
+)
 N_CASES = 160
 
 

@@ -25,7 +25,8 @@ PV = np.array(DEFAULT_PARAMS, dtype=float)
 WA = PV[list(P).index("omega_a")]
 T_BEAT = 2 * np.pi / WA
 _SUBS = dict(zip(P_VECTOR, DEFAULT_PARAMS))
-K = {name: float(getattr(derived_constants(), name).subs(_SUBS)) for name in ("m1", "m2", "J3", "c1", "c2", "c4", "c7", "c8", "c9")}
+K = {name: float(getattr(derived_constants(), name).subs(_SUBS))
+     for name in ("m1", "m2", "J3", "c1", "c2", "c4", "c7", "c8", "c9")}
 
 
 def _u(a0, aa):
@@ -57,7 +58,8 @@ def test_beat_average_at_rest_reproduces_averaged_input_terms(variant):
         # whose model term vanishes (alpha_0 = 0: no lateral force or moment, by symmetry).
         tol = 0.25 * (a0**2 + aa**2) + 1e-3
         floor = 1e-9 * np.abs(model).max()
-        np.testing.assert_array_less(np.abs(got - model), tol * np.abs(model) + floor, err_msg=f"{variant} at {(a0d, aad)}")
+        np.testing.assert_array_less(np.abs(got - model), tol * np.abs(model) + floor,
+                                     err_msg=f"{variant} at {(a0d, aad)}")
         if max(abs(a0d), aad) <= 5:
             np.testing.assert_allclose(got, model, rtol=5e-3, atol=floor)
 

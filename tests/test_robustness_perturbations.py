@@ -20,7 +20,8 @@ from robofish.runtime.scenario import Scenario
 from robofish.runtime.sensing import PoseSensor, SensedEstimator
 
 P = np.array(G.DEFAULT_PARAMS)
-pytestmark = pytest.mark.filterwarnings("ignore::robofish.generated.GainConditionWarning")  # the paper's gains (erratum 6)
+# the paper's gains (erratum 6)
+pytestmark = pytest.mark.filterwarnings("ignore::robofish.generated.GainConditionWarning")
 
 
 class FixedTail:
@@ -138,7 +139,8 @@ def test_mismatch_and_settings_checks():
     assert plant["C_D"] == pytest.approx(0.97 * 1.2) and plant["m_ax"] == pytest.approx(-0.217 * 1.3)
     assert params == {"K_m": pytest.approx(0.45 / 0.9)}  # the resolved plant has no K_m: the controller's is off
     assert mismatch_params({"K_m": -0.1}, "averaged")[1] == {"K_m": pytest.approx(0.405)}
-    for bad, match in (({"position_noise": -1.0}, "position_noise must be >= 0"), ({"velocity": "gps"}, "velocity must be"),
+    for bad, match in (({"position_noise": -1.0}, "position_noise must be >= 0"),
+                       ({"velocity": "gps"}, "velocity must be"),
                        ({"sensor_delay": 1.5}, "sensor_delay must be an integer"), ({"current_speed": 5.0}, "<= 1 m/s"),
                        ({"wind": 1.0}, "unknown perturbation key")):
         with pytest.raises(ValueError, match=match):

@@ -73,7 +73,8 @@ def test_small_study_end_to_end(tmp_path, capsys):
     assert main(args) == 0
     printed = capsys.readouterr().out
     assert "# Verdict per controller" in printed and "**backstepping**" in printed
-    for name in ("summary.md", "summary.csv", "verdict.md", "first_failures.md", "fig_heading_noise.png", "fig_tail_limits.png"):
+    for name in ("summary.md", "summary.csv", "verdict.md", "first_failures.md", "fig_heading_noise.png",
+                 "fig_tail_limits.png"):
         assert (out / name).exists(), name
     rows = list(csv.DictReader(open(out / "summary.csv")))
     # nominal 1 + sensing nominal 2 + heading 3 x 2 estimators + tail limits 3 = 12 settings x 2 controllers

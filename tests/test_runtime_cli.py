@@ -78,7 +78,8 @@ def test_reproduce_small_study_writes_everything(tmp_path, capsys):
     assert code == 0
     names = {p.name for p in out.iterdir()}
     assert {"summary.csv", "summary.md", "trials.csv", "compute.csv", "timeseries.npz", "config.json",
-            "fig3_circle_trajectories.png", "fig5_circle_error.png", "fig7_circle_ahead_error.png", "fig9_circle_inputs.png",
+            "fig3_circle_trajectories.png", "fig5_circle_error.png", "fig7_circle_ahead_error.png",
+            "fig9_circle_inputs.png",
             ".robofish-study"} == names
     md = (out / "summary.md").read_text()
     assert "| circle | backstepping | 2/2 |" in md and "| circle | backstepping_integral | 1/1 |" in md
@@ -127,8 +128,9 @@ def test_every_flag_has_help_with_units_and_defaults():
         assert a.help, f"{cmd} {a.option_strings} has no help"
         if a.type in (float,) or a.dest in ("duration", "t_s"):
             assert "(s" in a.help or "(m" in a.help, f"{cmd} {a.option_strings}: no unit in {a.help!r}"
-        if a.option_strings and not isinstance(a, (argparse._StoreTrueAction, argparse._CountAction,
-                                                   argparse._AppendAction)) and a.dest not in ("config", "x0", "pil", "npz", "output"):
+        if (a.option_strings
+                and not isinstance(a, (argparse._StoreTrueAction, argparse._CountAction, argparse._AppendAction))
+                and a.dest not in ("config", "x0", "pil", "npz", "output")):
             assert "default" in a.help, f"{cmd} {a.option_strings}: no default in {a.help!r}"
 
 
@@ -222,7 +224,8 @@ def test_npz_and_csv_carry_units_and_labels(tmp_path, capsys):
     assert list(z["rows/x"]) == ["X", "Y", "psi", "V_cx", "V_cy", "omega_z"] and z["units/x"][2] == "rad"
     assert z["x"].shape[0] == len(z["rows/x"]) and z["ref"].shape[0] == len(z["units/ref"])
     meta = json.loads(str(z["config"]))
-    assert meta["provenance"]["command"].startswith("robofish simulate") and meta["scenario"]["controller"] == "backstepping"
+    assert (meta["provenance"]["command"].startswith("robofish simulate")
+            and meta["scenario"]["controller"] == "backstepping")
     cfg = tmp_path / "study.toml"
     cfg.write_text('trajectories = ["line"]\ncontrollers = ["backstepping", "pi"]\nduration = 4.0\nahead_trials = 0\n')
     out = tmp_path / "o"

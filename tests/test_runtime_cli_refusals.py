@@ -152,7 +152,8 @@ def test_ctrl_c_exits_130_with_one_line_and_keeps_the_previous_study(tmp_path):
     cfg = tmp_path / "long.toml"
     cfg.write_text(dumps({"trajectories": ["line", "circle"], "n_trials": 50, "duration": 150.0, "ahead_trials": 0}))
     env = dict(os.environ, PYTHONWARNINGS="ignore::UserWarning")  # the paper's gains warn (GainConditionWarning)
-    p = subprocess.Popen([sys.executable, "-m", "robofish.runtime.cli", "reproduce", "--config", str(cfg), "--out", str(out),
+    p = subprocess.Popen([sys.executable, "-m", "robofish.runtime.cli", "reproduce", "--config", str(cfg),
+                          "--out", str(out),
                           "--no-progress"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     time.sleep(3.0)  # import and validation done, trials running
     p.send_signal(signal.SIGINT)

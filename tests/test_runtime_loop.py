@@ -266,7 +266,8 @@ def test_eta_changing_sign_repeatedly_is_diverged(etas, changes):
     assert r.fail_time == pytest.approx(0.5 * (len(etas) - 2 if 0.0 not in etas else 6))
 
 
-@pytest.mark.parametrize("etas", [[1.0], [1.0, -1.0], [1.0, -1.0, -2.0, 1.0, 3.0], [float("nan"), 1.0, float("nan"), -1.0]])
+@pytest.mark.parametrize("etas",
+                         [[1.0], [1.0, -1.0], [1.0, -1.0, -2.0, 1.0, 3.0], [float("nan"), 1.0, float("nan"), -1.0]])
 def test_eta_crossing_at_most_twice_or_absent_is_not_diverged(etas):
     assert simulate(_Kinematic(), _EtaController(etas), T.line(), np.zeros(6), 20.0, 0.5).ok
     assert simulate(_Kinematic(), _Hold(), T.line(), np.zeros(6), 20.0, 0.5).ok  # no eta reported

@@ -49,7 +49,8 @@ def test_anti_windup_freezes_integral_under_saturation():
 
 def test_without_conditional_integration_it_would_wind_up():
     """The same run with a wide-open stand-in (no saturation) integrates, so the freeze above is real."""
-    c = PIController(np.zeros(16), PIGains(), TailLimits(), inverse=lambda v, cfg: TailCommand(np.zeros(2), v.copy(), False),
+    c = PIController(np.zeros(16), PIGains(), TailLimits(),
+                     inverse=lambda v, cfg: TailCommand(np.zeros(2), v.copy(), False),
                      thrust_ff=0.0)
     for _ in range(10):
         c.step(0.0, np.array([0.0, 0.0, 0.0, 0, 0, 0]), REF, 0.66)
@@ -57,7 +58,8 @@ def test_without_conditional_integration_it_would_wind_up():
 
 
 def test_integral_is_clamped_to_the_input_range():
-    c = PIController(np.zeros(16), PIGains(), TailLimits(), inverse=lambda v, cfg: TailCommand(np.zeros(2), v.copy(), False),
+    c = PIController(np.zeros(16), PIGains(), TailLimits(),
+                     inverse=lambda v, cfg: TailCommand(np.zeros(2), v.copy(), False),
                      thrust_ff=0.0)
     for _ in range(20000):
         c.step(0.0, np.array([0.0, 0.0, 0.0, 0, 0, 0]), REF, 0.66)

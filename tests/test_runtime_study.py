@@ -109,7 +109,8 @@ def test_trial_failing_before_the_loop_is_recorded(tmp_path, monkeypatch):
         return real_run(self, progress, divergence)
 
     monkeypatch.setattr(Scenario, "run", run)
-    cfg = experiments.StudyConfig(trajectories=("circle", "line"), controllers=("pi",), n_trials=2, duration=6.0, seed=0,
+    cfg = experiments.StudyConfig(trajectories=("circle", "line"), controllers=("pi",), n_trials=2,
+                                  duration=6.0, seed=0,
                                   ahead_trials=0)
     study = experiments.run_study(cfg, progress=False)
     experiments.write_outputs(study, tmp_path)

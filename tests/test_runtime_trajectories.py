@@ -14,7 +14,8 @@ CASES = [
     T.circle(radius=0.3, rate=0.05, clockwise=False),
     T.lemniscate(),
     T.waypoints([[0, 0], [0.4, 0.2], [0.9, -0.1], [1.3, 0.3]], speed=0.02),
-    T.from_callable(lambda t: ([np.cos(0.1 * t), -0.1 * np.sin(0.1 * t), -0.01 * np.cos(0.1 * t), 0.001 * np.sin(0.1 * t)],
+    T.from_callable(lambda t: ([np.cos(0.1 * t), -0.1 * np.sin(0.1 * t), -0.01 * np.cos(0.1 * t),
+                                0.001 * np.sin(0.1 * t)],
                                [0.02 * t, 0.02, 0.0, 0.0]), name="user"),
 ]
 

@@ -66,7 +66,8 @@ def reference(tmp_path_factory):
 
 
 def test_design_grid_random_seeds_and_refusals():
-    d = sd.SweepDesign.from_dict({"base": {"seed": 7}, "grid": {"gains.K_2": [0.1, 0.2], "controller": ["pi", "backstepping"]},
+    d = sd.SweepDesign.from_dict({"base": {"seed": 7},
+                                  "grid": {"gains.K_2": [0.1, 0.2], "controller": ["pi", "backstepping"]},
                                   "random": {"n": 3, "seed": 1, "start.along": {"uniform": [0.0, 0.5]},
                                              "trajectory": {"choice": ["line", "circle"]}}, "seeds": 2})
     t = d.trials()
@@ -114,8 +115,9 @@ def test_two_worker_localcluster_gives_the_serial_rows(tmp_path, reference):
 def test_resume_after_a_killed_run_gives_the_same_rows(tmp_path, reference):
     f, d = _design(tmp_path)
     out = tmp_path / "killed.parquet"
-    proc = subprocess.Popen([str(BIN / "robofish"), "sweep", str(f), "--out", str(out), "--workers", "1", "--chunk", "1",
-                             "--no-progress"], start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen([str(BIN / "robofish"), "sweep", str(f), "--out", str(out), "--workers", "1",
+                             "--chunk", "1", "--no-progress"],
+                            start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         deadline = time.time() + 120
         while time.time() < deadline and len(list(out.glob("part-*.parquet"))) < 2:

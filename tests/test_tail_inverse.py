@@ -27,7 +27,8 @@ def test_exact_inverse_inside_the_limits():
 
 def test_always_feasible_and_consistent():
     rng = np.random.default_rng(6)
-    vs = np.concatenate([rng.normal(0, 1, (4000, 2)) * [1, 0.3], rng.normal(0, 1e6, (500, 2)), np.array([[0, 0], [0, 1e-300], [-1, 0], [1e308, -1e308], [-1e-12, 1e-12]])])
+    vs = np.concatenate([rng.normal(0, 1, (4000, 2)) * [1, 0.3], rng.normal(0, 1e6, (500, 2)),
+                         np.array([[0, 0], [0, 1e-300], [-1, 0], [1e308, -1e308], [-1e-12, 1e-12]])])
     for v in vs:
         r = tail_inverse(v, DEFAULT_CFG)
         assert np.all(np.isfinite(r.tail)) and _feasible(r.tail), (v, r.tail)

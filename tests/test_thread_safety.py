@@ -19,10 +19,10 @@ N_THREADS = 8
 
 def _inputs(n: int, seed: int) -> list[tuple[np.ndarray, ...]]:
     rng = np.random.default_rng(seed)
-    out = []
+    out: list[tuple[np.ndarray, ...]] = []
     for _ in range(n):
-        x = np.array([rng.normal(0, 0.2), rng.normal(0, 0.2), rng.uniform(-3, 3), rng.normal(0.02, 0.03), rng.normal(0, 0.01),
-                      rng.normal(0, 0.2)])
+        x = np.array([rng.normal(0, 0.2), rng.normal(0, 0.2), rng.uniform(-3, 3), rng.normal(0.02, 0.03),
+                      rng.normal(0, 0.01), rng.normal(0, 0.2)])
         ref = np.array([0, 0.02, 0, 0, 0, 0, 0, 0, 0.02, 0, 0]) * rng.uniform(0.5, 2)
         out.append((x, rng.normal(0, 0.02, 4), ref, G.DEFAULT_PARAMS, G.DEFAULT_GAINS, G.DEFAULT_CFG))
     return out
@@ -52,7 +52,8 @@ def test_validated_vm_and_other_functions_from_threads():
 
     def work(chunk):
         a = _stack([vm(*c) for c in chunk])
-        b = np.array([np.concatenate([jac(c[0], c[1][:2], c[3]).A.ravel(), jac(c[0], c[1][:2], c[3]).B.ravel()]) for c in chunk])
+        b = np.array([np.concatenate([jac(c[0], c[1][:2], c[3]).A.ravel(),
+                                      jac(c[0], c[1][:2], c[3]).B.ravel()]) for c in chunk])
         return a, b
 
     want = [work(c) for c in chunks]

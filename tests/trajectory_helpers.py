@@ -18,14 +18,15 @@ def wavy_reference(t: float) -> np.ndarray:
     return np.array([*x, *y, *u])
 
 
-def integrate(rhs, z0: np.ndarray, t_end: float, rtol: float = 1e-11, atol: float = 1e-13, **kw):  # type: ignore[no-untyped-def]
+def integrate(rhs, z0: np.ndarray, t_end: float, rtol: float = 1e-11, atol: float = 1e-13,
+              **kw):
     """DOP853 with dense output."""
     sol = solve_ivp(rhs, (0.0, t_end), z0, method="DOP853", rtol=rtol, atol=atol, dense_output=True, **kw)
     assert sol.success, sol.message
     return sol
 
 
-def open_loop_rhs(p: np.ndarray, k: np.ndarray, u_of_t, v_of_t, ref_of_t):  # type: ignore[no-untyped-def]
+def open_loop_rhs(p: np.ndarray, k: np.ndarray, u_of_t, v_of_t, ref_of_t):
     """RHS of [x (6), lam (4)] with given input signals u(t) and nominal v(t)."""
     dyn, aux = averaged_dynamics.fast, aux_rhs.fast
 

@@ -48,10 +48,12 @@ NOTEBOOKS: dict[str, list[tuple[str, str]]] = {
             "wp = trj.waypoints(points=[[0, 0], [0.6, 0.2], [1.2, -0.1], [1.8, 0.0]], speed=0.02)\n"
             "wp.check(90.0)\nprint(wp.name, wp.params)\nprint(\"jet at t = 10 s:\", np.round(wp.jet(10.0), 4))"),
         (C, "def s_curve(t):\n"
-            "    \"\"\"Jets [value, 1st, 2nd, 3rd derivative] of X_r and Y_r (m, m/s, ...) at time t (s): a slow S.\"\"\"\n"
+            "    \"\"\"Jets [value, 1st, 2nd, 3rd derivative] of X_r and Y_r (m, m/s, ...) at time t (s): "
+            "a slow S.\"\"\"\n"
             "    w = 0.02  # rad/s\n"
             "    x = [0.02 * t, 0.02, 0.0, 0.0]\n"
-            "    y = [0.1 * np.sin(w * t), 0.1 * w * np.cos(w * t), -0.1 * w**2 * np.sin(w * t), -0.1 * w**3 * np.cos(w * t)]\n"
+            "    y = [0.1 * np.sin(w * t), 0.1 * w * np.cos(w * t), "
+            "-0.1 * w**2 * np.sin(w * t), -0.1 * w**3 * np.cos(w * t)]\n"
             "    return x, y\n\n"
             "custom = trj.from_callable(s_curve, name=\"s_curve\")\ncustom.check(90.0)\n"
             "res = Scenario(trajectory=custom, controller=\"backstepping\", duration=90.0, seed=1).run()\n"
@@ -64,16 +66,19 @@ NOTEBOOKS: dict[str, list[tuple[str, str]]] = {
             "Each K_2 gives a gain vector (`make_gains`), its continuous-time conditions (`gain_violations`: the "
             "paper's K_2 = 0.2 violates K_2 K_Ze > 1/4, docs/errata.md) and a closed-loop run on the averaged "
             "plant. `robofish gains` adds the sampled-data margin of one set."),
-        (C, "import warnings\n\nimport numpy as np\n\nfrom robofish import generated as G\n"
+        (C, "import warnings\n\nfrom robofish import generated as G\n"
             "from robofish.runtime.scenario import Scenario\n\n"
             "rows = []\nfor k2 in (0.2, 0.36, 0.5, 0.8):\n"
             "    with warnings.catch_warnings():\n        warnings.simplefilter(\"ignore\", G.GainConditionWarning)\n"
             "        k = G.make_gains(K_2=k2)\n"
-            "        res = Scenario(trajectory=\"circle\", plant=\"averaged\", gains={\"K_2\": k2}, duration=80.0, seed=3).run()\n"
+            "        res = Scenario(trajectory=\"circle\", plant=\"averaged\", gains={\"K_2\": k2}, "
+            "duration=80.0, seed=3).run()\n"
             "    m = res.metrics()\n"
-            "    rows.append((k2, [c for c, _, _ in G.gain_violations(k)], 100 * m[\"final_error\"], m[\"t_converge\"]))\n"
+            "    rows.append((k2, [c for c, _, _ in G.gain_violations(k)], "
+            "100 * m[\"final_error\"], m[\"t_converge\"]))\n"
             "print(f\"{'K_2':>5} | {'final error (cm)':>16} | {'t to converge (s)':>17} | violated conditions\")\n"
-            "for k2, bad, fe, tc in rows:\n    print(f\"{k2:5.2f} | {fe:16.3f} | {tc:17.1f} | {', '.join(bad) or '-'}\")\n"
+            "for k2, bad, fe, tc in rows:\n"
+            "    print(f\"{k2:5.2f} | {fe:16.3f} | {tc:17.1f} | {', '.join(bad) or '-'}\")\n"
             "assert rows[0][1] and not rows[-1][1]  # K_2 = 0.2 violates K_2 K_Ze > 1/4, K_2 = 0.8 does not"),
         (C, "print(G.GAIN_PRESET_NOTES)\nfor name, k in G.GAIN_PRESETS.items():\n"
             "    print(name, dict(zip(G.GAIN_NAMES, k.round(3))), G.check_gains(k))"),
@@ -92,8 +97,8 @@ NOTEBOOKS: dict[str, list[tuple[str, str]]] = {
         (C, "fig, (a, b) = plt.subplots(1, 2, figsize=(13, 4.5))\nfor c, r in runs.items():\n"
             "    a.plot(r.t_fine, 100 * r.position_error(), label=c)\n"
             "    n = r.tail.shape[1]\n    b.step(r.t[:n], np.degrees(r.tail[0]), where=\"post\", label=c)\n"
-            "a.set_xlabel(\"time $t$ (s)\"); a.set_ylabel(\"position error $|C - P_r|$ (cm)\"); a.legend()\n"
-            "b.set_xlabel(\"time $t$ (s)\"); b.set_ylabel(r\"tail bias $\\alpha_0$ (deg)\"); b.legend()\n"
+            "a.set_xlabel(\"time $t$ (s)\")\na.set_ylabel(\"position error $|C - P_r|$ (cm)\")\na.legend()\n"
+            "b.set_xlabel(\"time $t$ (s)\")\nb.set_ylabel(r\"tail bias $\\alpha_0$ (deg)\")\nb.legend()\n"
             "assert all(r.ok for r in runs.values())"),
         (C, "r = runs[\"backstepping\"]\nprint([f for f in dir(r) if not f.startswith(\"_\")][:12])\nr.plot();"),
     ],
