@@ -162,7 +162,7 @@ def part2(pts) -> dict:
     nxt = lambda: args[next(it) % len(args)]  # noqa: E731
     fast = backstepping_law.fast
     t = {"fast": best_per_call(lambda: fast(*nxt()), 20000),
-         "validated": best_per_call(lambda: backstepping_law(*nxt()), 5000)}  # noqa: B023
+         "validated": best_per_call(lambda: backstepping_law(*nxt()), 5000)}
     f_ca = casadi_function("backstepping_law")
     t["casadi_numpy"] = best_per_call(lambda: f_ca(*nxt()), 2000)
     dm_args = [[casadi.DM(a) for a in row] for row in args]

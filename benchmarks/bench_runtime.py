@@ -218,6 +218,7 @@ class _Baseline:
                     out = self.law_i(*args, xi, ctrl.ki)
                     v, xi_dot = np.array(out[:2], dtype=float), np.array(out[2:], dtype=float)
                 cmd = self.inverse(v, cfg)
+                # (B023: solve_ivp finishes with the right-hand side within this iteration)
                 lam = solve_ivp(lambda _t, z: np.array(self.aux(*args[:6], z, *args[7:], cmd.u, v), dtype=float),  # noqa: B023
                                 (0, Tb), lam, rtol=1e-6, atol=1e-9).y[:, -1]
                 if ctrl.ki is not None:

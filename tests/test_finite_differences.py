@@ -34,6 +34,7 @@ def test_averaged_jacobian_matches_fd():
                       rng.uniform(-0.03, 0.03), rng.uniform(-1, 1)])
         u = np.array([rng.uniform(0, 0.8), rng.uniform(-0.2, 0.2)])
         jac = averaged_dynamics_jacobian(x, u, p)
+        # (B023: _central calls each lambda at once, on this iteration's x and u)
         fa = _central(lambda z: averaged_dynamics(z, u, p).xdot, x, 1e-6 * np.maximum(np.abs(x), 1e-2))  # noqa: B023
         fb = _central(lambda w: averaged_dynamics(x, w, p).xdot, u, np.full(2, 1e-6))  # noqa: B023
         np.testing.assert_allclose(jac.A, fa, rtol=1e-6, atol=1e-7 * np.max(np.abs(fa)))
@@ -49,7 +50,7 @@ def test_tail_map_jacobian_matches_fd():
     rng = np.random.default_rng(12)
     for _ in range(200):
         tail = np.array([rng.uniform(-0.87, 0.87), rng.uniform(0.01, 0.52)])
-        fd = _central(lambda z: tail_map(z).u, tail, np.full(2, 1e-6))  # noqa: B023
+        fd = _central(lambda z: tail_map(z).u, tail, np.full(2, 1e-6))
         np.testing.assert_allclose(tail_map_jacobian(tail).J, fd, rtol=1e-7, atol=1e-10)
 
 
