@@ -445,7 +445,8 @@ def _printed_formulas() -> dict[str, set[str]]:
     tree = ast.parse(inspect.getsource(pp))
     defs: dict[str, ast.FunctionDef | ast.AnnAssign] = {
         n.name: n for n in tree.body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
-    defs.update({t.id: n for n in tree.body if isinstance(n, ast.AnnAssign) and isinstance((t := n.target), ast.Name)})
+    defs.update({t.id: n for n in tree.body if isinstance(n, ast.AnnAssign) and isinstance((t := n.target), ast.Name)
+                 and ast.unparse(n.annotation) != "TypeAlias"})  # tables, not type aliases (Expr)
     return {name: {x.id for x in ast.walk(node) if isinstance(x, ast.Name) and x.id in defs and x.id != name}
             for name, node in defs.items()}
 
