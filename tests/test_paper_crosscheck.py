@@ -33,8 +33,8 @@ from robofish.runtime.pi_controller import PIGains
 
 N = 400
 POSE = [S.X, S.Y, S.psi, S.Xr, S.Yr, S.Xr1, S.Yr1, S.Xr2, S.Yr2]
-BASE = [*S.ERROR, S.Vcx, S.Vcy, S.wz, *S.LAM, *S.PATH, S.ur, S.ur1, S.ur2, *S.U, *S.V, S.alpha0, S.alpha_a, *S.P_VECTOR, *S.K_VECTOR,
-        *POSE]
+BASE = [*S.ERROR, S.Vcx, S.Vcy, S.wz, *S.LAM, *S.PATH, S.ur, S.ur1, S.ur2, *S.U, *S.V, S.alpha0, S.alpha_a, *S.P_VECTOR,
+        *S.K_VECTOR, *POSE]
 
 
 @pytest.fixture(scope="module")
@@ -48,10 +48,13 @@ def values():
     cols = {
         S.Xe: rng.uniform(-0.5, 0.5, N), S.Ye: rng.uniform(-0.3, 0.3, N), S.psie: rng.uniform(-3, 3, N),
         S.Vcx: rng.uniform(-0.02, 0.1, N), S.Vcy: rng.uniform(-0.03, 0.03, N), S.wz: rng.uniform(-1, 1, N),
-        S.lam1: rng.normal(0, 0.05, N), S.lam2: rng.normal(0, 0.01, N), S.lam3: rng.normal(0, 0.2, N), S.lam4: rng.normal(0, 0.1, N),
-        S.psir: rng.uniform(-3, 3, N), S.Vr: rng.uniform(0.005, 0.1, N), S.Vr1: rng.normal(0, 0.01, N), S.wr: rng.normal(0, 0.1, N), S.wr1: rng.normal(0, 0.05, N),
+        S.lam1: rng.normal(0, 0.05, N), S.lam2: rng.normal(0, 0.01, N), S.lam3: rng.normal(0, 0.2, N),
+        S.lam4: rng.normal(0, 0.1, N),
+        S.psir: rng.uniform(-3, 3, N), S.Vr: rng.uniform(0.005, 0.1, N), S.Vr1: rng.normal(0, 0.01, N),
+        S.wr: rng.normal(0, 0.1, N), S.wr1: rng.normal(0, 0.05, N),
         S.ur: rng.uniform(0.005, 0.05, N), S.ur1: rng.normal(0, 0.005, N), S.ur2: rng.normal(0, 0.002, N),
-        S.u1: rng.uniform(0, 0.8, N), S.u2: rng.uniform(-0.2, 0.2, N), S.v1: rng.uniform(-0.5, 1, N), S.v2: rng.uniform(-0.3, 0.3, N),
+        S.u1: rng.uniform(0, 0.8, N), S.u2: rng.uniform(-0.2, 0.2, N), S.v1: rng.uniform(-0.5, 1, N),
+        S.v2: rng.uniform(-0.3, 0.3, N),
         S.alpha0: rng.uniform(-0.87, 0.87, N), S.alpha_a: rng.uniform(0, 0.52, N),
     }
     for s, val in zip(S.P_VECTOR, DEFAULT_PARAMS):
@@ -142,10 +145,16 @@ def test_Gamma_right_hand_sides_agree(d, values):
     g = _given(d)
     lam0 = {s: 0 for s in S.LAM}
     Z1_0, Z2_0 = d.Z1.subs(lam0), d.Z2.subs(lam0)
-    assert_same(d.Gamma[0].subs(lam0), pp.Gamma1_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xdot"], Z1_0), values, "Gamma_1, eq. 38")
-    assert_same(d.Gamma[1].subs(lam0), pp.Gamma2_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zdot"], Z2_0), values, "Gamma_2, eq. 39")
-    assert_same(d.Gamma[0], pp.Gamma1bar_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xbar_dot"], d.Z1), values, "Gamma_1, eq. 58")
-    assert_same(d.Gamma[1], pp.Gamma2bar_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zbar_dot"], d.Z2), values, "Gamma_2, eq. 59")
+    assert_same(d.Gamma[0].subs(lam0),
+                pp.Gamma1_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xdot"], Z1_0), values,
+                "Gamma_1, eq. 38")
+    assert_same(d.Gamma[1].subs(lam0), pp.Gamma2_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zdot"], Z2_0), values,
+                "Gamma_2, eq. 39")
+    assert_same(d.Gamma[0],
+                pp.Gamma1bar_printed(g["f1"], g["f3"], S.psie, g["psidot"], S.Ye, g["Ydot"], g["Xbar_dot"], d.Z1),
+                values, "Gamma_1, eq. 58")
+    assert_same(d.Gamma[1], pp.Gamma2bar_printed(g["f3"], d.mu, g["mudot"], d.delta, g["Zbar_dot"], d.Z2), values,
+                "Gamma_2, eq. 59")
 
 
 def test_aux_lambda_1_3_agree(d, values):
@@ -225,9 +234,11 @@ def test_averaged_model_eqs_2_to_10_printed_variant_agrees(values):
         assert_same(rate.subs(on_tail), eq, values, "eqs. 2-4 (printed variant)")
     k = pp.constants_printed()
     f4, f5, f6 = pp.f4bar_printed(), pp.f5bar_printed(), pp.f6bar_printed()
-    assert_same(printed.b1 * printed.u1_of_tail, P["K_f"] * k["c7"] * f4, values, "K_f c7 f4bar, eq. 8 (printed variant)")
+    assert_same(printed.b1 * printed.u1_of_tail, P["K_f"] * k["c7"] * f4, values,
+                "K_f c7 f4bar, eq. 8 (printed variant)")
     assert_differs(cons.b1 * cons.u1_of_tail, P["K_f"] * k["c7"] * f4, values, "K_f c7 f4bar, eq. 8")
-    assert_same(cons.b1 * cons.u1_of_tail, S.alpha_a * P["K_f"] * k["c7"] * f4, values, "eq. 8 times alpha_a (erratum 2)")
+    assert_same(cons.b1 * cons.u1_of_tail, S.alpha_a * P["K_f"] * k["c7"] * f4, values,
+                "eq. 8 times alpha_a (erratum 2)")
     for m in (printed, cons):
         assert_same(m.b2 * m.u2_of_tail, P["K_f"] * k["c8"] * f5, values, f"K_f c8 f5bar, eq. 9 ({m.variant})")
         assert_same(m.b3 * m.u2_of_tail, P["K_m"] * k["c9"] * f6, values, f"K_m c9 f6bar, eq. 10 ({m.variant})")
@@ -298,7 +309,8 @@ def test_virtual_errors_and_lyapunov_functions_eqs_26_to_37_agree(d, values):
     assert_same(V1dot, pp.V1dot_eq35_printed(S.Xe, d.Ze, at0["Z1"], at0["Z2"]), values, "V1', eq. 35")
     assert_same(at0["V2"], pp.V2_printed(at0["V1"], at0["Z1"], at0["Z2"]), values, "V2, eq. 36")
     Z1dot, Z2dot = d.dt(d.Z1).subs(lam0), d.dt(d.Z2).subs(lam0)
-    assert_same(d.dt(d.V2).subs(lam0), pp.V2dot_eq37_printed(V1dot, at0["Z1"], Z1dot, at0["Z2"], Z2dot), values, "V2', eq. 37")
+    assert_same(d.dt(d.V2).subs(lam0), pp.V2dot_eq37_printed(V1dot, at0["Z1"], Z1dot, at0["Z2"], Z2dot), values,
+                "V2', eq. 37")
 
 
 def test_compensated_errors_eqs_48_to_57_agree(d, values):
@@ -372,8 +384,10 @@ def test_erratum_omega_a_squared_missing_from_input_coefficients(d, values):
     # the left-hand sides of eqs. 38-39 (in u) and 58-59 (in v): B times the input, over omega_a^2
     assert pp.Gamma1bar_lhs_coefficients_printed(S.Ye) == (c1, c2)
     Bu, Bv = d.B * sp.Matrix(S.U), d.B * sp.Matrix(S.V)
-    for derived, printed, name in ((Bu[0], pp.Gamma1_lhs_printed(S.Ye), "eq. 38"), (Bu[1], pp.Gamma2_lhs_printed(eta_p), "eq. 39"),
-                                   (Bv[0], pp.Gamma1bar_lhs_printed(S.Ye), "eq. 58"), (Bv[1], pp.Gamma2bar_lhs_printed(eta_p), "eq. 59")):
+    for derived, printed, name in ((Bu[0], pp.Gamma1_lhs_printed(S.Ye), "eq. 38"),
+                                   (Bu[1], pp.Gamma2_lhs_printed(eta_p), "eq. 39"),
+                                   (Bv[0], pp.Gamma1bar_lhs_printed(S.Ye), "eq. 58"),
+                                   (Bv[1], pp.Gamma2bar_lhs_printed(eta_p), "eq. 59")):
         assert_differs(derived, printed, values, f"{name} left side")
         assert_same(derived, W2 * printed, values, f"{name} left side * omega_a^2")
     M = pp.eq46_matrix_printed(S.Ye, eta_p)
@@ -429,8 +443,10 @@ def test_erratum_model_f3_and_u1(values):
 def _printed_formulas() -> dict[str, set[str]]:
     """Each formula (function or table) defined in paper_printed -> the other formulas its body uses."""
     tree = ast.parse(inspect.getsource(pp))
-    defs = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
-    defs.update({t.id: n for n in tree.body if isinstance(n, ast.AnnAssign) and isinstance((t := n.target), ast.Name)})
+    defs: dict[str, ast.FunctionDef | ast.AnnAssign] = {
+        n.name: n for n in tree.body if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
+    defs.update({t.id: n for n in tree.body if isinstance(n, ast.AnnAssign) and isinstance((t := n.target), ast.Name)
+                 and ast.unparse(n.annotation) != "TypeAlias"})  # tables, not type aliases (Expr)
     return {name: {x.id for x in ast.walk(node) if isinstance(x, ast.Name) and x.id in defs and x.id != name}
             for name, node in defs.items()}
 
