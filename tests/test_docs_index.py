@@ -15,7 +15,7 @@ import dataclasses
 import importlib
 import re
 import typing
-from functools import lru_cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 import pytest
@@ -114,7 +114,8 @@ def test_derivation_references_exist(tok):
 
 def _outputs(function: str) -> dict[str, list[str]]:
     """Output name -> element names of a generated function (from the generated signatures)."""
-    return {o[0]: list(o[4]) for o in G.FUNCTIONS[function]["outputs"]}
+    # generated FUNCTIONS is an untyped dict literal, its values inferred as object (typed by issue 13 part B)
+    return {o[0]: list(o[4]) for o in G.FUNCTIONS[function]["outputs"]}  # type: ignore[attr-defined]
 
 
 def _generated_function(tok: str) -> str:
@@ -134,7 +135,7 @@ def test_generated_references_exist_and_every_generated_function_is_indexed():
     assert set(G.FUNCTIONS) - indexed == set(), "generated functions missing from docs/equations.md"
 
 
-@lru_cache(maxsize=None)
+@cache
 def _test_functions(module: str) -> dict[str, ast.FunctionDef]:
     path = ROOT / "tests" / f"{module}.py"
     assert path.is_file(), f"no tests/{module}.py"

@@ -30,12 +30,12 @@ X = np.column_stack([RNG.uniform(-1, 1, (N, 2)), RNG.uniform(-np.pi, np.pi, N), 
 P = np.asarray(G.DEFAULT_PARAMS) * RNG.uniform(0.8, 1.2, (N, len(G.DEFAULT_PARAMS)))
 
 
-def _lambdify(args, exprs):  # type: ignore[no-untyped-def]
+def _lambdify(args, exprs):
     f = sp.lambdify(args, list(exprs), modules=[NUMPY_FUNCTIONS, "numpy"], cse=True)
     return lambda *a: np.array(f(*a), dtype=float)
 
 
-def _compare(name, reference, second):  # type: ignore[no-untyped-def]
+def _compare(name, reference, second):
     fn = getattr(G, name)
     for i in range(N):
         want = reference(X[i], second[i], P[i])
@@ -43,7 +43,8 @@ def _compare(name, reference, second):  # type: ignore[no-untyped-def]
         np.testing.assert_allclose(got.xdot, want, rtol=1e-11, atol=1e-14, err_msg=f"{name} at point {i}")
 
 
-@pytest.mark.parametrize("variant,name", [("consistent", "averaged_dynamics"), ("printed", "averaged_dynamics_printed")])
+@pytest.mark.parametrize("variant,name",
+                         [("consistent", "averaged_dynamics"), ("printed", "averaged_dynamics_printed")])
 def test_averaged_dynamics_is_the_derived_model(variant, name):
     m = averaged_model(variant)
     v = m.velocity_rates
@@ -66,7 +67,7 @@ def test_tail_map_is_eqs_22_23():
         np.testing.assert_allclose(G.tail_map(tail).u, reference(tail), rtol=1e-14, atol=1e-16)
 
 
-def _rk4(f, x, t, h):  # type: ignore[no-untyped-def]
+def _rk4(f, x, t, h):
     k1 = f(x, t)
     k2 = f(x + h / 2 * k1, t + h / 2)
     k3 = f(x + h / 2 * k2, t + h / 2)
@@ -77,7 +78,7 @@ def _rk4(f, x, t, h):  # type: ignore[no-untyped-def]
 def test_averaged_rk4_is_one_rk4_step_of_averaged_dynamics():
     for i in range(20):
         u, h = np.array([0.3, -0.1]), 0.0825
-        want = _rk4(lambda xx, _t: G.averaged_dynamics(xx, u, P[i]).xdot, X[i], 0.0, h)
+        want = _rk4(lambda xx, _t, u=u, p=P[i]: G.averaged_dynamics(xx, u, p).xdot, X[i], 0.0, h)
         np.testing.assert_allclose(G.averaged_rk4(X[i], u, P[i], h).x_next, want, rtol=1e-13, atol=1e-16)
 
 
