@@ -31,7 +31,9 @@ from .control import ControlOutput
 
 MAGIC, VERSION = 0x4C495046, 2
 ERR_MASK = _spec.ERR_MASK  # robofish.h status bits (the one table: derivation/codegen/api_tables.py)
-SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = (_spec.STATUS[n][0] for n in ("SATURATED", "REF_SLOW", "ETA_SINGULAR", "GOVERNED"))
+SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = (
+    _spec.STATUS[n][0] for n in ("SATURATED", "REF_SLOW", "ETA_SINGULAR", "GOVERNED")
+)
 _DIM_NAMES = ("x", "lam", "ref", "p", "k", "cfg", "tail", "u", "xi", "ki", "gov")
 _HELLO_WORDS = 6 + len(_DIM_NAMES)  # magic, version, sizeof(real), dims, calibration num, den, read overhead
 

@@ -96,4 +96,5 @@ def test_golden_tolerances_exported_once():
             assert str(api_tables.TOLERANCES[prec][key]) in check, (prec, key)
     for f in ("robofish_test_harness.c", "robofish_fw_main.c"):
         t = (ROOT / "generated" / "c" / f).read_text()
-        assert '#include "robofish_golden_check.h"' in t and "#define TOL_SET" not in t and "rel_err(double c" not in t, f
+        assert '#include "robofish_golden_check.h"' in t, f
+        assert "#define TOL_SET" not in t and "rel_err(double c" not in t, f

@@ -98,7 +98,8 @@ def test_metadata_ranges_and_extras(installed):
                                                                                  "jinja2==3.1.6"}
     templates = {str(p.relative_to(REPO)) for p in (REPO / "templates").rglob("*.jinja")}
     assert {f"robofish/{t}" for t in templates} <= set(names)
-    csrc = {str(p.relative_to(REPO)) for p in (REPO / "csrc").iterdir() if p.is_file()}  # hand-written C, copied by generate
+    # the hand-written C that generate copies
+    csrc = {str(p.relative_to(REPO)) for p in (REPO / "csrc").iterdir() if p.is_file()}
     assert csrc and {f"robofish/{c}" for c in csrc} <= set(names)
 
 

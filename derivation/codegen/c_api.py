@@ -50,7 +50,12 @@ TEMPLATES: tuple[tuple[str, str], ...] = (
 # Hand-written C without generated content (csrc/, installed as robofish/csrc): copied verbatim under a one-line
 # banner that names the source. They use the API only through robofish.h's macros.
 CSRC = pathlib.Path(__file__).resolve().parents[2] / "csrc"
-HAND_WRITTEN: tuple[str, ...] = ("robofish_fw_port.h", "robofish_pil_main.c", "robofish_startup.c", "robofish_mps2_an386.ld")
+HAND_WRITTEN: tuple[str, ...] = (
+    "robofish_fw_port.h",
+    "robofish_pil_main.c",
+    "robofish_startup.c",
+    "robofish_mps2_an386.ld",
+)
 
 # The ports of the generated functions the hand-written parts of the templates rely on (checked against ctx).
 STEP_INPUTS = ("x", "lam", "ref", "p", "k", "cfg")
@@ -81,9 +86,14 @@ def _comment(text: str) -> str:
 def _port(p: dict[str, Any]) -> dict[str, Any]:
     """A port of the generator's function context, for the templates (element identifiers for the macros)."""
     units = list(p["units"])
-    return {"name": p["name"], "size": int(p["size"]), "doc": _comment(p["doc"]), "macro": p["name"].upper(),
-            "elements": list(p["idents"]) if p["size"] > 1 and p["name"] not in ENTRY_VECTORS else [],
-            "units": units[0] if len(set(units)) == 1 else ", ".join(units)}
+    return {
+        "name": p["name"],
+        "size": int(p["size"]),
+        "doc": _comment(p["doc"]),
+        "macro": p["name"].upper(),
+        "elements": list(p["idents"]) if p["size"] > 1 and p["name"] not in ENTRY_VECTORS else [],
+        "units": units[0] if len(set(units)) == 1 else ", ".join(units),
+    }
 
 
 def _entries(raw: list[dict[str, Any]], prefix: str, vec: str) -> list[dict[str, Any]]:
@@ -92,9 +102,19 @@ def _entries(raw: list[dict[str, Any]], prefix: str, vec: str) -> list[dict[str,
         rule = e["rule"]
         if rule not in RULE_CODE:
             raise ValueError(f"unknown rule {rule!r} for {vec} entry {e['name']}")
-        out.append({"index": i, "name": e["name"], "macro": f"{prefix.upper()}_{vec.upper()}_{e['ident'].upper()}",
-                    "default": float(e["default"]), "literal": c_literal(float(e["default"])), "unit": str(e["unit"]),
-                    "doc": _comment(e["doc"]), "rule": rule, "rule_code": RULE_CODE[rule]})
+        out.append(
+            {
+                "index": i,
+                "name": e["name"],
+                "macro": f"{prefix.upper()}_{vec.upper()}_{e['ident'].upper()}",
+                "default": float(e["default"]),
+                "literal": c_literal(float(e["default"])),
+                "unit": str(e["unit"]),
+                "doc": _comment(e["doc"]),
+                "rule": rule,
+                "rule_code": RULE_CODE[rule],
+            }
+        )
     if len({e["macro"] for e in out}) != len(out):
         raise ValueError(f"duplicate {vec} macros")
     return out
@@ -124,8 +144,14 @@ def _element_rules(vec: str, rules: Any, entries: list[dict[str, Any]], prefix: 
     for element, comparisons, _msg in rules:
         if element not in macros:
             raise ValueError(f"{vec} rule for unknown element {element!r}")
-        out.append({"element": element, "macro": macros[element], "text": rule_text(comparisons),
-                    "c_expr": " && ".join(f"{operand(a)} {op} {operand(b)}" for a, op, b in comparisons)})
+        out.append(
+            {
+                "element": element,
+                "macro": macros[element],
+                "text": rule_text(comparisons),
+                "c_expr": " && ".join(f"{operand(a)} {op} {operand(b)}" for a, op, b in comparisons),
+            }
+        )
     return out
 
 
@@ -138,10 +164,19 @@ def _binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: t
     if got_in != inputs or got_out[: len(outputs)] != outputs:
         raise ValueError(f"{name}: ports {got_in} -> {got_out} differ from the C API's inputs {inputs} -> {outputs}")
     return {
-        "c_name": fn["c_name"], "c_name_f32": fn["c_name_f32"], "header": fn["header"], "header_f32": fn["header_f32"],
-        "source": fn["c_name"] + ".c", "source_f32": fn["c_name_f32"] + ".c",
-        "sz_arg": int(fn["sz_arg"]), "sz_res": int(fn["sz_res"]), "sz_iw": int(fn["sz_iw"]), "sz_w": int(fn["sz_w"]),
-        "n_instructions": int(fn["n_instructions"]), "n_in": len(got_in), "n_out": len(got_out),
+        "c_name": fn["c_name"],
+        "c_name_f32": fn["c_name_f32"],
+        "header": fn["header"],
+        "header_f32": fn["header_f32"],
+        "source": fn["c_name"] + ".c",
+        "source_f32": fn["c_name_f32"] + ".c",
+        "sz_arg": int(fn["sz_arg"]),
+        "sz_res": int(fn["sz_res"]),
+        "sz_iw": int(fn["sz_iw"]),
+        "sz_w": int(fn["sz_w"]),
+        "n_instructions": int(fn["n_instructions"]),
+        "n_in": len(got_in),
+        "n_out": len(got_out),
         "sizes": {p["name"]: int(p["size"]) for p in (*fn["inputs"], *fn["outputs"])},
     }
 
@@ -149,9 +184,14 @@ def _binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: t
 def _status() -> dict[str, Any]:
     by_name = {s.name: s for s in T.STATUS}
     return {
-        "status": [{"name": s.name, "bit": f"0x{s.bit:04X}", "doc": _comment(s.doc)} for s in sorted(T.STATUS, key=lambda s: s.bit)],
+        "status": [
+            {"name": s.name, "bit": f"0x{s.bit:04X}", "doc": _comment(s.doc)}
+            for s in sorted(T.STATUS, key=lambda s: s.bit)
+        ],
         "status_messages": [{"name": n, "message": by_name[n].message} for n in T.STATUS_PRIORITY],
-        "flag_mask": f"0x{T.FLAG_MASK:04X}", "err_mask": f"0x{T.ERR_MASK:04X}", "nonfinite": list(T.NONFINITE),
+        "flag_mask": f"0x{T.FLAG_MASK:04X}",
+        "err_mask": f"0x{T.ERR_MASK:04X}",
+        "nonfinite": list(T.NONFINITE),
         "api_version": T.API_VERSION,
     }
 
@@ -186,13 +226,27 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         raise ValueError("integral-law port sizes differ from the ki / governor entries")
     preset = ctx["gain_presets"]["sampled_data"]
     integral = {
-        "step": step_int, "governor": governor, "ki": ki, "gov": gov, "n_xi": step_int["sizes"]["xi"],
-        "sampled_data_gains": [{"name": g["name"], "literal": c_literal(float(preset.get(g["name"], g["default"])))} for g in gains],
+        "step": step_int,
+        "governor": governor,
+        "ki": ki,
+        "gov": gov,
+        "n_xi": step_int["sizes"]["xi"],
+        "sampled_data_gains": [
+            {"name": g["name"], "literal": c_literal(float(preset.get(g["name"], g["default"])))} for g in gains
+        ],
     }
     p_sym, k_sym = _symbols("p", params), _symbols("k", gains)
-    param_rules = [{"expr": text, "c_expr": c_code(rel, p_sym), "doc": _comment(msg)} for text, rel, msg in ctx["param_rules"]]
-    gain_conditions = [{"expr": f"{c['expr']} > 0", "c_expr": c_code(sp.StrictGreaterThan(c["expr"], 0), k_sym),
-                        "doc": _comment(c["why"])} for c in ctx["gain_conditions"]]
+    param_rules = [
+        {"expr": text, "c_expr": c_code(rel, p_sym), "doc": _comment(msg)} for text, rel, msg in ctx["param_rules"]
+    ]
+    gain_conditions = [
+        {
+            "expr": f"{c['expr']} > 0",
+            "c_expr": c_code(sp.StrictGreaterThan(c["expr"], 0), k_sym),
+            "doc": _comment(c["why"]),
+        }
+        for c in ctx["gain_conditions"]
+    ]
     if len(gain_conditions) > 30:
         raise ValueError("more than 30 gain conditions do not fit the int bitmask")
     guards = ctx["guards"]
@@ -228,7 +282,9 @@ def render_c_api(env: jinja2.Environment, ctx: dict[str, Any], out_dir: pathlib.
     the written paths (render order, then the copies)."""
     tctx = build_context(ctx)
     # Our templates are written for trim_blocks/lstrip_blocks; overlay so the caller's choice does not matter.
-    env = env.overlay(trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, undefined=jinja2.StrictUndefined)
+    env = env.overlay(
+        trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, undefined=jinja2.StrictUndefined
+    )
     out_dir = pathlib.Path(out_dir)
     # Render everything first, then write: a template error leaves out_dir untouched (no half-rendered API).
     rendered = []

@@ -33,9 +33,16 @@ Rule = tuple[str, tuple[Comparison, ...], str]
 CFG_RULES: tuple[Rule, ...] = (
     ("dt", (("dt", ">", "0"), ("dt", "<=", "DT_MAX")), "cfg 'dt' must be in (0, {DT_MAX}] s"),
     ("alpha0_min", (("alpha0_min", ">=", "-HALF_PI"),), "cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)"),
-    ("alpha0_max", (("alpha0_max", ">", "alpha0_min"), ("alpha0_max", "<=", "HALF_PI")),
-     "cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)"),
-    ("alpha_a_max", (("alpha_a_max", ">", "0"), ("alpha_a_max", "<=", "HALF_PI")), "cfg 'alpha_a_max' must be in (0, pi/2] rad"),
+    (
+        "alpha0_max",
+        (("alpha0_max", ">", "alpha0_min"), ("alpha0_max", "<=", "HALF_PI")),
+        "cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)",
+    ),
+    (
+        "alpha_a_max",
+        (("alpha_a_max", ">", "0"), ("alpha_a_max", "<=", "HALF_PI")),
+        "cfg 'alpha_a_max' must be in (0, pi/2] rad",
+    ),
 )
 # The desired-surge governor's settings gov (robofish_check_governor: ERR_CFG; validate_governor).
 GOV_RULES: tuple[Rule, ...] = (
@@ -61,12 +68,19 @@ HOLD = HoldRule()
 
 # Input port name -> (check, what the C API reports for it; None: no C API function takes this input as such).
 # Sizes must match the vectors of the rules.
-INPUT_CHECKS = {"p": ("params", "ERR_PARAM"), "k": ("gains", "ERR_GAIN"), "cfg": ("cfg", "ERR_CFG"),
-                "ki": ("integral_gains", "ERR_GAIN"), "gov": ("governor", "ERR_CFG")}
+INPUT_CHECKS = {
+    "p": ("params", "ERR_PARAM"),
+    "k": ("gains", "ERR_GAIN"),
+    "cfg": ("cfg", "ERR_CFG"),
+    "ki": ("integral_gains", "ERR_GAIN"),
+    "gov": ("governor", "ERR_CFG"),
+}
 HOLD_CHECK = ("hold", "ERR_CFG")  # needs both k and cfg
 
 
-def checks_for(name: str, inputs: Iterable[tuple[str, int]], sizes: dict[str, int]) -> tuple[tuple[str, tuple[str, ...]], ...]:
+def checks_for(
+    name: str, inputs: Iterable[tuple[str, int]], sizes: dict[str, int]
+) -> tuple[tuple[str, tuple[str, ...]], ...]:
     """Checks of function ``name`` with input ports ``(port, size)``: ``((check, (ports...)), ...)``.
 
     ``sizes`` maps each port of INPUT_CHECKS to the lengths the rules are written for; a port of that name with
@@ -77,8 +91,10 @@ def checks_for(name: str, inputs: Iterable[tuple[str, int]], sizes: dict[str, in
     for port, (check, _bit) in INPUT_CHECKS.items():
         if port in ports:
             if ports[port] != sizes[port]:
-                raise ValueError(f"generated function {name}: input '{port}' has size {ports[port]}, the {check} rules "
-                                 f"are written for {sizes[port]}; extend derivation/codegen/domain.py")
+                raise ValueError(
+                    f"generated function {name}: input '{port}' has size {ports[port]}, the {check} rules "
+                    f"are written for {sizes[port]}; extend derivation/codegen/domain.py"
+                )
             out.append((check, (port,)))
     if "k" in ports and "cfg" in ports:
         out.append((HOLD_CHECK[0], ("k", "cfg")))

@@ -19,10 +19,18 @@ import jinja2
 
 from .spec import FunctionSpec
 
-_LIBM = "sin cos tan asin acos atan atan2 sinh cosh tanh exp expm1 log log1p sqrt fabs fmax fmin pow floor ceil fmod erf".split()
+CASADI_VERSION: str = ca.__version__  # type: ignore[attr-defined]  # (casadi has no stubs for it)
+
+_LIBM = (
+    "sin cos tan asin acos atan atan2 sinh cosh tanh exp expm1 log log1p sqrt fabs fmax fmin pow floor ceil fmod erf"
+).split()
 _LIBM_RE = re.compile(r"(?<![\w.])(" + "|".join(_LIBM) + r")\(")
 _LITERAL_RE = re.compile(r"(?<![\w.])(\d+\.\d*(?:[eE][+-]?\d+)?)(?![\w.])")
-_SIG_RE = re.compile(r"^(static int casadi_f\d+\(const casadi_real\*\* arg, casadi_real\*\* res, casadi_int\* iw, casadi_real\* w, int mem\) \{)$", re.M)
+_SIG_RE = re.compile(
+    r"^(static int casadi_f\d+\(const casadi_real\*\* arg, casadi_real\*\* res, casadi_int\* iw, "
+    r"casadi_real\* w, int mem\) \{)$",
+    re.M,
+)
 _MEM_ONLY_RE = re.compile(r"^(CASADI_SYMBOL_EXPORT void \w+\(int mem\) \{)$", re.M)
 
 
@@ -85,9 +93,11 @@ def _share_reciprocals(src: str) -> str:
             for n, line in enumerate(body):
                 if n in first_use:
                     m = _DIV_RE.match(line)
+                    assert m is not None  # first_use holds division lines only
                     new_body.append(f"{m.group(1)}r{first_use[n]}=(1./{m.group(4)});")
                 if n in name_of:
                     m = _DIV_RE.match(line)
+                    assert m is not None  # name_of holds division lines only
                     line = f"{m.group(1)}{m.group(2)}=({m.group(3)}*{name_of[n]});"
                 new_body.append(line)
                 if n == last_decl:
@@ -132,7 +142,7 @@ def emit(spec: FunctionSpec, precision: str, banner: jinja2.Template) -> Emitted
         c_name=fn.name(),
         precision=precision,
         doc=spec.doc,
-        casadi_version=ca.__version__,
+        casadi_version=CASADI_VERSION,
         n_instructions=spec.op_count,
         n_nodes=fn.n_nodes(),
         sympy_size=spec.sympy_size,

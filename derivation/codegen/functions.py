@@ -11,7 +11,7 @@ from the spec.
 from __future__ import annotations
 
 from collections.abc import Callable
-from functools import lru_cache
+from functools import lru_cache, cache
 
 import casadi as ca
 import sympy as sp
@@ -39,7 +39,17 @@ def composed_law_outputs(design: BacksteppingDesign) -> list[sp.Expr]:
     pq = path_quantities()
     errs = [e.subs(S.psir, pq[S.psir]) for e in error_definitions()]
     sub = {**dict(zip(S.ERROR, errs)), **{s: pq[s] for s in S.PATH}}
-    outs = [*design.v_solution, design.Ze, design.mu, design.tau, design.eta, design.delta, design.Z1, design.Z2, design.V2]
+    outs = [
+        *design.v_solution,
+        design.Ze,
+        design.mu,
+        design.tau,
+        design.eta,
+        design.delta,
+        design.Z1,
+        design.Z2,
+        design.V2,
+    ]
     return [e.subs(sub) for e in outs]
 
 
@@ -50,8 +60,11 @@ U_OUT = U.renamed("u", "implementable inputs (eqs. 22-23 of the saturated tail)"
 XDOT = X.derivative("xdot", "state derivative", "eqs. 2-4, 11-13")
 X_NEXT = X.renamed("x_next", "state after one RK4 step", eqs="")
 LAM_NEXT = LAM.renamed("lam_next", "lambda after dt (exact zero-order-hold discretisation, x and u - v held)")
-XI_NEXT = XI.renamed("xi_next", "xi after dt: xi + dt g(e) (rectangle rule), frozen while saturated, clamped to "
-                     "|k_ix xi_x| <= band_x, |k_iy xi_y| <= angle_max")
+XI_NEXT = XI.renamed(
+    "xi_next",
+    "xi after dt: xi + dt g(e) (rectangle rule), frozen while saturated, clamped to "
+    "|k_ix xi_x| <= band_x, |k_iy xi_y| <= angle_max",
+)
 X_END = X.renamed("x_end", "state after one beat", eqs="")
 X_MEAN = X.renamed("x_mean", "beat mean of the state (trapezoid)", eqs="")
 X_SUB = matrix("x_sub", 6, N_SUB_BEAT, f"states after each of the {N_SUB_BEAT} RK4 steps", "units of x")
@@ -81,8 +94,16 @@ def _law_diagnostics(g: LawGraph) -> list[Output]:
         (scalar("Z1", "Zbar_1", "m/s", "eq. 50"), g.Z1),
         (scalar("Z2", "Zbar_2", "rad/s", "eq. 51"), g.Z2),
         (scalar("V2", "Vbar_2", eqs="eq. 56"), g.V2),
-        *([(vector("xi_dot", "integrands g(X_e; band_x), g(Y_e; band_y)", [("xi_x'", "m"), ("xi_y'", "m")]),
-            ca.vertcat(*g.xi_rates))] if i else []),
+        *(
+            [
+                (
+                    vector("xi_dot", "integrands g(X_e; band_x), g(Y_e; band_y)", [("xi_x'", "m"), ("xi_y'", "m")]),
+                    ca.vertcat(*g.xi_rates),
+                )
+            ]
+            if i
+            else []
+        ),
         (scalar("ref_slow", "1 if V_r < V_MIN (reference lifted)", "0/1", flag=True), g.ref_slow),
         (scalar("eta_singular", "1 if |eta| below its floor", "0/1", flag=True), g.eta_singular),
     ]
@@ -91,16 +112,28 @@ def _law_diagnostics(g: LawGraph) -> list[Output]:
 def backstepping_law(law: str = "paper") -> FunctionSpec:
     g = law_graph(law)
     outs = [(V_NOMINAL.renamed("v", "nominal inputs (eq. 46 at lam = 0)"), g.v), *_law_diagnostics(g)]
-    return make(f"backstepping_law{_SFX[law]}", g.inp.sx, [*g.state_in, "ref", *g.gain_in], outs, _LAW_DOC[law],
-                sympy_size(composed_law_outputs(g.design)))
+    return make(
+        f"backstepping_law{_SFX[law]}",
+        g.inp.sx,
+        [*g.state_in, "ref", *g.gain_in],
+        outs,
+        _LAW_DOC[law],
+        sympy_size(composed_law_outputs(g.design)),
+    )
 
 
 def aux_rhs() -> FunctionSpec:
     """The input matrix B, hence the auxiliary system, is the same for every law (tested): generated once."""
     g = law_graph("paper")
     lam_dot = LAM.derivative("lam_dot", "auxiliary system rates (derived input terms; docs/errata.md)", "eq. 38")
-    return make("aux_rhs", g.inp.sx, ["x", "lam", "ref", "u", "v", "p", "k"], [(lam_dot, g.aux)],
-                "Auxiliary system right-hand side (second eq. 38, corrected).", sympy_size(aux_rhs_expressions(g.design)))
+    return make(
+        "aux_rhs",
+        g.inp.sx,
+        ["x", "lam", "ref", "u", "v", "p", "k"],
+        [(lam_dot, g.aux)],
+        "Auxiliary system right-hand side (second eq. 38, corrected).",
+        sympy_size(aux_rhs_expressions(g.design)),
+    )
 
 
 def law_rates(law: str = "paper") -> FunctionSpec:
@@ -108,17 +141,27 @@ def law_rates(law: str = "paper") -> FunctionSpec:
     g = law_graph(law)
     d = g.design
     rates: list[tuple[str, str, sp.Expr]] = [
-        ("X_e'", "m/s", d.error_rates[S.Xe]), ("Y_e'", "m/s", d.error_rates[S.Ye]),
-        ("psi_bar_e'", "rad/s", d.error_rates[S.psie]), ("Z_e'", "rad/s", d.Ze_rate), ("mu'", "1/s", d.dt(d.mu)),
-        ("tau'", "1/s^2", d.dt(d.tau)), ("Zbar_1'", "m/s^2", d.dt(d.Z1)), ("Zbar_2'", "rad/s^2", d.dt(d.Z2)),
-        ("Vbar_2'", "", d.dt(d.V2)), *([("E_x'", "m/s", d.dt(d.Ex))] if g.integral else []),
+        ("X_e'", "m/s", d.error_rates[S.Xe]),
+        ("Y_e'", "m/s", d.error_rates[S.Ye]),
+        ("psi_bar_e'", "rad/s", d.error_rates[S.psie]),
+        ("Z_e'", "rad/s", d.Ze_rate),
+        ("mu'", "1/s", d.dt(d.mu)),
+        ("tau'", "1/s^2", d.dt(d.tau)),
+        ("Zbar_1'", "m/s^2", d.dt(d.Z1)),
+        ("Zbar_2'", "rad/s^2", d.dt(d.Z2)),
+        ("Vbar_2'", "", d.dt(d.V2)),
+        *([("E_x'", "m/s", d.dt(d.Ex))] if g.integral else []),
     ]
     port = vector("rates", "along the averaged model with inputs u, nominal v", [(n, u) for n, u, _ in rates])
     exprs = [e for _, _, e in rates]
-    return make(f"law_rates{_SFX[law]}", g.inp.sx, [*g.state_in, "ref", "u", "v", *g.gain_in],
-                [(port, g.tr.many(exprs))],
-                "Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).",
-                sympy_size(exprs))
+    return make(
+        f"law_rates{_SFX[law]}",
+        g.inp.sx,
+        [*g.state_in, "ref", "u", "v", *g.gain_in],
+        [(port, g.tr.many(exprs))],
+        "Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).",
+        sympy_size(exprs),
+    )
 
 
 def _step_outputs(st: StepGraph) -> list[Output]:
@@ -137,10 +180,17 @@ def _step_outputs(st: StepGraph) -> list[Output]:
 def _controller_step(st: StepGraph, sfx: str) -> FunctionSpec:
     g = st.law
     what = "integral law" if g.integral else "law (eqs. 48-59)"
-    doc = (f"One controller period: {what} -> inversion of eqs. 22-23 -> saturation -> auxiliary update"
-           + (" -> integral update." if g.integral else "."))
-    return make(f"controller_step{sfx}", g.inp.sx, [*g.state_in, "ref", *g.gain_in, "cfg"], _step_outputs(st), doc,
-                sympy_size(composed_law_outputs(g.design)))
+    doc = f"One controller period: {what} -> inversion of eqs. 22-23 -> saturation -> auxiliary update" + (
+        " -> integral update." if g.integral else "."
+    )
+    return make(
+        f"controller_step{sfx}",
+        g.inp.sx,
+        [*g.state_in, "ref", *g.gain_in, "cfg"],
+        _step_outputs(st),
+        doc,
+        sympy_size(composed_law_outputs(g.design)),
+    )
 
 
 def controller_step(law: str = "paper") -> FunctionSpec:
@@ -155,12 +205,17 @@ def controller_step_jacobian(law: str = "paper") -> FunctionSpec:
     step_state = ca.vertcat(st.tail, st.u, st.lam_next, *([st.xi_next] if st.xi_next is not None else []))
     moving = [g.inp[n] for n in g.state_in]
     n_rows, n_cols = step_state.shape[0], sum(m.shape[0] for m in moving)
-    port = matrix("J", n_rows, n_cols, f"d({', '.join(moved)}) / d({', '.join(g.state_in)}); x is the state the "
-                  "controller sees")
-    return make(f"controller_step{_SFX[law]}_jacobian", g.inp.sx, [*g.state_in, "ref", *g.gain_in, "cfg"],
-                [(port, ca.jacobian(step_state, ca.vertcat(*moving)))],
-                f"Jacobian of controller_step{_SFX[law]} (sampled-data linearisation, robofish.runtime.sampled_data).",
-                precisions=DOUBLE)
+    port = matrix(
+        "J", n_rows, n_cols, f"d({', '.join(moved)}) / d({', '.join(g.state_in)}); x is the state the controller sees"
+    )
+    return make(
+        f"controller_step{_SFX[law]}_jacobian",
+        g.inp.sx,
+        [*g.state_in, "ref", *g.gain_in, "cfg"],
+        [(port, ca.jacobian(step_state, ca.vertcat(*moving)))],
+        f"Jacobian of controller_step{_SFX[law]} (sampled-data linearisation, robofish.runtime.sampled_data).",
+        precisions=DOUBLE,
+    )
 
 
 def reference_governor() -> FunctionSpec:
@@ -179,14 +234,18 @@ def aux_update() -> FunctionSpec:
     inp = Symbols()
     s = inp.sx
     lam_next = aux_zoh(s["lam"], s["delta"][0], s["delta"][1], zeta_of(s["k"]), s["cfg"][0])
-    return make("aux_update", s, ["lam", "delta", "k", "cfg"],
-                [(LAM.renamed("lam_next", "lambda after dt (the update controller_step applies)"), lam_next)],
-                "Exact zero-order-hold update of the auxiliary system over cfg[0] = dt with its input terms held "
-                "(the last stage of controller_step).")
+    return make(
+        "aux_update",
+        s,
+        ["lam", "delta", "k", "cfg"],
+        [(LAM.renamed("lam_next", "lambda after dt (the update controller_step applies)"), lam_next)],
+        "Exact zero-order-hold update of the auxiliary system over cfg[0] = dt with its input terms held "
+        "(the last stage of controller_step).",
+    )
 
 
 # ---- tail-beat map --------------------------------------------------------------------------------------
-@lru_cache(maxsize=None)
+@cache
 def _tail() -> tuple[Symbols, ca.SX]:
     inp = Symbols()
     return inp, u_of_tail(inp["tail"][0], inp["tail"][1])
@@ -195,26 +254,40 @@ def _tail() -> tuple[Symbols, ca.SX]:
 def tail_map() -> FunctionSpec:
     inp, u = _tail()
     m = averaged_model("consistent")
-    return make("tail_map", inp.sx, ["tail"], [(U.renamed("u", "inputs of the tail parameters (alpha_a^2 form)"), u)],
-                "Tail-beat map (alpha_0, alpha_a) -> (u1, u2).", sympy_size([m.u1_of_tail, m.u2_of_tail]))
+    return make(
+        "tail_map",
+        inp.sx,
+        ["tail"],
+        [(U.renamed("u", "inputs of the tail parameters (alpha_a^2 form)"), u)],
+        "Tail-beat map (alpha_0, alpha_a) -> (u1, u2).",
+        sympy_size([m.u1_of_tail, m.u2_of_tail]),
+    )
 
 
 def tail_map_jacobian() -> FunctionSpec:
     inp, u = _tail()
-    return make("tail_map_jacobian", inp.sx, ["tail"], [(matrix("J", 2, 2, "d(u1, u2)/d(alpha_0, alpha_a)"),
-                                                         ca.jacobian(u, inp["tail"]))], "Jacobian of the tail-beat map.")
+    return make(
+        "tail_map_jacobian",
+        inp.sx,
+        ["tail"],
+        [(matrix("J", 2, 2, "d(u1, u2)/d(alpha_0, alpha_a)"), ca.jacobian(u, inp["tail"]))],
+        "Jacobian of the tail-beat map.",
+    )
 
 
 def tail_inverse() -> FunctionSpec:
     inp, _ = _tail()
     tail, u, sat = invert_tail(inp["v"], inp["cfg"])
-    outs = [(TAIL.renamed("tail", "feasible tail parameters"), tail), (U_OUT, u),
-            (scalar("saturated", "1 if u != v", "0/1", flag=True), sat)]
+    outs = [
+        (TAIL.renamed("tail", "feasible tail parameters"), tail),
+        (U_OUT, u),
+        (scalar("saturated", "1 if u != v", "0/1", flag=True), sat),
+    ]
     return make("tail_inverse", inp.sx, ["v", "cfg"], outs, invert_tail.__doc__ or "")
 
 
 # ---- averaged model -------------------------------------------------------------------------------------
-@lru_cache(maxsize=None)
+@cache
 def _averaged() -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX]:
     """Symbols, the SymPy state derivative, its SX, and one RK4 step of it (u held)."""
     model = averaged_model("consistent")
@@ -229,14 +302,22 @@ def _averaged() -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX]:
 
 def averaged_dynamics() -> FunctionSpec:
     inp, exprs, xdot, _ = _averaged()
-    return make("averaged_dynamics", inp.sx, ["x", "u", "p"], [(XDOT, xdot)], "Averaged model (consistent variant).",
-                sympy_size(exprs))
+    return make(
+        "averaged_dynamics",
+        inp.sx,
+        ["x", "u", "p"],
+        [(XDOT, xdot)],
+        "Averaged model (consistent variant).",
+        sympy_size(exprs),
+    )
 
 
 def averaged_dynamics_jacobian() -> FunctionSpec:
     inp, _, xdot, _ = _averaged()
-    outs = [(matrix("A", 6, 6, "d xdot / d x"), ca.jacobian(xdot, inp["x"])),
-            (matrix("B", 6, 2, "d xdot / d u"), ca.jacobian(xdot, inp["u"]))]
+    outs = [
+        (matrix("A", 6, 6, "d xdot / d x"), ca.jacobian(xdot, inp["x"])),
+        (matrix("B", 6, 2, "d xdot / d u"), ca.jacobian(xdot, inp["u"])),
+    ]
     return make("averaged_dynamics_jacobian", inp.sx, ["x", "u", "p"], outs, "Jacobians of the averaged model.")
 
 
@@ -245,23 +326,37 @@ def averaged_dynamics_printed() -> FunctionSpec:
     printed = averaged_model("printed")
     vel = printed.velocity_rates
     exprs = [*printed.kinematics(), vel[S.Vcx], vel[S.Vcy], vel[S.wz]]
-    return make("averaged_dynamics_printed", inp.sx, ["x", "u", "p"],
-                [(XDOT.renamed("xdot", "state derivative exactly as printed"), Translator(inp.base_map()).many(exprs))],
-                "Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.",
-                sympy_size(exprs))
+    return make(
+        "averaged_dynamics_printed",
+        inp.sx,
+        ["x", "u", "p"],
+        [(XDOT.renamed("xdot", "state derivative exactly as printed"), Translator(inp.base_map()).many(exprs))],
+        "Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.",
+        sympy_size(exprs),
+    )
 
 
 def averaged_rk4() -> FunctionSpec:
     inp, _, _, x_next = _averaged()
-    return make("averaged_rk4", inp.sx, ["x", "u", "p", "h"], [(X_NEXT, x_next)],
-                "One classical RK4 step of the averaged model, u held.")
+    return make(
+        "averaged_rk4",
+        inp.sx,
+        ["x", "u", "p", "h"],
+        [(X_NEXT, x_next)],
+        "One classical RK4 step of the averaged model, u held.",
+    )
 
 
 def averaged_rk4_jacobian() -> FunctionSpec:
     inp, _, _, x_next = _averaged()
-    return make("averaged_rk4_jacobian", inp.sx, ["x", "u", "p", "h"],
-                [(matrix("J", 6, 8, "d x_next / d(x, u)"), ca.jacobian(x_next, ca.vertcat(inp["x"], inp["u"])))],
-                "Jacobian of one averaged_rk4 step (sampled-data linearisation).", precisions=DOUBLE)
+    return make(
+        "averaged_rk4_jacobian",
+        inp.sx,
+        ["x", "u", "p", "h"],
+        [(matrix("J", 6, 8, "d x_next / d(x, u)"), ca.jacobian(x_next, ca.vertcat(inp["x"], inp["u"])))],
+        "Jacobian of one averaged_rk4 step (sampled-data linearisation).",
+        precisions=DOUBLE,
+    )
 
 
 def path_speed_jet() -> FunctionSpec:
@@ -271,12 +366,18 @@ def path_speed_jet() -> FunctionSpec:
     jm.update({sym: jet[i] for i, sym in enumerate(S.REF)})
     exprs = _path_speed_jet()
     port = vector("ur", "path speed and its derivatives", [("V_r", "m/s"), ("V_r'", "m/s^2"), ("V_r''", "m/s^3")])
-    return make("path_speed_jet", inp.sx, ["ref"], [(port, Translator(jm).many(exprs))],
-                "Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).", sympy_size(exprs))
+    return make(
+        "path_speed_jet",
+        inp.sx,
+        ["ref"],
+        [(port, Translator(jm).many(exprs))],
+        "Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).",
+        sympy_size(exprs),
+    )
 
 
 # ---- EKF on the averaged model --------------------------------------------------------------------------
-@lru_cache(maxsize=None)
+@cache
 def _ekf() -> tuple[Symbols, ca.Function]:
     inp = Symbols()
     exprs = _averaged()[1]
@@ -292,11 +393,19 @@ def ekf_predict() -> FunctionSpec:
     F = ca.jacobian(x_next, x)
     P_next = ca.mtimes(ca.mtimes(F, cov), F.T) + ca.diag(q) * h
     P_next = (P_next + P_next.T) / 2
-    outs = [(X_NEXT.renamed("x_next", "predicted state (one RK4 step of the averaged model)"), x_next),
-            (matrix("cov_next", 6, 6, "predicted covariance"), P_next), (matrix("F", 6, 6, "d x_next / d x"), F)]
-    return make("ekf_predict", inp.sx, ["x", "cov", "u", "p", "h", "q"], outs,
-                "EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.",
-                precisions=DOUBLE)
+    outs = [
+        (X_NEXT.renamed("x_next", "predicted state (one RK4 step of the averaged model)"), x_next),
+        (matrix("cov_next", 6, 6, "predicted covariance"), P_next),
+        (matrix("F", 6, 6, "d x_next / d x"), F),
+    ]
+    return make(
+        "ekf_predict",
+        inp.sx,
+        ["x", "cov", "u", "p", "h", "q"],
+        outs,
+        "EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.",
+        precisions=DOUBLE,
+    )
 
 
 def ekf_update() -> FunctionSpec:
@@ -316,12 +425,20 @@ def ekf_update() -> FunctionSpec:
     P_upd = ca.mtimes(ca.mtimes(ikh, cov), ikh.T) + ca.mtimes(ca.mtimes(K, R), K.T)
     P_upd = (P_upd + P_upd.T) / 2
     nis = ca.mtimes(ca.mtimes(y.T, Sinv), y)
-    outs = [(X.renamed("x_upd", "updated state", eqs=""), x + ca.mtimes(K, y)),
-            (matrix("cov_upd", 6, 6, "updated covariance (Joseph form)"), P_upd),
-            (vector("innovation", "z - [X, Y, psi] (heading wrapped)", [("y_X", "m"), ("y_Y", "m"), ("y_psi", "rad")]), y),
-            (scalar("nis", "normalised innovation squared", "1"), nis)]
-    return make("ekf_update", inp.sx, ["x", "cov", "z", "r"], outs,
-                "EKF measurement update with the pose z = [X, Y, psi] (heading innovation wrapped).", precisions=DOUBLE)
+    outs = [
+        (X.renamed("x_upd", "updated state", eqs=""), x + ca.mtimes(K, y)),
+        (matrix("cov_upd", 6, 6, "updated covariance (Joseph form)"), P_upd),
+        (vector("innovation", "z - [X, Y, psi] (heading wrapped)", [("y_X", "m"), ("y_Y", "m"), ("y_psi", "rad")]), y),
+        (scalar("nis", "normalised innovation squared", "1"), nis),
+    ]
+    return make(
+        "ekf_update",
+        inp.sx,
+        ["x", "cov", "z", "r"],
+        outs,
+        "EKF measurement update with the pose z = [X, Y, psi] (heading innovation wrapped).",
+        precisions=DOUBLE,
+    )
 
 
 # ---- tail-beat-resolved model (the host simulator's plant: double only) ---------------------------------
@@ -332,7 +449,7 @@ _RESOLVED_DOC = {
 _RESOLVED_SFX = {"added_mass": "", "tip": "_tip"}
 
 
-@lru_cache(maxsize=None)
+@cache
 def _resolved(variant: str) -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX, ca.Function]:
     """Symbols, the SymPy state derivative, its SX, one RK4 step with alpha(t) = alpha_0 + alpha_a sin(omega_a t),
     and that step as a Function (x, t, h, tail, p)."""
@@ -356,16 +473,27 @@ def _resolved(variant: str) -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX, ca.Fu
 
 def resolved_dynamics(variant: str = "added_mass") -> FunctionSpec:
     inp, exprs, xdot, _, _ = _resolved(variant)
-    return make(f"resolved_dynamics{_RESOLVED_SFX[variant]}", inp.sx, ["x", "alpha_jet", "p"],
-                [(XDOT.renamed("xdot", "state derivative", eqs=""), xdot)], f"{_RESOLVED_DOC[variant]}.",
-                sympy_size(exprs), DOUBLE)
+    return make(
+        f"resolved_dynamics{_RESOLVED_SFX[variant]}",
+        inp.sx,
+        ["x", "alpha_jet", "p"],
+        [(XDOT.renamed("xdot", "state derivative", eqs=""), xdot)],
+        f"{_RESOLVED_DOC[variant]}.",
+        sympy_size(exprs),
+        DOUBLE,
+    )
 
 
 def resolved_rk4(variant: str = "added_mass") -> FunctionSpec:
     inp, _, _, x_next, _ = _resolved(variant)
-    return make(f"resolved_rk4{_RESOLVED_SFX[variant]}", inp.sx, ["x", "t", "h", "tail", "p"], [(X_NEXT, x_next)],
-                f"One RK4 step ({_RESOLVED_DOC[variant]}) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).",
-                precisions=DOUBLE)
+    return make(
+        f"resolved_rk4{_RESOLVED_SFX[variant]}",
+        inp.sx,
+        ["x", "t", "h", "tail", "p"],
+        [(X_NEXT, x_next)],
+        f"One RK4 step ({_RESOLVED_DOC[variant]}) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).",
+        precisions=DOUBLE,
+    )
 
 
 def _beat_means(x_sub: ca.MX, x0: ca.MX) -> tuple[ca.MX, ca.MX]:
@@ -387,8 +515,13 @@ def resolved_beat(variant: str = "added_mass") -> FunctionSpec:
     x_sub, _ = acc(xm, t0m, tailm, pm)
     x_end, x_mean = _beat_means(x_sub, xm)
     outs = [X_END, X_SUB, X_MEAN]
-    fb = ca.Function(f"robofish_resolved_beat{sfx}", [xm, t0m, tailm, pm], [ca.densify(e) for e in (x_end, x_sub, x_mean)],
-                     ["x", "t0", "tail", "p"], [o.name for o in outs])
+    fb = ca.Function(
+        f"robofish_resolved_beat{sfx}",
+        [xm, t0m, tailm, pm],
+        [ca.densify(e) for e in (x_end, x_sub, x_mean)],
+        ["x", "t0", "tail", "p"],
+        [o.name for o in outs],
+    )
     doc = f"One tail-beat period 2 pi/omega_a ({_RESOLVED_DOC[variant]}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C)."
     return make_mx(f"resolved_beat{sfx}", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE)
 
@@ -410,20 +543,33 @@ def resolved_beat_sensitivity(variant: str = "added_mass") -> FunctionSpec:
     xn = step(xs, ts, hb, tail_s, p_s)
     sens = ca.reshape(sv, 6, 8)
     s_next = ca.mtimes(ca.jacobian(xn, xs), sens) + ca.horzcat(ca.SX.zeros(6, 6), ca.jacobian(xn, tail_s))
-    body = ca.Function(f"robofish_beat_sens_body{sfx}", [xs, sv, ts, tail_s, p_s], [xn, ca.reshape(s_next, 48, 1), ts + hb])
+    body = ca.Function(
+        f"robofish_beat_sens_body{sfx}", [xs, sv, ts, tail_s, p_s], [xn, ca.reshape(s_next, 48, 1), ts + hb]
+    )
     acc = body.mapaccum(f"robofish_beat_sens_loop{sfx}", N_SUB_BEAT, [0, 1, 2], [0, 1, 2])
     xm, t0m, tailm, pm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS))
     s0 = ca.reshape(ca.horzcat(ca.MX.eye(6), ca.MX.zeros(6, 2)), 48, 1)
     x_sub, s_sub, _ = acc(xm, s0, t0m, tailm, pm)
     x_end, x_mean = _beat_means(x_sub, xm)
     s_end, s_mean = _beat_means(s_sub, s0)
-    outs = [X_END, X_MEAN, matrix("J_end", 6, 8, "d x_end / d(x, tail); columns X..omega_z, alpha_0, alpha_a"),
-            matrix("J_mean", 6, 8, "d x_mean / d(x, tail)")]
+    outs = [
+        X_END,
+        X_MEAN,
+        matrix("J_end", 6, 8, "d x_end / d(x, tail); columns X..omega_z, alpha_0, alpha_a"),
+        matrix("J_mean", 6, 8, "d x_mean / d(x, tail)"),
+    ]
     exprs = [x_end, x_mean, ca.reshape(s_end, 6, 8), ca.reshape(s_mean, 6, 8)]
-    fb = ca.Function(f"robofish_resolved_beat_sensitivity{sfx}", [xm, t0m, tailm, pm], [ca.densify(e) for e in exprs],
-                     ["x", "t0", "tail", "p"], [o.name for o in outs])
-    doc = (f"One beat ({_RESOLVED_DOC[variant]}) as resolved_beat{sfx}, with the exact Jacobians of x_end and x_mean "
-           "(variational RK4).")
+    fb = ca.Function(
+        f"robofish_resolved_beat_sensitivity{sfx}",
+        [xm, t0m, tailm, pm],
+        [ca.densify(e) for e in exprs],
+        ["x", "t0", "tail", "p"],
+        [o.name for o in outs],
+    )
+    doc = (
+        f"One beat ({_RESOLVED_DOC[variant]}) as resolved_beat{sfx}, with the exact Jacobians of x_end and x_mean "
+        "(variational RK4)."
+    )
     return make_mx(f"resolved_beat_sensitivity{sfx}", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE)
 
 
@@ -431,7 +577,7 @@ def resolved_beat_sensitivity(variant: str = "added_mass") -> FunctionSpec:
 _CURRENT_DOC = _RESOLVED_DOC["added_mass"] + " in a uniform water current"
 
 
-@lru_cache(maxsize=None)
+@cache
 def _resolved_current() -> tuple[Symbols, list[sp.Expr], ca.SX]:
     from ..resolved_model import resolved_dynamics_in_current
 
@@ -443,9 +589,15 @@ def _resolved_current() -> tuple[Symbols, list[sp.Expr], ca.SX]:
 def resolved_dynamics_current() -> FunctionSpec:
     """derivation/resolved_model.py ``resolved_dynamics_in_current``: velocities relative to the water."""
     inp, exprs, xdot = _resolved_current()
-    return make("resolved_dynamics_current", inp.sx, ["x", "alpha_jet", "p", "w"],
-                [(XDOT.renamed("xdot", "state derivative (velocities relative to the water)", eqs=""), xdot)],
-                f"{_CURRENT_DOC}.", sympy_size(exprs), DOUBLE)
+    return make(
+        "resolved_dynamics_current",
+        inp.sx,
+        ["x", "alpha_jet", "p", "w"],
+        [(XDOT.renamed("xdot", "state derivative (velocities relative to the water)", eqs=""), xdot)],
+        f"{_CURRENT_DOC}.",
+        sympy_size(exprs),
+        DOUBLE,
+    )
 
 
 def resolved_beat_current() -> FunctionSpec:
@@ -459,19 +611,34 @@ def resolved_beat_current() -> FunctionSpec:
 
     def rhs(xx: ca.SX, tt: ca.SX) -> ca.SX:
         ph = w_a * tt
-        jet = ca.vertcat(tail_s[0] + tail_s[1] * ca.sin(ph), tail_s[1] * w_a * ca.cos(ph), -tail_s[1] * w_a * w_a * ca.sin(ph))
+        jet = ca.vertcat(
+            tail_s[0] + tail_s[1] * ca.sin(ph), tail_s[1] * w_a * ca.cos(ph), -tail_s[1] * w_a * w_a * ca.sin(ph)
+        )
         return f_res(xx, jet, p_s, cur_s[0:2] + cur_s[2:4] * (tt - t0s))
 
     body = ca.Function("robofish_beat_body_current", [xs, ts, tail_s, p_s, cur_s, t0s], [rk4(rhs, xs, ts, hb), ts + hb])
     acc = body.mapaccum("robofish_beat_loop_current", N_SUB_BEAT, [0, 1], [0, 1])
-    xm, t0m, tailm, pm, curm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS)), ca.MX.sym("cur", 4)
+    xm, t0m, tailm, pm, curm = (
+        ca.MX.sym("x", 6),
+        ca.MX.sym("t0"),
+        ca.MX.sym("tail", 2),
+        ca.MX.sym("p", len(PARAMS)),
+        ca.MX.sym("cur", 4),
+    )
     x_sub, _ = acc(xm, t0m, tailm, pm, curm, t0m)
     x_end, x_mean = _beat_means(x_sub, xm)
     outs = [X_END, X_SUB, X_MEAN]
-    fb = ca.Function("robofish_resolved_beat_current", [xm, t0m, tailm, pm, curm], [ca.densify(e) for e in (x_end, x_sub, x_mean)],
-                     ["x", "t0", "tail", "p", "cur"], [o.name for o in outs])
-    doc = (f"One tail-beat period 2 pi/omega_a ({_CURRENT_DOC}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C), current "
-           "w(t) = cur[0:2] + cur[2:4] (t - t0).")
+    fb = ca.Function(
+        "robofish_resolved_beat_current",
+        [xm, t0m, tailm, pm, curm],
+        [ca.densify(e) for e in (x_end, x_sub, x_mean)],
+        ["x", "t0", "tail", "p", "cur"],
+        [o.name for o in outs],
+    )
+    doc = (
+        f"One tail-beat period 2 pi/omega_a ({_CURRENT_DOC}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C), current "
+        "w(t) = cur[0:2] + cur[2:4] (t - t0)."
+    )
     return make_mx("resolved_beat_current", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE)
 
 

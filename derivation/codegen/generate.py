@@ -18,7 +18,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import casadi as ca
 import jinja2
 import sympy as sp
 
@@ -27,7 +26,7 @@ from ..params import GAIN_NAMES, GAIN_PRESET_NOTES, GAIN_PRESETS, GAINS, GOVERNO
 from . import api_tables
 from .c_api import render_c_api
 from .domain import CFG_RULES, GOV_RULES, HOLD, checks_for, combination_rules
-from .emit_c import emit
+from .emit_c import CASADI_VERSION, emit
 from .functions import build_functions
 from .guards import GUARDS, N_SUB_BEAT
 from .ports import CFG, INPUTS, Port
@@ -40,7 +39,7 @@ TEMPLATES = REPO / "templates"
 
 
 def _check_versions() -> None:
-    found = {"casadi": ca.__version__, "sympy": sp.__version__, "jinja2": jinja2.__version__}
+    found = {"casadi": CASADI_VERSION, "sympy": sp.__version__, "jinja2": jinja2.__version__}
     bad = {k: v for k, v in found.items() if v != PINNED[k]}
     if bad:
         raise SystemExit(f"generator versions differ from the pins {PINNED}: {bad}; output would not be reproducible")
@@ -64,8 +63,17 @@ _RULE_SIZES = {"p": len(PARAMS), "k": len(GAINS), "cfg": len(CFG), "ki": len(INT
 
 def _port_context(p: Port) -> dict:
     """A port as plain template data: shape, doc, element names, their C identifiers and units, flag."""
-    return {"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.size, "doc": p.doc, "elements": list(p.names),
-            "idents": [e.ident for e in p.elements], "units": list(p.units), "flag": p.flag}
+    return {
+        "name": p.name,
+        "rows": p.rows,
+        "cols": p.cols,
+        "size": p.size,
+        "doc": p.doc,
+        "elements": list(p.names),
+        "idents": [e.ident for e in p.elements],
+        "units": list(p.units),
+        "flag": p.flag,
+    }
 
 
 def _function_context(spec: FunctionSpec) -> dict:
@@ -98,7 +106,7 @@ def _combination_context() -> list[tuple[str, str]]:
     return [(py_code(rel, names), msg) for _text, rel, msg in combination_rules()]
 
 
-def _gain_condition_context(conditions=None) -> list[dict[str, str]]:  # type: ignore[no-untyped-def]
+def _gain_condition_context(conditions=None) -> list[dict[str, str]]:
     """Derived gain conditions as text, Python code over k[i] (and ki[i]) and the reason."""
     names = {sp.Symbol(n, real=True): f"k[{i}]" for i, n in enumerate(GAIN_NAMES)}
     names.update({sp.Symbol(e.name, real=True): f"ki[{i}]" for i, e in enumerate(INTEGRAL_GAINS)})
@@ -114,8 +122,10 @@ def _entries(vector: str, table: tuple[Entry, ...]) -> list[dict]:
     port = INPUTS[vector]
     if port.names != tuple(e.name for e in table):
         raise ValueError(f"port {vector} {port.names} differs from its parameter table")
-    return [{"name": e.name, "ident": el.ident, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule}
-            for e, el in zip(table, port.elements)]
+    return [
+        {"name": e.name, "ident": el.ident, "default": e.default, "unit": e.unit, "doc": e.doc, "rule": e.rule}
+        for e, el in zip(table, port.elements)
+    ]
 
 
 def c_api_context(fn_ctx: list[dict] | None = None) -> dict:
@@ -124,7 +134,7 @@ def c_api_context(fn_ctx: list[dict] | None = None) -> dict:
         fn_ctx = [_function_context(s) for s in build_functions()]
     return {
         "prefix": "robofish",
-        "casadi_version": ca.__version__,
+        "casadi_version": CASADI_VERSION,
         "functions": {f["name"]: f for f in fn_ctx},
         "params": _entries("p", PARAMS),
         "gains": _entries("k", GAINS),
@@ -152,10 +162,14 @@ def _flag_outputs(fn_ctx: list[dict]) -> list[str]:
 
 
 def _status_context() -> dict:
-    return {"status": [(s.name, s.bit, s.message, s.error) for s in api_tables.STATUS],
-            "status_priority": api_tables.STATUS_PRIORITY, "api_version": api_tables.API_VERSION,
-            "tolerances": api_tables.TOLERANCES, "flag_mask": f"0x{api_tables.FLAG_MASK:04X}",
-            "err_mask": f"0x{api_tables.ERR_MASK:04X}"}
+    return {
+        "status": [(s.name, s.bit, s.message, s.error) for s in api_tables.STATUS],
+        "status_priority": api_tables.STATUS_PRIORITY,
+        "api_version": api_tables.API_VERSION,
+        "tolerances": api_tables.TOLERANCES,
+        "flag_mask": f"0x{api_tables.FLAG_MASK:04X}",
+        "err_mask": f"0x{api_tables.ERR_MASK:04X}",
+    }
 
 
 def _write(path: Path, text: str) -> Path:
@@ -176,7 +190,8 @@ def generate(out: Path) -> list[Path]:
     banner = env.get_template("codegen/c_banner.jinja")
     written: list[Path] = []
     fn_ctx = []
-    c_sources, c_sources_f32 = [], []
+    c_sources: list[str] = []
+    c_sources_f32: list[str] = []
     for spec in build_functions():
         for prec in spec.precisions:
             e = emit(spec, prec, banner)
@@ -190,14 +205,24 @@ def generate(out: Path) -> list[Path]:
     batch = env.get_template("c/robofish_batch.c.jinja")
     for real, sfx, lst in (("double", "", c_sources), ("float", "_f32", c_sources_f32)):
         name = f"robofish_batch{sfx}"
-        written.append(_write(out / "c" / f"{name}.c", batch.render(c_name=name, real=real, template_name="templates/c/robofish_batch.c.jinja")))
+        written.append(
+            _write(
+                out / "c" / f"{name}.c",
+                batch.render(c_name=name, real=real, template_name="templates/c/robofish_batch.c.jinja"),
+            )
+        )
         lst.append(f"{name}.c")
 
     # the closed loop of runtime/loop.py in C for the built-in backstepping controllers (host, double)
     loop_src = env.get_template("c/robofish_sim_loop.c.jinja").render(
-        template_name="templates/c/robofish_sim_loop.c.jinja", step="robofish_controller_step",
-        step_integral="robofish_controller_step_integral", governor="robofish_reference_governor",
-        beat="robofish_resolved_beat", beat_tip="robofish_resolved_beat_tip", n_sub_beat=N_SUB_BEAT)
+        template_name="templates/c/robofish_sim_loop.c.jinja",
+        step="robofish_controller_step",
+        step_integral="robofish_controller_step_integral",
+        governor="robofish_reference_governor",
+        beat="robofish_resolved_beat",
+        beat_tip="robofish_resolved_beat_tip",
+        n_sub_beat=N_SUB_BEAT,
+    )
     written.append(_write(out / "c" / "robofish_sim_loop.c", loop_src))
     c_sources.append("robofish_sim_loop.c")
 
@@ -209,7 +234,7 @@ def generate(out: Path) -> list[Path]:
 
     conds = _gain_condition_context()
     ctx = {
-        "casadi_version": ca.__version__,
+        "casadi_version": CASADI_VERSION,
         "sympy_version": sp.__version__,
         "functions": fn_ctx,
         "c_sources": c_sources,
@@ -269,7 +294,12 @@ def check(committed: Path) -> int:
             problems.append(f"stale extra file in {committed}: {name}")
         elif a[name] != b[name]:
             diff = difflib.unified_diff(
-                a[name].decode(errors="replace").splitlines(), b[name].decode(errors="replace").splitlines(), f"committed/{name}", f"fresh/{name}", lineterm="", n=1
+                a[name].decode(errors="replace").splitlines(),
+                b[name].decode(errors="replace").splitlines(),
+                f"committed/{name}",
+                f"fresh/{name}",
+                lineterm="",
+                n=1,
             )
             problems.append("\n".join(list(diff)[:40]))
     if problems:

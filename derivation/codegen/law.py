@@ -11,7 +11,7 @@ its Jacobian are views of one graph).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import casadi as ca
 import sympy as sp
@@ -39,9 +39,20 @@ class Symbols:
     def base_map(self) -> dict[sp.Symbol, ca.SX]:
         s = self.sx
         m: dict[sp.Symbol, ca.SX] = {}
-        for port, syms in (("x", S.STATE), ("lam", S.LAM), ("ref", S.REF), ("p", S.P_VECTOR), ("k", S.K_VECTOR),
-                           ("xi", S.XI), ("ki", S.KI_VECTOR), ("u", S.U), ("v", S.V), ("tail", S.TAIL),
-                           ("alpha_jet", S.ALPHA_JET), ("w", S.CURRENT)):
+        for port, syms in (
+            ("x", S.STATE),
+            ("lam", S.LAM),
+            ("ref", S.REF),
+            ("p", S.P_VECTOR),
+            ("k", S.K_VECTOR),
+            ("xi", S.XI),
+            ("ki", S.KI_VECTOR),
+            ("u", S.U),
+            ("v", S.V),
+            ("tail", S.TAIL),
+            ("alpha_jet", S.ALPHA_JET),
+            ("w", S.CURRENT),
+        ):
             m.update({sym: s[port][i] for i, sym in enumerate(syms)})
         return m
 
@@ -115,7 +126,7 @@ class LawGraph:
         return ["p", "k", "ki"] if self.integral else ["p", "k"]
 
 
-@lru_cache(maxsize=None)
+@cache
 def law_graph(law: str) -> LawGraph:
     """The law ``law`` (tracking.LAWS) of the consistent averaged model on its own symbols."""
     return LawGraph(Symbols(), derive("consistent", law))
@@ -162,7 +173,7 @@ def step_of(g: LawGraph) -> StepGraph:
     return StepGraph(g, tail_c, u_c, sat_c, lam_next, xi_next, flags)
 
 
-@lru_cache(maxsize=None)
+@cache
 def step_graph(law: str) -> StepGraph:
     """The controller period of ``law_graph(law)``."""
     return step_of(law_graph(law))

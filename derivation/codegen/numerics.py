@@ -4,6 +4,7 @@ matrix exponential and the auxiliary system's zero-order hold, one RK4 step, a 3
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import casadi as ca
 
@@ -92,8 +93,8 @@ def aux_zoh(lam: ca.SX, delta2: ca.SX, delta4: ca.SX, zeta: ca.SX, dt: ca.SX) ->
     return ca.vertcat(*out)
 
 
-def rk4(f: Callable[[ca.SX, ca.SX], ca.SX], x: ca.SX, t: ca.SX, h: ca.SX) -> ca.SX:
-    """One classical RK4 step of x' = f(x, t) from t over h."""
+def rk4(f: Callable[[ca.SX, Any], ca.SX], x: ca.SX, t: ca.SX | float, h: ca.SX) -> ca.SX:
+    """One classical RK4 step of x' = f(x, t) from t over h (t: a symbol or a number; f takes either)."""
     k1 = f(x, t)
     k2 = f(x + h / 2 * k1, t + h / 2)
     k3 = f(x + h / 2 * k2, t + h / 2)
@@ -103,7 +104,13 @@ def rk4(f: Callable[[ca.SX, ca.SX], ca.SX], x: ca.SX, t: ca.SX, h: ca.SX) -> ca.
 
 def inv3(a: ca.SX) -> ca.SX:
     """Inverse of a 3 x 3 matrix by its adjugate (branch-free; the innovation covariance is SPD, det > 0)."""
-    c = [[a[(i + 1) % 3, (j + 1) % 3] * a[(i + 2) % 3, (j + 2) % 3] - a[(i + 1) % 3, (j + 2) % 3] * a[(i + 2) % 3, (j + 1) % 3]
-          for j in range(3)] for i in range(3)]
+    c = [
+        [
+            a[(i + 1) % 3, (j + 1) % 3] * a[(i + 2) % 3, (j + 2) % 3]
+            - a[(i + 1) % 3, (j + 2) % 3] * a[(i + 2) % 3, (j + 1) % 3]
+            for j in range(3)
+        ]
+        for i in range(3)
+    ]
     det = a[0, 0] * c[0][0] + a[0, 1] * c[0][1] + a[0, 2] * c[0][2]
     return ca.vertcat(*[ca.horzcat(*[c[j][i] / det for j in range(3)]) for i in range(3)])

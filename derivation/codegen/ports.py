@@ -91,11 +91,11 @@ class Port:
             return f"[{', '.join(self.names)}]{unit}: {self.what}{eqs}"
         return f"{self.what} ({self.rows} x {self.cols}{'; ' + self.unit if self.unit else ''}){eqs}"
 
-    def renamed(self, name: str, what: str | None = None, eqs: str | None = None) -> "Port":
+    def renamed(self, name: str, what: str | None = None, eqs: str | None = None) -> Port:
         """The same layout under another port name (e.g. lam -> lam_next)."""
         return replace(self, name=name, what=self.what if what is None else what, eqs=self.eqs if eqs is None else eqs)
 
-    def derivative(self, name: str, what: str, eqs: str = "") -> "Port":
+    def derivative(self, name: str, what: str, eqs: str = "") -> Port:
         """The layout of d/dt of this vector: names primed, units per s."""
         els = tuple(element(e.name + "'", _per_second(e.unit), e.ident + "_dot") for e in self.elements)
         return Port(name, self.rows, self.cols, what, els, eqs=eqs)
@@ -110,7 +110,9 @@ def _per_second(unit: str) -> str:
     return f"{unit}/s"
 
 
-def vector(name: str, what: str, elements: list[tuple[str, str]] | list[Element], eqs: str = "", flag: bool = False) -> Port:
+def vector(
+    name: str, what: str, elements: list[tuple[str, str]] | list[Element], eqs: str = "", flag: bool = False
+) -> Port:
     """A column vector with named elements ``(name, unit)`` (or Elements)."""
     els = tuple(e if isinstance(e, Element) else element(*e) for e in elements)
     return Port(name, len(els), 1, what, els, eqs=eqs, flag=flag)
@@ -139,14 +141,36 @@ CFG: tuple[Entry, ...] = (
     Entry("alpha_a_max", math.radians(30.0), "rad", "tail-amplitude limit (Sec. IV: 30 deg; the minimum is 0)", "any"),
 )
 
-X = vector("x", "plant state: position and heading in {I}, velocities in {B}",
-           [("X", "m"), ("Y", "m"), ("psi", "rad"), ("V_cx", "m/s"), ("V_cy", "m/s"), ("omega_z", "rad/s")], "eqs. 2-4, 11-13")
-LAM = vector("lam", "auxiliary system state",
-             [("lambda_1", "m"), ("lambda_2", "m/s"), ("lambda_3", "rad"), ("lambda_4", "rad/s")], "eqs. 48-51")
-REF = vector("ref", "reference jet: path X_r, Y_r and desired surge u_r with their derivatives",
-             [("X_r", "m"), ("X_r'", "m/s"), ("X_r''", "m/s^2"), ("X_r'''", "m/s^3"),
-              ("Y_r", "m"), ("Y_r'", "m/s"), ("Y_r''", "m/s^2"), ("Y_r'''", "m/s^3"),
-              ("u_r", "m/s"), ("u_r'", "m/s^2"), ("u_r''", "m/s^3")], "eq. 19")
+X = vector(
+    "x",
+    "plant state: position and heading in {I}, velocities in {B}",
+    [("X", "m"), ("Y", "m"), ("psi", "rad"), ("V_cx", "m/s"), ("V_cy", "m/s"), ("omega_z", "rad/s")],
+    "eqs. 2-4, 11-13",
+)
+LAM = vector(
+    "lam",
+    "auxiliary system state",
+    [("lambda_1", "m"), ("lambda_2", "m/s"), ("lambda_3", "rad"), ("lambda_4", "rad/s")],
+    "eqs. 48-51",
+)
+REF = vector(
+    "ref",
+    "reference jet: path X_r, Y_r and desired surge u_r with their derivatives",
+    [
+        ("X_r", "m"),
+        ("X_r'", "m/s"),
+        ("X_r''", "m/s^2"),
+        ("X_r'''", "m/s^3"),
+        ("Y_r", "m"),
+        ("Y_r'", "m/s"),
+        ("Y_r''", "m/s^2"),
+        ("Y_r'''", "m/s^3"),
+        ("u_r", "m/s"),
+        ("u_r'", "m/s^2"),
+        ("u_r''", "m/s^3"),
+    ],
+    "eq. 19",
+)
 U = vector("u", "implementable inputs", [element("u1", "rad^2", "u_1"), element("u2", "rad^3", "u_2")], "eqs. 22-23")
 V = vector("v", "nominal inputs", [element("v1", "rad^2", "v_1"), element("v2", "rad^3", "v_2")], "eqs. 58-59")
 TAIL = vector("tail", "tail bias and amplitude", [("alpha_0", "rad"), ("alpha_a", "rad")], "eqs. 22-23")
@@ -162,23 +186,44 @@ _INPUT_LIST: tuple[Port, ...] = (
     XI,
     from_entries("ki", "gains of the integral law", INTEGRAL_GAINS),
     from_entries("gov", "desired-surge governor settings", GOVERNOR),
-    vector("delta", "input terms B[0,:] (u - v), B[1,:] (u - v) of lambda_2', lambda_4'",
-           [("delta_2", "m/s^2"), ("delta_4", "rad/s^2")], "eq. 38"),
+    vector(
+        "delta",
+        "input terms B[0,:] (u - v), B[1,:] (u - v) of lambda_2', lambda_4'",
+        [("delta_2", "m/s^2"), ("delta_4", "rad/s^2")],
+        "eq. 38",
+    ),
     from_entries("cfg", "controller configuration", CFG, "Sec. IV"),
     U,
     V,
     TAIL,
-    vector("alpha_jet", "instantaneous tail angle", [("alpha", "rad"), ("alpha'", "rad/s"), ("alpha''", "rad/s^2")], "eq. 1"),
+    vector(
+        "alpha_jet",
+        "instantaneous tail angle",
+        [("alpha", "rad"), ("alpha'", "rad/s"), ("alpha''", "rad/s^2")],
+        "eq. 1",
+    ),
     scalar("t", "time; tail angle alpha(t) = alpha_0 + alpha_a sin(omega_a t)", "s"),
     scalar("t0", "start time of the beat", "s"),
     scalar("h", "step", "s"),
     vector("w", "uniform water current in {I}", [("w_x", "m/s"), ("w_y", "m/s")]),
-    vector("cur", "water current in {I} at t0 and its rate: w(t) = w(t0) + w' (t - t0)",
-           [("w_x", "m/s"), ("w_y", "m/s"), ("w_x'", "m/s^2"), ("w_y'", "m/s^2")]),
+    vector(
+        "cur",
+        "water current in {I} at t0 and its rate: w(t) = w(t0) + w' (t - t0)",
+        [("w_x", "m/s"), ("w_y", "m/s"), ("w_x'", "m/s^2"), ("w_y'", "m/s^2")],
+    ),
     matrix("cov", 6, 6, "state covariance, symmetric", "units of x squared"),
-    vector("q", "process noise spectral densities",
-           [("q_X", "m^2/s"), ("q_Y", "m^2/s"), ("q_psi", "rad^2/s"), ("q_Vcx", "m^2/s^3"), ("q_Vcy", "m^2/s^3"),
-            ("q_omega", "rad^2/s^3")]),
+    vector(
+        "q",
+        "process noise spectral densities",
+        [
+            ("q_X", "m^2/s"),
+            ("q_Y", "m^2/s"),
+            ("q_psi", "rad^2/s"),
+            ("q_Vcx", "m^2/s^3"),
+            ("q_Vcy", "m^2/s^3"),
+            ("q_omega", "rad^2/s^3"),
+        ],
+    ),
     vector("z", "measured pose", [("X_meas", "m"), ("Y_meas", "m"), ("psi_meas", "rad")]),
     vector("r", "measurement noise variances", [("r_X", "m^2"), ("r_Y", "m^2"), ("r_psi", "rad^2")]),
 )
@@ -189,7 +234,10 @@ def _md(text: str) -> str:
     return text.replace("|", "\\|")
 
 
-VECTOR_TABLE_BEGIN = "<!-- vector table: rendered from derivation/codegen/ports.py (vector_table); tests/test_interface_spec.py checks it -->"
+VECTOR_TABLE_BEGIN = (
+    "<!-- vector table: rendered from derivation/codegen/ports.py (vector_table); "
+    "tests/test_interface_spec.py checks it -->"
+)
 VECTOR_TABLE_END = "<!-- end of vector table -->"
 
 

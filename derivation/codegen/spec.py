@@ -54,20 +54,39 @@ def _check(name: str, ports: Sequence[Port], shapes: Sequence[tuple[int, int]]) 
             raise ValueError(f"{name}: port {p.name} is declared {p.rows} x {p.cols}, its expression is {shape}")
 
 
-def make(name: str, symbols: Mapping[str, ca.SX], inputs: Sequence[str], outputs: Sequence[Output], doc: str,
-         sympy_size: int = 0, precisions: tuple[str, ...] = BOTH) -> FunctionSpec:
+def make(
+    name: str,
+    symbols: Mapping[str, ca.SX],
+    inputs: Sequence[str],
+    outputs: Sequence[Output],
+    doc: str,
+    sympy_size: int = 0,
+    precisions: tuple[str, ...] = BOTH,
+) -> FunctionSpec:
     """An SX function ``robofish_<name>`` of the input ports ``inputs`` (their symbols from ``symbols``)."""
     in_ports = tuple(INPUTS[n] for n in inputs)
     out_ports = tuple(p for p, _ in outputs)
     _check(name, in_ports, [symbols[n].shape for n in inputs])
     _check(name, out_ports, [e.shape for _, e in outputs])
-    f = ca.Function(f"robofish_{name}", [symbols[n] for n in inputs], [ca.densify(e) for _, e in outputs],
-                    list(inputs), [p.name for p in out_ports], {"cse": True})
+    f = ca.Function(
+        f"robofish_{name}",
+        [symbols[n] for n in inputs],
+        [ca.densify(e) for _, e in outputs],
+        list(inputs),
+        [p.name for p in out_ports],
+        {"cse": True},
+    )
     return FunctionSpec(name, f, in_ports, out_ports, doc, precisions, sympy_size)
 
 
-def make_mx(name: str, function: ca.Function, outputs: Sequence[Port], doc: str, loop_ops: int,
-            precisions: tuple[str, ...] = BOTH) -> FunctionSpec:
+def make_mx(
+    name: str,
+    function: ca.Function,
+    outputs: Sequence[Port],
+    doc: str,
+    loop_ops: int,
+    precisions: tuple[str, ...] = BOTH,
+) -> FunctionSpec:
     """The spec of an MX function (the beat loops) whose inputs are ports of ``INPUTS`` by name."""
     in_ports = tuple(INPUTS[n] for n in function.name_in())
     _check(name, in_ports, [function.size_in(i) for i in range(function.n_in())])

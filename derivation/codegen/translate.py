@@ -144,7 +144,7 @@ class Translator:
             return _int_power(ca.sqrt(self(base)), int(exp.p))
         return ca.power(self(base), self(exp))
 
-    def _fold(self, fn, args: Sequence[sp.Basic]) -> ca.SX:  # type: ignore[no-untyped-def]
+    def _fold(self, fn, args: Sequence[sp.Basic]) -> ca.SX:
         acc = self(args[0])
         for a in args[1:]:
             acc = fn(acc, self(a))
