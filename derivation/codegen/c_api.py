@@ -8,10 +8,10 @@ It renders, deterministically (no timestamps, no absolute paths):
 - ``robofish_golden_check.h``: the golden-vector metric and tolerances, shared by the host harness and the test
   firmware (one definition, one NaN rule);
 - ``robofish_test_harness.c``: host golden-vector harness (reads a text file, may use stdio);
-- ``robofish_fw_main.c``: the test firmware (QEMU, semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385,
-  RISC-V virt) that checks golden vectors compiled in as a C array;
 - ``robofish.mk``: a Makefile fragment listing sources and flags for firmware projects;
-- copied from the hand-written ``csrc/`` (no generated content, plain lintable C): ``robofish_startup.c`` and
+- copied from the hand-written ``csrc/`` (no generated content, plain lintable C): ``robofish_fw_main.c`` (the
+  test firmware for QEMU with semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385, RISC-V virt, that checks
+  the golden vectors compiled in as a C array, with robofish_golden_check.h's metric), ``robofish_startup.c`` and
   ``robofish_mps2_an386.ld`` (the firmware's startup and linker script), ``robofish_fw_port.h`` (its
   per-architecture instruction counter and semihosting call), ``robofish_pil_main.c`` (the processor-in-the-loop
   firmware: robofish_init / robofish_step_full per frame received over semihosting from robofish.runtime.pil).
@@ -44,13 +44,13 @@ TEMPLATES: tuple[tuple[str, str], ...] = (
     ("robofish.c.jinja", "{prefix}.c"),
     ("robofish_golden_check.h.jinja", "{prefix}_golden_check.h"),
     ("robofish_test_harness.c.jinja", "{prefix}_test_harness.c"),
-    ("robofish_fw_main.c.jinja", "{prefix}_fw_main.c"),
     ("robofish.mk.jinja", "{prefix}.mk"),
 )
 # Hand-written C without generated content (csrc/, installed as robofish/csrc): copied verbatim under a one-line
 # banner that names the source. They use the API only through robofish.h's macros.
 CSRC = pathlib.Path(__file__).resolve().parents[2] / "csrc"
 HAND_WRITTEN: tuple[str, ...] = (
+    "robofish_fw_main.c",
     "robofish_fw_port.h",
     "robofish_pil_main.c",
     "robofish_startup.c",

@@ -1,25 +1,24 @@
-/* GENERATED FILE - DO NOT EDIT.
- * Rendered from {{ template_name }} by derivation/codegen/c_api.py (robofish).
+/* robofish_fw_main.c: hand-written (no generated content); `make generate` copies it into generated/c.
  *
  * Test firmware for the embedded targets (QEMU with semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385,
  * RISC-V rv32 virt; test code: printf allowed here). Checks the golden vectors compiled in (golden_vectors.c
  * from embedded/golden.py) with the same metric, tolerances and expected init rejections / corrupted-lambda
- * cases as the host harness, measures instructions per step (SysTick on Arm, minstret on RISC-V: {{ prefix }}_fw_port.h;
+ * cases as the host harness, measures instructions per step (SysTick on Arm, minstret on RISC-V: robofish_fw_port.h;
  * run QEMU with -icount shift=0; calibrated against a loop of known length) and the stack high-water mark of a
  * step (stack painting). Prints FW_* lines parsed by embedded/run_embedded.py; exits non-zero on failure.
- * Built with -D{{ PREFIX }}_WITH_INTEGRAL it also runs the integral law's golden vectors (golden_integral_vectors.c
+ * Built with -DROBOFISH_WITH_INTEGRAL it also runs the integral law's golden vectors (golden_integral_vectors.c
  * from embedded/golden_integral.py: init_integral / set_governor, xi written into the struct, outputs incl. xi_next,
  * eta, g; FW_GOLDEN_INTEGRAL, FW_STEP_INTEGRAL = the integral law with the governor, FW_STACK_INTEGRAL); without it,
  * it checks that init_integral and set_governor(gov) return ERR_NOT_BUILT (FW_NOT_BUILT).
  */
-#include "{{ prefix }}.h"
-#include "{{ prefix }}_fw_port.h"
+#include "robofish.h"
+#include "robofish_fw_port.h"
 
-#ifdef {{ PREFIX }}_FLOAT32
+#ifdef ROBOFISH_FLOAT32
 #define GV_FLOAT32 1
 #endif
 #include "golden_vectors.h"
-#ifdef {{ PREFIX }}_WITH_INTEGRAL
+#ifdef ROBOFISH_WITH_INTEGRAL
 #include "golden_integral_vectors.h"
 #endif
 
@@ -27,57 +26,57 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "{{ prefix }}_golden_check.h" /* tolerances, rel_err (shared with the host harness) */
+#include "robofish_golden_check.h" /* tolerances, rel_err (shared with the host harness) */
 
 #define PAINT_BYTES 8192u
 #define PAINT_WORD 0xDEADBEEFu
 #define REPEAT 3
 
-typedef {{ prefix }}_real real;
+typedef robofish_real real;
 
 static void split(const gv_case *g, real *x, real *lam, real *ref, real *p, real *k, real *cfg)
 {
     int i = 0, j;
-    for (j = 0; j < {{ PREFIX }}_NX; ++j) x[j] = g->in[i++];
-    for (j = 0; j < {{ PREFIX }}_NLAM; ++j) lam[j] = g->in[i++];
-    for (j = 0; j < {{ PREFIX }}_NREF; ++j) ref[j] = g->in[i++];
-    for (j = 0; j < {{ PREFIX }}_NP; ++j) p[j] = g->in[i++];
-    for (j = 0; j < {{ PREFIX }}_NK; ++j) k[j] = g->in[i++];
-    for (j = 0; j < {{ PREFIX }}_NCFG; ++j) cfg[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NX; ++j) x[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NLAM; ++j) lam[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NREF; ++j) ref[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NP; ++j) p[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NK; ++j) k[j] = g->in[i++];
+    for (j = 0; j < ROBOFISH_NCFG; ++j) cfg[j] = g->in[i++];
 }
 
 /* lambda of a case: through reset; a case expecting ERR_LAM writes its non-finite lambda into the struct. */
-static void set_lambda({{ prefix }}_ctrl *c, const real *lam, int status)
+static void set_lambda(robofish_ctrl *c, const real *lam, int status)
 {
     int j;
-    if ({{ prefix }}_reset(c, lam) == {{ PREFIX }}_ERR_LAM && (status & {{ PREFIX }}_ERR_LAM))
-        for (j = 0; j < {{ PREFIX }}_NLAM; ++j) c->lam[j] = lam[j];
+    if (robofish_reset(c, lam) == ROBOFISH_ERR_LAM && (status & ROBOFISH_ERR_LAM))
+        for (j = 0; j < ROBOFISH_NLAM; ++j) c->lam[j] = lam[j];
 }
 
 /* Stack bytes used below this function's SP by one step_full call (painted region, high-water mark). */
-static __attribute__((noinline)) uint32_t stack_probe({{ prefix }}_ctrl *c, const real *x, const real *ref, real dt,
-                                                      {{ prefix }}_output *o)
+static __attribute__((noinline)) uint32_t stack_probe(robofish_ctrl *c, const real *x, const real *ref, real dt,
+                                                      robofish_output *o)
 {
     uint32_t sp = fw_sp();
     volatile uint32_t *w;
     for (w = (volatile uint32_t *)(sp - PAINT_BYTES); w < (volatile uint32_t *)sp; ++w) *w = PAINT_WORD;
-    (void){{ prefix }}_step_full(c, x, ref, dt, o);
+    (void)robofish_step_full(c, x, ref, dt, o);
     for (w = (volatile uint32_t *)(sp - PAINT_BYTES); w < (volatile uint32_t *)sp && *w == PAINT_WORD; ++w) {
     }
     return sp - (uint32_t)(uintptr_t)w;
 }
 
-#ifdef {{ PREFIX }}_WITH_INTEGRAL
+#ifdef ROBOFISH_WITH_INTEGRAL
 /* The integral law's golden vectors: same metric, rules and counters as the paper's in main(). Returns failures. */
 static int run_integral(double ipt, uint32_t overhead)
 {
-    static {{ prefix }}_ctrl c;
-    real x[{{ PREFIX }}_NX], lam[{{ PREFIX }}_NLAM], xi[{{ PREFIX }}_NXI], ref[{{ PREFIX }}_NREF], p[{{ PREFIX }}_NP],
-        k[{{ PREFIX }}_NK], ki[{{ PREFIX }}_NKI], gov[{{ PREFIX }}_NGOV], cfg[{{ PREFIX }}_NCFG];
+    static robofish_ctrl c;
+    real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], xi[ROBOFISH_NXI], ref[ROBOFISH_NREF], p[ROBOFISH_NP],
+        k[ROBOFISH_NK], ki[ROBOFISH_NKI], gov[ROBOFISH_NGOV], cfg[ROBOFISH_NCFG];
     real *parts[9];
-    static const int part_n[9] = { {{ PREFIX }}_NX, {{ PREFIX }}_NLAM, {{ PREFIX }}_NXI, {{ PREFIX }}_NREF, {{ PREFIX }}_NP,
-                                   {{ PREFIX }}_NK, {{ PREFIX }}_NKI, {{ PREFIX }}_NGOV, {{ PREFIX }}_NCFG };
-    {{ prefix }}_output o;
+    static const int part_n[9] = { ROBOFISH_NX, ROBOFISH_NLAM, ROBOFISH_NXI, ROBOFISH_NREF, ROBOFISH_NP,
+                                   ROBOFISH_NK, ROBOFISH_NKI, ROBOFISH_NGOV, ROBOFISH_NCFG };
+    robofish_output o;
     int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_gov_steps = 0, n_setup = 0, n_governed = 0;
     double max_tail = 0, max_other = 0;
     uint64_t sum_gov = 0;
@@ -86,28 +85,28 @@ static int run_integral(double ipt, uint32_t overhead)
     parts[8] = cfg;
     for (ic = 0; ic < GVI_N_CASES; ++ic) {
         const gvi_case *g = &gvi_cases[ic];
-        int st, i, j, kk = 0, bad = 0, q = 0, timed = g->law && g->governor && !(g->status & {{ PREFIX }}_ERR_MASK);
+        int st, i, j, kk = 0, bad = 0, q = 0, timed = g->law && g->governor && !(g->status & ROBOFISH_ERR_MASK);
         double et = 0, eo = 0, worst = -1, worst_c = 0;
         int worst_k = 0;
         const real *outs[7];
         int sizes[7];
         for (i = 0; i < 9; ++i)
             for (j = 0; j < part_n[i]; ++j) parts[i][j] = g->in[q++];
-        st = g->law ? {{ prefix }}_init_integral(&c, p, k, ki, cfg) : {{ prefix }}_init(&c, p, k, cfg);
-        if (st == {{ PREFIX }}_OK && g->governor) st = {{ prefix }}_set_governor(&c, gov);
+        st = g->law ? robofish_init_integral(&c, p, k, ki, cfg) : robofish_init(&c, p, k, cfg);
+        if (st == ROBOFISH_OK && g->governor) st = robofish_set_governor(&c, gov);
         if (g->status & INIT_ERRORS) { /* expected rejection by init_integral or set_governor */
-            int st2 = {{ prefix }}_step_full(&c, x, ref, g->dt, &o);
-            int init_ok = c.init_key == {{ PREFIX }}_INIT_KEY;
+            int st2 = robofish_step_full(&c, x, ref, g->dt, &o);
+            int init_ok = c.init_key == ROBOFISH_INIT_KEY;
             ++n_setup;
-            if (st != (g->status & INIT_ERRORS) || (init_ok ? (st2 & {{ PREFIX }}_ERR_MASK) != 0 || c.governor != 0
-                                                            : st2 != {{ PREFIX }}_ERR_NOT_INIT || o.tail[1] != 0)) {
+            if (st != (g->status & INIT_ERRORS) || (init_ok ? (st2 & ROBOFISH_ERR_MASK) != 0 || c.governor != 0
+                                                            : st2 != ROBOFISH_ERR_NOT_INIT || o.tail[1] != 0)) {
                 printf("FAIL %s: setup 0x%x (expected 0x%x), step 0x%x\n", g->name, (unsigned)st,
                        (unsigned)(g->status & INIT_ERRORS), (unsigned)st2);
                 ++n_fail;
             }
             continue;
         }
-        if (st != {{ PREFIX }}_OK) {
+        if (st != ROBOFISH_OK) {
             printf("FAIL %s: init / set_governor 0x%x\n", g->name, (unsigned)st);
             ++n_fail;
             continue;
@@ -115,9 +114,9 @@ static int run_integral(double ipt, uint32_t overhead)
         for (r = 0; r < REPEAT; ++r) {
             uint32_t t0, t1, e;
             set_lambda(&c, lam, g->status);
-            for (j = 0; j < {{ PREFIX }}_NXI; ++j) c.xi[j] = xi[j]; /* the case's integral state (no API sets it) */
+            for (j = 0; j < ROBOFISH_NXI; ++j) c.xi[j] = xi[j]; /* the case's integral state (no API sets it) */
             t0 = fw_ticks();
-            st = {{ prefix }}_step_full(&c, x, ref, g->dt, &o);
+            st = robofish_step_full(&c, x, ref, g->dt, &o);
             t1 = fw_ticks();
             e = fw_elapsed(t0, t1);
             e = e > overhead ? e - overhead : 0u;
@@ -127,28 +126,28 @@ static int run_integral(double ipt, uint32_t overhead)
                 if (e > max_gov) max_gov = e;
             }
         }
-        if (!(g->status & {{ PREFIX }}_ERR_MASK)) ++n_valid;
+        if (!(g->status & ROBOFISH_ERR_MASK)) ++n_valid;
         if (timed) ++n_gov_steps;
         set_lambda(&c, lam, g->status);
-        for (j = 0; j < {{ PREFIX }}_NXI; ++j) c.xi[j] = xi[j];
+        for (j = 0; j < ROBOFISH_NXI; ++j) c.xi[j] = xi[j];
         {
             uint32_t s = stack_probe(&c, x, ref, g->dt, &o);
             if (s > stack_max) stack_max = s;
         }
         st = o.status;
-        if (st & {{ PREFIX }}_GOVERNED) ++n_governed;
-        outs[0] = o.tail; sizes[0] = {{ PREFIX }}_NTAIL;
-        outs[1] = o.u; sizes[1] = {{ PREFIX }}_NU;
-        outs[2] = o.v; sizes[2] = {{ PREFIX }}_NU;
-        outs[3] = o.lam_next; sizes[3] = {{ PREFIX }}_NLAM;
-        outs[4] = o.xi_next; sizes[4] = {{ PREFIX }}_NXI;
+        if (st & ROBOFISH_GOVERNED) ++n_governed;
+        outs[0] = o.tail; sizes[0] = ROBOFISH_NTAIL;
+        outs[1] = o.u; sizes[1] = ROBOFISH_NU;
+        outs[2] = o.v; sizes[2] = ROBOFISH_NU;
+        outs[3] = o.lam_next; sizes[3] = ROBOFISH_NLAM;
+        outs[4] = o.xi_next; sizes[4] = ROBOFISH_NXI;
         outs[5] = &o.eta; sizes[5] = 1;
         outs[6] = &o.g; sizes[6] = 1;
         for (i = 0; i < 7; ++i)
             for (j = 0; j < sizes[i]; ++j)
                 if (!(outs[i][j] - outs[i][j] == 0)) bad = 1; /* finite */
         if (!(o.g > 0 && o.g <= 1)) bad = 1;
-#ifdef {{ PREFIX }}_FLOAT32
+#ifdef ROBOFISH_FLOAT32
         if (g->status & GV_ILL_CONDITIONED_F32) { /* invariants only (see golden.py) */
             ++n_ill;
             for (i = 0; i < 7; ++i) sizes[i] = 0;
@@ -161,20 +160,20 @@ static int run_integral(double ipt, uint32_t overhead)
                 if (i == 0) { if (e > et) et = e; }
                 else if (e > eo) eo = e;
             }
-        if (!(o.tail[0] >= c.cfg[{{ PREFIX }}_CFG_ALPHA0_MIN] && o.tail[0] <= c.cfg[{{ PREFIX }}_CFG_ALPHA0_MAX] &&
-              o.tail[1] >= 0 && o.tail[1] <= c.cfg[{{ PREFIX }}_CFG_ALPHA_A_MAX]))
+        if (!(o.tail[0] >= c.cfg[ROBOFISH_CFG_ALPHA0_MIN] && o.tail[0] <= c.cfg[ROBOFISH_CFG_ALPHA0_MAX] &&
+              o.tail[1] >= 0 && o.tail[1] <= c.cfg[ROBOFISH_CFG_ALPHA_A_MAX]))
             bad = 1;
         if (et > max_tail) max_tail = et;
         if (eo > max_other) max_other = eo;
-        if ((st & {{ PREFIX }}_ERR_MASK) != (g->status & {{ PREFIX }}_ERR_MASK)) bad = 1;
-        if ((st & {{ PREFIX }}_FLAG_MASK) != (g->status & {{ PREFIX }}_FLAG_MASK)) {
-#ifdef {{ PREFIX }}_FLOAT32
+        if ((st & ROBOFISH_ERR_MASK) != (g->status & ROBOFISH_ERR_MASK)) bad = 1;
+        if ((st & ROBOFISH_FLAG_MASK) != (g->status & ROBOFISH_FLAG_MASK)) {
+#ifdef ROBOFISH_FLOAT32
             ++n_flag;
 #else
             bad = 1;
 #endif
         }
-        if (et > (double){{ PREFIX }}_TOL_TAIL || eo > (double){{ PREFIX }}_TOL) bad = 1;
+        if (et > (double)ROBOFISH_TOL_TAIL || eo > (double)ROBOFISH_TOL) bad = 1;
         if (bad) {
             ++n_fail;
             if (n_fail <= 20)
@@ -188,7 +187,7 @@ static int run_integral(double ipt, uint32_t overhead)
         ++n_fail;
     }
     printf("FW_GOLDEN_INTEGRAL precision=%s cases=%d valid=%d setup_rejected=%d failures=%d max_err_tail=%.3g "
-           "max_err_other=%.3g flag_diff=%d ill_conditioned_skipped=%d governed=%d\n", {{ PREFIX }}_PRECISION, GVI_N_CASES,
+           "max_err_other=%.3g flag_diff=%d ill_conditioned_skipped=%d governed=%d\n", ROBOFISH_PRECISION, GVI_N_CASES,
            n_valid, n_setup, n_fail, (double)max_tail, (double)max_other, n_flag, n_ill, n_governed);
     if (n_gov_steps > 0)
         printf("FW_STEP_INTEGRAL calls=%d mean_instr=%.0f min_instr=%.0f max_instr=%.0f\n", n_gov_steps * REPEAT,
@@ -200,9 +199,9 @@ static int run_integral(double ipt, uint32_t overhead)
 
 int main(void)
 {
-    static {{ prefix }}_ctrl c;
-    real x[{{ PREFIX }}_NX], lam[{{ PREFIX }}_NLAM], ref[{{ PREFIX }}_NREF], p[{{ PREFIX }}_NP], k[{{ PREFIX }}_NK], cfg[{{ PREFIX }}_NCFG];
-    {{ prefix }}_output o;
+    static robofish_ctrl c;
+    real x[ROBOFISH_NX], lam[ROBOFISH_NLAM], ref[ROBOFISH_NREF], p[ROBOFISH_NP], k[ROBOFISH_NK], cfg[ROBOFISH_NCFG];
+    robofish_output o;
     int ic, r, n_fail = 0, n_flag = 0, n_ill = 0, n_valid = 0, n_err_cases = 0, n_init_rej = 0;
     double max_tail = 0, max_other = 0;
     uint32_t t0, t1, overhead, stack_max = 0, stack_err = 0;
@@ -218,24 +217,24 @@ int main(void)
 
     for (ic = 0; ic < GV_N_CASES; ++ic) {
         const gv_case *g = &gv_cases[ic];
-        int st, i, j, kk = 0, bad = 0, is_err = (g->status & {{ PREFIX }}_ERR_MASK) != 0;
+        int st, i, j, kk = 0, bad = 0, is_err = (g->status & ROBOFISH_ERR_MASK) != 0;
         double et = 0, eo = 0, worst = -1, worst_c = 0;
         int worst_k = 0;
         const real *outs[4];
         int sizes[4];
         split(g, x, lam, ref, p, k, cfg);
-        st = {{ prefix }}_init(&c, p, k, cfg);
+        st = robofish_init(&c, p, k, cfg);
         if (g->status & INIT_ERRORS) { /* expected init rejection; step must then refuse the struct */
-            int st2 = {{ prefix }}_step_full(&c, x, ref, g->dt, &o);
+            int st2 = robofish_step_full(&c, x, ref, g->dt, &o);
             ++n_init_rej;
-            if (st != (g->status & INIT_ERRORS) || st2 != {{ PREFIX }}_ERR_NOT_INIT || o.tail[0] != 0 || o.tail[1] != 0) {
+            if (st != (g->status & INIT_ERRORS) || st2 != ROBOFISH_ERR_NOT_INIT || o.tail[0] != 0 || o.tail[1] != 0) {
                 printf("FAIL %s: init 0x%x (expected 0x%x), step 0x%x\n", g->name, (unsigned)st,
                        (unsigned)(g->status & INIT_ERRORS), (unsigned)st2);
                 ++n_fail;
             }
             continue;
         }
-        if (st != {{ PREFIX }}_OK) {
+        if (st != ROBOFISH_OK) {
             printf("FAIL %s: init\n", g->name);
             ++n_fail;
             continue;
@@ -244,7 +243,7 @@ int main(void)
             uint32_t e;
             set_lambda(&c, lam, g->status);
             t0 = fw_ticks();
-            st = {{ prefix }}_step_full(&c, x, ref, g->dt, &o);
+            st = robofish_step_full(&c, x, ref, g->dt, &o);
             t1 = fw_ticks();
             e = fw_elapsed(t0, t1);
             e = e > overhead ? e - overhead : 0u;
@@ -265,17 +264,17 @@ int main(void)
             if (is_err && s > stack_err) stack_err = s;
         }
         st = o.status;
-#ifdef {{ PREFIX }}_FLOAT32
+#ifdef ROBOFISH_FLOAT32
         if (g->status & GV_ILL_CONDITIONED_F32) { /* invariants only (see golden.py) */
             ++n_ill;
             sizes[0] = sizes[1] = sizes[2] = sizes[3] = 0;
         } else
 #endif
         {
-        outs[0] = o.tail; sizes[0] = {{ PREFIX }}_NTAIL;
-        outs[1] = o.u; sizes[1] = {{ PREFIX }}_NU;
-        outs[2] = o.v; sizes[2] = {{ PREFIX }}_NU;
-        outs[3] = o.lam_next; sizes[3] = {{ PREFIX }}_NLAM;
+        outs[0] = o.tail; sizes[0] = ROBOFISH_NTAIL;
+        outs[1] = o.u; sizes[1] = ROBOFISH_NU;
+        outs[2] = o.v; sizes[2] = ROBOFISH_NU;
+        outs[3] = o.lam_next; sizes[3] = ROBOFISH_NLAM;
         }
         for (i = 0; i < 4; ++i)
             for (j = 0; j < sizes[i]; ++j, ++kk) {
@@ -284,23 +283,23 @@ int main(void)
                 if (i == 0) { if (e > et) et = e; }
                 else if (e > eo) eo = e;
             }
-        for (j = 0; j < {{ PREFIX }}_NTAIL; ++j) if (!(o.tail[j] - o.tail[j] == 0)) bad = 1;
-        for (j = 0; j < {{ PREFIX }}_NU; ++j) if (!(o.u[j] - o.u[j] == 0 && o.v[j] - o.v[j] == 0)) bad = 1;
-        for (j = 0; j < {{ PREFIX }}_NLAM; ++j) if (!(o.lam_next[j] - o.lam_next[j] == 0)) bad = 1;
-        if (!(o.tail[0] >= c.cfg[{{ PREFIX }}_CFG_ALPHA0_MIN] && o.tail[0] <= c.cfg[{{ PREFIX }}_CFG_ALPHA0_MAX] &&
-              o.tail[1] >= 0 && o.tail[1] <= c.cfg[{{ PREFIX }}_CFG_ALPHA_A_MAX]))
+        for (j = 0; j < ROBOFISH_NTAIL; ++j) if (!(o.tail[j] - o.tail[j] == 0)) bad = 1;
+        for (j = 0; j < ROBOFISH_NU; ++j) if (!(o.u[j] - o.u[j] == 0 && o.v[j] - o.v[j] == 0)) bad = 1;
+        for (j = 0; j < ROBOFISH_NLAM; ++j) if (!(o.lam_next[j] - o.lam_next[j] == 0)) bad = 1;
+        if (!(o.tail[0] >= c.cfg[ROBOFISH_CFG_ALPHA0_MIN] && o.tail[0] <= c.cfg[ROBOFISH_CFG_ALPHA0_MAX] &&
+              o.tail[1] >= 0 && o.tail[1] <= c.cfg[ROBOFISH_CFG_ALPHA_A_MAX]))
             bad = 1;
         if (et > max_tail) max_tail = et;
         if (eo > max_other) max_other = eo;
-        if ((st & {{ PREFIX }}_ERR_MASK) != (g->status & {{ PREFIX }}_ERR_MASK)) bad = 1;
-        if ((st & {{ PREFIX }}_FLAG_MASK) != (g->status & {{ PREFIX }}_FLAG_MASK)) {
-#ifdef {{ PREFIX }}_FLOAT32
+        if ((st & ROBOFISH_ERR_MASK) != (g->status & ROBOFISH_ERR_MASK)) bad = 1;
+        if ((st & ROBOFISH_FLAG_MASK) != (g->status & ROBOFISH_FLAG_MASK)) {
+#ifdef ROBOFISH_FLOAT32
             ++n_flag; /* allowed only when the values still pass (checked below) */
 #else
             bad = 1;
 #endif
         }
-        if (et > (double){{ PREFIX }}_TOL_TAIL || eo > (double){{ PREFIX }}_TOL) bad = 1;
+        if (et > (double)ROBOFISH_TOL_TAIL || eo > (double)ROBOFISH_TOL) bad = 1;
         if (bad) {
             ++n_fail;
             if (n_fail <= 20)
@@ -315,8 +314,8 @@ int main(void)
     }
     printf("FW_GOLDEN precision=%s cases=%d valid=%d rejected=%d failures=%d max_err_tail=%.3g max_err_other=%.3g "
            "flag_diff=%d ill_conditioned_skipped=%d init_rejected=%d tol_tail=%.1g tol=%.1g floor_tail=%.1g floor=%.1g\n",
-           {{ PREFIX }}_PRECISION, GV_N_CASES, n_valid, n_err_cases, n_fail, (double)max_tail, (double)max_other, n_flag, n_ill,
-           n_init_rej, (double){{ PREFIX }}_TOL_TAIL, (double){{ PREFIX }}_TOL, (double)FLOOR_TAIL, (double)FLOOR_OTHER);
+           ROBOFISH_PRECISION, GV_N_CASES, n_valid, n_err_cases, n_fail, (double)max_tail, (double)max_other, n_flag, n_ill,
+           n_init_rej, (double)ROBOFISH_TOL_TAIL, (double)ROBOFISH_TOL, (double)FLOOR_TAIL, (double)FLOOR_OTHER);
     printf("FW_CAL counter=%s ticks_20000=%lu ticks_120000=%lu instr_per_tick=%.4f read_overhead_ticks=%lu\n", FW_COUNTER,
            (unsigned long)cal.ticks_short, (unsigned long)cal.ticks_long, ipt, (unsigned long)overhead);
     if (n_valid > 0)
@@ -326,22 +325,22 @@ int main(void)
         printf("FW_STEP_REJECT calls=%d mean_instr=%.0f max_instr=%.0f\n", n_err_cases * REPEAT,
                ipt * (double)sum_err / (double)(n_err_cases * REPEAT), ipt * (double)max_err_path);
     printf("FW_STACK step_full_max_bytes=%lu reject_path_bytes=%lu\n", (unsigned long)stack_max, (unsigned long)stack_err);
-#ifdef {{ PREFIX }}_WITH_INTEGRAL
+#ifdef ROBOFISH_WITH_INTEGRAL
     n_fail += run_integral(ipt, overhead);
 #else
     { /* built without the integral law: its entry points say so */
-        real ki[{{ PREFIX }}_NKI], gov[{{ PREFIX }}_NGOV];
+        real ki[ROBOFISH_NKI], gov[ROBOFISH_NGOV];
         int s1, s2;
-        {{ prefix }}_default_integral_gains(ki);
-        {{ prefix }}_default_governor(gov);
-        {{ prefix }}_default_params(p);
-        {{ prefix }}_default_gains(k);
-        {{ prefix }}_default_cfg(cfg);
-        s1 = {{ prefix }}_init_integral(&c, p, k, ki, cfg);
-        (void){{ prefix }}_init(&c, p, k, cfg);
-        s2 = {{ prefix }}_set_governor(&c, gov);
+        robofish_default_integral_gains(ki);
+        robofish_default_governor(gov);
+        robofish_default_params(p);
+        robofish_default_gains(k);
+        robofish_default_cfg(cfg);
+        s1 = robofish_init_integral(&c, p, k, ki, cfg);
+        (void)robofish_init(&c, p, k, cfg);
+        s2 = robofish_set_governor(&c, gov);
         printf("FW_NOT_BUILT init_integral=0x%x set_governor=0x%x\n", (unsigned)s1, (unsigned)s2);
-        if (s1 != {{ PREFIX }}_ERR_NOT_BUILT || s2 != {{ PREFIX }}_ERR_NOT_BUILT) ++n_fail;
+        if (s1 != ROBOFISH_ERR_NOT_BUILT || s2 != ROBOFISH_ERR_NOT_BUILT) ++n_fail;
     }
 #endif
     printf("FW_RESULT %s\n", n_fail ? "FAIL" : "PASS");
