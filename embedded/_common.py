@@ -69,7 +69,7 @@ def need_tool(name: str, package: str) -> str:
 
 
 def check_generated(gen: pathlib.Path) -> None:
-    needed = ["robofish.h", "robofish.c", "robofish_controller_step.c", "robofish_controller_step_f32.c",
+    needed = ["robofish.h", "robofish_config.h", "robofish.c", "robofish_controller_step.c", "robofish_controller_step_f32.c",
               *VARIANTS[0].integral_casadi, *VARIANTS[1].integral_casadi,
               "robofish_test_harness.c", "robofish_golden_check.h", "robofish_fw_main.c", "robofish_fw_port.h", "robofish_pil_main.c",
               "robofish_startup.c", "robofish_mps2_an386.ld"]

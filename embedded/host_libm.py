@@ -77,7 +77,7 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
     v = next(v for v in VARIANTS if v.name == "double")
     srcs = [gen / "robofish.c", gen / v.casadi, *(gen / c for c in v.integral_casadi)]
     h = hashlib.sha256(libm.encode())
-    for s in [*srcs, gen / "robofish.h", *(c.with_suffix(".h") for c in srcs[1:])]:
+    for s in [*srcs, gen / "robofish.h", gen / "robofish_config.h", *(c.with_suffix(".h") for c in srcs[1:])]:
         h.update(s.read_bytes())
     if libm == "newlib":
         h.update(newlib_tarball().name.encode())

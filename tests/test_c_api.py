@@ -27,8 +27,8 @@ def test_render_is_deterministic_marked_and_relocatable(tmp_path):
     a = _render(tmp_path / "a", ctx)
     b = _render(tmp_path / "b", copy.deepcopy(ctx))
     assert [p.name for p in a] == [p.name for p in b]
-    assert {"robofish.h", "robofish.c", "robofish_test_harness.c", "robofish_fw_main.c", "robofish_startup.c",
-            "robofish_mps2_an386.ld", "robofish.mk"} <= {p.name for p in a}
+    assert {"robofish.h", "robofish_config.h", "robofish.c", "robofish_test_harness.c", "robofish_fw_main.c",
+            "robofish_startup.c", "robofish_mps2_an386.ld", "robofish.mk"} <= {p.name for p in a}
     from robofish.derivation.codegen.c_api import HAND_WRITTEN
 
     for pa, pb in zip(a, b):
@@ -37,6 +37,7 @@ def test_render_is_deterministic_marked_and_relocatable(tmp_path):
         head = "\n".join(ta.splitlines()[:3])
         if pa.name in HAND_WRITTEN:  # hand-written C copied from csrc/ (no template, no generated content)
             assert ta.startswith(f"/* COPIED by `make generate` from csrc/{pa.name} ") and "{{" not in ta, pa.name
+            assert "GENERATED FILE" not in ta and ta.endswith((ROOT / "csrc" / pa.name).read_text()), pa.name
         else:
             assert "GENERATED FILE - DO NOT EDIT" in head and "templates/c/" in head, pa.name
         assert str(tmp_path) not in ta and str(ROOT) not in ta, f"absolute path in {pa.name}"
@@ -53,7 +54,7 @@ def test_render_tolerates_extra_keys_but_not_missing_rules(tmp_path):
 
     from robofish.derivation.codegen.c_api import HAND_WRITTEN
 
-    assert len(paths) == len(TEMPLATES) + len(HAND_WRITTEN) == 10
+    assert len(paths) == len(TEMPLATES) + len(HAND_WRITTEN) == 11
     # no fallback: an entry without its rule is an error, not a rule looked up elsewhere
     ctx["params"][0].pop("rule")
     with pytest.raises(KeyError, match="rule"):
@@ -72,7 +73,7 @@ def test_header_documents_layout_and_status(tmp_path):
     import re
 
     _render(tmp_path, make_ctx())
-    h = (tmp_path / "robofish.h").read_text()
+    h = (tmp_path / "robofish.h").read_text() + (tmp_path / "robofish_config.h").read_text()
     for token in ("ROBOFISH_NX 6", "ROBOFISH_NREF 11", "ROBOFISH_NFLAGS 3", "ROBOFISH_P_M_B 0", "ROBOFISH_K_K_XE 0",
                   "ROBOFISH_CFG_ALPHA_A_MAX 3", "ROBOFISH_ERR_X", "ROBOFISH_REF_SLOW", "ROBOFISH_ETA_SINGULAR",
                   "ROBOFISH_SATURATED", "ROBOFISH_ERR_NULL", "robofish_step(", "#ifdef ROBOFISH_FLOAT32", "Rules"):
@@ -90,9 +91,14 @@ def test_header_documents_layout_and_status(tmp_path):
                      r"\? 1 : -1\]", c)
     for w in ("ARG", "RES", "IW", "W"):
         assert f"ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_{w} <= ROBOFISH_SZ_{w}_BOUND" in c, w
-    # parameter combination rules and gain conditions are printed by SymPy's C printer (printers.py), numbers wrapped
-    assert "-p[ROBOFISH_P_M_AX] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0)" in c
-    assert "k[ROBOFISH_K_K_1]*k[ROBOFISH_K_K_XE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0)" in c
+    # parameter combination rules and gain conditions are printed by SymPy's C printer (printers.py), numbers wrapped,
+    # into robofish_config.h's X-macro tables, which the hand-written robofish.c expands
+    cfg = (tmp_path / "robofish_config.h").read_text()
+    assert "X(0, (-p[ROBOFISH_P_M_AX] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0)))" in cfg
+    assert "X(1, (k[ROBOFISH_K_K_1]*k[ROBOFISH_K_K_XE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0)))" in cfg
+    for table in ("PARAM_COMBINATION_RULES", "GAIN_CONDITIONS", "CFG_RULES", "GOV_RULES", "STATUS_MESSAGES"):
+        assert f"#define ROBOFISH_{table}(X)" in cfg and f"ROBOFISH_{table}(ROBOFISH_" in c, table
+    assert '#include "robofish_config.h"' in h
 
 
 def test_guards_rendered_from_ctx(tmp_path):
@@ -102,14 +108,14 @@ def test_guards_rendered_from_ctx(tmp_path):
     ctx = make_ctx()
     ctx["guards"] = dict(ctx["guards"], ZETA_DT_MAX=12.5, DT_MAX=3.0)
     _render(tmp_path, ctx)
-    h = (tmp_path / "robofish.h").read_text()
+    h = (tmp_path / "robofish_config.h").read_text()
     assert f"#define ROBOFISH_ZETA_DT_MAX ROBOFISH_R({(12.5).hex()})" in h
     assert f"#define ROBOFISH_DT_MAX ROBOFISH_R({(3.0).hex()})" in h
     assert f"#define ROBOFISH_HALF_PI ROBOFISH_R({(math.pi / 2).hex()})" in h
     from robofish.derivation.codegen.generate import GUARDS
 
     _render(tmp_path / "d", make_ctx())
-    h = (tmp_path / "d" / "robofish.h").read_text()
+    h = (tmp_path / "d" / "robofish_config.h").read_text()
     for name in ("DT_MAX", "ZETA_DT_MAX", "HALF_PI"):
         assert f"#define ROBOFISH_{name} ROBOFISH_R({float(GUARDS[name]).hex()})" in h, name
 

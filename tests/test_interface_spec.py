@@ -15,7 +15,8 @@ from robofish.generated import _spec
 
 from _c_api_fixtures import ROOT
 
-HEADER = ROOT / "generated" / "c" / "robofish.h"
+HEADER = ROOT / "generated" / "c" / "robofish.h"  # hand-written (csrc/); its macros are in the generated config
+CONFIG = ROOT / "generated" / "c" / "robofish_config.h"
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +26,8 @@ def specs():
 
 @pytest.fixture(scope="module")
 def macros() -> dict[str, str]:
-    return dict(re.findall(r"^#define (ROBOFISH_[A-Z0-9_]+) (\S+)", HEADER.read_text(), re.M))
+    assert '#include "robofish_config.h"' in HEADER.read_text()
+    return dict(re.findall(r"^#define (ROBOFISH_[A-Z0-9_]+) (\S+)", HEADER.read_text() + CONFIG.read_text(), re.M))
 
 
 def test_docs_vector_table_is_the_spec():
@@ -79,10 +81,14 @@ def test_status_codes_have_one_table(macros):
         assert _spec.STATUS[name] == (s.bit, s.message, s.error), name
     assert int(macros["ROBOFISH_ERR_MASK"], 16) == _spec.ERR_MASK == api_tables.ERR_MASK
     assert int(macros["ROBOFISH_FLAG_MASK"], 16) == _spec.FLAG_MASK == api_tables.FLAG_MASK
-    # robofish_status_str: one message per bit, in the priority order of the table
+    # robofish_status_str: one message per bit, in the priority order of the table (robofish_config.h's X-macro,
+    # which the hand-written status_str expands)
     c = (ROOT / "generated" / "c" / "robofish.c").read_text()
     body = c[c.index("robofish_status_str(int status)"):]
-    found = re.findall(r'if \(status & ROBOFISH_([A-Z_]+)\) return "([^"]+)";', body)
+    assert "ROBOFISH_STATUS_MESSAGES(ROBOFISH_STATUS_MESSAGE)" in body
+    cfg = CONFIG.read_text()
+    messages = cfg[cfg.index("#define ROBOFISH_STATUS_MESSAGES(X)"):].split("\n\n", 1)[0]
+    found = re.findall(r'X\(ROBOFISH_([A-Z_]+), "([^"]+)"\)', messages)
     assert found == [(n, table[n].message) for n in api_tables.STATUS_PRIORITY]
     version = ".".join(map(str, api_tables.API_VERSION))
     assert macros["ROBOFISH_API_VERSION"] == f'"{version}"' and _spec.API_VERSION == api_tables.API_VERSION
@@ -98,3 +104,16 @@ def test_golden_tolerances_exported_once():
         t = (ROOT / "generated" / "c" / f).read_text()
         assert '#include "robofish_golden_check.h"' in t, f
         assert "#define TOL_SET" not in t and "rel_err(double c" not in t, f
+
+
+def test_source_hash_names_the_serialised_functions(macros):
+    """ROBOFISH_SOURCE_SHA256 is `sha256sum controller_step.casadi controller_step_integral.casadi
+    reference_governor.casadi | sha256sum` in generated/casadi: the derivation the committed C API wraps."""
+    import hashlib
+
+    from robofish.derivation.codegen.c_api import KERNELS
+
+    casadi = ROOT / "generated" / "casadi"
+    digests = {n: hashlib.sha256((casadi / f"{n}.casadi").read_bytes()).hexdigest() for n in KERNELS}
+    lines = "".join(f"{d}  {n}.casadi\n" for n, d in digests.items())
+    assert macros["ROBOFISH_SOURCE_SHA256"] == f'"{hashlib.sha256(lines.encode()).hexdigest()}"'

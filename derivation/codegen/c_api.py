@@ -1,15 +1,19 @@
-"""Render the stable embedded C API (``templates/c/*.jinja``) into ``generated/c``.
+"""Render the generated parts of the embedded C API (``templates/c/*.jinja``) into ``generated/c`` and copy the
+hand-written C of ``csrc/`` next to them.
 
 ``render_c_api(env, ctx, out_dir)`` is called by the generator after the CasADi C files are written.
 It renders, deterministically (no timestamps, no absolute paths):
 
-- ``robofish.h`` / ``robofish.c``: the allocation-free, name-prefixed C99 API wrapping the CasADi
-  function ``controller_step`` (double, or float32 with ``-DROBOFISH_FLOAT32``);
+- ``robofish_config.h``: everything of the C API that comes from the derivation (API version and source hash,
+  dimensions, guards, element index macros, defaults, rule tables as X-macros, gain conditions, status codes and
+  messages, the sizes of the generated functions the API calls), included by the hand-written ``robofish.h``;
 - ``robofish_golden_check.h``: the golden-vector metric and tolerances, shared by the host harness and the test
   firmware (one definition, one NaN rule);
-- ``robofish_test_harness.c``: host golden-vector harness (reads a text file, may use stdio);
 - ``robofish.mk``: a Makefile fragment listing sources and flags for firmware projects;
-- copied from the hand-written ``csrc/`` (no generated content, plain lintable C): ``robofish_fw_main.c`` (the
+- copied from the hand-written ``csrc/`` (no generated content, plain lintable C): ``robofish.h`` /
+  ``robofish.c`` (the allocation-free C99 API wrapping the CasADi function ``controller_step``, double, or float32
+  with ``-DROBOFISH_FLOAT32``; its numbers are robofish_config.h's macros), ``robofish_test_harness.c`` (host
+  golden-vector harness: reads a text file, may use stdio), ``robofish_fw_main.c`` (the
   test firmware for QEMU with semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385, RISC-V virt, that checks
   the golden vectors compiled in as a C array, with robofish_golden_check.h's metric), ``robofish_startup.c`` and
   ``robofish_mps2_an386.ld`` (the firmware's startup and linker script), ``robofish_fw_port.h`` (its
@@ -26,6 +30,7 @@ the API version and the golden tolerances are the tables of api_tables.py.
 
 from __future__ import annotations
 
+import hashlib
 import math
 import pathlib
 from typing import Any
@@ -40,16 +45,18 @@ from .printers import c_code
 TEMPLATE_DIR = "c"
 # (template, output file) in render order.
 TEMPLATES: tuple[tuple[str, str], ...] = (
-    ("robofish.h.jinja", "{prefix}.h"),
-    ("robofish.c.jinja", "{prefix}.c"),
+    ("robofish_config.h.jinja", "{prefix}_config.h"),
     ("robofish_golden_check.h.jinja", "{prefix}_golden_check.h"),
-    ("robofish_test_harness.c.jinja", "{prefix}_test_harness.c"),
     ("robofish.mk.jinja", "{prefix}.mk"),
 )
 # Hand-written C without generated content (csrc/, installed as robofish/csrc): copied verbatim under a one-line
-# banner that names the source. They use the API only through robofish.h's macros.
+# banner that names the source. Every generated number reaches them through robofish_config.h's macros; they
+# name the generated functions they call (KERNELS, checked against the spec) and fix the prefix "robofish".
 CSRC = pathlib.Path(__file__).resolve().parents[2] / "csrc"
 HAND_WRITTEN: tuple[str, ...] = (
+    "robofish.h",
+    "robofish.c",
+    "robofish_test_harness.c",
     "robofish_fw_main.c",
     "robofish_fw_port.h",
     "robofish_pil_main.c",
@@ -68,6 +75,12 @@ GOVERNOR_OUTPUTS = ("ref_gov", "g", "rho", "rho_nominal", "governed")
 GUARD_NAMES = ("DT_MAX", "ZETA_DT_MAX", "HALF_PI")
 ZETA_GAINS = HOLD.zeta  # the gains of the max(zeta) * dt rule (domain.HOLD, also the Python check_hold)
 TOLERANCES = T.TOLERANCES  # re-exported: embedded/golden.py and the PIL comparison read it from here
+# The C names robofish.c calls (and includes the headers of); the serialised functions of ROBOFISH_SOURCE_SHA256.
+KERNELS = {
+    "controller_step": "robofish_controller_step",
+    "controller_step_integral": "robofish_controller_step_integral",
+    "reference_governor": "robofish_reference_governor",
+}
 ENTRY_VECTORS = ("p", "k", "cfg", "ki", "gov")  # index macros from their parameter tables (with defaults, rules)
 RULE_CODE = {"any": 0, "positive": 1, "nonnegative": 2, "negative_or_zero": 3, "negative": 4}
 
@@ -77,6 +90,13 @@ def c_literal(value: float) -> str:
     if not math.isfinite(value):
         raise ValueError(f"non-finite value {value!r}")
     return float(value).hex()
+
+
+def source_sha256(ctx: dict[str, Any]) -> str:
+    """ROBOFISH_SOURCE_SHA256: the SHA-256 of the text ``sha256sum`` prints for the serialised functions of the
+    API (generated/casadi/<name>.casadi in KERNELS order), i.e. ``sha256sum a b c | sha256sum`` in that folder."""
+    lines = "".join(f"{ctx['functions'][n]['serialized_sha256']}  {n}.casadi\n" for n in KERNELS)
+    return hashlib.sha256(lines.encode()).hexdigest()
 
 
 def _comment(text: str) -> str:
@@ -160,6 +180,8 @@ def _binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: t
     them); its outputs must start with ``outputs`` (the C reads those positions; outputs appended after them are
     skipped with NULL result pointers, so a new output needs no change here: append, never reorder)."""
     fn = ctx["functions"][name]
+    if fn["c_name"] != KERNELS[name] or fn["c_name_f32"] != KERNELS[name] + "_f32":
+        raise ValueError(f"{name}: C name {fn['c_name']} differs from the one robofish.c calls ({KERNELS[name]})")
     got_in, got_out = tuple(i["name"] for i in fn["inputs"]), tuple(o["name"] for o in fn["outputs"])
     if got_in != inputs or got_out[: len(outputs)] != outputs:
         raise ValueError(f"{name}: ports {got_in} -> {got_out} differ from the C API's inputs {inputs} -> {outputs}")
@@ -216,6 +238,8 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     if any(n not in by_name for n in ZETA_GAINS):
         raise ValueError(f"gains must include {ZETA_GAINS} (the max(zeta) * dt rule)")
     zeta_idx = [by_name[n]["index"] for n in ZETA_GAINS]
+    if zeta_idx != list(range(zeta_idx[0], zeta_idx[0] + len(zeta_idx))):
+        raise ValueError(f"the hold rule's gains {ZETA_GAINS} must be contiguous in k (robofish_dt_ok loops over them)")
     if sizes["tail"] != 2 or sizes["flags"] != 3 or sizes["lam"] != sizes["lam_next"]:
         raise ValueError("unexpected controller_step output sizes")
     step_int = _binding(ctx, "controller_step_integral", INTEGRAL_STEP_INPUTS, INTEGRAL_STEP_OUTPUTS)
@@ -269,7 +293,8 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         "guards": {n: c_literal(float(guards[n])) for n in GUARD_NAMES},
         "guard_values": {n: float(guards[n]) for n in GUARD_NAMES},
         "zeta_macros": [by_name[n]["macro"] for n in ZETA_GAINS],
-        "zeta_contiguous": zeta_idx == list(range(zeta_idx[0], zeta_idx[0] + len(zeta_idx))),
+        "source_files": [f"{n}.casadi" for n in KERNELS],
+        "source_sha256": source_sha256(ctx),
         "tol": T.TOLERANCES,
         "ill_conditioned": f"0x{T.GOLDEN_ILL_CONDITIONED_F32:X}",
         "integral": integral,

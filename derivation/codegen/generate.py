@@ -96,6 +96,8 @@ def _function_context(spec: FunctionSpec) -> dict:
         "n_instructions": spec.op_count,
         "sympy_size": spec.sympy_size,
         "has_f32": "float32" in spec.precisions,
+        # of generated/casadi/<name>.casadi (the bytes `make generate` writes)
+        "serialized_sha256": hashlib.sha256((f.serialize() + "\n").encode()).hexdigest(),
     }
 
 

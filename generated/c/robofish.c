@@ -1,8 +1,10 @@
-/* GENERATED FILE - DO NOT EDIT.
- * Rendered from templates/c/robofish.c.jinja by derivation/codegen/c_api.py (robofish).
+/* COPIED by `make generate` from csrc/robofish.c (hand-written; edit that file, not this copy). */
+/* robofish.c: hand-written (no generated content); `make generate` copies it into generated/c.
  *
- * robofish.c - implementation of robofish.h around the CasADi 3.8.2 function
- * robofish_controller_step (double) / robofish_controller_step_f32 (float32, -DROBOFISH_FLOAT32).
+ * Implementation of robofish.h around the CasADi-generated function robofish_controller_step (double) /
+ * robofish_controller_step_f32 (float32, -DROBOFISH_FLOAT32). Every number that comes from the derivation (sizes,
+ * defaults, rules, gain conditions, status codes and messages, the kernels' work sizes) is a macro of the generated
+ * robofish_config.h (included by robofish.h).
  * Link with exactly one of robofish_controller_step.c / robofish_controller_step_f32.c and libm; with -DROBOFISH_WITH_INTEGRAL
  * also robofish_controller_step_integral.c and robofish_reference_governor.c (or their _f32 twins).
  * No malloc, no stdio, no mutable globals: only const tables and caller-provided memory.
@@ -63,10 +65,10 @@
 #endif
 #define ROBOFISH_MAX3(a, b, c) ((a) > (b) ? ((a) > (c) ? (a) : (c)) : ((b) > (c) ? (b) : (c)))
 /* work sizes of the three generated functions the API calls (the integral step, the governor) */
-#define ROBOFISH_NEED_ARG ROBOFISH_MAX3(ROBOFISH_GEN_SZ_ARG, 8, 5)
-#define ROBOFISH_NEED_RES ROBOFISH_MAX3(ROBOFISH_GEN_SZ_RES, 7, 5)
-#define ROBOFISH_NEED_IW ROBOFISH_MAX3(ROBOFISH_GEN_SZ_IW, 0, 0)
-#define ROBOFISH_NEED_W ROBOFISH_MAX3(ROBOFISH_GEN_SZ_W, 68, 21)
+#define ROBOFISH_NEED_ARG ROBOFISH_MAX3(ROBOFISH_GEN_SZ_ARG, ROBOFISH_INTEGRAL_SZ_ARG, ROBOFISH_GOVERNOR_SZ_ARG)
+#define ROBOFISH_NEED_RES ROBOFISH_MAX3(ROBOFISH_GEN_SZ_RES, ROBOFISH_INTEGRAL_SZ_RES, ROBOFISH_GOVERNOR_SZ_RES)
+#define ROBOFISH_NEED_IW ROBOFISH_MAX3(ROBOFISH_GEN_SZ_IW, ROBOFISH_INTEGRAL_SZ_IW, ROBOFISH_GOVERNOR_SZ_IW)
+#define ROBOFISH_NEED_W ROBOFISH_MAX3(ROBOFISH_GEN_SZ_W, ROBOFISH_INTEGRAL_SZ_W, ROBOFISH_GOVERNOR_SZ_W)
 #else
 #define ROBOFISH_NEED_ARG ROBOFISH_GEN_SZ_ARG
 #define ROBOFISH_NEED_RES ROBOFISH_GEN_SZ_RES
@@ -74,21 +76,17 @@
 #define ROBOFISH_NEED_W ROBOFISH_GEN_SZ_W
 #endif
 
-/* Fixed work buffers. Generation-time bounds from CasADi's Function (sz_arg, sz_res, sz_iw, sz_w of the SX
- * function: 6, 6, 0, 60); the buffers take the exact need of the generated C
+/* Fixed work buffers. Generation-time bounds from CasADi's Function (ROBOFISH_SZ_*_BOUND of robofish_config.h:
+ * sz_arg, sz_res, sz_iw, sz_w of the SX function, at least 1); the buffers take the exact need of the generated C
  * (its header's *_SZ_* macros: CasADi's C keeps SX temporaries in locals, so it may need less), at least 1
  * element (C99 has no empty arrays). Static asserts: need <= bound; runtime (init): *_work() <= buffer. */
-#define ROBOFISH_SZ_ARG_BOUND 6
-#define ROBOFISH_SZ_RES_BOUND 6
-#define ROBOFISH_SZ_IW_BOUND 1
-#define ROBOFISH_SZ_W_BOUND 60
 #define ROBOFISH_AT_LEAST_1(n) ((n) > 0 ? (n) : 1)
 #define ROBOFISH_BUF_ARG ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_ARG)
 #define ROBOFISH_BUF_RES ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_RES)
 #define ROBOFISH_BUF_IW ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_IW)
 #define ROBOFISH_BUF_W ROBOFISH_AT_LEAST_1(ROBOFISH_NEED_W)
-#define ROBOFISH_N_IN 6
-#define ROBOFISH_N_OUT 6
+#define ROBOFISH_N_IN ROBOFISH_STEP_N_IN
+#define ROBOFISH_N_OUT ROBOFISH_STEP_N_OUT
 
 /* C99 static assertion: a negative array size is a compile error. */
 #define ROBOFISH_STATIC_ASSERT(cond, tag) typedef char robofish_static_assert_##tag[(cond) ? 1 : -1]
@@ -111,68 +109,15 @@ ROBOFISH_STATIC_ASSERT(robofish_controller_step_integral_SZ_ARG <= ROBOFISH_BUF_
 
 #define ROBOFISH_ISFINITE(v) isfinite(v)
 
-static const robofish_real robofish_p_default[ROBOFISH_NP] = {
-    ROBOFISH_R(0x1.7333333333333p-1), /* m_b = 0.725 */
-    ROBOFISH_R(-0x1.bc6a7ef9db22dp-3), /* m_ax = -0.217 */
-    ROBOFISH_R(-0x1.93dd97f62b6aep-1), /* m_ay = -0.7888 */
-    ROBOFISH_R(0x1.5ca6ca03c4b0ap-9), /* J_bz = 0.00266 */
-    ROBOFISH_R(-0x1.9fc2a8869c66dp-11), /* J_az = -0.000793 */
-    ROBOFISH_R(0x1.f400000000000p+9), /* rho = 1000.0 */
-    ROBOFISH_R(0x1.eb851eb851eb8p-6), /* S = 0.03 */
-    ROBOFISH_R(0x1.f0a3d70a3d70ap-1), /* C_D = 0.97 */
-    ROBOFISH_R(0x1.f3cd35a858794p+1), /* C_L = 3.9047 */
-    ROBOFISH_R(0x1.26e978d4fdf3bp-8), /* K_D = 0.0045 */
-    ROBOFISH_R(0x1.22d0e56041893p-4), /* L = 0.071 */
-    ROBOFISH_R(0x1.47ae147ae147bp-5), /* d = 0.04 */
-    ROBOFISH_R(0x1.ae147ae147ae1p-4), /* c = 0.105 */
-    ROBOFISH_R(0x1.6666666666666p-1), /* K_f = 0.7 */
-    ROBOFISH_R(0x1.ccccccccccccdp-2), /* K_m = 0.45 */
-    ROBOFISH_R(0x1.2d97c7f3321d2p+3) /* omega_a = 9.42477796076938 */
-};
-static const robofish_real robofish_k_default[ROBOFISH_NK] = {
-    ROBOFISH_R(0x1.3333333333333p-1), /* K_Xe = 0.6 */
-    ROBOFISH_R(0x1.6666666666666p-1), /* K_Ze = 0.7 */
-    ROBOFISH_R(0x1.d70a3d70a3d71p-2), /* K_1 = 0.46 */
-    ROBOFISH_R(0x1.999999999999ap-3), /* K_2 = 0.2 */
-    ROBOFISH_R(0x1.999999999999ap-2), /* zeta_1 = 0.4 */
-    ROBOFISH_R(0x1.999999999999ap-1), /* zeta_2 = 0.8 */
-    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_3 = 0.9 */
-    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_4 = 0.9 */
-    ROBOFISH_R(0x1.4000000000000p+2), /* k_ze1 = 5.0 */
-    ROBOFISH_R(0x1.fa66666666666p+5) /* k_ze2 = 63.3 */
-};
-static const robofish_real robofish_cfg_default[ROBOFISH_NCFG] = {
-    ROBOFISH_R(0x1.51eb851eb851fp-1), /* dt = 0.66 */
-    ROBOFISH_R(-0x1.becde5da115a9p-1), /* alpha0_min = -0.8726646259971648 */
-    ROBOFISH_R(0x1.becde5da115a9p-1), /* alpha0_max = 0.8726646259971648 */
-    ROBOFISH_R(0x1.0c152382d7365p-1) /* alpha_a_max = 0.5235987755982988 */
-};
-static const robofish_real robofish_ki_default[ROBOFISH_NKI] = {
-    ROBOFISH_R(0x1.70a3d70a3d70ap-4), /* k_ix = 0.09 */
-    ROBOFISH_R(0x1.d70a3d70a3d71p-3), /* k_iy = 0.23 */
-    ROBOFISH_R(0x1.999999999999ap-5), /* band_x = 0.05 */
-    ROBOFISH_R(0x1.999999999999ap-5), /* band_y = 0.05 */
-    ROBOFISH_R(0x1.0000000000000p-1) /* angle_max = 0.5 */
-};
-static const robofish_real robofish_gov_default[ROBOFISH_NGOV] = {
-    ROBOFISH_R(0x1.999999999999ap-2), /* rho_min = 0.4 */
-    ROBOFISH_R(0x1.999999999999ap-5) /* g_min = 0.05 */
-};
-static const robofish_real robofish_k_sampled_data[ROBOFISH_NK] = {
-    ROBOFISH_R(0x1.7ae147ae147aep-2), /* K_Xe */
-    ROBOFISH_R(0x1.1eb851eb851ecp-1), /* K_Ze */
-    ROBOFISH_R(0x1.3333333333333p-3), /* K_1 */
-    ROBOFISH_R(0x1.d70a3d70a3d71p-2), /* K_2 */
-    ROBOFISH_R(0x1.999999999999ap-2), /* zeta_1 */
-    ROBOFISH_R(0x1.999999999999ap-1), /* zeta_2 */
-    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_3 */
-    ROBOFISH_R(0x1.ccccccccccccdp-1), /* zeta_4 */
-    ROBOFISH_R(0x1.0cccccccccccdp+2), /* k_ze1 */
-    ROBOFISH_R(0x1.9000000000000p+6) /* k_ze2 */
-};
+static const robofish_real robofish_p_default[ROBOFISH_NP] = { ROBOFISH_P_DEFAULTS };
+static const robofish_real robofish_k_default[ROBOFISH_NK] = { ROBOFISH_K_DEFAULTS };
+static const robofish_real robofish_cfg_default[ROBOFISH_NCFG] = { ROBOFISH_CFG_DEFAULTS };
+static const robofish_real robofish_ki_default[ROBOFISH_NKI] = { ROBOFISH_KI_DEFAULTS };
+static const robofish_real robofish_gov_default[ROBOFISH_NGOV] = { ROBOFISH_GOV_DEFAULTS };
+static const robofish_real robofish_k_sampled_data[ROBOFISH_NK] = { ROBOFISH_K_SAMPLED_DATA };
 #ifdef ROBOFISH_CHECK_LAYOUT
-static const int robofish_in_size[ROBOFISH_N_IN] = { 6, 4, 11, 16, 10, 4 };
-static const int robofish_out_size[ROBOFISH_N_OUT] = { 2, 2, 2, 4, 3, 1 };
+static const int robofish_in_size[ROBOFISH_N_IN] = { ROBOFISH_STEP_IN_SIZES };
+static const int robofish_out_size[ROBOFISH_N_OUT] = { ROBOFISH_STEP_OUT_SIZES };
 #endif
 
 static void robofish_copy(robofish_real *dst, const robofish_real *src, int n)
@@ -209,8 +154,10 @@ void robofish_default_cfg(robofish_real cfg[ROBOFISH_NCFG])
 }
 
 /* Element rules, table-driven (small code): 0 any, 1 > 0, 2 >= 0, 3 <= 0, 4 < 0; every element must be finite. */
-static const unsigned char robofish_p_rule[ROBOFISH_NP] = { 1, 0, 0, 1, 0, 1, 1, 2, 2, 2, 1, 1, 1, 1, 1, 1 };
-static const unsigned char robofish_k_rule[ROBOFISH_NK] = { 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 };
+/* One step of a rule chain X(element, condition): the first rule that fails names its element. */
+#define ROBOFISH_FIRST_FAILING(element, cond) if (!(cond)) where = (element); else
+static const unsigned char robofish_p_rule[ROBOFISH_NP] = { ROBOFISH_P_RULES };
+static const unsigned char robofish_k_rule[ROBOFISH_NK] = { ROBOFISH_K_RULES };
 
 static int robofish_first_bad(const robofish_real *v, const unsigned char *rule, int n)
 {
@@ -236,9 +183,9 @@ int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad)
     if (bad) *bad = -1;
     if (!p) return ROBOFISH_ERR_NULL;
     where = robofish_first_bad(p, robofish_p_rule, ROBOFISH_NP);
-    if (where < 0 && !(-p[ROBOFISH_P_M_AX] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0))) where = ROBOFISH_NP + 0; /* m_b - m_ax > 0: m1 = m_b - m_ax must be positive */
-    if (where < 0 && !(-p[ROBOFISH_P_M_AY] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0))) where = ROBOFISH_NP + 1; /* m_b - m_ay > 0: m2 = m_b - m_ay must be positive */
-    if (where < 0 && !(-p[ROBOFISH_P_J_AZ] + p[ROBOFISH_P_J_BZ] > ROBOFISH_R(0))) where = ROBOFISH_NP + 2; /* J_bz - J_az > 0: J3 = J_bz - J_az must be positive */
+#define ROBOFISH_COMBINATION_RULE(index, cond) if (where < 0 && !(cond)) where = ROBOFISH_NP + (index);
+    ROBOFISH_PARAM_COMBINATION_RULES(ROBOFISH_COMBINATION_RULE)
+#undef ROBOFISH_COMBINATION_RULE
     if (bad) *bad = where;
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_PARAM;
 }
@@ -253,7 +200,7 @@ int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad)
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_GAIN;
 }
 
-static const unsigned char robofish_ki_rule[ROBOFISH_NKI] = { 1, 1, 1, 1, 1 };
+static const unsigned char robofish_ki_rule[ROBOFISH_NKI] = { ROBOFISH_KI_RULES };
 
 void robofish_default_integral_gains(robofish_real ki[ROBOFISH_NKI])
 {
@@ -286,8 +233,7 @@ int robofish_check_governor(const robofish_real gov[ROBOFISH_NGOV], int *bad)
     int where = -1;
     if (bad) *bad = -1;
     if (!gov) return ROBOFISH_ERR_NULL;
-    if (!(gov[ROBOFISH_GOV_RHO_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_RHO_MIN] < ROBOFISH_R(1))) where = ROBOFISH_GOV_RHO_MIN; /* rho_min > 0 and rho_min < 1 */
-    else if (!(gov[ROBOFISH_GOV_G_MIN] > ROBOFISH_R(0) && gov[ROBOFISH_GOV_G_MIN] <= ROBOFISH_R(1))) where = ROBOFISH_GOV_G_MIN; /* g_min > 0 and g_min <= 1 */
+    ROBOFISH_GOV_RULES(ROBOFISH_FIRST_FAILING) {}
     if (bad) *bad = where;
     return where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
 }
@@ -296,29 +242,26 @@ int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK])
 {
     int violated = 0;
     if (!k) return -1;
-    if (!(k[ROBOFISH_K_K_XE] > ROBOFISH_R(0))) violated |= 1 << 0; /* K_Xe > 0 */
-    if (!(k[ROBOFISH_K_K_1]*k[ROBOFISH_K_K_XE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0))) violated |= 1 << 1; /* K_1*K_Xe - 1/4 > 0 */
-    if (!(k[ROBOFISH_K_K_ZE] > ROBOFISH_R(0))) violated |= 1 << 2; /* K_Ze > 0 */
-    if (!(k[ROBOFISH_K_K_2]*k[ROBOFISH_K_K_ZE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0))) violated |= 1 << 3; /* K_2*K_Ze - 1/4 > 0 */
-    if (!(k[ROBOFISH_K_ZETA_1] > ROBOFISH_R(0))) violated |= 1 << 4; /* zeta_1 > 0 */
-    if (!(k[ROBOFISH_K_ZETA_2] > ROBOFISH_R(0))) violated |= 1 << 5; /* zeta_2 > 0 */
-    if (!(k[ROBOFISH_K_ZETA_3] > ROBOFISH_R(0))) violated |= 1 << 6; /* zeta_3 > 0 */
-    if (!(k[ROBOFISH_K_ZETA_4] > ROBOFISH_R(0))) violated |= 1 << 7; /* zeta_4 > 0 */
-    if (!(k[ROBOFISH_K_K_ZE1] > ROBOFISH_R(0))) violated |= 1 << 8; /* k_ze1 > 0 */
-    if (!(k[ROBOFISH_K_K_ZE2] > ROBOFISH_R(0))) violated |= 1 << 9; /* k_ze2 > 0 */
+#define ROBOFISH_GAIN_CONDITION(bit, cond) if (!(cond)) violated |= 1 << (bit);
+    ROBOFISH_GAIN_CONDITIONS(ROBOFISH_GAIN_CONDITION)
+#undef ROBOFISH_GAIN_CONDITION
     return violated;
 }
 
 int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad)
 {
     int where = -1;
+#if ROBOFISH_NCFG > 4
+    int i;
+#endif
     if (cfg) {
         /* Rules of derivation/codegen/domain.py (the Python validated call renders the same table). The
          * comparisons are false for NaN and fail for +-inf, so they also enforce finiteness. */
-        if (!(cfg[ROBOFISH_CFG_DT] > ROBOFISH_R(0) && cfg[ROBOFISH_CFG_DT] <= ROBOFISH_DT_MAX)) where = ROBOFISH_CFG_DT; /* dt > 0 and dt <= DT_MAX */
-        else if (!(cfg[ROBOFISH_CFG_ALPHA0_MIN] >= -ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MIN; /* alpha0_min >= -HALF_PI */
-        else if (!(cfg[ROBOFISH_CFG_ALPHA0_MAX] > cfg[ROBOFISH_CFG_ALPHA0_MIN] && cfg[ROBOFISH_CFG_ALPHA0_MAX] <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA0_MAX; /* alpha0_max > alpha0_min and alpha0_max <= HALF_PI */
-        else if (!(cfg[ROBOFISH_CFG_ALPHA_A_MAX] > ROBOFISH_R(0) && cfg[ROBOFISH_CFG_ALPHA_A_MAX] <= ROBOFISH_HALF_PI)) where = ROBOFISH_CFG_ALPHA_A_MAX; /* alpha_a_max > 0 and alpha_a_max <= HALF_PI */
+        ROBOFISH_CFG_RULES(ROBOFISH_FIRST_FAILING) {}
+#if ROBOFISH_NCFG > 4
+        for (i = 4; i < ROBOFISH_NCFG && where < 0; ++i)
+            if (!ROBOFISH_ISFINITE(cfg[i])) where = i;
+#endif
     }
     if (bad) *bad = where;
     return !cfg ? ROBOFISH_ERR_NULL : where < 0 ? ROBOFISH_OK : ROBOFISH_ERR_CFG;
@@ -331,9 +274,9 @@ __attribute__((noinline))
 #endif
 static int robofish_dt_ok(const robofish_real k[ROBOFISH_NK], robofish_real dt)
 {
-    robofish_real m = k[ROBOFISH_K_ZETA_1];
+    robofish_real m = k[ROBOFISH_ZETA_FIRST];
     int i;
-    for (i = ROBOFISH_K_ZETA_1 + 1; i <= ROBOFISH_K_ZETA_4; ++i)
+    for (i = ROBOFISH_ZETA_FIRST + 1; i <= ROBOFISH_ZETA_LAST; ++i)
         if (k[i] > m) m = k[i];
     return dt > ROBOFISH_R(0) && dt <= ROBOFISH_DT_MAX && m * dt <= ROBOFISH_ZETA_DT_MAX;
 }
@@ -351,12 +294,12 @@ static int robofish_check_generated(void)
     if (ROBOFISH_GEN_N_IN() != ROBOFISH_N_IN || ROBOFISH_GEN_N_OUT() != ROBOFISH_N_OUT) return ROBOFISH_ERR_WORK;
 #ifdef ROBOFISH_WITH_INTEGRAL
     if (ROBOFISH_INT_WORK(&n_arg, &n_res, &n_iw, &n_w) != 0 || n_arg > ROBOFISH_BUF_ARG || n_res > ROBOFISH_BUF_RES ||
-        n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W || ROBOFISH_INT_N_IN() != 8 ||
-        ROBOFISH_INT_N_OUT() != 7)
+        n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W || ROBOFISH_INT_N_IN() != ROBOFISH_INTEGRAL_N_IN ||
+        ROBOFISH_INT_N_OUT() != ROBOFISH_INTEGRAL_N_OUT)
         return ROBOFISH_ERR_WORK;
     if (ROBOFISH_GOV_WORK(&n_arg, &n_res, &n_iw, &n_w) != 0 || n_arg > ROBOFISH_BUF_ARG || n_res > ROBOFISH_BUF_RES ||
-        n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W || ROBOFISH_GOV_N_IN() != 5 ||
-        ROBOFISH_GOV_N_OUT() != 5)
+        n_iw > ROBOFISH_BUF_IW || n_w > ROBOFISH_BUF_W || ROBOFISH_GOV_N_IN() != ROBOFISH_GOVERNOR_N_IN ||
+        ROBOFISH_GOV_N_OUT() != ROBOFISH_GOVERNOR_N_OUT)
         return ROBOFISH_ERR_WORK;
 #endif
 #ifdef ROBOFISH_CHECK_LAYOUT
@@ -634,21 +577,8 @@ int robofish_step(robofish_ctrl *c, const robofish_real x[ROBOFISH_NX], const ro
 
 const char *robofish_status_str(int status)
 {
-    if (status & ROBOFISH_ERR_WORK) return "generated code does not fit the fixed buffers";
-    if (status & ROBOFISH_ERR_NOT_BUILT) return "integral law / governor not compiled in";
-    if (status & ROBOFISH_ERR_NULL) return "null pointer argument";
-    if (status & ROBOFISH_ERR_NOT_INIT) return "controller not initialised";
-    if (status & ROBOFISH_ERR_PARAM) return "invalid parameter";
-    if (status & ROBOFISH_ERR_GAIN) return "invalid gain";
-    if (status & ROBOFISH_ERR_CFG) return "invalid configuration";
-    if (status & ROBOFISH_ERR_X) return "non-finite state x";
-    if (status & ROBOFISH_ERR_REF) return "non-finite reference";
-    if (status & ROBOFISH_ERR_DT) return "dt non-finite, not positive or above DT_MAX";
-    if (status & ROBOFISH_ERR_LAM) return "non-finite lambda";
-    if (status & ROBOFISH_ERR_NUMERIC) return "numerical overflow";
-    if (status & ROBOFISH_ETA_SINGULAR) return "eta singular (guarded)";
-    if (status & ROBOFISH_GOVERNED) return "desired surge governed (eta near its zero)";
-    if (status & ROBOFISH_REF_SLOW) return "reference speed ~ 0 (guarded)";
-    if (status & ROBOFISH_SATURATED) return "saturated";
+#define ROBOFISH_STATUS_MESSAGE(bit, message) if (status & (bit)) return message;
+    ROBOFISH_STATUS_MESSAGES(ROBOFISH_STATUS_MESSAGE)
+#undef ROBOFISH_STATUS_MESSAGE
     return "ok";
 }

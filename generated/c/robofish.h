@@ -1,9 +1,9 @@
-/* GENERATED FILE - DO NOT EDIT.
- * Rendered from templates/c/robofish.h.jinja by derivation/codegen/c_api.py (robofish).
- * Wraps the CasADi 3.8.2 function robofish_controller_step / robofish_controller_step_f32
- * (1021 SX instructions).
+/* COPIED by `make generate` from csrc/robofish.h (hand-written; edit that file, not this copy). */
+/* robofish.h: hand-written (no generated content); `make generate` copies it into generated/c.
  *
- * robofish.h - stable, allocation-free C99 API of the Castano & Tan backstepping controller.
+ * robofish.h - stable, allocation-free C99 API of the Castano & Tan backstepping controller. Everything that
+ * comes from the derivation (dimensions, element index macros, defaults, rules, gain conditions, status codes,
+ * API version, source hash) is in the generated robofish_config.h, included below.
  *
  * One call per control period:
  *
@@ -35,12 +35,6 @@
 #ifndef ROBOFISH_H
 #define ROBOFISH_H
 
-/* Version of this API (functions, struct layouts, vector orders): minor bumps add, major bumps change. */
-#define ROBOFISH_API_VERSION_MAJOR 1
-#define ROBOFISH_API_VERSION_MINOR 0
-#define ROBOFISH_API_VERSION_PATCH 0
-#define ROBOFISH_API_VERSION "1.0.0"
-
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -55,149 +49,19 @@ typedef double robofish_real;
 #define ROBOFISH_PRECISION "double"
 #endif
 
-/* ---- Dimensions (vector orders are part of the API: docs/interfaces.md; append, never reorder) ---- */
-#define ROBOFISH_NX 6      /* measured state x [m, m, rad, m/s, m/s, rad/s] */
-#define ROBOFISH_NLAM 4    /* auxiliary state lambda (and lam_next) [m, m/s, rad, rad/s] */
-#define ROBOFISH_NREF 11   /* reference jet */
-#define ROBOFISH_NP 16     /* model parameters */
-#define ROBOFISH_NK 10     /* controller gains */
-#define ROBOFISH_NCFG 4    /* configuration */
-#define ROBOFISH_NTAIL 2   /* tail-beat parameters [rad] */
-#define ROBOFISH_NU 2      /* implementable inputs u (and nominal v) */
-#define ROBOFISH_NFLAGS 3   /* flags of the generated function (reported as status bits) */
-#define ROBOFISH_NXI 2     /* integral states xi of the integral law [m s] */
-#define ROBOFISH_NKI 5     /* integral-law gains ki */
-#define ROBOFISH_NGOV 2    /* desired-surge governor settings */
-#define ROBOFISH_LAW_PAPER 0     /* the paper's law, eqs. 48-59 (robofish_init) */
-#define ROBOFISH_LAW_INTEGRAL 1  /* the integral variant (robofish_init_integral) */
-
-/* ---- Accepted domain (the Python runtime's validate_cfg / check_hold apply the same rules) ---- */
-#define ROBOFISH_DT_MAX ROBOFISH_R(0x1.4000000000000p+2)      /* 5.0 s: longest control period */
-#define ROBOFISH_ZETA_DT_MAX ROBOFISH_R(0x1.0000000000000p+4) /* 16.0: max(zeta_1..zeta_4) * dt bound */
-#define ROBOFISH_HALF_PI ROBOFISH_R(0x1.921fb54442d18p+0)     /* pi/2 rad: tail-limit bound */
-
-/* ---- Array layouts (element index macros) ---- */
-/* x[6]: [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): plant state: position and heading in {I}, velocities in {B}, eqs. 2-4, 11-13 */
-#define ROBOFISH_X_X 0
-#define ROBOFISH_X_Y 1
-#define ROBOFISH_X_PSI 2
-#define ROBOFISH_X_V_CX 3
-#define ROBOFISH_X_V_CY 4
-#define ROBOFISH_X_OMEGA_Z 5
-/* lam[4]: [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): auxiliary system state, eqs. 48-51 */
-#define ROBOFISH_LAM_LAMBDA_1 0
-#define ROBOFISH_LAM_LAMBDA_2 1
-#define ROBOFISH_LAM_LAMBDA_3 2
-#define ROBOFISH_LAM_LAMBDA_4 3
-/* ref[11]: [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3): reference jet: path X_r, Y_r and desired surge u_r with their derivatives, eq. 19 */
-#define ROBOFISH_REF_X_R 0
-#define ROBOFISH_REF_X_R1 1
-#define ROBOFISH_REF_X_R2 2
-#define ROBOFISH_REF_X_R3 3
-#define ROBOFISH_REF_Y_R 4
-#define ROBOFISH_REF_Y_R1 5
-#define ROBOFISH_REF_Y_R2 6
-#define ROBOFISH_REF_Y_R3 7
-#define ROBOFISH_REF_U_R 8
-#define ROBOFISH_REF_U_R1 9
-#define ROBOFISH_REF_U_R2 10
-/* tail[2]: [alpha_0, alpha_a] (rad): tail bias and amplitude to apply over the next period, eqs. 22-23 */
-#define ROBOFISH_TAIL_ALPHA_0 0
-#define ROBOFISH_TAIL_ALPHA_A 1
-/* u[2]: [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23 */
-#define ROBOFISH_U_U_1 0
-#define ROBOFISH_U_U_2 1
-/* v[2]: [v1, v2] (rad^2, rad^3): nominal inputs, eqs. 58-59 */
-#define ROBOFISH_V_V_1 0
-#define ROBOFISH_V_V_2 1
-/* lam_next[4]: [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact zero-order-hold discretisation, x and u - v held), eqs. 48-51 */
-#define ROBOFISH_LAM_NEXT_LAMBDA_1 0
-#define ROBOFISH_LAM_NEXT_LAMBDA_2 1
-#define ROBOFISH_LAM_NEXT_LAMBDA_3 2
-#define ROBOFISH_LAM_NEXT_LAMBDA_4 3
-/* flags[3]: [saturated, ref_slow, eta_singular] (0/1): status flags */
-#define ROBOFISH_FLAGS_SATURATED 0
-#define ROBOFISH_FLAGS_REF_SLOW 1
-#define ROBOFISH_FLAGS_ETA_SINGULAR 2
-/* xi[2]: [xi_x, xi_y] (m s): integral states of the integral law */
-#define ROBOFISH_XI_XI_X 0
-#define ROBOFISH_XI_XI_Y 1
-
-/* p[16]: model parameters (Table I of the paper). */
-#define ROBOFISH_P_M_B 0  /* m_b [kg] body mass; default 0.725; must be positive */
-#define ROBOFISH_P_M_AX 1  /* m_ax [kg] added mass along x (negative by convention); default -0.217 */
-#define ROBOFISH_P_M_AY 2  /* m_ay [kg] added mass along y (negative by convention); default -0.7888 */
-#define ROBOFISH_P_J_BZ 3  /* J_bz [kg m^2] body yaw inertia; default 0.00266; must be positive */
-#define ROBOFISH_P_J_AZ 4  /* J_az [kg m^2] added yaw inertia (negative by convention); default -0.000793 */
-#define ROBOFISH_P_RHO 5  /* rho [kg/m^3] water density; default 1000.0; must be positive */
-#define ROBOFISH_P_S 6  /* S [m^2] body reference area; default 0.03; must be positive */
-#define ROBOFISH_P_C_D 7  /* C_D [1] drag coefficient; default 0.97; must be nonnegative */
-#define ROBOFISH_P_C_L 8  /* C_L [1] lift coefficient; default 3.9047; must be nonnegative */
-#define ROBOFISH_P_K_D 9  /* K_D [kg m^2] drag moment coefficient; default 0.0045; must be nonnegative */
-#define ROBOFISH_P_L 10  /* L [m] tail length; default 0.071; must be positive */
-#define ROBOFISH_P_D 11  /* d [m] tail depth; default 0.04; must be positive */
-#define ROBOFISH_P_C 12  /* c [m] distance body centre -> tail pivot; default 0.105; must be positive */
-#define ROBOFISH_P_K_F 13  /* K_f [1] force scaling constant; default 0.7; must be positive */
-#define ROBOFISH_P_K_M 14  /* K_m [1] moment scaling (averaged over alpha_0); default 0.45; must be positive */
-#define ROBOFISH_P_OMEGA_A 15  /* omega_a [rad/s] tail-beat frequency (1.5 Hz); default 9.42477796076938; must be positive */
-
-/* k[10]: controller gains (Section IV); every gain must be > 0 unless stated. */
-#define ROBOFISH_K_K_XE 0  /* K_Xe [1/s] X_e gain (eqs. 33, 53); default 0.6; must be positive */
-#define ROBOFISH_K_K_ZE 1  /* K_Ze [1/s] Z_e gain (eqs. 34, 54); default 0.7; must be positive */
-#define ROBOFISH_K_K_1 2  /* K_1 [1/s] Z_1 decay rate (eq. 38, printed K_Z1); default 0.46; must be positive */
-#define ROBOFISH_K_K_2 3  /* K_2 [1/s] Z_2 decay rate (eq. 39, printed K_Z2); default 0.2; must be positive */
-#define ROBOFISH_K_ZETA_1 4  /* zeta_1 [1/s] auxiliary pole of lambda_1; default 0.4; must be positive */
-#define ROBOFISH_K_ZETA_2 5  /* zeta_2 [1/s] auxiliary pole of lambda_2; default 0.8; must be positive */
-#define ROBOFISH_K_ZETA_3 6  /* zeta_3 [1/s] auxiliary pole of lambda_3; default 0.9; must be positive */
-#define ROBOFISH_K_ZETA_4 7  /* zeta_4 [1/s] auxiliary pole of lambda_4; default 0.9; must be positive */
-#define ROBOFISH_K_K_ZE1 8  /* k_ze1 [1] correction-angle weight (eq. 25); default 5.0; must be positive */
-#define ROBOFISH_K_K_ZE2 9  /* k_ze2 [s/m^2] correction-angle slope (eq. 25); default 63.3; must be positive */
-
-/* ki[5]: gains of the integral law (every element finite and > 0). */
-#define ROBOFISH_KI_K_IX 0  /* k_ix [1/s] along-track integral weight (E_x = X_e + k_ix xi_x); default 0.09 */
-#define ROBOFISH_KI_K_IY 1  /* k_iy [rad/(m s)] lateral integral weight (Z_e = psi_bar_e + phi + k_iy xi_y); default 0.23 */
-#define ROBOFISH_KI_BAND_X 2  /* band_x [m] along-track integration band (xi_x' = g(X_e; band_x)); default 0.05 */
-#define ROBOFISH_KI_BAND_Y 3  /* band_y [m] lateral integration band (xi_y' = g(Y_e; band_y)); default 0.05 */
-#define ROBOFISH_KI_ANGLE_MAX 4  /* angle_max [rad] bound of the integral heading correction |k_iy xi_y| (and |k_ix xi_x| <= band_x); default 0.5 */
-
-/* gov[2]: desired-surge governor settings (0 < rho_min < 1, 0 < g_min <= 1). */
-#define ROBOFISH_GOV_RHO_MIN 0  /* rho_min [1] least admitted eta / eta(u_r = 0) (eta = 0 at rho = 0); default 0.4 */
-#define ROBOFISH_GOV_G_MIN 1  /* g_min [1] least scale of the desired surge u_r; default 0.05 */
-
-/* cfg[4]: configuration. cfg[dt] is the default period; robofish_step's dt overrides it per call.
- * Rules (all elements finite; compared in robofish_real):
- *   0 < dt <= ROBOFISH_DT_MAX,  -ROBOFISH_HALF_PI <= alpha0_min < alpha0_max <= ROBOFISH_HALF_PI (strict <),
- *   0 < alpha_a_max <= ROBOFISH_HALF_PI  (robofish_check_cfg: ERR_CFG);
- *   cross rule with the gains: max(zeta_1..zeta_4) * dt <= ROBOFISH_ZETA_DT_MAX (the generated auxiliary
- *   update is exact only there; outside it the generated code clamps dt, which would silently shorten the
- *   update): robofish_init rejects it for cfg[dt] (ERR_CFG), robofish_step for its dt (ERR_DT). */
-#define ROBOFISH_CFG_DT 0  /* dt [s] hold period over which lambda is advanced; default 0.66 */
-#define ROBOFISH_CFG_ALPHA0_MIN 1  /* alpha0_min [rad] lower tail-bias limit (Sec. IV: -50 deg); default -0.8726646259971648 */
-#define ROBOFISH_CFG_ALPHA0_MAX 2  /* alpha0_max [rad] upper tail-bias limit (Sec. IV: 50 deg); default 0.8726646259971648 */
-#define ROBOFISH_CFG_ALPHA_A_MAX 3  /* alpha_a_max [rad] tail-amplitude limit (Sec. IV: 30 deg; the minimum is 0); default 0.5235987755982988 */
-
-/* ---- Status: an int bitmask. Bits 0..2 are informational (the output is valid), bits 4..14 are errors
- * (the input was rejected or the result was unusable; the safe output was written). ---- */
-#define ROBOFISH_OK 0x0000 /* valid output, no flag */
-#define ROBOFISH_SATURATED 0x0001 /* tail-beat parameters were clipped to the actuator limits */
-#define ROBOFISH_REF_SLOW 0x0002 /* reference speed V_r ~ 0: heading reference held (guarded) */
-#define ROBOFISH_ETA_SINGULAR 0x0004 /* eta ~ 0 in the law: guarded division (sign-preserving eps) */
-#define ROBOFISH_GOVERNED 0x0008 /* the governor scaled the desired surge u_r (g < 1): eta near its zero */
-#define ROBOFISH_ERR_NULL 0x0010 /* a required pointer argument is NULL */
-#define ROBOFISH_ERR_X 0x0020 /* measured state x has a NaN/inf element */
-#define ROBOFISH_ERR_REF 0x0040 /* reference jet has a NaN/inf element */
-#define ROBOFISH_ERR_DT 0x0080 /* dt is NaN/inf, <= 0, > ROBOFISH_DT_MAX or max(zeta) * dt > ROBOFISH_ZETA_DT_MAX */
-#define ROBOFISH_ERR_LAM 0x0100 /* lambda or xi in the struct (or lambda passed to reset) is NaN/inf */
-#define ROBOFISH_ERR_NOT_INIT 0x0200 /* struct not initialised by a successful init (or its cfg no longer valid) */
-#define ROBOFISH_ERR_PARAM 0x0400 /* init: a parameter is non-finite or violates a physical rule */
-#define ROBOFISH_ERR_GAIN 0x0800 /* init: a gain is non-finite or violates its rule */
-#define ROBOFISH_ERR_CFG 0x1000 /* init: configuration invalid, or max(zeta) * cfg[dt] too large (cfg rules) */
-#define ROBOFISH_ERR_WORK 0x2000 /* generated code's sizes do not fit the fixed buffers */
-#define ROBOFISH_ERR_NUMERIC 0x4000 /* finite inputs, but a result overflowed to NaN/inf */
-#define ROBOFISH_ERR_NOT_BUILT 0x8000 /* the integral law / governor was not compiled in (-DROBOFISH_WITH_INTEGRAL) */
-#define ROBOFISH_FLAG_MASK 0x000F
-#define ROBOFISH_ERR_MASK 0xFFF0
-#define ROBOFISH_ERR_NONFINITE (ROBOFISH_ERR_X | ROBOFISH_ERR_REF | ROBOFISH_ERR_DT | ROBOFISH_ERR_LAM)
+/* Generated: API version and source hash, dimensions (ROBOFISH_NX, ...), accepted domain (ROBOFISH_DT_MAX, ...),
+ * element index macros (ROBOFISH_P_M_B, ...), defaults, rule tables, gain conditions and the status bits
+ * (ROBOFISH_OK, ROBOFISH_SATURATED, ..., ROBOFISH_ERR_MASK). Vector orders are part of the API
+ * (docs/interfaces.md; append, never reorder).
+ * cfg[dt] is the default period; robofish_step's dt overrides it per call. cfg rules (all elements finite;
+ * compared in robofish_real): ROBOFISH_CFG_RULES (robofish_check_cfg: ERR_CFG); cross rule with the gains:
+ * max(zeta_1..zeta_4) * dt <= ROBOFISH_ZETA_DT_MAX (the generated auxiliary update is exact only there; outside it
+ * the generated code clamps dt, which would silently shorten the update): robofish_init rejects it for cfg[dt]
+ * (ERR_CFG), robofish_step for its dt (ERR_DT).
+ * Status: an int bitmask. The ROBOFISH_FLAG_MASK bits are informational (the output is valid), the
+ * ROBOFISH_ERR_MASK bits are errors (the input was rejected or the result was unusable; the safe output was
+ * written). */
+#include "robofish_config.h"
 
 /* Safe output, written on any error (every field of robofish_output; step writes its tail part):
  *   tail[0] = alpha_0 = 0 clipped into [alpha0_min, alpha0_max] (0 if the struct is not initialised or its cfg
@@ -262,30 +126,19 @@ void robofish_default_params(robofish_real p[ROBOFISH_NP]);
 void robofish_default_gains(robofish_real k[ROBOFISH_NK]);
 void robofish_default_cfg(robofish_real cfg[ROBOFISH_NCFG]);
 
-/* Validate without initialising (check_cfg: the cfg rules above except the cross rule with the gains, which
+/* Validate without initialising (check_cfg: the cfg rules except the cross rule with the gains, which
  * init checks). Return ROBOFISH_OK or the error bit; *bad (if not NULL) receives the
  * index of the first offending element (or, for parameter combination rules, ROBOFISH_NP + rule index),
- * -1 when valid. Parameter rules: every element finite; m_b positive, J_bz positive, rho positive, S positive, C_D nonnegative, C_L nonnegative, K_D nonnegative, L positive, d positive, c positive, K_f positive, K_m positive, omega_a positive;
- * m_b - m_ax > 0 (m1 = m_b - m_ax must be positive);
- * m_b - m_ay > 0 (m2 = m_b - m_ay must be positive);
- * J_bz - J_az > 0 (J3 = J_bz - J_az must be positive).
+ * -1 when valid. Parameter rules: every element finite, the element rules ROBOFISH_P_RULES and the combination
+ * rules ROBOFISH_PARAM_COMBINATION_RULES of robofish_config.h.
  */
 int robofish_check_params(const robofish_real p[ROBOFISH_NP], int *bad);
 int robofish_check_gains(const robofish_real k[ROBOFISH_NK], int *bad);
 int robofish_check_cfg(const robofish_real cfg[ROBOFISH_NCFG], int *bad);
 
 /* Lyapunov gain conditions (advisory, as the Python check_gains: init does not reject them). Returns a
- * bitmask, bit i set when condition i is violated (0: all hold):
- *   bit 0: K_Xe > 0 (V2' < 0 needs the X_e/Z_1 block of Q positive (eq. 45/60))
- *   bit 1: K_1*K_Xe - 1/4 > 0 (V2' < 0 needs det of the X_e/Z_1 block of Q positive (eq. 45/60))
- *   bit 2: K_Ze > 0 (V2' < 0 needs the Z_e/Z_2 block of Q positive (eq. 45/60))
- *   bit 3: K_2*K_Ze - 1/4 > 0 (V2' < 0 needs det of the Z_e/Z_2 block of Q positive (eq. 45/60))
- *   bit 4: zeta_1 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
- *   bit 5: zeta_2 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
- *   bit 6: zeta_3 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
- *   bit 7: zeta_4 > 0 (auxiliary system (lambda) must be Hurwitz when u = v)
- *   bit 8: k_ze1 > 0 (eq. 25 takes k_ze1 > 0)
- *   bit 9: k_ze2 > 0 (eq. 25 takes k_ze2 > 0)
+ * bitmask, bit i set when condition i is violated (0: all hold); the conditions and their bits:
+ * ROBOFISH_GAIN_CONDITIONS of robofish_config.h.
  */
 int robofish_check_gain_conditions(const robofish_real k[ROBOFISH_NK]);
 

@@ -1,5 +1,5 @@
-/* GENERATED FILE - DO NOT EDIT.
- * Rendered from templates/c/robofish_test_harness.c.jinja by derivation/codegen/c_api.py (robofish).
+/* COPIED by `make generate` from csrc/robofish_test_harness.c (hand-written; edit that file, not this copy). */
+/* robofish_test_harness.c: hand-written (no generated content); `make generate` copies it into generated/c.
  *
  * Host test harness of robofish.h (test code: stdio allowed here, not in the API).
  *   robofish_test_harness GOLDEN.txt [--integral GOLDEN_INTEGRAL.txt] [--bench N]
@@ -10,10 +10,9 @@
  *    output); a case expecting ERR_LAM writes its non-finite lambda into the struct directly (reset refuses it).
  *    Metric per element (robofish_golden_check.h, tolerances from derivation/codegen/api_tables.py TOLERANCES, the one source):
  *    err = |c - e| / max(|e|, floor): relative, with an absolute floor.
- *    double:  tail err <= 1e-12 (floor 1e-09 rad), u/v/lam_next <= 1e-12 (floor 0.001),
- *             status identical.
- *    float32: tail err <= 0.0001 (floor 0.001 rad), u/v/lam_next <= 0.0001 (floor 0.001); error bits
- *             identical; a saturated/ref_slow/eta_singular flag may differ only if the outputs still pass.
+ *    double:  tail and u/v/lam_next within the double tolerances of robofish_golden_check.h, status identical.
+ *    float32: within the float32 tolerances; error bits identical; a saturated/ref_slow/eta_singular flag may
+ *             differ only if the outputs still pass.
  *             Cases marked ill-conditioned by golden.py (0x10000: the double result at float32-rounded inputs
  *             already differs, e.g. at the sign decision of the eta guard) are checked for the invariants only.
  *    Always: outputs finite, tail inside the limits, status == out.status.
