@@ -31,7 +31,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
-GEN_C = ROOT / "generated" / "c"
+GEN_C = ROOT / "generated" / "c" / "kernels"  # the controller functions the bench calls (include by name)
 
 
 def best_per_call(fn, n: int, repeat: int = 5) -> float:

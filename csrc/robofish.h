@@ -1,4 +1,4 @@
-/* robofish.h: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish.h: hand-written (no generated content); `make generate` copies it into generated/c/api.
  *
  * robofish.h - stable, allocation-free C99 API of the Castano & Tan backstepping controller. Everything that
  * comes from the derivation (dimensions, element index macros, defaults, rules, gain conditions, status codes,

@@ -1,4 +1,4 @@
-/* robofish_mps2_an386.ld: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish_mps2_an386.ld: hand-written (no generated content); `make generate` copies it into generated/c/test.
  *
  * Linker script for the robofish test firmware on mps2-an386 (Cortex-M4F): code at 0x0, RAM at 0x20000000
  * (4 MiB each on the board; QEMU). For a real MCU change MEMORY; .data is copied from flash by the startup. */

@@ -1,4 +1,4 @@
-/* robofish_pil_main.c: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish_pil_main.c: hand-written (no generated content); `make generate` copies it into generated/c/test.
  *
  * Processor-in-the-loop (PIL) firmware: the controller runs on the (emulated) target, the plant on the host
  * (robofish.runtime.pil). Generic over the stable C API: per 'I' frame robofish_init (law 0, the paper's) or

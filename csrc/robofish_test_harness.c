@@ -1,4 +1,4 @@
-/* robofish_test_harness.c: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish_test_harness.c: hand-written (no generated content); `make generate` copies it into generated/c/test.
  *
  * Host test harness of robofish.h (test code: stdio allowed here, not in the API).
  *   robofish_test_harness GOLDEN.txt [--integral GOLDEN_INTEGRAL.txt] [--bench N]

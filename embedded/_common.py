@@ -11,6 +11,15 @@ import time
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 EMBEDDED = ROOT / "embedded"
 DEFAULT_GEN = ROOT / "generated" / "c"
+# generated/c by role (derivation/codegen/c_api.py): api/ (robofish.h/.c, robofish_config.h), kernels/ (the CasADi C
+# of the controller), test/ (harness, golden check, firmware mains, startup, port, linker script); sim/ is host only.
+API, KERNELS, TEST = "api", "kernels", "test"
+
+
+def includes(gen: pathlib.Path) -> list[str]:
+    """The -I flags of a build against ``gen`` (generated/c): its files include each other by name only."""
+    return [f"-I{gen / d}" for d in (API, KERNELS, TEST)]
+
 DEFAULT_BUILD = ROOT / "build" / "embedded"
 
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
@@ -25,10 +34,11 @@ class Variant:
         self.f32 = name == "float32"
         self.tag = "f32" if self.f32 else "f64"
         self.defs = ["-DROBOFISH_FLOAT32", "-Wdouble-promotion"] if self.f32 else []
-        self.casadi = "robofish_controller_step_f32.c" if self.f32 else "robofish_controller_step.c"
         sfx = "_f32" if self.f32 else ""
+        self.casadi = f"{KERNELS}/robofish_controller_step{sfx}.c"  # relative to generated/c
         # -DROBOFISH_WITH_INTEGRAL builds: the integral law's and the governor's generated files (robofish.mk)
-        self.integral_casadi = (f"robofish_controller_step_integral{sfx}.c", f"robofish_reference_governor{sfx}.c")
+        self.integral_casadi = (f"{KERNELS}/robofish_controller_step_integral{sfx}.c",
+                                f"{KERNELS}/robofish_reference_governor{sfx}.c")
 
 
 INTEGRAL_DEFS = ["-DROBOFISH_WITH_INTEGRAL"]
@@ -69,10 +79,11 @@ def need_tool(name: str, package: str) -> str:
 
 
 def check_generated(gen: pathlib.Path) -> None:
-    needed = ["robofish.h", "robofish_config.h", "robofish.c", "robofish_controller_step.c", "robofish_controller_step_f32.c",
-              *VARIANTS[0].integral_casadi, *VARIANTS[1].integral_casadi,
-              "robofish_test_harness.c", "robofish_golden_check.h", "robofish_fw_main.c", "robofish_fw_port.h", "robofish_pil_main.c",
-              "robofish_startup.c", "robofish_mps2_an386.ld"]
+    needed = [*(f"{API}/{n}" for n in ("robofish.h", "robofish_config.h", "robofish.c")),
+              *(x for v in VARIANTS for x in (v.casadi, *v.integral_casadi)),
+              *(f"{TEST}/{n}" for n in ("robofish_test_harness.c", "robofish_golden_check.h", "robofish_fw_main.c",
+                                        "robofish_fw_port.h", "robofish_pil_main.c", "robofish_startup.c",
+                                        "robofish_mps2_an386.ld"))]
     missing = [n for n in needed if not (gen / n).exists()]
     if missing:
         raise SystemExit(f"{gen}: missing {', '.join(missing)}; run `make generate` first")

@@ -1,7 +1,7 @@
 """Host C tests of the generated API (``make c-test``).
 
 For double and float32, without and with ``-DROBOFISH_WITH_INTEGRAL`` (the integral law and the governor): compile
-``generated/c`` + the rendered harness with ``-std=c99 -Wall -Wextra -Werror -pedantic`` (float32 also
+``generated/c`` (api/, kernels/, test/: the API, its CasADi files and the copied harness) with ``-std=c99 -Wall -Wextra -Werror -pedantic`` (float32 also
 ``-Wdouble-promotion``), once with AddressSanitizer + UndefinedBehaviorSanitizer (``-fno-sanitize-recover=all``) and
 run the API checks and golden vectors (the integral build also the integral law's golden vectors; the plain build
 checks ERR_NOT_BUILT); once at -O2 without sanitizers for the ns/step benchmark. Also compiles a C++11 file
@@ -19,14 +19,14 @@ import shutil
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, run  # noqa: E402
+from _common import API, DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, SANITIZE, STRICT, TEST, VARIANTS, Timer, check_generated, golden, includes, log, run  # noqa: E402
 
 
 def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: str = "-O1", cc: str = "gcc",
                integral: bool = False) -> pathlib.Path:
     out.mkdir(parents=True, exist_ok=True)
     tag = f"{v.tag}{'_int' if integral else ''}{'_san' if sanitize else ''}"
-    flags = (STRICT + v.defs + (INTEGRAL_DEFS if integral else []) + ["-DROBOFISH_CHECK_LAYOUT", opt, f"-I{gen}"]
+    flags = (STRICT + v.defs + (INTEGRAL_DEFS if integral else []) + ["-DROBOFISH_CHECK_LAYOUT", opt, *includes(gen)]
              + (SANITIZE if sanitize else []))
     objs = []
     for src in (v.casadi, *(v.integral_casadi if integral else ())):
@@ -34,7 +34,7 @@ def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: 
         run([cc, *flags, "-c", gen / src, "-o", o])
         objs.append(o)
     exe = out / f"harness_{tag}"
-    run([cc, *flags, gen / "robofish.c", gen / "robofish_test_harness.c", *objs, "-lm", "-o", exe])
+    run([cc, *flags, gen / API / "robofish.c", gen / TEST / "robofish_test_harness.c", *objs, "-lm", "-o", exe])
     return exe
 
 
@@ -72,12 +72,12 @@ def cxx_link_check(gen: pathlib.Path, out: pathlib.Path) -> str:
     src.write_text(CXX_MAIN)
     for v in VARIANTS:
         objs = []
-        for c_src in (gen / "robofish.c", gen / v.casadi):
+        for c_src in (gen / API / "robofish.c", gen / v.casadi):
             o = out / f"cxx_{v.tag}_{c_src.stem}.o"
-            run(["gcc", *STRICT, *v.defs, "-O1", f"-I{gen}", "-c", c_src, "-o", o])
+            run(["gcc", *STRICT, *v.defs, "-O1", *includes(gen), "-c", c_src, "-o", o])
             objs.append(o)
         main_o = out / f"cxx_{v.tag}_main.o"
-        run([cxx, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic", *v.defs, f"-I{gen}", "-c", src, "-o", main_o])
+        run([cxx, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic", *v.defs, *includes(gen), "-c", src, "-o", main_o])
         exe = out / f"cxx_{v.tag}"
         run([cxx, main_o, *objs, "-lm", "-o", exe])
         log(run([exe]).stdout.strip())

@@ -1,4 +1,4 @@
-"""ctypes mirror of the C API's ``robofish_output`` (generated/c/robofish.h), shared by every Python caller of the
+"""ctypes mirror of the C API's ``robofish_output`` (generated/c/api/robofish.h), shared by every Python caller of the
 host-built C API (tests/_c_api_fixtures.py, embedded/host_libm.py), and the status masks.
 
 The field order and sizes follow the header; ``check_layout`` compares them with the generated function's port

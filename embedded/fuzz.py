@@ -15,21 +15,21 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, run  # noqa: E402
+from _common import API, DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, includes, log, parse_number, run  # noqa: E402
 
 FUZZ_SANITIZE = SANITIZE + ["-fsanitize=float-cast-overflow"]
 
 
 def build(gen: pathlib.Path, out: pathlib.Path, v) -> pathlib.Path:
     out.mkdir(parents=True, exist_ok=True)
-    flags = [*STRICT, *v.defs, *INTEGRAL_DEFS, "-DROBOFISH_CHECK_LAYOUT", "-O1", f"-I{gen}", *FUZZ_SANITIZE]
+    flags = [*STRICT, *v.defs, *INTEGRAL_DEFS, "-DROBOFISH_CHECK_LAYOUT", "-O1", *includes(gen), *FUZZ_SANITIZE]
     objs = []
     for src in (v.casadi, *v.integral_casadi):
         o = out / f"{pathlib.Path(src).stem}_{v.tag}.o"
         run(["gcc", *flags, "-c", gen / src, "-o", o])
         objs.append(o)
     exe = out / f"fuzz_{v.tag}"
-    run(["gcc", *flags, gen / "robofish.c", EMBEDDED / "fuzz.c", *objs, "-lm", "-o", exe])
+    run(["gcc", *flags, gen / API / "robofish.c", EMBEDDED / "fuzz.c", *objs, "-lm", "-o", exe])
     return exe
 
 

@@ -25,7 +25,7 @@ import tarfile
 
 import numpy as np
 
-from _common import DEFAULT_GEN, INTEGRAL_DEFS, ROOT, VARIANTS, run
+from _common import API, DEFAULT_GEN, INTEGRAL_DEFS, ROOT, VARIANTS, includes, run
 from capi_layout import OUTPUT_FIELDS, output_struct
 from robofish.runtime.pil import StepReply, expected_dims, reply_from_values
 
@@ -75,9 +75,9 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
     gen = pathlib.Path(gen).resolve()
     out = pathlib.Path(out or ROOT / "build" / "embedded" / "host_capi").resolve()
     v = next(v for v in VARIANTS if v.name == "double")
-    srcs = [gen / "robofish.c", gen / v.casadi, *(gen / c for c in v.integral_casadi)]
+    srcs = [gen / API / "robofish.c", gen / v.casadi, *(gen / c for c in v.integral_casadi)]
     h = hashlib.sha256(libm.encode())
-    for s in [*srcs, gen / "robofish.h", gen / "robofish_config.h", *(c.with_suffix(".h") for c in srcs[1:])]:
+    for s in [*srcs, gen / API / "robofish.h", gen / API / "robofish_config.h", *(c.with_suffix(".h") for c in srcs[1:])]:
         h.update(s.read_bytes())
     if libm == "newlib":
         h.update(newlib_tarball().name.encode())
@@ -90,7 +90,7 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
     objs = []
     for s in srcs:
         o = work / f"{s.stem}.o"
-        run([cc, "-O2", "-std=c99", "-fPIC", "-fno-builtin", *INTEGRAL_DEFS, f"-I{gen}", "-c", s, "-o", o])
+        run([cc, "-O2", "-std=c99", "-fPIC", "-fno-builtin", *INTEGRAL_DEFS, *includes(gen), "-c", s, "-o", o])
         objs.append(o)
     if libm == "newlib":
         src = _extract_fdlibm(out)

@@ -34,7 +34,7 @@ import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import targets as T  # noqa: E402
-from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, need_tool, run  # noqa: E402
+from _common import API, DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, ROOT, STRICT, TEST, VARIANTS, Timer, check_generated, golden, includes, log, parse_number, need_tool, run  # noqa: E402
 
 SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
 OPT_LEVELS = ("-O2", "-Os")
@@ -157,9 +157,9 @@ def worst_chain(nodes, edges, root: str) -> tuple[int, list[str], list[str]]:
 
 def compile_controller(tg: T.Target, gen, out, v, opt, integral: bool = False) -> list[pathlib.Path]:
     """robofish.o and the generated objects (integral: -DROBOFISH_WITH_INTEGRAL and its two generated files)."""
-    flags = [*tg.arch, *STRICT, *v.defs, *(INTEGRAL_DEFS if integral else []), opt, *SECTIONS_FLAGS, f"-I{gen}"]
+    flags = [*tg.arch, *STRICT, *v.defs, *(INTEGRAL_DEFS if integral else []), opt, *SECTIONS_FLAGS, *includes(gen)]
     objs = []
-    for src in (gen / "robofish.c", gen / v.casadi, *(gen / c for c in (v.integral_casadi if integral else ()))):
+    for src in (gen / API / "robofish.c", gen / v.casadi, *(gen / c for c in (v.integral_casadi if integral else ()))):
         obj = out / f"{src.stem}.o"
         run([tg.cc, *flags, "-fstack-usage", "-fcallgraph-info=su", "-c", src, "-o", obj], cwd=out)
         objs.append(obj)
@@ -214,14 +214,14 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target
     # high-water mark includes them, and the stack target uses max(measured, static)
     res["stack_static"] = {"bytes": total, "chain": chain, "external": ext, "excludes": "libm and other external callees"}
     # test firmware
-    fw_flags = [*tg.arch, *STRICT, *v.defs, *idefs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
+    fw_flags = [*tg.arch, *STRICT, *v.defs, *idefs, opt, *SECTIONS_FLAGS, *includes(gen), f"-I{gv_dir}", *fw_extra]
     # the test firmware links its own robofish.o with the optional layout check enabled
     api_chk = out / "robofish_layoutcheck.o"
-    run([tg.cc, *tg.arch, *STRICT, *v.defs, *idefs, opt, *SECTIONS_FLAGS, f"-I{gen}", "-DROBOFISH_CHECK_LAYOUT", "-c",
-         gen / "robofish.c", "-o", api_chk])
+    run([tg.cc, *tg.arch, *STRICT, *v.defs, *idefs, opt, *SECTIONS_FLAGS, *includes(gen), "-DROBOFISH_CHECK_LAYOUT", "-c",
+         gen / API / "robofish.c", "-o", api_chk])
     fobjs = [api_chk, *objs[1:]]
     vectors = [gv_dir / "golden_vectors.c", *([gv_dir / "golden_integral_vectors.c"] if integral else [])]
-    for src in (gen / "robofish_fw_main.c", *vectors):
+    for src in (gen / TEST / "robofish_fw_main.c", *vectors):
         o = out / f"{src.stem}.o"
         run([tg.cc, *fw_flags, "-c", src, "-o", o])
         fobjs.append(o)

@@ -32,7 +32,7 @@ from robofish.runtime import nmpc_c as C  # noqa: E402
 from robofish.runtime import nmpc_ocp as O  # noqa: E402
 
 DEFAULT_BUILD = ROOT / "build" / "nmpc"
-GEN_C = ROOT / "generated" / "c"  # robofish_fw_port.h, startup and linker script of the test firmware
+GEN_C = ROOT / "generated" / "c"  # its test/: robofish_fw_port.h, startup and linker script of the test firmware
 HARNESS = ROOT / "embedded" / "nmpc_fw.c"
 # rad, max |a_0 - a_0(CasADi)| of one step at the recorded inputs. float32 is measured and reported, not checked:
 # CasADi's qrqp in float32 is not a usable NMPC (in closed loop it returns out-of-box and NaN steps; docs/nmpc.md).
@@ -241,7 +241,7 @@ def target(code: C.NMPCCode, precision: str, cases: dict, build: pathlib.Path, t
     out.mkdir(exist_ok=True)
     stem = code.stem(precision)
     objs = _compile_all(tg.cc, list(tg.arch), opt, code, precision, d, out,
-                        ["-ffunction-sections", "-fdata-sections", "-fno-math-errno", f"-I{GEN_C}"])
+                        ["-ffunction-sections", "-fdata-sections", "-fno-math-errno", f"-I{GEN_C / 'test'}"])
     objs += tg.startup_objects(run, GEN_C, out, opt, stdio=True)
     elf = out / f"nmpc_{tg.name}.elf"
     run([tg.cc, *tg.link_flags(GEN_C, stdio=True), f"-Wl,-Map={out / 'nmpc.map'}", *[str(o) for o in objs], "-lm",

@@ -42,7 +42,7 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import targets as T  # noqa: E402
-from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, STRICT, VARIANTS, Timer, check_generated, log, need_tool, run  # noqa: E402
+from _common import API, DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, STRICT, TEST, VARIANTS, Timer, check_generated, includes, log, need_tool, run  # noqa: E402
 
 from robofish import generated as G  # noqa: E402
 from robofish.derivation.codegen.c_api import TOLERANCES  # noqa: E402
@@ -71,10 +71,10 @@ def build_firmware(tg: T.Target, precision: str, gen: pathlib.Path = DEFAULT_GEN
     out = pathlib.Path(build or DEFAULT_BUILD).resolve() / f"pil_{tg.name}_{v.tag}{'_integral' if integral else ''}"
     out.mkdir(parents=True, exist_ok=True)
     flags = [*tg.arch, *STRICT, *v.defs, *(INTEGRAL_DEFS if integral else []), opt, "-ffunction-sections",
-             "-fdata-sections", "-fno-math-errno", f"-I{gen}"]
+             "-fdata-sections", "-fno-math-errno", *includes(gen)]
     objs = []
-    for src in (gen / "robofish.c", gen / v.casadi, *(gen / c for c in (v.integral_casadi if integral else ())),
-                gen / "robofish_pil_main.c"):
+    for src in (gen / API / "robofish.c", gen / v.casadi, *(gen / c for c in (v.integral_casadi if integral else ())),
+                gen / TEST / "robofish_pil_main.c"):
         o = out / f"{src.stem}.o"
         run([tg.cc, *flags, "-c", src, "-o", o])
         objs.append(o)

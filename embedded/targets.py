@@ -7,7 +7,7 @@
 | rv32 | RISC-V rv32imafc | virt | float32 in hardware (F), double in software | picolibc 1.8 (Debian) |
 
 Every target runs the test and PIL firmware under ``-icount shift=0`` with semihosting (exit status, stdio, the
-PIL link). Instruction counters: SysTick on the Cortex-M boards, minstret on RISC-V (generated/c/robofish_fw_port.h).
+PIL link). Instruction counters: SysTick on the Cortex-M boards, minstret on RISC-V (generated/c/test/robofish_fw_port.h).
 """
 
 from __future__ import annotations
@@ -65,19 +65,20 @@ class Target:
         return [*self.qemu, "-kernel", str(elf)]
 
     def startup_objects(self, run, gen: pathlib.Path, out: pathlib.Path, opt: str, *, stdio: bool) -> list[pathlib.Path]:
-        """Startup object(s) to link: the generated Cortex-M startup (Arm), none on RISC-V (picolibc's crt0)."""
+        """Startup object(s) to link: the generated Cortex-M startup (Arm; ``gen``/test/, gen = generated/c), none
+        on RISC-V (picolibc's crt0)."""
         if not self.arm:
             return []
         o = out / ("startup_crt0.o" if stdio else "startup.o")
         run([self.cc, *self.arch, "-std=c99", "-Wall", "-Wextra", "-Werror", opt, "-ffunction-sections",
-             *(["-DROBOFISH_FW_NEWLIB_CRT0"] if stdio else []), "-c", gen / "robofish_startup.c", "-o", o])
+             *(["-DROBOFISH_FW_NEWLIB_CRT0"] if stdio else []), "-c", gen / "test" / "robofish_startup.c", "-o", o])
         return [o]
 
     def link_flags(self, gen: pathlib.Path, *, stdio: bool) -> list[str]:
         """Link flags: ``stdio`` = printf over semihosting (test firmware); else no stdio (example, PIL)."""
         if self.arm:
             specs = ["--specs=rdimon.specs"] if stdio else ["--specs=nano.specs", "--specs=nosys.specs"]
-            return [*self.arch, "-T", str(gen / "robofish_mps2_an386.ld"), *specs, "-Wl,--gc-sections"]
+            return [*self.arch, "-T", str(gen / "test" / "robofish_mps2_an386.ld"), *specs, "-Wl,--gc-sections"]
         # picolibc: crt0-semihost exits through semihosting with main's return value (QEMU's exit status)
         return [*self.arch, "--oslib=semihost", "--crt0=semihost", *RV_MEMORY, "-Wl,--gc-sections"]
 

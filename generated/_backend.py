@@ -23,11 +23,11 @@ Batches: any argument may carry a leading batch dimension N ((N, n) for a vector
 are shared by every row (broadcast). The validated call then checks every row (the element and domain rules
 once per distinct row of each checked port) and returns the same result fields with a leading N; the
 unchecked ``.batch(*arrays, threads=1)`` returns fresh output arrays of shape (N, ...). Both loop in C
-(``robofish_batch.c``), optionally over ``threads`` POSIX threads; in double the rows are bit-identical to
+(``sim/robofish_batch.c``), optionally over ``threads`` POSIX threads; in double the rows are bit-identical to
 single calls.
 
-The C library is compiled on first use from generated/c (cc -O2 -std=c99 -fPIC -shared; $CC if set) into a
-cache keyed by the sources' SHA-256, the first of these folders that works:
+The C library is compiled on first use from generated/c/kernels and generated/c/sim (cc -O2 -std=c99 -fPIC
+-shared; $CC if set) into a cache keyed by the sources' SHA-256, the first of these folders that works:
 
 1. ``$ROBOFISH_CACHE`` if set and not empty;
 2. the user cache folder, as ``platformdirs.user_cache_dir("robofish")`` places it: ``$XDG_CACHE_HOME/robofish``
@@ -59,7 +59,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
+from ._spec import C_INCLUDE_DIRS, C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
 from .results import FLAG_OUTPUTS, RESULT_TYPES, Result
 from .parameters import check_hold, validate_cfg, validate_gains, validate_governor, validate_integral_gains, validate_params
 
@@ -139,7 +139,8 @@ def _build(sources: tuple[str, ...], target: Path) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         out = Path(tmp) / target.name
-        cmd = [cc, "-O2", "-std=c99", "-fPIC", "-shared", "-pthread", "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm"]
+        incs = [f"-I{_HERE / 'c' / d}" for d in C_INCLUDE_DIRS]
+        cmd = [cc, "-O2", "-std=c99", "-fPIC", "-shared", "-pthread", *incs, "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm"]
         subprocess.run(cmd, check=True, capture_output=True, text=True)
         os.replace(out, target)
 

@@ -1,13 +1,13 @@
 """Processor-in-the-loop (PIL): the backstepping controller runs on an emulated MCU, the plant on the host.
 
-The target runs ``generated/c/robofish_pil_main.c`` (the stable C API: ``robofish_init`` or ``robofish_init_integral``
-and ``robofish_set_governor`` once, ``robofish_step_full`` per hold) under QEMU; the link is semihosting on the target
-and QEMU's stdin/stdout pipes here (frames documented in that file). ``PILLink`` is the host end; ``CApiController``
-is a ``Controller`` (runtime/control.py) for any backend with ``init(p, k, cfg, ki, gov)`` / ``step(x, ref, dt)`` of
-the C API, either law, with or without the governor, so ``loop.simulate`` runs it unchanged.
-``firmware_command(target, precision)`` builds the firmware from a source checkout (embedded/run_pil.py) and returns
-the QEMU command line. Status bits as in robofish.h: an error status (bits 4..14) fails the trial like a Python
-validation error.
+The target runs ``generated/c/test/robofish_pil_main.c`` (the stable C API: ``robofish_init`` or
+``robofish_init_integral`` and ``robofish_set_governor`` once, ``robofish_step_full`` per hold) under QEMU; the link
+is semihosting on the target and QEMU's stdin/stdout pipes here (frames documented in that file). ``PILLink`` is the
+host end; ``CApiController`` is a ``Controller`` (runtime/control.py) for any backend with ``init(p, k, cfg, ki,
+gov)`` / ``step(x, ref, dt)`` of the C API, either law, with or without the governor, so ``loop.simulate`` runs it
+unchanged. ``firmware_command(target, precision)`` builds the firmware from a source checkout (embedded/run_pil.py)
+and returns the QEMU command line. Status bits as in robofish.h: an error status (bits 4..14) fails the trial like a
+Python validation error.
 """
 
 from __future__ import annotations

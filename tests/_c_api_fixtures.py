@@ -12,12 +12,17 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GEN_C = ROOT / "generated" / "c"
-CASADI_FILES = tuple(f"robofish_{fn}{sfx}.{ext}" for fn in ("controller_step", "controller_step_integral",
+CASADI_FILES = tuple(f"kernels/robofish_{fn}{sfx}.{ext}" for fn in ("controller_step", "controller_step_integral",
                                                                   "reference_governor")
                      for sfx in ("", "_f32") for ext in ("c", "h"))  # the C API's generated functions, both laws
 sys.path.insert(0, str(ROOT / "embedded"))
 
 from capi_layout import ERR_MASK, OUTPUT_FIELDS, output_struct  # noqa: E402
+
+
+def include_flags(gen: pathlib.Path) -> list[str]:
+    """-I of a generated/c tree (files include each other by name; embedded/_common.includes)."""
+    return [f"-I{gen / d}" for d in ("api", "kernels", "test")]
 
 
 def have_generated() -> bool:
@@ -32,11 +37,12 @@ def make_ctx():
 
 
 def render_fresh(out: pathlib.Path) -> pathlib.Path:
-    """CasADi files from generated/c + templates/c rendered now (the committed API files may be stale)."""
+    """CasADi files from generated/c/kernels + templates/c rendered now (the committed API files may be stale), in
+    the layout of generated/c (api/, kernels/, test/, robofish.mk)."""
     from robofish.derivation.codegen.c_api import render_c_api
     from robofish.derivation.codegen.generate import environment
 
-    out.mkdir(parents=True, exist_ok=True)
+    (out / "kernels").mkdir(parents=True, exist_ok=True)
     for f in CASADI_FILES:
         shutil.copy(GEN_C / f, out / f)
     render_c_api(environment(), make_ctx(), out)
@@ -44,7 +50,7 @@ def render_fresh(out: pathlib.Path) -> pathlib.Path:
 
 
 class HostCApi:
-    """The stable C API (generated/c/robofish.c + the CasADi controller_step) built as a host shared library and
+    """The stable C API (generated/c/api/robofish.c + the CasADi controller_step) built as a host shared library and
     called through ctypes: init / reset / step_full, as an embedded caller would use it."""
 
     ERR_MASK = ERR_MASK
@@ -56,13 +62,15 @@ class HostCApi:
         out.mkdir(parents=True, exist_ok=True)
         lib_path = out / f"librobofish_api_{precision}{'_integral' if integral else ''}.so"
         sfx = "_f32" if f32 else ""
-        casadi = [GEN_C / f"robofish_controller_step{sfx}.c"]
+        kernels = GEN_C / "kernels"
+        casadi = [kernels / f"robofish_controller_step{sfx}.c"]
         if integral:  # -DROBOFISH_WITH_INTEGRAL and its two generated functions (robofish.mk's ROBOFISH_INTEGRAL = 1)
-            casadi += [GEN_C / f"robofish_controller_step_integral{sfx}.c",
-                       GEN_C / f"robofish_reference_governor{sfx}.c"]
+            casadi += [kernels / f"robofish_controller_step_integral{sfx}.c",
+                       kernels / f"robofish_reference_governor{sfx}.c"]
         defs = [*(["-DROBOFISH_FLOAT32"] if f32 else []), *(["-DROBOFISH_WITH_INTEGRAL"] if integral else [])]
         subprocess.run(["gcc", "-O2", "-std=c99", "-fPIC", "-shared", *defs,
-                        f"-I{GEN_C}", "-o", str(lib_path), str(GEN_C / "robofish.c"), *map(str, casadi), "-lm"],
+                        *include_flags(GEN_C), "-o", str(lib_path), str(GEN_C / "api" / "robofish.c"),
+                        *map(str, casadi), "-lm"],
                        check=True)
         lib = ctypes.CDLL(str(lib_path))
         pre = "robofish_f32_" if f32 else "robofish_"

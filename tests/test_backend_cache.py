@@ -19,7 +19,7 @@ from robofish.generated import _backend
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None and shutil.which("cc") is None, reason="no C compiler")
 
-SOURCE = "robofish_tail_map.c"  # one small generated file: a rebuild takes a fraction of a second
+SOURCE = "kernels/robofish_tail_map.c"  # one small generated file (of generated/c): rebuilt in a fraction of a second
 DIGEST = "ab" * 32
 TAIL = np.array([0.1, 0.4])
 

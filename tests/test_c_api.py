@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-from _c_api_fixtures import ROOT, have_generated, make_ctx, render_fresh
+from _c_api_fixtures import ROOT, have_generated, include_flags, make_ctx, render_fresh
 
 pytestmark = pytest.mark.skipif(not have_generated(), reason="generated/c not present (make generate)")
 
@@ -26,16 +26,17 @@ def test_render_is_deterministic_marked_and_relocatable(tmp_path):
     ctx = make_ctx()
     a = _render(tmp_path / "a", ctx)
     b = _render(tmp_path / "b", copy.deepcopy(ctx))
-    assert [p.name for p in a] == [p.name for p in b]
-    assert {"robofish.h", "robofish_config.h", "robofish.c", "robofish_test_harness.c", "robofish_fw_main.c",
-            "robofish_startup.c", "robofish_mps2_an386.ld", "robofish.mk"} <= {p.name for p in a}
+    assert [p.relative_to(tmp_path / "a") for p in a] == [p.relative_to(tmp_path / "b") for p in b]
+    assert {"api/robofish.h", "api/robofish_config.h", "api/robofish.c", "test/robofish_test_harness.c",
+            "test/robofish_fw_main.c", "test/robofish_startup.c", "test/robofish_mps2_an386.ld",
+            "test/robofish_golden_check.h", "robofish.mk"} <= {str(p.relative_to(tmp_path / "a")) for p in a}
     from robofish.derivation.codegen.c_api import HAND_WRITTEN
 
     for pa, pb in zip(a, b):
         ta = pa.read_text()
         assert ta == pb.read_text(), pa.name
         head = "\n".join(ta.splitlines()[:3])
-        if pa.name in HAND_WRITTEN:  # hand-written C copied from csrc/ (no template, no generated content)
+        if pa.name in {n for _, n in HAND_WRITTEN}:  # hand-written C copied from csrc/ (no template, nothing generated)
             assert ta.startswith(f"/* COPIED by `make generate` from csrc/{pa.name} ") and "{{" not in ta, pa.name
             assert "GENERATED FILE" not in ta and ta.endswith((ROOT / "csrc" / pa.name).read_text()), pa.name
         else:
@@ -73,7 +74,7 @@ def test_header_documents_layout_and_status(tmp_path):
     import re
 
     _render(tmp_path, make_ctx())
-    h = (tmp_path / "robofish.h").read_text() + (tmp_path / "robofish_config.h").read_text()
+    h = (tmp_path / "api" / "robofish.h").read_text() + (tmp_path / "api" / "robofish_config.h").read_text()
     for token in ("ROBOFISH_NX 6", "ROBOFISH_NREF 11", "ROBOFISH_NFLAGS 3", "ROBOFISH_P_M_B 0", "ROBOFISH_K_K_XE 0",
                   "ROBOFISH_CFG_ALPHA_A_MAX 3", "ROBOFISH_ERR_X", "ROBOFISH_REF_SLOW", "ROBOFISH_ETA_SINGULAR",
                   "ROBOFISH_SATURATED", "ROBOFISH_ERR_NULL", "robofish_step(", "#ifdef ROBOFISH_FLOAT32", "Rules"):
@@ -84,7 +85,7 @@ def test_header_documents_layout_and_status(tmp_path):
     # extern "C" opens and closes under __cplusplus (that it works is proven by the C++ link test in c-test)
     assert (re.search(r'#ifdef __cplusplus\nextern "C" \{\n#endif', h)
             and re.search(r'#ifdef __cplusplus\n\} /\* extern "C" \*/\n#endif', h))
-    c = (tmp_path / "robofish.c").read_text()
+    c = (tmp_path / "api" / "robofish.c").read_text()
     assert "malloc(" not in c and "<stdio.h>" not in c
     # the static asserts are real declarations (negative array size), one per work size
     assert re.search(r"#define ROBOFISH_STATIC_ASSERT\(cond, tag\) typedef char robofish_static_assert_##tag\[\(cond\) "
@@ -93,7 +94,7 @@ def test_header_documents_layout_and_status(tmp_path):
         assert f"ROBOFISH_STATIC_ASSERT(ROBOFISH_GEN_SZ_{w} <= ROBOFISH_SZ_{w}_BOUND" in c, w
     # parameter combination rules and gain conditions are printed by SymPy's C printer (printers.py), numbers wrapped,
     # into robofish_config.h's X-macro tables, which the hand-written robofish.c expands
-    cfg = (tmp_path / "robofish_config.h").read_text()
+    cfg = (tmp_path / "api" / "robofish_config.h").read_text()
     assert "X(0, (-p[ROBOFISH_P_M_AX] + p[ROBOFISH_P_M_B] > ROBOFISH_R(0)))" in cfg
     assert "X(1, (k[ROBOFISH_K_K_1]*k[ROBOFISH_K_K_XE] - ROBOFISH_R(1)/ROBOFISH_R(4) > ROBOFISH_R(0)))" in cfg
     for table in ("PARAM_COMBINATION_RULES", "GAIN_CONDITIONS", "CFG_RULES", "GOV_RULES", "STATUS_MESSAGES"):
@@ -108,14 +109,14 @@ def test_guards_rendered_from_ctx(tmp_path):
     ctx = make_ctx()
     ctx["guards"] = dict(ctx["guards"], ZETA_DT_MAX=12.5, DT_MAX=3.0)
     _render(tmp_path, ctx)
-    h = (tmp_path / "robofish_config.h").read_text()
+    h = (tmp_path / "api" / "robofish_config.h").read_text()
     assert f"#define ROBOFISH_ZETA_DT_MAX ROBOFISH_R({(12.5).hex()})" in h
     assert f"#define ROBOFISH_DT_MAX ROBOFISH_R({(3.0).hex()})" in h
     assert f"#define ROBOFISH_HALF_PI ROBOFISH_R({(math.pi / 2).hex()})" in h
     from robofish.derivation.codegen.generate import GUARDS
 
     _render(tmp_path / "d", make_ctx())
-    h = (tmp_path / "d" / "robofish_config.h").read_text()
+    h = (tmp_path / "d" / "api" / "robofish_config.h").read_text()
     for name in ("DT_MAX", "ZETA_DT_MAX", "HALF_PI"):
         assert f"#define ROBOFISH_{name} ROBOFISH_R({float(GUARDS[name]).hex()})" in h, name
 
@@ -124,12 +125,12 @@ def test_golden_tolerances_have_one_source(tmp_path):
     from robofish.derivation.codegen.c_api import TOLERANCES
 
     _render(tmp_path, make_ctx())
-    t = (tmp_path / "robofish_golden_check.h").read_text()
+    t = (tmp_path / "test" / "robofish_golden_check.h").read_text()
     for prec in ("float32", "double"):
         for key in ("tail", "other", "floor_tail", "floor_other"):
             assert str(TOLERANCES[prec][key]) in t, (prec, key)
     for f in ("robofish_test_harness.c", "robofish_fw_main.c"):  # one metric, included by both
-        src = (tmp_path / f).read_text()
+        src = (tmp_path / "test" / f).read_text()
         assert '#include "robofish_golden_check.h"' in src and "rel_err(double c" not in src, f
     import golden
 
@@ -168,7 +169,8 @@ def test_static_assert_catches_undersized_buffers(tmp_path):
     ctx = make_ctx()
     ctx["functions"]["controller_step"]["sz_arg"] = 2
     _render(gen, ctx)
-    p = subprocess.run(["gcc", "-std=c99", "-c", str(gen / "robofish.c"), "-o", str(tmp_path / "x.o")],
+    p = subprocess.run(["gcc", "-std=c99", *include_flags(gen), "-c", str(gen / "api" / "robofish.c"), "-o",
+                        str(tmp_path / "x.o")],
                        capture_output=True, text=True)
     assert p.returncode != 0 and "static_assert_sz_arg_fits" in p.stderr
 
@@ -189,8 +191,9 @@ def test_gain_conditions_match_python(tmp_path):
                    'int main(void) { unsigned i; for (i = 0; i < sizeof K / sizeof K[0]; ++i) '
                    'printf("%d\\n", robofish_check_gain_conditions(K[i])); return 0; }\n')
     exe = tmp_path / "gc"
-    subprocess.run(["gcc", "-std=c99", "-Wall", "-Werror", f"-I{gen}", str(src), str(gen / "robofish.c"),
-                    str(gen / "robofish_controller_step.c"), "-lm", "-o", str(exe)], check=True)
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Werror", *include_flags(gen), str(src),
+                    str(gen / "api" / "robofish.c"), str(gen / "kernels" / "robofish_controller_step.c"), "-lm", "-o",
+                    str(exe)], check=True)
     got = [int(v) for v in subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()]
     names = list(g.GAIN_NAMES)
     for k, mask in zip(gains, got):
@@ -238,7 +241,7 @@ def test_makefile_fragment_dir_fixed_at_include_time(tmp_path):
                                        "show:\n\t@echo $(ROBOFISH_DIR) $(ROBOFISH_API_SRC)\n")
     out = subprocess.run(["make", "-s", "-C", str(tmp_path), "show"], capture_output=True, text=True,
                          check=True).stdout.split()
-    assert out == [str(gen), f"{gen}/robofish.c"]
+    assert out == [str(gen), f"{gen}/api/robofish.c"]
     out = subprocess.run(["make", "-s", "-C", str(tmp_path), "show", "ROBOFISH_DIR=/x"], capture_output=True, text=True,
                          check=True).stdout.split()
-    assert out == ["/x", "/x/robofish.c"]
+    assert out == ["/x", "/x/api/robofish.c"]

@@ -36,8 +36,44 @@ def test_generation_is_deterministic(tmp_path):
 
 
 def _casadi_sources():
-    return sorted(p for p in (GEN / "c").glob("robofish_*.c")
+    return sorted(p for p in (GEN / "c").glob("*/robofish_*.c")
                   if p.stem.removesuffix("_f32") .removeprefix("robofish_") in FUNCTIONS)
+
+
+def test_generated_c_is_laid_out_by_role():
+    """generated/c: api/ (the C API), kernels/ (the functions of role KERNEL, both precisions), sim/ (role SIM and
+    the host loops), test/ (harness and firmware); only robofish.mk at the top. The C API calls kernels only."""
+    from robofish.derivation.codegen import c_api
+    from robofish.derivation.codegen.functions import build_functions
+    from robofish.derivation.codegen.spec import KERNEL, SIM
+
+    c = GEN / "c"
+    assert sorted(p.name for p in c.iterdir()) == ["api", "kernels", "robofish.mk", "sim", "test"]
+    specs = {s.name: s for s in build_functions()}
+    want = {KERNEL: set(), SIM: {"robofish_batch.c", "robofish_batch_f32.c", "robofish_sim_loop.c"}}
+    for s in specs.values():
+        for sfx in ("" if p == "double" else "_f32" for p in s.precisions):
+            want[s.role] |= {f"robofish_{s.name}{sfx}.c", f"robofish_{s.name}{sfx}.h"}
+    for role, names in want.items():
+        assert {p.name for p in (c / role).iterdir()} == names, role
+    assert all(specs[n].role == KERNEL and "float32" in specs[n].precisions for n in c_api.KERNELS)
+    assert {p.name for p in (c / c_api.API).iterdir()} == {"robofish.h", "robofish.c", "robofish_config.h"}
+    assert {p.name for p in (c / c_api.TEST).iterdir()} == {n for d, n in c_api.HAND_WRITTEN if d == c_api.TEST} | {
+        "robofish_golden_check.h"}
+    with pytest.raises(ValueError, match="float32"):  # a kernel runs on the MCU: it needs its float32 variant
+        specs["ekf_predict"].__class__(**{**specs["ekf_predict"].__dict__, "role": KERNEL})
+
+
+def test_check_reports_and_generate_removes_a_stale_flat_file(tmp_path, capsys):
+    """A file left in the old flat layout (generated/c/robofish_controller_step.c) is reported by check, and
+    generate removes it."""
+    out = tmp_path / "generated"
+    shutil.copytree(GEN, out, ignore=shutil.ignore_patterns("_build", "__pycache__"))
+    stale = out / "c" / "robofish_controller_step.c"
+    stale.write_text("/* old layout */\n")
+    assert check(out) == 1 and "stale extra file in" in capsys.readouterr().err
+    generate(out)
+    assert not stale.exists() and (out / "c" / "kernels" / stale.name).exists()
 
 
 def test_every_c_file_says_generated_template_and_op_count():
@@ -60,7 +96,7 @@ def test_c_compiles_strict(tmp_path):
 def test_float32_sources_are_really_float32():
     double_calls = re.compile(r"(?<![\w.])(sin|cos|tan|atan|atan2|sqrt|exp|log|fabs|fmax|fmin|pow)\(")
     double_literal = re.compile(r"(?<![\w.])\d+\.\d*(?:[eE][+-]?\d+)?(?![\w.])")
-    for src in (GEN / "c").glob("robofish_*_f32.c"):
+    for src in (GEN / "c").glob("*/robofish_*_f32.c"):
         text = src.read_text()
         body = text[text.index("#define casadi_real float") if "#define casadi_real float" in text else 0 :]
         assert not double_calls.search(body), f"double libm call in {src.name}: {double_calls.search(body).group(0)}"

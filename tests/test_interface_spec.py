@@ -15,8 +15,8 @@ from robofish.generated import _spec
 
 from _c_api_fixtures import ROOT
 
-HEADER = ROOT / "generated" / "c" / "robofish.h"  # hand-written (csrc/); its macros are in the generated config
-CONFIG = ROOT / "generated" / "c" / "robofish_config.h"
+HEADER = ROOT / "generated" / "c" / "api" / "robofish.h"  # hand-written (csrc/); its macros are in the generated config
+CONFIG = ROOT / "generated" / "c" / "api" / "robofish_config.h"
 
 
 @pytest.fixture(scope="module")
@@ -83,7 +83,7 @@ def test_status_codes_have_one_table(macros):
     assert int(macros["ROBOFISH_FLAG_MASK"], 16) == _spec.FLAG_MASK == api_tables.FLAG_MASK
     # robofish_status_str: one message per bit, in the priority order of the table (robofish_config.h's X-macro,
     # which the hand-written status_str expands)
-    c = (ROOT / "generated" / "c" / "robofish.c").read_text()
+    c = (ROOT / "generated" / "c" / "api" / "robofish.c").read_text()
     body = c[c.index("robofish_status_str(int status)"):]
     assert "ROBOFISH_STATUS_MESSAGES(ROBOFISH_STATUS_MESSAGE)" in body
     cfg = CONFIG.read_text()
@@ -96,12 +96,12 @@ def test_status_codes_have_one_table(macros):
 
 def test_golden_tolerances_exported_once():
     assert _spec.TOLERANCES == api_tables.TOLERANCES
-    check = (ROOT / "generated" / "c" / "robofish_golden_check.h").read_text()
+    check = (ROOT / "generated" / "c" / "test" / "robofish_golden_check.h").read_text()
     for prec in ("double", "float32"):
         for key in ("tail", "other", "floor_tail", "floor_other"):
             assert str(api_tables.TOLERANCES[prec][key]) in check, (prec, key)
     for f in ("robofish_test_harness.c", "robofish_fw_main.c"):
-        t = (ROOT / "generated" / "c" / f).read_text()
+        t = (ROOT / "generated" / "c" / "test" / f).read_text()
         assert '#include "robofish_golden_check.h"' in t, f
         assert "#define TOL_SET" not in t and "rel_err(double c" not in t, f
 

@@ -43,7 +43,8 @@ app: $(OBJS)
 \t$(CC) $^ $(ROBOFISH_LDLIBS) -o $@
 main.o: main.c
 \t$(CC) $(CFLAGS) -c $< -o $@
-%.o: $(ROBOFISH_DIR)/%.c
+vpath %.c $(sort $(dir $(ROBOFISH_SRCS)))
+%.o: %.c
 \t$(CC) $(CFLAGS) $(ROBOFISH_SRC_CFLAGS) $(ROBOFISH_WARN_CFLAGS) -c $< -o $@
 vars:
 \t@echo "CFLAGS=$(ROBOFISH_CFLAGS)"
@@ -66,7 +67,8 @@ def _vars(d: Path) -> dict[str, str]:
 @pytest.mark.parametrize("integral", [0, 1])
 def test_fragment_flags_and_sources(tmp_path, integral):
     v = _vars(_project(tmp_path, "float32", integral))
-    assert "-W" not in v["CFLAGS"] and "-DROBOFISH_FLOAT32" in v["CFLAGS"] and f"-I{GEN}" in v["CFLAGS"]
+    assert "-W" not in v["CFLAGS"] and "-DROBOFISH_FLOAT32" in v["CFLAGS"]
+    assert f"-I{GEN}/api" in v["CFLAGS"].split() and f"-I{GEN}/kernels" in v["CFLAGS"].split()  # files include by name
     assert ("-DROBOFISH_WITH_INTEGRAL" in v["CFLAGS"]) == bool(integral)
     assert "-Wdouble-promotion" in v["WARN"] and "-Werror" in v["WARN"]
     srcs = v["SRCS"].split()
@@ -82,6 +84,6 @@ def test_user_build_with_werror_and_float_printf(tmp_path):
     run = subprocess.run([str(d / "app")], capture_output=True, text=True, timeout=30)
     assert run.returncode == 0 and len(run.stdout.split()) == 2, (run.returncode, run.stdout, run.stderr)
     # the same main.c under robofish's own strictness fails: the flag was rightly kept out of ROBOFISH_CFLAGS
-    strict = subprocess.run([CC, "-std=c99", "-Wall", "-Werror", "-Wdouble-promotion", "-DROBOFISH_FLOAT32", f"-I{GEN}",
-                             "-c", "main.c", "-o", "strict.o"], cwd=d, capture_output=True, text=True)
+    strict = subprocess.run([CC, "-std=c99", "-Wall", "-Werror", "-Wdouble-promotion", "-DROBOFISH_FLOAT32",
+                             f"-I{GEN}/api", "-c", "main.c", "-o", "strict.o"], cwd=d, capture_output=True, text=True)
     assert strict.returncode != 0 and "double-promotion" in strict.stderr

@@ -1,5 +1,6 @@
 """Render the generated parts of the embedded C API (``templates/c/*.jinja``) into ``generated/c`` and copy the
-hand-written C of ``csrc/`` next to them.
+hand-written C of ``csrc/`` there, by role: ``api/`` (robofish.h, robofish.c, robofish_config.h), ``test/``
+(harness, golden check, test and PIL firmware, startup, port, linker script), ``robofish.mk`` at the top.
 
 ``render_c_api(env, ctx, out_dir)`` is called by the generator after the CasADi C files are written.
 It renders, deterministically (no timestamps, no absolute paths):
@@ -41,27 +42,37 @@ import sympy as sp
 from . import api_tables as T
 from .domain import HOLD, rule_text
 from .printers import c_code
+from .spec import KERNEL
 
 TEMPLATE_DIR = "c"
-# (template, output file) in render order.
+# generated/c by role: API (what a firmware compiles besides the kernels: robofish.h/.c, robofish_config.h),
+# KERNEL / SIM (the CasADi C, spec.FunctionSpec.role), TEST (host harness, test and PIL firmware). robofish.mk
+# stays at the top: it is the embedded user's entry point and names files of api/, kernels/ and test/.
+API = "api"
+TEST = "test"
+# The -I folders (relative to generated/c) of code built against the C API: robofish.c includes robofish.h (api/)
+# and the kernels' headers (kernels/); files include each other by name only, never by a relative path.
+API_INCLUDE_DIRS: tuple[str, ...] = (API, KERNEL)
+# (template, output file relative to generated/c) in render order.
 TEMPLATES: tuple[tuple[str, str], ...] = (
-    ("robofish_config.h.jinja", "{prefix}_config.h"),
-    ("robofish_golden_check.h.jinja", "{prefix}_golden_check.h"),
+    ("robofish_config.h.jinja", API + "/{prefix}_config.h"),
+    ("robofish_golden_check.h.jinja", TEST + "/{prefix}_golden_check.h"),
     ("robofish.mk.jinja", "{prefix}.mk"),
 )
 # Hand-written C without generated content (csrc/, installed as robofish/csrc): copied verbatim under a one-line
 # banner that names the source. Every generated number reaches them through robofish_config.h's macros; they
 # name the generated functions they call (KERNELS, checked against the spec) and fix the prefix "robofish".
 CSRC = pathlib.Path(__file__).resolve().parents[2] / "csrc"
-HAND_WRITTEN: tuple[str, ...] = (
-    "robofish.h",
-    "robofish.c",
-    "robofish_test_harness.c",
-    "robofish_fw_main.c",
-    "robofish_fw_port.h",
-    "robofish_pil_main.c",
-    "robofish_startup.c",
-    "robofish_mps2_an386.ld",
+# (folder of generated/c, file).
+HAND_WRITTEN: tuple[tuple[str, str], ...] = (
+    (API, "robofish.h"),
+    (API, "robofish.c"),
+    (TEST, "robofish_test_harness.c"),
+    (TEST, "robofish_fw_main.c"),
+    (TEST, "robofish_fw_port.h"),
+    (TEST, "robofish_pil_main.c"),
+    (TEST, "robofish_startup.c"),
+    (TEST, "robofish_mps2_an386.ld"),
 )
 
 # The ports of the generated functions the hand-written parts of the templates rely on (checked against ctx).
@@ -182,6 +193,8 @@ def _binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: t
     fn = ctx["functions"][name]
     if fn["c_name"] != KERNELS[name] or fn["c_name_f32"] != KERNELS[name] + "_f32":
         raise ValueError(f"{name}: C name {fn['c_name']} differs from the one robofish.c calls ({KERNELS[name]})")
+    if fn["role"] != KERNEL:
+        raise ValueError(f"{name}: robofish.c calls it, so its role must be {KERNEL!r}, not {fn['role']!r}")
     got_in, got_out = tuple(i["name"] for i in fn["inputs"]), tuple(o["name"] for o in fn["outputs"])
     if got_in != inputs or got_out[: len(outputs)] != outputs:
         raise ValueError(f"{name}: ports {got_in} -> {got_out} differ from the C API's inputs {inputs} -> {outputs}")
@@ -190,8 +203,8 @@ def _binding(ctx: dict[str, Any], name: str, inputs: tuple[str, ...], outputs: t
         "c_name_f32": fn["c_name_f32"],
         "header": fn["header"],
         "header_f32": fn["header_f32"],
-        "source": fn["c_name"] + ".c",
-        "source_f32": fn["c_name_f32"] + ".c",
+        "source": f"{KERNEL}/{fn['c_name']}.c",
+        "source_f32": f"{KERNEL}/{fn['c_name_f32']}.c",
         "sz_arg": int(fn["sz_arg"]),
         "sz_res": int(fn["sz_res"]),
         "sz_iw": int(fn["sz_iw"]),
@@ -277,6 +290,9 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
     return {
         "prefix": prefix,
         "PREFIX": prefix.upper(),
+        "api_dir": API,
+        "test_dir": TEST,
+        "include_dirs": list(API_INCLUDE_DIRS),
         "casadi_version": str(ctx["casadi_version"]),
         "fn": fn,
         "inputs": ins,
@@ -319,12 +335,12 @@ def render_c_api(env: jinja2.Environment, ctx: dict[str, Any], out_dir: pathlib.
         if not text.endswith("\n"):
             text += "\n"
         rendered.append((out_dir / oname.format(prefix=tctx["prefix"]), text))
-    for name in HAND_WRITTEN:
+    for folder, name in HAND_WRITTEN:
         banner = f"/* COPIED by `make generate` from csrc/{name} (hand-written; edit that file, not this copy). */\n"
-        rendered.append((out_dir / name, banner + (CSRC / name).read_text(encoding="utf-8")))
-    out_dir.mkdir(parents=True, exist_ok=True)
+        rendered.append((out_dir / folder / name, banner + (CSRC / name).read_text(encoding="utf-8")))
     written = []
     for path, text in rendered:
+        path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text, encoding="utf-8", newline="\n")
         written.append(path)
     return written

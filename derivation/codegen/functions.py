@@ -26,7 +26,7 @@ from .law import LawGraph, StepGraph, Symbols, governor_graph, law_graph, step_g
 from .numerics import aux_zoh, inv3, rk4, u_of_tail
 from .numerics import tail_inverse as invert_tail
 from .ports import FLAGS, INPUTS, LAM, TAIL, U, V, X, XI, matrix, scalar, vector
-from .spec import DOUBLE, FunctionSpec, Output, make, make_mx, sympy_size
+from .spec import DOUBLE, SIM, FunctionSpec, Output, make, make_mx, sympy_size
 from .translate import Translator
 
 _OMEGA_INDEX = [e.name for e in PARAMS].index("omega_a")
@@ -215,6 +215,7 @@ def controller_step_jacobian(law: str = "paper") -> FunctionSpec:
         [(port, ca.jacobian(step_state, ca.vertcat(*moving)))],
         f"Jacobian of controller_step{_SFX[law]} (sampled-data linearisation, robofish.runtime.sampled_data).",
         precisions=DOUBLE,
+        role=SIM,
     )
 
 
@@ -309,6 +310,7 @@ def averaged_dynamics() -> FunctionSpec:
         [(XDOT, xdot)],
         "Averaged model (consistent variant).",
         sympy_size(exprs),
+        role=SIM,
     )
 
 
@@ -318,7 +320,9 @@ def averaged_dynamics_jacobian() -> FunctionSpec:
         (matrix("A", 6, 6, "d xdot / d x"), ca.jacobian(xdot, inp["x"])),
         (matrix("B", 6, 2, "d xdot / d u"), ca.jacobian(xdot, inp["u"])),
     ]
-    return make("averaged_dynamics_jacobian", inp.sx, ["x", "u", "p"], outs, "Jacobians of the averaged model.")
+    return make(
+        "averaged_dynamics_jacobian", inp.sx, ["x", "u", "p"], outs, "Jacobians of the averaged model.", role=SIM
+    )
 
 
 def averaged_dynamics_printed() -> FunctionSpec:
@@ -333,6 +337,7 @@ def averaged_dynamics_printed() -> FunctionSpec:
         [(XDOT.renamed("xdot", "state derivative exactly as printed"), Translator(inp.base_map()).many(exprs))],
         "Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.",
         sympy_size(exprs),
+        role=SIM,
     )
 
 
@@ -344,6 +349,7 @@ def averaged_rk4() -> FunctionSpec:
         ["x", "u", "p", "h"],
         [(X_NEXT, x_next)],
         "One classical RK4 step of the averaged model, u held.",
+        role=SIM,
     )
 
 
@@ -356,6 +362,7 @@ def averaged_rk4_jacobian() -> FunctionSpec:
         [(matrix("J", 6, 8, "d x_next / d(x, u)"), ca.jacobian(x_next, ca.vertcat(inp["x"], inp["u"])))],
         "Jacobian of one averaged_rk4 step (sampled-data linearisation).",
         precisions=DOUBLE,
+        role=SIM,
     )
 
 
@@ -373,6 +380,7 @@ def path_speed_jet() -> FunctionSpec:
         [(port, Translator(jm).many(exprs))],
         "Path speed and its derivatives, to use as u_r (V_r lifted to V_MIN if slower).",
         sympy_size(exprs),
+        role=SIM,
     )
 
 
@@ -405,6 +413,7 @@ def ekf_predict() -> FunctionSpec:
         outs,
         "EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.",
         precisions=DOUBLE,
+        role=SIM,
     )
 
 
@@ -438,6 +447,7 @@ def ekf_update() -> FunctionSpec:
         outs,
         "EKF measurement update with the pose z = [X, Y, psi] (heading innovation wrapped).",
         precisions=DOUBLE,
+        role=SIM,
     )
 
 
@@ -481,6 +491,7 @@ def resolved_dynamics(variant: str = "added_mass") -> FunctionSpec:
         f"{_RESOLVED_DOC[variant]}.",
         sympy_size(exprs),
         DOUBLE,
+        role=SIM,
     )
 
 
@@ -493,6 +504,7 @@ def resolved_rk4(variant: str = "added_mass") -> FunctionSpec:
         [(X_NEXT, x_next)],
         f"One RK4 step ({_RESOLVED_DOC[variant]}) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).",
         precisions=DOUBLE,
+        role=SIM,
     )
 
 
@@ -523,7 +535,7 @@ def resolved_beat(variant: str = "added_mass") -> FunctionSpec:
         [o.name for o in outs],
     )
     doc = f"One tail-beat period 2 pi/omega_a ({_RESOLVED_DOC[variant]}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C)."
-    return make_mx(f"resolved_beat{sfx}", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE)
+    return make_mx(f"resolved_beat{sfx}", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE, role=SIM)
 
 
 def resolved_beat_sensitivity(variant: str = "added_mass") -> FunctionSpec:
@@ -570,7 +582,8 @@ def resolved_beat_sensitivity(variant: str = "added_mass") -> FunctionSpec:
         f"One beat ({_RESOLVED_DOC[variant]}) as resolved_beat{sfx}, with the exact Jacobians of x_end and x_mean "
         "(variational RK4)."
     )
-    return make_mx(f"resolved_beat_sensitivity{sfx}", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE)
+    n_ops = N_SUB_BEAT * body.n_instructions()
+    return make_mx(f"resolved_beat_sensitivity{sfx}", fb, outs, doc, n_ops, DOUBLE, role=SIM)
 
 
 # ---- the default resolved model in a water current ------------------------------------------------------
@@ -597,6 +610,7 @@ def resolved_dynamics_current() -> FunctionSpec:
         f"{_CURRENT_DOC}.",
         sympy_size(exprs),
         DOUBLE,
+        role=SIM,
     )
 
 
@@ -639,7 +653,7 @@ def resolved_beat_current() -> FunctionSpec:
         f"One tail-beat period 2 pi/omega_a ({_CURRENT_DOC}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C), current "
         "w(t) = cur[0:2] + cur[2:4] (t - t0)."
     )
-    return make_mx("resolved_beat_current", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE)
+    return make_mx("resolved_beat_current", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE, role=SIM)
 
 
 # ---- the registry ---------------------------------------------------------------------------------------

@@ -31,7 +31,7 @@ from .functions import build_functions
 from .guards import GUARDS, N_SUB_BEAT
 from .ports import CFG, INPUTS, Port
 from .printers import py_code
-from .spec import FunctionSpec
+from .spec import ROLES, SIM, FunctionSpec
 
 PINNED = {"casadi": "3.8.2", "sympy": "1.14.0", "jinja2": "3.1.6"}
 REPO = Path(__file__).resolve().parents[2]
@@ -96,6 +96,7 @@ def _function_context(spec: FunctionSpec) -> dict:
         "n_instructions": spec.op_count,
         "sympy_size": spec.sympy_size,
         "has_f32": "float32" in spec.precisions,
+        "role": spec.role,  # its folder of generated/c (spec.KERNEL or spec.SIM)
         # of generated/casadi/<name>.casadi (the bytes `make generate` writes)
         "serialized_sha256": hashlib.sha256((f.serialize() + "\n").encode()).hexdigest(),
     }
@@ -197,9 +198,9 @@ def generate(out: Path) -> list[Path]:
     for spec in build_functions():
         for prec in spec.precisions:
             e = emit(spec, prec, banner)
-            written.append(_write(out / "c" / f"{e.c_name}.c", e.source))
-            written.append(_write(out / "c" / f"{e.c_name}.h", e.header))
-            (c_sources if prec == "double" else c_sources_f32).append(f"{e.c_name}.c")
+            written.append(_write(out / "c" / spec.role / f"{e.c_name}.c", e.source))
+            written.append(_write(out / "c" / spec.role / f"{e.c_name}.h", e.header))
+            (c_sources if prec == "double" else c_sources_f32).append(f"{spec.role}/{e.c_name}.c")
         written.append(_write(out / "casadi" / f"{spec.name}.casadi", spec.function.serialize() + "\n"))
         fn_ctx.append(_function_context(spec))
 
@@ -209,11 +210,11 @@ def generate(out: Path) -> list[Path]:
         name = f"robofish_batch{sfx}"
         written.append(
             _write(
-                out / "c" / f"{name}.c",
+                out / "c" / SIM / f"{name}.c",
                 batch.render(c_name=name, real=real, template_name="templates/c/robofish_batch.c.jinja"),
             )
         )
-        lst.append(f"{name}.c")
+        lst.append(f"{SIM}/{name}.c")
 
     # the closed loop of runtime/loop.py in C for the built-in backstepping controllers (host, double)
     loop_src = env.get_template("c/robofish_sim_loop.c.jinja").render(
@@ -225,8 +226,8 @@ def generate(out: Path) -> list[Path]:
         beat_tip="robofish_resolved_beat_tip",
         n_sub_beat=N_SUB_BEAT,
     )
-    written.append(_write(out / "c" / "robofish_sim_loop.c", loop_src))
-    c_sources.append("robofish_sim_loop.c")
+    written.append(_write(out / "c" / SIM / "robofish_sim_loop.c", loop_src))
+    c_sources.append(f"{SIM}/robofish_sim_loop.c")
 
     def digest(names: list[str]) -> str:
         h = hashlib.sha256()
@@ -243,6 +244,7 @@ def generate(out: Path) -> list[Path]:
         "c_sources_f32": c_sources_f32,
         "source_sha256": digest(c_sources),
         "source_sha256_f32": digest(c_sources_f32),
+        "c_include_dirs": list(ROLES),  # the shared library's -I folders (sim_loop.c includes kernel headers)
         "params": PARAMS,
         "gains": GAINS,
         "integral_gains": INTEGRAL_GAINS,

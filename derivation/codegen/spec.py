@@ -17,6 +17,12 @@ from .ports import INPUTS, Port
 
 BOTH: tuple[str, ...] = ("double", "float32")
 DOUBLE: tuple[str, ...] = ("double",)  # host-only functions (simulation plant, analysis Jacobians, EKF)
+# Roles: the folder of generated/c a function's C goes to. KERNEL: the controller's functions, what the embedded
+# C API and a firmware can call (both precisions: float32 is the MCU's); SIM: host only, used by the Python
+# runtime and the host simulation (plants, references, estimator, analysis Jacobians).
+KERNEL = "kernels"
+SIM = "sim"
+ROLES: tuple[str, ...] = (KERNEL, SIM)
 
 
 @dataclass(frozen=True)
@@ -29,8 +35,15 @@ class FunctionSpec:
     outputs: tuple[Port, ...]
     doc: str
     precisions: tuple[str, ...] = BOTH
+    role: str = KERNEL  # KERNEL or SIM: generated/c/<role>/
     sympy_size: int = 0  # count_ops of the un-shared SymPy expressions it was built from (0 if not SymPy-built)
     loop_ops: int = 0  # for MX loops (resolved_beat*): SX instructions executed per call (body x iterations)
+
+    def __post_init__(self) -> None:
+        if self.role not in ROLES:
+            raise ValueError(f"{self.name}: role {self.role!r} is not one of {ROLES}")
+        if self.role == KERNEL and "float32" not in self.precisions:
+            raise ValueError(f"{self.name}: a kernel (embedded) function needs a float32 variant; host only: role SIM")
 
     @property
     def op_count(self) -> int:
@@ -62,6 +75,7 @@ def make(
     doc: str,
     sympy_size: int = 0,
     precisions: tuple[str, ...] = BOTH,
+    role: str = KERNEL,
 ) -> FunctionSpec:
     """An SX function ``robofish_<name>`` of the input ports ``inputs`` (their symbols from ``symbols``)."""
     in_ports = tuple(INPUTS[n] for n in inputs)
@@ -76,7 +90,7 @@ def make(
         [p.name for p in out_ports],
         {"cse": True},
     )
-    return FunctionSpec(name, f, in_ports, out_ports, doc, precisions, sympy_size)
+    return FunctionSpec(name, f, in_ports, out_ports, doc, precisions, role, sympy_size)
 
 
 def make_mx(
@@ -86,6 +100,7 @@ def make_mx(
     doc: str,
     loop_ops: int,
     precisions: tuple[str, ...] = BOTH,
+    role: str = KERNEL,
 ) -> FunctionSpec:
     """The spec of an MX function (the beat loops) whose inputs are ports of ``INPUTS`` by name."""
     in_ports = tuple(INPUTS[n] for n in function.name_in())
@@ -93,7 +108,7 @@ def make_mx(
     _check(name, outputs, [function.size_out(i) for i in range(function.n_out())])
     if tuple(function.name_out()) != tuple(p.name for p in outputs):
         raise ValueError(f"{name}: output names {function.name_out()} differ from the ports")
-    return FunctionSpec(name, function, in_ports, tuple(outputs), doc, precisions, 0, loop_ops)
+    return FunctionSpec(name, function, in_ports, tuple(outputs), doc, precisions, role, 0, loop_ops)
 
 
 def sympy_size(exprs: Sequence[sp.Expr]) -> int:

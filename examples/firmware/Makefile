@@ -4,7 +4,8 @@
 #   make TARGET=rv32          # RISC-V rv32imafc (picolibc)
 #   make PRECISION=double     # any target
 #   make run                  # runs it under QEMU (m4f: mps2-an386, m3: mps2-an385, rv32: virt); exit status 0 = ok
-# In your project: point ROBOFISH_DIR at a copy of generated/c, include robofish.mk, add
+# In your project: point ROBOFISH_DIR at a copy of generated/c (its api/ and kernels/ are all a firmware needs;
+# test/ holds the test-board startup and linker script used here), include robofish.mk, add
 # $(ROBOFISH_SRCS) to your sources and $(ROBOFISH_CFLAGS) to your CFLAGS (robofish.mk: ROBOFISH_SRC_CFLAGS
 # and robofish's own ROBOFISH_WARN_CFLAGS go to its objects only, as below). Use your own startup and linker
 # script instead of the test-board ones used here.
@@ -61,7 +62,9 @@ $(BUILD)/main.o: main.c | $(BUILD)
 	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/startup.o: $(ROBOFISH_FW_STARTUP) | $(BUILD)
 	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
-$(BUILD)/%.o: $(ROBOFISH_DIR)/%.c | $(BUILD)
+# ROBOFISH_SRCS live in $(ROBOFISH_DIR)/api and /kernels: make finds each by its file name
+vpath %.c $(sort $(dir $(ROBOFISH_SRCS)))
+$(BUILD)/%.o: %.c | $(BUILD)
 	$(CC) $(CFLAGS) $(ROBOFISH_SRC_CFLAGS) $(ROBOFISH_WARN_CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD):
 	mkdir -p $@

@@ -1,5 +1,5 @@
 /* COPIED by `make generate` from csrc/robofish_fw_main.c (hand-written; edit that file, not this copy). */
-/* robofish_fw_main.c: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish_fw_main.c: hand-written (no generated content); `make generate` copies it into generated/c/test.
  *
  * Test firmware for the embedded targets (QEMU with semihosting: Cortex-M4F mps2-an386, Cortex-M3 mps2-an385,
  * RISC-V rv32 virt; test code: printf allowed here). Checks the golden vectors compiled in (golden_vectors.c

@@ -1,5 +1,5 @@
 /* COPIED by `make generate` from csrc/robofish_startup.c (hand-written; edit that file, not this copy). */
-/* robofish_startup.c: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish_startup.c: hand-written (no generated content); `make generate` copies it into generated/c/test.
  *
  * Minimal Cortex-M startup for the test firmware (mps2-an386 Cortex-M4F and mps2-an385 Cortex-M3 under QEMU;
  * any Cortex-M with the matching linker script): vector table, FPU enable (CPACR, only when compiled for an

@@ -1,5 +1,5 @@
 /* COPIED by `make generate` from csrc/robofish_fw_port.h (hand-written; edit that file, not this copy). */
-/* robofish_fw_port.h: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish_fw_port.h: hand-written (no generated content); `make generate` copies it into generated/c/test.
  *
  * Target port of the test firmware (robofish_fw_main.c) and the processor-in-the-loop firmware
  * (robofish_pil_main.c): an instruction counter, a calibration loop of known length, the stack pointer and

@@ -1,5 +1,5 @@
 /* COPIED by `make generate` from csrc/robofish_test_harness.c (hand-written; edit that file, not this copy). */
-/* robofish_test_harness.c: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish_test_harness.c: hand-written (no generated content); `make generate` copies it into generated/c/test.
  *
  * Host test harness of robofish.h (test code: stdio allowed here, not in the API).
  *   robofish_test_harness GOLDEN.txt [--integral GOLDEN_INTEGRAL.txt] [--bench N]

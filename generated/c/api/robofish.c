@@ -1,5 +1,5 @@
 /* COPIED by `make generate` from csrc/robofish.c (hand-written; edit that file, not this copy). */
-/* robofish.c: hand-written (no generated content); `make generate` copies it into generated/c.
+/* robofish.c: hand-written (no generated content); `make generate` copies it into generated/c/api.
  *
  * Implementation of robofish.h around the CasADi-generated function robofish_controller_step (double) /
  * robofish_controller_step_f32 (float32, -DROBOFISH_FLOAT32). Every number that comes from the derivation (sizes,
