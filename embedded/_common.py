@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import os
 import pathlib
 import shutil
 import subprocess
 import sys
 import time
+from collections.abc import Sequence
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 EMBEDDED = ROOT / "embedded"
@@ -52,12 +54,13 @@ def parse_number(s: str) -> int | float | str:
             return s
 
 
-def run(cmd: list[str], *, cwd=None, timeout: float | None = None, check: bool = True, env=None) -> subprocess.CompletedProcess:
-    """Run a command, capture output; on failure raise with the command line and its output."""
-    cmd = [str(c) for c in cmd]
-    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+def run(cmd: Sequence[str | os.PathLike[str]], *, cwd=None, timeout: float | None = None, check: bool = True,
+        env=None) -> subprocess.CompletedProcess:
+    """Run a command (str or path arguments), capture output; on failure raise with the command line and its output."""
+    argv = [str(c) for c in cmd]
+    p = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
     if check and p.returncode != 0:
-        raise RuntimeError(f"command failed ({p.returncode}): {' '.join(cmd)}\n{p.stdout}\n{p.stderr}")
+        raise RuntimeError(f"command failed ({p.returncode}): {' '.join(argv)}\n{p.stdout}\n{p.stderr}")
     return p
 
 
@@ -69,10 +72,21 @@ def need_tool(name: str, package: str) -> str:
 
 
 def check_generated(gen: pathlib.Path) -> None:
-    needed = ["robofish.h", "robofish.c", "robofish_controller_step.c", "robofish_controller_step_f32.c",
-              *VARIANTS[0].integral_casadi, *VARIANTS[1].integral_casadi,
-              "robofish_test_harness.c", "robofish_golden_check.h", "robofish_fw_main.c", "robofish_fw_port.h", "robofish_pil_main.c",
-              "robofish_startup.c", "robofish_mps2_an386.ld"]
+    needed = [
+        "robofish.h",
+        "robofish.c",
+        "robofish_controller_step.c",
+        "robofish_controller_step_f32.c",
+        *VARIANTS[0].integral_casadi,
+        *VARIANTS[1].integral_casadi,
+        "robofish_test_harness.c",
+        "robofish_golden_check.h",
+        "robofish_fw_main.c",
+        "robofish_fw_port.h",
+        "robofish_pil_main.c",
+        "robofish_startup.c",
+        "robofish_mps2_an386.ld",
+    ]
     missing = [n for n in needed if not (gen / n).exists()]
     if missing:
         raise SystemExit(f"{gen}: missing {', '.join(missing)}; run `make generate` first")

@@ -19,7 +19,9 @@ import shutil
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, run  # noqa: E402
+from _common import (  # noqa: E402
+    DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, run,
+)
 
 
 def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: str = "-O1", cc: str = "gcc",
@@ -54,7 +56,8 @@ int main()
     ref[ROBOFISH_REF_X_R1] = static_cast<robofish_real>(0.05);
     ref[ROBOFISH_REF_U_R] = static_cast<robofish_real>(0.05);
     int st = robofish_step(&c, x, ref, cfg[ROBOFISH_CFG_DT], tail);
-    std::printf("cxx [%s]: status 0x%x (%s) tail %g %g\n", ROBOFISH_PRECISION, static_cast<unsigned>(st), robofish_status_str(st),
+    std::printf("cxx [%s]: status 0x%x (%s) tail %g %g\n", ROBOFISH_PRECISION, static_cast<unsigned>(st),
+                robofish_status_str(st),
                 static_cast<double>(tail[0]), static_cast<double>(tail[1]));
     return (st & ROBOFISH_ERR_MASK) ? 2 : 0;
 }
@@ -77,7 +80,22 @@ def cxx_link_check(gen: pathlib.Path, out: pathlib.Path) -> str:
             run(["gcc", *STRICT, *v.defs, "-O1", f"-I{gen}", "-c", c_src, "-o", o])
             objs.append(o)
         main_o = out / f"cxx_{v.tag}_main.o"
-        run([cxx, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic", *v.defs, f"-I{gen}", "-c", src, "-o", main_o])
+        run(
+            [
+                cxx,
+                "-std=c++11",
+                "-Wall",
+                "-Wextra",
+                "-Werror",
+                "-pedantic",
+                *v.defs,
+                f"-I{gen}",
+                "-c",
+                src,
+                "-o",
+                main_o,
+            ]
+        )
         exe = out / f"cxx_{v.tag}"
         run([cxx, main_o, *objs, "-lm", "-o", exe])
         log(run([exe]).stdout.strip())
@@ -112,7 +130,9 @@ def main(argv=None) -> int:
                 ok = False
                 log(p.stderr.strip())
             rr = r.setdefault("integral build", {}) if integral else r
-            m = re.search(r"max err tail (\S+) .*?u/v/lam_next (\S+) .*?flag differences (\d+), failures (\d+)", p.stdout)
+            m = re.search(
+                r"max err tail (\S+) .*?u/v/lam_next (\S+) .*?flag differences (\d+), failures (\d+)", p.stdout
+            )
             rr.update(rc=p.returncode, seconds=round(t.s, 2))
             if m:
                 rr.update(max_err_tail=float(m.group(1)), max_err_other=float(m.group(2)), flag_diff=int(m.group(3)),

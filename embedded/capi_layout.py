@@ -12,11 +12,13 @@ import ctypes
 from robofish.generated import _spec
 
 ERR_MASK = _spec.ERR_MASK  # robofish.h ROBOFISH_ERR_MASK (derivation/codegen/api_tables.py STATUS)
-SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = (_spec.STATUS[n][0] for n in ("SATURATED", "REF_SLOW", "ETA_SINGULAR", "GOVERNED"))
+SATURATED, REF_SLOW, ETA_SINGULAR, GOVERNED = (
+    _spec.STATUS[n][0] for n in ("SATURATED", "REF_SLOW", "ETA_SINGULAR", "GOVERNED")
+)
 OUTPUT_FIELDS = (("tail", 2), ("u", 2), ("v", 2), ("lam_next", 4), ("xi_next", 2), ("eta", 1), ("g", 1))
 
 
-def output_struct(real: type) -> type:
+def output_struct(real: type[ctypes.c_double] | type[ctypes.c_float]) -> type[ctypes.Structure]:
     """The ``robofish_output`` struct for ``real`` (ctypes.c_double or ctypes.c_float)."""
 
     class Output(ctypes.Structure):
@@ -29,4 +31,6 @@ def check_layout(sizes: dict[str, int]) -> None:
     """Raise if the generated controller steps' output sizes differ from OUTPUT_FIELDS (sizes by port name)."""
     for name, n in OUTPUT_FIELDS:
         if name in sizes and sizes[name] != n:
-            raise RuntimeError(f"robofish_output.{name}: the generated code has {sizes[name]} elements, the ctypes mirror {n}")
+            raise RuntimeError(
+                f"robofish_output.{name}: the generated code has {sizes[name]} elements, the ctypes mirror {n}"
+            )

@@ -32,7 +32,7 @@ def _golden_cell(g: dict) -> str:
 
 def rows(build: pathlib.Path) -> list[list[str]]:
     out = []
-    for name, tg in T.TARGETS.items():
+    for name in T.TARGETS:
         f = build / f"report_{name}.json"
         if not f.exists():
             continue
@@ -47,10 +47,21 @@ def rows(build: pathlib.Path) -> list[list[str]]:
                 lk, fp = r["linked_controller"], r["footprint"]
                 stack = max(q.get("FW_STACK", {}).get("step_full_max_bytes", 0), r["stack_static"]["bytes"])
                 golden = _golden_cell(g)
-                out.append([name, prec, opt, f"{st.get('mean_instr')} ({st.get('max_instr')})",
-                            _pil_cell(pil, prec) if opt == "-O2" else "",
-                            str(lk["text"]), f"{lk['data']} / {lk['bss']}", f"{fp['text']} / {fp['data']} / {fp['bss']}",
-                            str(stack), "0" if not fp["heap_linked"] else "LINKED", golden])
+                out.append(
+                    [
+                        name,
+                        prec,
+                        opt,
+                        f"{st.get('mean_instr')} ({st.get('max_instr')})",
+                        _pil_cell(pil, prec) if opt == "-O2" else "",
+                        str(lk["text"]),
+                        f"{lk['data']} / {lk['bss']}",
+                        f"{fp['text']} / {fp['data']} / {fp['bss']}",
+                        str(stack),
+                        "0" if not fp["heap_linked"] else "LINKED",
+                        golden,
+                    ]
+                )
     return out
 
 
@@ -99,8 +110,13 @@ def write_table(build: pathlib.Path) -> str:
     lines += ["| " + " | ".join(r) + " |" for r in rows(build)]
     ri = rows_integral(build)
     if ri:
-        lines += ["", "The integral law with the governor (built with -DROBOFISH_WITH_INTEGRAL; the minimal firmware runs it):",
-                  "", "| " + " | ".join(HEADER_INTEGRAL) + " |", "|" + "---|" * len(HEADER_INTEGRAL)]
+        lines += [
+            "",
+            "The integral law with the governor (built with -DROBOFISH_WITH_INTEGRAL; the minimal firmware runs it):",
+            "",
+            "| " + " | ".join(HEADER_INTEGRAL) + " |",
+            "|" + "---|" * len(HEADER_INTEGRAL),
+        ]
         lines += ["| " + " | ".join(r) + " |" for r in ri]
     text = "\n".join(lines)
     (build / "targets.md").write_text(text + "\n")

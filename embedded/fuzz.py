@@ -15,7 +15,10 @@ import re
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, run  # noqa: E402
+from _common import (  # noqa: E402
+    DEFAULT_BUILD, DEFAULT_GEN, EMBEDDED, INTEGRAL_DEFS, SANITIZE, STRICT, VARIANTS, Timer, check_generated, golden,
+    log, parse_number, run,
+)
 
 FUZZ_SANITIZE = SANITIZE + ["-fsanitize=float-cast-overflow"]
 
@@ -51,7 +54,11 @@ def main(argv=None) -> int:
             continue
         exe = build(gen, bdir / "fuzz", v)
         with Timer() as t:
-            p = run([exe, str(a.n), str(a.seed), bdir / "golden.txt", bdir / "golden_integral.txt"], check=False, timeout=600)
+            p = run(
+                [exe, str(a.n), str(a.seed), bdir / "golden.txt", bdir / "golden_integral.txt"],
+                check=False,
+                timeout=600,
+            )
         line = next((ln for ln in p.stdout.splitlines() if ln.startswith("FUZZ ")), "")
         log(line or p.stdout.strip())
         if p.returncode != 0:

@@ -12,10 +12,11 @@ Writes (deterministic, exact: every number as a C99/Python hex float):
 Line format (whitespace separated): ``name status dt x[6] lam[4] ref[11] p[16] k[10] cfg[4] tail[2] u[2] v[2]
 lam_next[4] flags[3]``. ``status`` is the expected status bitmask (robofish.h): for valid inputs
 saturated|ref_slow<<1|eta_singular<<2 from the Python flags, plus GV_ILL_CONDITIONED_F32 (0x10000) when the
-outputs are not determined to float32 precision (float32 checks then test only the invariants); for rejected inputs the error bit, and the
-expected outputs are the documented safe output (tail = (clip(0), 0), u = v = 0, lam_next = lam per finite
-element else 0, flags 0). ERR_PARAM/ERR_GAIN/ERR_CFG mean init must reject the case's p/k/cfg (then step returns
-ERR_NOT_INIT, tail (0, 0)); ERR_LAM means the case's non-finite lambda is written into the struct directly.
+outputs are not determined to float32 precision (float32 checks then test only the invariants); for rejected inputs
+the error bit, and the expected outputs are the documented safe output (tail = (clip(0), 0), u = v = 0,
+lam_next = lam per finite element else 0, flags 0). ERR_PARAM/ERR_GAIN/ERR_CFG mean init must reject the case's
+p/k/cfg (then step returns ERR_NOT_INIT, tail (0, 0)); ERR_LAM means the case's non-finite lambda is written into
+the struct directly.
 Every rejection is cross-checked against the Python runtime (its controller_step must raise ValueError for the
 same inputs, and accept the valid ones), so the C rules and the Python rules are the same.
 Tolerances come from derivation/codegen/api_tables.py (TOLERANCES), the one source; sizes and status bits from the
@@ -215,9 +216,14 @@ def edge_cases(be: Backend):
     cases.append(_case(be, "ref_at_rest", x_near, lam0, reference("rest", 0.0), p, k, cfg))
     cases.append(_case(be, "ref_at_rest_moving", np.array([0.3, -0.1, 1.0, 0.05, 0.01, 0.2]), lam0,
                        reference("rest", 0.0), p, k, cfg))
-    r = ref_line.copy(); r[1] = 1e-9; r[5] = 0.0; r[8:11] = [1e-9, 0, 0]
+    r = ref_line.copy()
+    r[1] = 1e-9
+    r[5] = 0.0
+    r[8:11] = [1e-9, 0, 0]
     cases.append(_case(be, "ref_speed_1e-9", x_near, lam0, r, p, k, cfg))
-    cases.append(_case(be, "large_error_saturates", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
+    cases.append(
+        _case(be, "large_error_saturates", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg)
+    )
     cases.append(_case(be, "behind_reference", np.array([2.0, 0.0, 3.0, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, cfg))
     cases.append(_case(be, "psi_wrapped", np.array([0.45, 0.12, 0.05 + 8 * math.pi, 0.03, 0.0, 0.01]), lam0,
                        ref_line, p, k, cfg))
@@ -255,16 +261,22 @@ def edge_cases(be: Backend):
                 break
     # rejected inputs: expected safe output and the error bit
     nan, inf = float("nan"), float("inf")
-    xb = x_near.copy(); xb[2] = nan
+    xb = x_near.copy()
+    xb[2] = nan
     cases.append(_error_case("x_nan", ERR_X, xb, lam0, ref_line, p, k, cfg, cfg[0]))
-    xb = x_near.copy(); xb[0] = -inf
+    xb = x_near.copy()
+    xb[0] = -inf
     cases.append(_error_case("x_minus_inf", ERR_X, xb, lam0, ref_line, p, k, cfg, cfg[0]))
-    rb = ref_line.copy(); rb[6] = inf
+    rb = ref_line.copy()
+    rb[6] = inf
     cases.append(_error_case("ref_inf", ERR_REF, x_near, lam0, rb, p, k, cfg, cfg[0]))
     cases.append(_error_case("dt_zero", ERR_DT, x_near, lam0, ref_line, p, k, cfg, 0.0))
     cases.append(_error_case("dt_negative", ERR_DT, x_near, lam0, ref_line, p, k, cfg, -0.1))
     cases.append(_error_case("dt_nan", ERR_DT, x_near, lam0, ref_line, p, k, cfg, nan))
-    xb = x_near.copy(); xb[5] = nan; rb = ref_line.copy(); rb[0] = nan
+    xb = x_near.copy()
+    xb[5] = nan
+    rb = ref_line.copy()
+    rb[0] = nan
     cases.append(_error_case("x_and_ref_nan", ERR_X | ERR_REF, xb, lam0, rb, p, k, cfg, cfg[0]))
     cases += domain_cases(be, x_near, ref_line)
     return cases
@@ -280,36 +292,61 @@ def domain_cases(be: Backend, x_near, ref_line):
     iz = [list(be._g.GAIN_NAMES).index(n) for n in ("zeta_1", "zeta_2", "zeta_3", "zeta_4")]
     cases = []
     # valid edge cases with non-default limits
-    c_small = cfg.copy(); c_small[3] = 0.05
-    cases.append(_case(be, "small_alpha_a_max", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, c_small))
-    c_asym = cfg.copy(); c_asym[1:4] = [-0.15, 1.2, 0.3]
-    cases.append(_case(be, "asym_alpha0_sat_low", np.array([0.45, 0.5, -1.0, 0.03, 0.0, 0.0]), lam0, ref_line, p, k, c_asym))
-    cases.append(_case(be, "asym_alpha0_sat_high", np.array([0.45, -0.5, 1.0, 0.03, 0.0, 0.0]), lam0, ref_line, p, k, c_asym))
-    c_pos = cfg.copy(); c_pos[1:3] = [0.1, 0.4]
+    c_small = cfg.copy()
+    c_small[3] = 0.05
+    cases.append(
+        _case(be, "small_alpha_a_max", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, c_small)
+    )
+    c_asym = cfg.copy()
+    c_asym[1:4] = [-0.15, 1.2, 0.3]
+    cases.append(
+        _case(be, "asym_alpha0_sat_low", np.array([0.45, 0.5, -1.0, 0.03, 0.0, 0.0]), lam0, ref_line, p, k, c_asym)
+    )
+    cases.append(
+        _case(be, "asym_alpha0_sat_high", np.array([0.45, -0.5, 1.0, 0.03, 0.0, 0.0]), lam0, ref_line, p, k, c_asym)
+    )
+    c_pos = cfg.copy()
+    c_pos[1:3] = [0.1, 0.4]
     cases.append(_case(be, "alpha0_range_positive", x_near, lam0, ref_line, p, k, c_pos))
     h32 = float(np.nextafter(np.float32(half_pi), np.float32(0)))  # <= pi/2 also after rounding to float32
-    c_full = cfg.copy(); c_full[1:4] = [-h32, h32, h32]
-    cases.append(_case(be, "limits_at_half_pi", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, c_full))
-    k_edge = k.copy(); k_edge[iz[1]] = zeta_dt_max / 4.0  # max(zeta) * dt == ZETA_DT_MAX exactly (accepted; exact in float32)
-    cases.append(_case(be, "zeta_dt_at_bound", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k_edge, cfg, dt=4.0))
+    c_full = cfg.copy()
+    c_full[1:4] = [-h32, h32, h32]
+    cases.append(
+        _case(be, "limits_at_half_pi", np.array([-3.0, 2.0, 2.5, 0.0, 0.0, 0.0]), lam0, ref_line, p, k, c_full)
+    )
+    k_edge = k.copy()
+    k_edge[iz[1]] = zeta_dt_max / 4.0  # max(zeta) * dt == ZETA_DT_MAX exactly (accepted; exact in float32)
+    cases.append(
+        _case(be, "zeta_dt_at_bound", x_near, np.array([0.01, 0.0, -0.02, 0.0]), ref_line, p, k_edge, cfg, dt=4.0)
+    )
     # rejected by step: per-call dt
     cases.append(_error_case("dt_above_max", ERR_DT, x_near, lam0, ref_line, p, k, cfg, dt_max * 1.001, be))
     cases.append(_error_case("dt_inf", ERR_DT, x_near, lam0, ref_line, p, k, cfg, inf, be))
-    k_big = k.copy(); k_big[iz[2]] = 30.0  # 30 * 0.66 = 19.8 > 16: init rejects the default cfg dt
-    c_short = cfg.copy(); c_short[0] = 0.4  # 30 * 0.4 = 12 <= 16: init accepts
+    k_big = k.copy()
+    k_big[iz[2]] = 30.0  # 30 * 0.66 = 19.8 > 16: init rejects the default cfg dt
+    c_short = cfg.copy()
+    c_short[0] = 0.4  # 30 * 0.4 = 12 <= 16: init accepts
     cases.append(_error_case("zeta_dt_step", ERR_DT, x_near, lam0, ref_line, p, k_big, c_short, 0.66, be))
     cases.append(_case(be, "zeta_dt_step_ok", x_near, lam0, ref_line, p, k_big, c_short, dt=0.5))
     # rejected by step: non-finite lambda in the struct
-    cases.append(_error_case("lam_nan", ERR_LAM, x_near, np.array([0.01, nan, -0.02, 0.0]), ref_line, p, k, cfg, cfg[0]))
+    cases.append(
+        _error_case("lam_nan", ERR_LAM, x_near, np.array([0.01, nan, -0.02, 0.0]), ref_line, p, k, cfg, cfg[0])
+    )
     cases.append(_error_case("lam_inf_and_x_nan", ERR_LAM | ERR_X, np.where(np.arange(6) == 1, nan, x_near),
                              np.array([inf, 0.0, -inf, 0.1]), ref_line, p, k, cfg, cfg[0]))
     # rejected by init (ERR_CFG): cfg rules and the cross rule at cfg[dt]
     cases.append(_error_case("init_zeta_dt", ERR_CFG, x_near, lam0, ref_line, p, k_big, cfg, cfg[0], be))
-    for name, idx, val in (("init_dt_above_max", 0, dt_max * 1.001), ("init_dt_zero", 0, 0.0),
-                           ("init_alpha0_equal", 2, cfg[1]), ("init_alpha0_min_below", 1, -half_pi * 1.001),
-                           ("init_alpha0_max_above", 2, half_pi * 1.001), ("init_alpha_a_max_above", 3, half_pi * 1.001),
-                           ("init_alpha_a_max_zero", 3, 0.0)):
-        cb = cfg.copy(); cb[idx] = val
+    for name, idx, val in (
+        ("init_dt_above_max", 0, dt_max * 1.001),
+        ("init_dt_zero", 0, 0.0),
+        ("init_alpha0_equal", 2, cfg[1]),
+        ("init_alpha0_min_below", 1, -half_pi * 1.001),
+        ("init_alpha0_max_above", 2, half_pi * 1.001),
+        ("init_alpha_a_max_above", 3, half_pi * 1.001),
+        ("init_alpha_a_max_zero", 3, 0.0),
+    ):
+        cb = cfg.copy()
+        cb[idx] = val
         cases.append(_error_case(name, ERR_CFG, x_near, lam0, ref_line, p, k, cb, cfg[0], be))
     return cases
 
@@ -354,8 +391,11 @@ def _c(v: float) -> str:
 def write(cases, out_dir: pathlib.Path, source: str) -> list[pathlib.Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     n_in, n_out = sum(N_IN), sum(N_OUT)
-    txt = [f"# robofish golden vectors v{FORMAT_VERSION} ({len(cases)} cases) from {source}; written by embedded/golden.py",
-           "# name status dt x[6] lam[4] ref[11] p[16] k[10] cfg[4] tail[2] u[2] v[2] lam_next[4] flags[3] (hex floats)"]
+    txt = [
+        f"# robofish golden vectors v{FORMAT_VERSION} ({len(cases)} cases) from {source}; written by "
+        "embedded/golden.py",
+        "# name status dt x[6] lam[4] ref[11] p[16] k[10] cfg[4] tail[2] u[2] v[2] lam_next[4] flags[3] (hex floats)",
+    ]
     c = ["/* GENERATED by embedded/golden.py - DO NOT EDIT. Golden vectors for robofish_fw_main.c. */",
          '#include "golden_vectors.h"', "",
          "const gv_case gv_cases[GV_N_CASES] = {"]
@@ -363,20 +403,37 @@ def write(cases, out_dir: pathlib.Path, source: str) -> list[pathlib.Path]:
         ins = np.concatenate(cs["inputs"])
         outs = np.concatenate(cs["outputs"])
         assert ins.size == n_in and outs.size == n_out, cs["name"]
-        txt.append(" ".join([cs["name"], str(cs["status"]), _hex(cs["dt"])] + [_hex(v) for v in ins] + [_hex(v) for v in outs]))
+        txt.append(
+            " ".join([cs["name"], str(cs["status"]), _hex(cs["dt"])] + [_hex(v) for v in ins] + [_hex(v) for v in outs])
+        )
         c.append(f'  {{"{cs["name"]}", {cs["status"]}, {_c(cs["dt"])},\n'
                  f'   {{{", ".join(_c(v) for v in ins)}}},\n   {{{", ".join(_c(v) for v in outs)}}}}},')
     c.append("};")
     h = [
         "/* GENERATED by embedded/golden.py - DO NOT EDIT. */",
-        "#ifndef GOLDEN_VECTORS_H", "#define GOLDEN_VECTORS_H", "#include <math.h>",
-        "#if defined(GV_FLOAT32) || defined(ROBOFISH_FLOAT32)", "typedef float gv_real;", "#define GV(x) ((float)(x))",
-        "#define GV_NAN ((float)NAN)", "#define GV_INF ((float)INFINITY)",
-        "#else", "typedef double gv_real;", "#define GV(x) (x)", "#define GV_NAN ((double)NAN)",
-        "#define GV_INF ((double)INFINITY)", "#endif",
-        f"#define GV_N_CASES {len(cases)}", f"#define GV_ILL_CONDITIONED_F32 {GV_ILL_CONDITIONED_F32:#x}", f"#define GV_N_IN {n_in}", f"#define GV_N_OUT {n_out}",
-        "typedef struct { const char *name; int status; gv_real dt; gv_real in[GV_N_IN]; gv_real out[GV_N_OUT]; } gv_case;",
-        "extern const gv_case gv_cases[GV_N_CASES];", "#endif", "",
+        "#ifndef GOLDEN_VECTORS_H",
+        "#define GOLDEN_VECTORS_H",
+        "#include <math.h>",
+        "#if defined(GV_FLOAT32) || defined(ROBOFISH_FLOAT32)",
+        "typedef float gv_real;",
+        "#define GV(x) ((float)(x))",
+        "#define GV_NAN ((float)NAN)",
+        "#define GV_INF ((float)INFINITY)",
+        "#else",
+        "typedef double gv_real;",
+        "#define GV(x) (x)",
+        "#define GV_NAN ((double)NAN)",
+        "#define GV_INF ((double)INFINITY)",
+        "#endif",
+        f"#define GV_N_CASES {len(cases)}",
+        f"#define GV_ILL_CONDITIONED_F32 {GV_ILL_CONDITIONED_F32:#x}",
+        f"#define GV_N_IN {n_in}",
+        f"#define GV_N_OUT {n_out}",
+        "typedef struct { const char *name; int status; gv_real dt; gv_real in[GV_N_IN]; gv_real out[GV_N_OUT]; } "
+        "gv_case;",
+        "extern const gv_case gv_cases[GV_N_CASES];",
+        "#endif",
+        "",
     ]
     paths = [out_dir / "golden.txt", out_dir / "golden_vectors.c", out_dir / "golden_vectors.h"]
     paths[0].write_text("\n".join(txt) + "\n")
@@ -397,8 +454,11 @@ def main(argv=None) -> int:
     n_err = sum(1 for c in cases if c["status"] & 0xFFF0)
     n_init = sum(1 for c in cases if c["status"] & (ERR_PARAM | ERR_GAIN | ERR_CFG))
     n_ill = sum(1 for c in cases if c["status"] & GV_ILL_CONDITIONED_F32)
-    print(f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected ({n_init} by init), {n_ill} ill-conditioned in float32)"
-          f" from {be.name} -> {paths[0].parent}")
+    print(
+        f"golden: {len(cases)} cases ({n_sat} saturated, {n_err} rejected ({n_init} by init), {n_ill} ill-conditioned "
+        "in float32)"
+        f" from {be.name} -> {paths[0].parent}"
+    )
     import golden_integral  # noqa: PLC0415 - the integral law's set (golden_integral.txt, golden_integral_vectors.c)
 
     bi = golden_integral.IntegralBackend()

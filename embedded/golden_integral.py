@@ -23,6 +23,7 @@ eta = 0, g = 1. Compared with the golden metric (TOLERANCES): tail with the tail
 from __future__ import annotations
 
 import pathlib
+from typing import Any
 
 import numpy as np
 
@@ -50,7 +51,7 @@ class IntegralBackend(Backend):
         self.ki = np.asarray(g.DEFAULT_INTEGRAL_GAINS, float)
         self.gov = np.asarray(g.DEFAULT_GOVERNOR, float)
 
-    def step_full(self, law: int, governor: int, x, lam, xi, ref, p, k, ki, gov, cfg) -> dict:
+    def step_full(self, law: int, governor: int, x, lam, xi, ref, p, k, ki, gov, *, cfg) -> dict:
         """robofish_step_full's composition: [reference_governor ->] controller_step[_integral]; float64 arrays."""
         g_ = self._g
         gscale, governed = 1.0, False
@@ -64,7 +65,10 @@ class IntegralBackend(Backend):
         else:
             o = g_.controller_step(x, lam, ref, p, k, cfg)
             xi_next = np.zeros(2)
-        out = {n: np.asarray(getattr(o, n), float).ravel() for n in ("tail", "u", "v", "lam_next", "flags")}
+        # float64 output arrays by name, and "status" (int)
+        out: dict[str, Any] = {
+            n: np.asarray(getattr(o, n), float).ravel() for n in ("tail", "u", "v", "lam_next", "flags")
+        }
         out.update(xi_next=xi_next, eta=np.array([float(o.eta)]), g=np.array([gscale]))
         out["status"] = _status(out["flags"]) | (GOVERNED if governed else 0)
         return out
@@ -72,7 +76,8 @@ class IntegralBackend(Backend):
     def rejects(self, law, governor, x, lam, xi, ref, p, k, ki, gov, cfg) -> bool:
         """True when the Python runtime refuses these inputs (ValueError)."""
         try:
-            self.step_full(law, governor, *(np.asarray(v, float) for v in (x, lam, xi, ref, p, k, ki, gov, cfg)))
+            self.step_full(law, governor, *(np.asarray(v, float) for v in (x, lam, xi, ref, p, k, ki, gov)),
+                           cfg=np.asarray(cfg, float))
         except ValueError:
             return True
         return False
@@ -85,12 +90,12 @@ def case(be: IntegralBackend, name, x, lam, xi, ref, p, k, ki, gov, cfg, law=1, 
     cfg_step = cfg.copy()
     cfg_step[0] = dt
     ins = [np.asarray(v, float) for v in (x, lam, xi, ref, p, k, ki, gov)]
-    o = be.step_full(law, governor, *ins, cfg_step)
+    o = be.step_full(law, governor, *ins, cfg=cfg_step)
     outs = [o[n] for n in OUT_NAMES]
     if not all(np.all(np.isfinite(v)) for v in outs):
         raise RuntimeError(f"golden case {name}: the Python runtime returned non-finite outputs")
     status = o["status"]
-    o32 = be.step_full(law, governor, *(_r32(v) for v in ins), _r32(cfg_step))
+    o32 = be.step_full(law, governor, *(_r32(v) for v in ins), cfg=_r32(cfg_step))
     if (_metric(o32["tail"], o["tail"], _T32["floor_tail"]) > COND_TAIL
             or max(_metric(o32[n], o[n], _T32["floor_other"]) for n in OUT_NAMES[1:7]) > COND_OTHER):
         status |= GV_ILL_CONDITIONED_F32
@@ -136,7 +141,9 @@ class _Recorder:
         return self.inner.internal_state()
 
     def step(self, t, x_hat, ref, dt):
-        self.rows.append((np.array(x_hat, float), self.inner.lam.copy(), self.inner.xi.copy(), np.array(ref, float), dt))
+        self.rows.append(
+            (np.array(x_hat, float), self.inner.lam.copy(), self.inner.xi.copy(), np.array(ref, float), dt)
+        )
         return self.inner.step(t, x_hat, ref, dt)
 
 
@@ -218,7 +225,7 @@ def _eta_root(be: IntegralBackend, x_near, ref_line) -> list[dict]:
     lam0, xi0 = np.zeros(4), np.zeros(2)
 
     def eta(xv):
-        return float(be.step_full(1, 0, xv, lam0, xi0, ref_line, p, k, ki, gov, cfg)["eta"][0])
+        return float(be.step_full(1, 0, xv, lam0, xi0, ref_line, p, k, ki, gov, cfg=cfg)["eta"][0])
 
     xs = x_near.copy()
     grid = ref_line[0] + np.linspace(-0.1, 1.0, 221)
@@ -336,7 +343,11 @@ def write(cases: list[dict], out_dir: pathlib.Path, source: str) -> list[pathlib
          "typedef struct { const char *name; int status; gv_real dt; int law; int governor; gv_real in[GVI_N_IN]; "
          "gv_real out[GVI_N_OUT]; } gvi_case;",
          "extern const gvi_case gvi_cases[GVI_N_CASES];", "#endif", ""]
-    paths = [out_dir / "golden_integral.txt", out_dir / "golden_integral_vectors.c", out_dir / "golden_integral_vectors.h"]
+    paths = [
+        out_dir / "golden_integral.txt",
+        out_dir / "golden_integral_vectors.c",
+        out_dir / "golden_integral_vectors.h",
+    ]
     paths[0].write_text("\n".join(txt) + "\n")
     paths[1].write_text("\n".join(c) + "\n")
     paths[2].write_text("\n".join(h))

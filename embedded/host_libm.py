@@ -31,9 +31,11 @@ from robofish.runtime.pil import StepReply, expected_dims, reply_from_values
 
 NEWLIB_SRC_DIR = pathlib.Path("/usr/src/newlib")
 # fdlibm files providing sin, cos, atan, atan2 and their kernels (newlib/libm/{math,common}).
-FDLIBM_FILES = ("math/s_sin.c", "math/s_cos.c", "math/k_sin.c", "math/k_cos.c", "math/e_rem_pio2.c", "math/k_rem_pio2.c",
-                "math/s_atan.c", "math/e_atan2.c", "math/w_atan2.c", "common/s_scalbn.c", "math/s_floor.c",
-                "math/s_fabs.c", "common/fdlibm.h")
+FDLIBM_FILES = (
+    "math/s_sin.c", "math/s_cos.c", "math/k_sin.c", "math/k_cos.c", "math/e_rem_pio2.c", "math/k_rem_pio2.c",
+    "math/s_atan.c", "math/e_atan2.c", "math/w_atan2.c", "common/s_scalbn.c", "math/s_floor.c", "math/s_fabs.c",
+    "common/fdlibm.h",
+)
 # Defined by those objects (the controller calls the first four): renamed to rfnl_* in every object, so the
 # library's own calls bind to them.
 RENAMED = ("sin", "cos", "atan", "atan2", "scalbn", "floor", "fabs", "__ieee754_atan2", "__ieee754_rem_pio2",
@@ -59,7 +61,10 @@ def _extract_fdlibm(out: pathlib.Path) -> pathlib.Path:
         for m in tf.getmembers():
             rel = m.name.split("/", 1)[-1]
             if rel in want:
-                (dst / want[rel]).write_bytes(tf.extractfile(m).read())
+                member = tf.extractfile(m)
+                if member is None:
+                    raise RuntimeError(f"{m.name} in {newlib_tarball()} is not a regular file")
+                (dst / want[rel]).write_bytes(member.read())
     missing = [f for f in want.values() if not (dst / f).exists()]
     if missing:
         raise FileNotFoundError(f"{newlib_tarball()}: missing {missing}")
@@ -85,6 +90,8 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
     if lib.exists():
         return lib
     cc = shutil.which("gcc") or shutil.which("cc")
+    if cc is None:
+        raise SystemExit("no C compiler found (gcc or cc): apt-get install gcc")
     work = out / f"{libm}_objs"
     work.mkdir(parents=True, exist_ok=True)
     objs = []
@@ -97,8 +104,21 @@ def build(libm: str, gen: pathlib.Path = DEFAULT_GEN, out: pathlib.Path | None =
         for f in FDLIBM_FILES:
             if f.endswith(".c"):
                 o = work / f"nl_{pathlib.Path(f).stem}.o"
-                run([cc, "-O2", "-std=gnu99", "-fPIC", "-fno-builtin", f"-I{src}", "-w", "-c", src / pathlib.Path(f).name,
-                     "-o", o])
+                run(
+                    [
+                        cc,
+                        "-O2",
+                        "-std=gnu99",
+                        "-fPIC",
+                        "-fno-builtin",
+                        f"-I{src}",
+                        "-w",
+                        "-c",
+                        src / pathlib.Path(f).name,
+                        "-o",
+                        o,
+                    ]
+                )
                 objs.append(o)
         redefine = [a for s in RENAMED for a in ("--redefine-sym", f"{s}=rfnl_{s}")]
         for o in objs:
@@ -140,7 +160,8 @@ class HostCApi:
         return np.ascontiguousarray(a, dtype=np.float64).ctypes.data_as(ctypes.POINTER(ctypes.c_double))
 
     def init(self, p, k, cfg, ki=None, gov=None) -> int:
-        """robofish_init (ki None) or robofish_init_integral, then robofish_set_governor(gov or NULL), as the PIL 'I'."""
+        """robofish_init (ki None) or robofish_init_integral, then robofish_set_governor(gov or NULL), as the PIL
+        'I'."""
         p, k, cfg = (np.ascontiguousarray(a, dtype=np.float64) for a in (p, k, cfg))
         if ki is None:
             st = self.lib.robofish_init(self._ctrl, self._ptr(p), self._ptr(k), self._ptr(cfg))

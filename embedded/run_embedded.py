@@ -31,10 +31,14 @@ import json
 import pathlib
 import re
 import sys
+from typing import Any
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import targets as T  # noqa: E402
-from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log, parse_number, need_tool, run  # noqa: E402
+from _common import (  # noqa: E402
+    DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, ROOT, STRICT, VARIANTS, Timer, check_generated, golden, log,
+    parse_number, need_tool, run,
+)
 
 SECTIONS_FLAGS = ["-ffunction-sections", "-fdata-sections", "-fno-math-errno"]
 OPT_LEVELS = ("-O2", "-Os")
@@ -68,7 +72,11 @@ def sizes(tg: T.Target, objs) -> dict:
     per = {}
     for line in out[1:]:
         f = line.split()
-        per[pathlib.Path(f[5]).name if f[5] != "(TOTALS)" else "total"] = {"text": int(f[0]), "data": int(f[1]), "bss": int(f[2])}
+        per[pathlib.Path(f[5]).name if f[5] != "(TOTALS)" else "total"] = {
+            "text": int(f[0]),
+            "data": int(f[1]),
+            "bss": int(f[2]),
+        }
     return per
 
 
@@ -97,15 +105,14 @@ def map_contribution(map_file: pathlib.Path, objects: set[str]) -> dict:
         if not m:
             m2 = re.match(r"^\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)$", line)
             if m2 and pending:
-                m = (pending, m2.group(1), m2.group(2))
+                name, size, obj = pending, m2.group(1), m2.group(2)
             else:
                 pm = re.match(r"^ (\.\S+)$", line)
                 pending = pm.group(1) if pm else None
                 continue
         else:
-            m = (m.group(1), m.group(2), m.group(3))
+            name, size, obj = m.group(1), m.group(2), m.group(3)
         pending = None
-        name, size, obj = m
         if pathlib.Path(obj).name not in objects:
             continue
         kind = "bss" if name.startswith((".bss", "COMMON")) else "data" if name.startswith(".data") else \
@@ -177,8 +184,9 @@ def qemu(tg: T.Target, elf, timeout) -> tuple[int, str]:
     return p.returncode, p.stdout + p.stderr
 
 
-def parse_fw(text: str) -> dict:
-    out = {}
+def parse_fw(text: str) -> dict[str, Any]:
+    """The firmware's ``FW_*`` lines: {key: {name: number or string}}, FW_RESULT: its first word."""
+    out: dict[str, Any] = {}
     for line in text.splitlines():
         if line.startswith("FW_"):
             key, *kv = line.split()
@@ -206,13 +214,21 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target
                                                           f"data {tot['data']} bss {tot['bss']} {' '.join(gl)}")
     if v.f32:
         dbl = double_symbols(und, tg.soft_double)
-        res["checks"]["float32 controller objects: no software-double helper, no double libm"] = (not dbl, ", ".join(dbl) or "none")
+        res["checks"]["float32 controller objects: no software-double helper, no double libm"] = (
+            not dbl,
+            ", ".join(dbl) or "none",
+        )
     nodes, edges = parse_ci(sorted(out.glob("*.ci")))
     root = "robofish_f32_step" if v.f32 else "robofish_step"
     total, chain, ext = worst_chain(nodes, edges, root)
     # static chain of our code only: external callees (libm, __aeabi_* helpers) count 0 here; the measured
     # high-water mark includes them, and the stack target uses max(measured, static)
-    res["stack_static"] = {"bytes": total, "chain": chain, "external": ext, "excludes": "libm and other external callees"}
+    res["stack_static"] = {
+        "bytes": total,
+        "chain": chain,
+        "external": ext,
+        "excludes": "libm and other external callees",
+    }
     # test firmware
     fw_flags = [*tg.arch, *STRICT, *v.defs, *idefs, opt, *SECTIONS_FLAGS, f"-I{gen}", f"-I{gv_dir}", *fw_extra]
     # the test firmware links its own robofish.o with the optional layout check enabled
@@ -245,7 +261,9 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target
     else:
         nb = fw.get("FW_NOT_BUILT", {})
         res["checks"]["without -DROBOFISH_WITH_INTEGRAL: init_integral and set_governor return ERR_NOT_BUILT"] = (
-            nb.get("init_integral") == "0x8000" and nb.get("set_governor") == "0x8000", f"{nb or 'no FW_NOT_BUILT line'}")
+            nb.get("init_integral") == "0x8000" and nb.get("set_governor") == "0x8000",
+            f"{nb or 'no FW_NOT_BUILT line'}",
+        )
     # minimal firmware (the example): real footprint with --gc-sections, nano + nosys, no semihosting stdio
     ex = out / "example"
     ex.mkdir(exist_ok=True)
@@ -264,11 +282,16 @@ def build_variant(gen, build, gv_dir, v, timeout, opt, fw_extra=(), tg: T.Target
         dbl_main = double_symbols(undefined_symbols(tg, [ex / "main.o"]), tg.soft_double)
         dbl_elf = double_symbols(elf_syms, tg.soft_double)
         res["checks"]["float32 example: main.o and ELF free of software double and double libm"] = (
-            not dbl_main and not dbl_elf, f"main.o: {', '.join(dbl_main) or 'none'}; ELF: {', '.join(dbl_elf) or 'none'}")
+            not dbl_main and not dbl_elf,
+            f"main.o: {', '.join(dbl_main) or 'none'}; ELF: {', '.join(dbl_elf) or 'none'}",
+        )
     res["linked_controller"] = map_contribution(ex / "example.map", {o.name for o in objs})
     rc2, text2 = qemu(tg, ex_elf, timeout)
     res["checks"]["example firmware runs (semihosting exit 0)"] = (rc2 == 0, f"rc {rc2} {text2.strip()[:120]}")
-    res["checks"]["zero heap (no malloc/_sbrk linked in the example)"] = (not heap, "malloc/_sbrk present" if heap else "none")
+    res["checks"]["zero heap (no malloc/_sbrk linked in the example)"] = (
+        not heap,
+        "malloc/_sbrk present" if heap else "none",
+    )
     return res
 
 
@@ -293,14 +316,16 @@ def check_targets(results, tg: T.Target = T.TARGETS["m4f"]) -> dict:
             t[f"float32 {opt} step <= {lim['f32_instr_per_step']} instructions (max over golden cases)"] = (
                 mx is not None and mx <= lim["f32_instr_per_step"], f"max {mx}, mean {st.get('mean_instr')}")
         if "budget_cycles" in lim:
-            t[f"float32 {opt} step within 10 ms at 48 MHz ({lim['budget_cycles']} cycles) at {CPI_ASSUMED} cycles/instruction"] = (
-                mx is not None and mx * CPI_ASSUMED <= lim["budget_cycles"],
-                f"max {mx} instructions: fits while CPI <= {lim['budget_cycles'] / mx:.1f}" if mx else "no count")
+            name = (f"float32 {opt} step within 10 ms at 48 MHz ({lim['budget_cycles']} cycles) at {CPI_ASSUMED} "
+                    "cycles/instruction")
+            fits = f"max {mx} instructions: fits while CPI <= {lim['budget_cycles'] / mx:.1f}" if mx else "no count"
+            t[name] = (mx is not None and mx * CPI_ASSUMED <= lim["budget_cycles"], fits)
     if "controller_text_bytes" in lim:
         r = results["float32 -Os"]
         lk = r["linked_controller"]["text"]
-        t[f"float32 -Os controller text <= {lim['controller_text_bytes']} B (linked into the minimal firmware, --gc-sections)"] = (
-            lk <= lim["controller_text_bytes"], f"{lk} B linked; object files {r['objects']['total']['text']} B")
+        name = (f"float32 -Os controller text <= {lim['controller_text_bytes']} B (linked into the minimal firmware, "
+                "--gc-sections)")
+        t[name] = (lk <= lim["controller_text_bytes"], f"{lk} B linked; object files {r['objects']['total']['text']} B")
     for key in (f"float32 {opt}{i}" for i in ("", " integral") for opt in OPT_LEVELS):
         if key not in results:
             continue
@@ -329,29 +354,48 @@ def report(results, targets, seconds, versions, tg: T.Target = T.TARGETS["m4f"])
         for fn, s in o.items():
             L.append(f"  object {fn:<36} text {s['text']:6d}  data {s['data']:4d}  bss {s['bss']:4d}")
         lk = r["linked_controller"]
-        L.append(f"  controller linked into the minimal firmware (--gc-sections): text {lk['text']} data {lk['data']} bss {lk['bss']}")
+        L.append(
+            f"  controller linked into the minimal firmware (--gc-sections): text {lk['text']} data {lk['data']} bss "
+            f"{lk['bss']}"
+        )
         fp = r["footprint"]
         L.append(f"  minimal firmware total (examples/firmware, no stdio, incl. libm + startup): text {fp['text']} "
                  f"data {fp['data']} bss {fp['bss']}")
         cal = q.get("FW_CAL", {})
-        L.append(f"  instructions/step ({cal.get('counter')}, -icount shift=0, {cal.get('instr_per_tick')} instr/tick): "
-                 f"mean {st.get('mean_instr')} min {st.get('min_instr')} max {st.get('max_instr')} over {st.get('calls')} calls;"
-                 f" rejected-input path mean {rj.get('mean_instr')}")
-        L.append(f"  stack: measured high-water {q.get('FW_STACK', {}).get('step_full_max_bytes')} B (painting, incl. libm); "
-                 f"static (excluding libm) {r['stack_static']['bytes']} B: {' -> '.join(r['stack_static']['chain'])}")
+        L.append(
+            f"  instructions/step ({cal.get('counter')}, -icount shift=0, {cal.get('instr_per_tick')} instr/tick): "
+            f"mean {st.get('mean_instr')} min {st.get('min_instr')} max {st.get('max_instr')} over {st.get('calls')} "
+            "calls;"
+            f" rejected-input path mean {rj.get('mean_instr')}"
+        )
+        L.append(
+            f"  stack: measured high-water {q.get('FW_STACK', {}).get('step_full_max_bytes')} B (painting, incl. "
+            "libm); "
+            f"static (excluding libm) {r['stack_static']['bytes']} B: {' -> '.join(r['stack_static']['chain'])}"
+        )
         if r.get("integral"):
             si, gi = q.get("FW_STEP_INTEGRAL", {}), q.get("FW_GOLDEN_INTEGRAL", {})
-            L.append(f"  integral law + governor: instructions/step mean {si.get('mean_instr')} min {si.get('min_instr')} max "
-                     f"{si.get('max_instr')} over {si.get('calls')} calls; stack measured "
-                     f"{q.get('FW_STACK_INTEGRAL', {}).get('step_full_max_bytes')} B")
-            L.append(f"  golden (integral law) on target: {gi.get('cases')} cases, failures {gi.get('failures')}, max err tail "
-                     f"{gi.get('max_err_tail')}, other {gi.get('max_err_other')}, flag diffs {gi.get('flag_diff')}, "
-                     f"ill-conditioned skipped {gi.get('ill_conditioned_skipped')}, governed {gi.get('governed')}, "
-                     f"setup rejections {gi.get('setup_rejected')}")
-        L.append(f"  golden on target: {g.get('cases')} cases, failures {g.get('failures')}, max err tail {g.get('max_err_tail')}, "
-                 f"u/v/lam {g.get('max_err_other')}, flag diffs {g.get('flag_diff')}, ill-conditioned skipped "
-                 f"{g.get('ill_conditioned_skipped')}, init rejections {g.get('init_rejected')} (tol tail {g.get('tol_tail')} floor "
-                 f"{g.get('floor_tail')} rad / other {g.get('tol')} floor {g.get('floor')}); QEMU {q.get('seconds')} s")
+            L.append(
+                f"  integral law + governor: instructions/step mean {si.get('mean_instr')} min {si.get('min_instr')} "
+                "max "
+                f"{si.get('max_instr')} over {si.get('calls')} calls; stack measured "
+                f"{q.get('FW_STACK_INTEGRAL', {}).get('step_full_max_bytes')} B"
+            )
+            L.append(
+                f"  golden (integral law) on target: {gi.get('cases')} cases, failures {gi.get('failures')}, max err "
+                "tail "
+                f"{gi.get('max_err_tail')}, other {gi.get('max_err_other')}, flag diffs {gi.get('flag_diff')}, "
+                f"ill-conditioned skipped {gi.get('ill_conditioned_skipped')}, governed {gi.get('governed')}, "
+                f"setup rejections {gi.get('setup_rejected')}"
+            )
+        L.append(
+            f"  golden on target: {g.get('cases')} cases, failures {g.get('failures')}, max err tail "
+            f"{g.get('max_err_tail')}, "
+            f"u/v/lam {g.get('max_err_other')}, flag diffs {g.get('flag_diff')}, ill-conditioned skipped "
+            f"{g.get('ill_conditioned_skipped')}, init rejections {g.get('init_rejected')} (tol tail "
+            f"{g.get('tol_tail')} floor "
+            f"{g.get('floor_tail')} rad / other {g.get('tol')} floor {g.get('floor')}); QEMU {q.get('seconds')} s"
+        )
         for k, (ok, d) in r["checks"].items():
             L.append(f"  {'PASS' if ok else 'FAIL'}  {k}: {d if len(str(d)) < 100 else str(d)[:100] + '...'}")
         L.append("")
@@ -368,9 +412,14 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, timeout: fl
         need_tool(tool, pkg)
     with Timer() as t:
         gv = golden(build)
-        results = {f"{v.name} {opt}{' integral' if integral else ''}": build_variant(gen, build, gv, v, timeout, opt, tg=tg,
-                                                                                    integral=integral)
-                   for integral in (False, True) for v in VARIANTS for opt in OPT_LEVELS}
+        results = {
+            f"{v.name} {opt}{' integral' if integral else ''}": build_variant(
+                gen, build, gv, v, timeout, opt, tg=tg, integral=integral
+            )
+            for integral in (False, True)
+            for v in VARIANTS
+            for opt in OPT_LEVELS
+        }
         targets = check_targets(results, tg)
     versions = {"qemu": tool_version(tg.qemu[0]), "gcc": tool_version(tg.cc)}
     text = report(results, targets, t.s, versions, tg)
@@ -385,7 +434,9 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, timeout: fl
                     extra.append(f"  {label} [{prec}]: {r['ns_per_step']} ns/step (-O2, x86-64), golden max err tail "
                                  f"{r.get('max_err_tail')} other {r.get('max_err_other')}")
                 elif name == "fuzz.json" and "calls" in r:
-                    extra.append(f"  {label} [{prec}]: {r['calls']} calls in {r.get('seconds')} s, failures {r.get('failures')}")
+                    extra.append(
+                        f"  {label} [{prec}]: {r['calls']} calls in {r.get('seconds')} s, failures {r.get('failures')}"
+                    )
     if extra:
         text += "\n\nfrom earlier runs in this build directory:\n" + "\n".join(extra)
     log(text)
@@ -399,7 +450,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--gen", type=pathlib.Path, default=DEFAULT_GEN)
     ap.add_argument("--build", type=pathlib.Path, default=DEFAULT_BUILD)
-    ap.add_argument("--target", default="m4f", help=f"one of {', '.join(T.TARGETS)}, or all (then also the cross-target table)")
+    ap.add_argument(
+        "--target", default="m4f", help=f"one of {', '.join(T.TARGETS)}, or all (then also the cross-target table)"
+    )
     ap.add_argument("--timeout", type=float, default=120.0, help="seconds per QEMU run")
     ap.add_argument("--no-targets", action="store_true", help="report the performance targets but do not fail on them")
     a = ap.parse_args(argv)
@@ -411,7 +464,10 @@ def main(argv=None) -> int:
         rep = run_target(T.TARGETS[name], gen, build, a.timeout)
         checks_ok = all(ok for r in rep["results"].values() for ok, _ in r["checks"].values())
         targets_ok = all(ok for ok, _ in rep["targets"].values())
-        log(f"embedded [{name}]: checks {'PASSED' if checks_ok else 'FAILED'}, targets {'PASSED' if targets_ok else 'FAILED'}")
+        log(
+            f"embedded [{name}]: checks {'PASSED' if checks_ok else 'FAILED'}, targets "
+            f"{'PASSED' if targets_ok else 'FAILED'}"
+        )
         ok &= checks_ok and (targets_ok or a.no_targets)
     if a.target == "all":
         import cross_target

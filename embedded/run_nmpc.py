@@ -1,9 +1,9 @@
 """``make nmpc-c`` / ``make nmpc-embedded``: the generated NMPC C on the host and on an embedded target.
 
 1. Cases: one closed-loop run of the CasADi NMPC (``rti`` by default; the paper's circle, resolved plant, seed
-   2019) records every step's inputs (observer, initial stage, solver); the expected plan of each case comes from the CasADi solver the C is
-   generated from (``NMPCCode.solver_function``: MX, not expanded); the step the runtime applied (expanded SX) is
-   reported beside it.
+   2019) records every step's inputs (observer, initial stage, solver); the expected plan of each case comes from
+   the CasADi solver the C is generated from (``NMPCCode.solver_function``: MX, not expanded); the step the runtime
+   applied (expanded SX) is reported beside it.
 2. C: ``runtime/nmpc_c.generate_sources`` (double and float32) into build/nmpc/<stem>/, with nmpc_cases.c/.h.
 3. Host: embedded/nmpc_fw.c with -DNMPC_HOST at -O2 (strict warnings), every case ``--reps`` times: agreement
    and ns per step (median, p99, max over all calls).
@@ -21,6 +21,7 @@ import argparse
 import json
 import pathlib
 import sys
+from unittest import mock
 
 import numpy as np
 
@@ -49,7 +50,7 @@ def record_cases(code: C.NMPCCode, trajectory: str = "circle", seed: int = 2019,
                                  "abefore", "lagprev", "dprev")}
 
     class Recorder(NM.NMPCController):
-        def _solve(self, w0, lam_g0, lam_x0, P):  # type: ignore[no-untyped-def]
+        def _solve(self, w0, lam_g0, lam_x0, P):
             out, stats = super()._solve(w0, lam_g0, lam_x0, P)
             rec["w0"].append(w0.copy())
             rec["P"].append(P.copy())
@@ -59,11 +60,11 @@ def record_cases(code: C.NMPCCode, trajectory: str = "circle", seed: int = 2019,
     stage = {}
 
     class RecordingController(Recorder):
-        def __init__(self, *args, **kw):  # type: ignore[no-untyped-def]
+        def __init__(self, *args, **kw):
             super().__init__(*args, **kw)
             inner = self._initial_stage
 
-            def recording_stage(x_hat, a_prev, lag, dt, p, d):  # type: ignore[no-untyped-def]
+            def recording_stage(x_hat, a_prev, lag, dt, p, d):
                 for k, v in (("xhat", x_hat), ("aprev", a_prev), ("lag", lag), ("dt", dt), ("d", d)):
                     rec[k].append(np.array(v, dtype=float).copy())
                 stage["p"] = np.array(p, dtype=float)
@@ -72,7 +73,7 @@ def record_cases(code: C.NMPCCode, trajectory: str = "circle", seed: int = 2019,
             self._initial_stage = recording_stage
             observer = self._disturbance
 
-            def recording_observer(x_hat, x_prev, a_before, a_prev, lag_prev, lag, dt, p, d, gain, mask):  # type: ignore[no-untyped-def]
+            def recording_observer(x_hat, x_prev, a_before, a_prev, lag_prev, lag, dt, p, d, gain, mask):
                 rec["obs_on"][-1] = 1.0
                 for k, v in (("xprev", x_prev), ("abefore", a_before), ("lagprev", lag_prev), ("dprev", d)):
                     rec[k][-1] = np.array(v, dtype=float).copy()
@@ -81,7 +82,7 @@ def record_cases(code: C.NMPCCode, trajectory: str = "circle", seed: int = 2019,
 
             self._disturbance = recording_observer
 
-        def step(self, t, x_hat, ref, dt):  # type: ignore[no-untyped-def]
+        def step(self, t, x_hat, ref, dt):
             rec["obs_on"].append(0.0)  # filled by the observer when it runs at this update
             rec["xprev"].append(np.zeros(6))
             rec["abefore"].append(np.zeros(2))
@@ -91,11 +92,8 @@ def record_cases(code: C.NMPCCode, trajectory: str = "circle", seed: int = 2019,
 
     opts = {"horizon": code.horizon, "solver": code.solver, "n_rk4": code.n_rk4, "max_iter": code.max_iter,
             "tol": code.tol, "qpsol": code.qpsol}
-    original, NM.NMPCController = NM.NMPCController, RecordingController  # build_nmpc makes the recorder
-    try:
+    with mock.patch.object(NM, "NMPCController", RecordingController):  # build_nmpc makes the recorder
         res = Scenario(trajectory=trajectory, controller="nmpc", gains=opts, seed=seed, duration=duration).run()
-    finally:
-        NM.NMPCController = original
     if not res.ok:
         raise SystemExit(f"recording run failed: {res.fail_cause}")
     out = {k: np.array(v) for k, v in rec.items()}
@@ -146,7 +144,7 @@ def write_cases(cases: dict, idx: list[int], out: pathlib.Path, header: str) -> 
           "extern const casadi_real nc_ubx[NC_NW];", "extern const casadi_real nc_zero_g[NC_NG];",
           "extern const casadi_real nc_gain;", "extern const casadi_real nc_mask[6];", "#endif", ""]
     (out / "nmpc_cases.h").write_text("\n".join(h))
-    c = [f"/* Written by embedded/run_nmpc.py (expected plans: the CasADi solver the C is generated from). */\n",
+    c = ["/* Written by embedded/run_nmpc.py (expected plans: the CasADi solver the C is generated from). */\n",
          "#include <math.h>\n", f'#include "{header}"\n', '#include "nmpc_cases.h"\n']
     c += [_c_array(f"nc_{k}", v) for k, v in sel.items()]
     c += [_c_array("nc_pmodel", cases["pmodel"]), _c_array("nc_lbx", cases["lbx"]), _c_array("nc_ubx", cases["ubx"]),
@@ -269,36 +267,51 @@ def _backstepping(build_embedded: pathlib.Path, tg: str) -> dict | None:
     for key in ("float32 -O2", "double -O2"):
         r = rep.get(key)
         if r:
-            out[key] = {"instr_mean": r["qemu"].get("FW_STEP", {}).get("mean_instr"),
-                        "instr_max": r["qemu"].get("FW_STEP", {}).get("max_instr"),
-                        "text": r["linked_controller"]["text"],
-                        "stack": max(r["qemu"].get("FW_STACK", {}).get("step_full_max_bytes", 0), r["stack_static"]["bytes"])}
+            out[key] = {
+                "instr_mean": r["qemu"].get("FW_STEP", {}).get("mean_instr"),
+                "instr_max": r["qemu"].get("FW_STEP", {}).get("max_instr"),
+                "text": r["linked_controller"]["text"],
+                "stack": max(r["qemu"].get("FW_STACK", {}).get("step_full_max_bytes", 0), r["stack_static"]["bytes"]),
+            }
     return out
 
 
 def report_text(code: C.NMPCCode, results: list[dict], backstepping: dict | None) -> str:
-    L = [f"generated NMPC C: {code.function_name}, N = {code.horizon}, sqpmethod + qrqp, CasADi {C.ca.__version__}"]
+    L = [f"generated NMPC C: {code.function_name}, N = {code.horizon}, sqpmethod + qrqp, "
+         f"CasADi {C.ca.CasadiMeta.version()}"]
     for r in results:
         where = r.get("target", "host")
         ag = r.get("NMPC_AGREE", {})
         mem = r.get("NMPC_MEMORY", {})
-        L.append(f"[{where} {r['precision']} {r['opt']}] result {r.get('NMPC_RESULT')} (rc {r['rc']}), {ag.get('cases')} cases, "
-                 f"max |a_0 - CasADi| {ag.get('max_err_tail')} rad (tol {ag.get('tol_tail')}), plan {ag.get('max_err_plan')}")
+        L.append(
+            f"[{where} {r['precision']} {r['opt']}] result {r.get('NMPC_RESULT')} (rc {r['rc']}), {ag.get('cases')} "
+            "cases, "
+            f"max |a_0 - CasADi| {ag.get('max_err_tail')} rad (tol {ag.get('tol_tail')}), plan {ag.get('max_err_plan')}"
+        )
         if "ns_per_step" in r:
             s = r["ns_per_step"]
-            L.append(f"  host ns/step: median {s['median']:.0f} p99 {s['p99']:.0f} max {s['max']:.0f} over {s['n']} calls")
+            L.append(
+                f"  host ns/step: median {s['median']:.0f} p99 {s['p99']:.0f} max {s['max']:.0f} over {s['n']} calls"
+            )
         if "instructions" in r:
             s = r["instructions"]
             st = r.get("NMPC_STACK", {})
-            L.append(f"  instructions/step: mean {s.get('mean', 0):.0f} max {s.get('max', 0):.0f} over {s.get('n')} steps; "
-                     f"stack {st.get('max_bytes')} B; linked NMPC text+rodata {r['linked']['text']} B (object {r['object']['text']} B); "
-                     f"firmware text {r['firmware']['text']} B; QEMU {r['qemu_seconds']} s")
-        L.append(f"  static RAM: solver work {mem.get('work_bytes')} B + int work {mem.get('iwork_bytes')} B + pointers "
-                 f"{mem.get('ptr_bytes')} B; step I/O buffers {mem.get('io_bytes')} B")
+            L.append(
+                f"  instructions/step: mean {s.get('mean', 0):.0f} max {s.get('max', 0):.0f} over {s.get('n')} steps; "
+                f"stack {st.get('max_bytes')} B; linked NMPC text+rodata {r['linked']['text']} B (object "
+                f"{r['object']['text']} B); "
+                f"firmware text {r['firmware']['text']} B; QEMU {r['qemu_seconds']} s"
+            )
+        L.append(
+            f"  static RAM: solver work {mem.get('work_bytes')} B + int work {mem.get('iwork_bytes')} B + pointers "
+            f"{mem.get('ptr_bytes')} B; step I/O buffers {mem.get('io_bytes')} B"
+        )
     if backstepping:
         for k, b in backstepping.items():
-            L.append(f"backstepping step ({k}, make embedded): instructions mean {b['instr_mean']} max {b['instr_max']}, "
-                     f"text {b['text']} B, stack {b['stack']} B")
+            L.append(
+                f"backstepping step ({k}, make embedded): instructions mean {b['instr_mean']} max {b['instr_max']}, "
+                f"text {b['text']} B, stack {b['stack']} B"
+            )
     return "\n".join(L)
 
 
@@ -310,7 +323,9 @@ def main(argv=None) -> int:
     ap.add_argument("--duration", type=float, default=150.0, help="length of the recorded run (s)")
     ap.add_argument("--reps", type=int, default=5, help="host repetitions per case")
     ap.add_argument("--target", default=None, help="also run on this embedded target (m4f, m3, rv32)")
-    ap.add_argument("--target-cases", type=int, default=24, help="recorded steps run on the target (spread over the run)")
+    ap.add_argument(
+        "--target-cases", type=int, default=24, help="recorded steps run on the target (spread over the run)"
+    )
     ap.add_argument("--precision", default="both", choices=("double", "float32", "both"))
     ap.add_argument("--timeout", type=float, default=900.0)
     ap.add_argument("--opt", default="-O2", help="optimisation level of the target build (reports use -O2)")
@@ -331,12 +346,24 @@ def main(argv=None) -> int:
         results += [target(code, prec, cases, build, tg, a.target_cases, a.opt, a.timeout) for prec in precisions]
         name = tg.name
     text = report_text(code, results, _backstepping(ROOT / "build" / "embedded", a.target or "m4f"))
-    text += f"\nmax |plan(MX solver) - plan(runtime, expanded SX)| over the {len(cases['w0'])} recorded steps: {diff:.3g}"
+    text += (
+        f"\nmax |plan(MX solver) - plan(runtime, expanded SX)| over the {len(cases['w0'])} recorded steps: {diff:.3g}"
+    )
     log(text)
     (build / f"report_{name}.txt").write_text(text + "\n")
-    (build / f"report_{name}.json").write_text(json.dumps({"code": code.__dict__, "results": results,
-                                                           "backstepping": _backstepping(ROOT / "build" / "embedded", a.target or "m4f"),
-                                                           "mx_vs_runtime": diff}, indent=1, default=str) + "\n")
+    (build / f"report_{name}.json").write_text(
+        json.dumps(
+            {
+                "code": code.__dict__,
+                "results": results,
+                "backstepping": _backstepping(ROOT / "build" / "embedded", a.target or "m4f"),
+                "mx_vs_runtime": diff,
+            },
+            indent=1,
+            default=str,
+        )
+        + "\n"
+    )
     ok = all(r["rc"] == 0 and r.get("NMPC_RESULT") == "PASS" for r in results)  # float32: solver errors only
     return 0 if ok else 1
 

@@ -4,9 +4,9 @@ Two controllers (CONTROLLERS, with the study's settings): ``backstepping`` (the 
 ``backstepping_integral`` (the integral law with its gain preset, the desired-surge governor and the reference at
 the estimate's time). The PIL firmware runs whichever law the host's 'I' frame selects; the paper's law runs on a
 firmware built without the integral law (the footprint of docs/embedded.md's paper-law table), the variant on one
-built with -DROBOFISH_WITH_INTEGRAL. For each controller and trial (study seeds 2019, 2020, ...; resolved plant, 150 s, beat-mean
-estimator: ``Scenario`` defaults of the study) five closed loops run on the host plant (runtime/loop.py
-``simulate``):
+built with -DROBOFISH_WITH_INTEGRAL. For each controller and trial (study seeds 2019, 2020, ...; resolved plant,
+150 s, beat-mean estimator: ``Scenario`` defaults of the study) five closed loops run on the host plant
+(runtime/loop.py ``simulate``):
 
 - ``host``: the host-C loop users run (``BacksteppingController``: the generated controller_step, glibc libm);
 - ``capi_glibc``: the stable C API (robofish.c) built for the host, glibc: must equal ``host`` bit for bit;
@@ -42,7 +42,9 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import targets as T  # noqa: E402
-from _common import DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, STRICT, VARIANTS, Timer, check_generated, log, need_tool, run  # noqa: E402
+from _common import (  # noqa: E402
+    DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, STRICT, VARIANTS, Timer, check_generated, log, need_tool, run,
+)
 
 from robofish import generated as G  # noqa: E402
 from robofish.derivation.codegen.c_api import TOLERANCES  # noqa: E402
@@ -157,7 +159,9 @@ def probe_hashes(tg: T.Target, gen: pathlib.Path, build: pathlib.Path) -> tuple[
     p = subprocess.run(tg.qemu_cmd(elf), capture_output=True, text=True, timeout=60)
     got = dict(ln.split() for ln in (p.stdout + p.stderr).splitlines() if len(ln.split()) == 2)  # picolibc: stderr
     if p.returncode != 0 or set(got) != set(want):
-        raise RuntimeError(f"soft-double probe on {tg.name} failed (status {p.returncode}): {p.stdout[-300:]}{p.stderr[-300:]}")
+        raise RuntimeError(
+            f"soft-double probe on {tg.name} failed (status {p.returncode}): {p.stdout[-300:]}{p.stderr[-300:]}"
+        )
     return want, got
 
 
@@ -216,8 +220,12 @@ def float32_bound(sc, host_res) -> dict:
     for ch, label in enumerate(labels):
         contrib = 0.0
         for b in range(BLOCKS):
-            d = max(abs(final_error(run_scenario(sc, lambda p, k, lim, **law: PerturbedController(
-                BacksteppingController(p, k, lim, **law), ch, s, edges[b], edges[b + 1]))) - e0) for s in (1.0, -1.0))
+            lo, hi = edges[b], edges[b + 1]
+            d = max(
+                abs(final_error(run_scenario(sc, lambda p, k, lim, ch=ch, s=s, lo=lo, hi=hi, **law: PerturbedController(
+                    BacksteppingController(p, k, lim, **law), ch, s, lo, hi))) - e0)
+                for s in (1.0, -1.0)
+            )
             contrib += d
         worst[label] = contrib
         total += contrib
@@ -285,9 +293,9 @@ def _trial(tg: T.Target, elfs: dict, host_capi: dict, sc, tr: str, i: int, timeo
     meas = {}
     for prec, elf in elfs.items():
         with Timer() as t_pil, pil.PILLink(tg.qemu_cmd(elf), timeout=timeout) as link:
-            ctrl_box = []
+            ctrl_box: list[pil.CApiController] = []
 
-            def make(p, k, lim, link=link, box=ctrl_box, **law):
+            def make(p, k, lim, link=link, box=ctrl_box, prec=prec, **law):
                 c = pil.CApiController(link, p, k, lim, **law, name=f"{sc.controller} (PIL {tg.name} {prec})")
                 box.append(c)
                 return c
@@ -321,14 +329,18 @@ def _checks(controller: str, rows: list[dict], probe: list[int]) -> dict:
     for row in rows:
         key = f"{controller} {row['trajectory']} trial {row['trial']}"
         checks[f"{key}: host C API (glibc) == host loop, bit for bit"] = (row["capi_glibc_vs_host"]["identical"], "")
-        ident, dmax = row["pil_double"]["vs_capi_newlib"]["identical"], row["pil_double"]["vs_capi_newlib"]["max_abs_diff"]
+        ident, dmax = (
+            row["pil_double"]["vs_capi_newlib"]["identical"],
+            row["pil_double"]["vs_capi_newlib"]["max_abs_diff"],
+        )
         if not probe:  # the target's double arithmetic is IEEE on the probe: nothing but bit identity is acceptable
             checks[f"{key}: PIL double == host C loop with the targets' libm (newlib), bit for bit"] = (
                 ident, f"max |d| {dmax:.3g}")
         else:  # the probe found non-IEEE subtractions on the target: identical, or as close as a few ulps allow
-            checks[f"{key}: PIL double == host C loop with the targets' libm, bit for bit or within "
-                   f"{DOUBLE_NON_IEEE_TOL:g} (target's soft double differs from IEEE at exponent difference {probe})"] = (
-                ident or dmax <= DOUBLE_NON_IEEE_TOL, "identical" if ident else f"max |d| {dmax:.3g}")
+            checks[
+                f"{key}: PIL double == host C loop with the targets' libm, bit for bit or within "
+                f"{DOUBLE_NON_IEEE_TOL:g} (target's soft double differs from IEEE at exponent difference {probe})"
+            ] = (ident or dmax <= DOUBLE_NON_IEEE_TOL, "identical" if ident else f"max |d| {dmax:.3g}")
         for prec in ("double", "float32"):
             p_ok, h_ok = row[f"pil_{prec}"]["status"] == "ok", row["host"]["status"] == "ok"
             checks[f"{key}: PIL {prec} does not fail where the host succeeds"] = (
@@ -352,7 +364,7 @@ def run_target(tg: T.Target, gen: pathlib.Path, build: pathlib.Path, trials: int
     for controller in controllers:
         elfs = {v.name: build_firmware(tg, v.name, gen, build, integral=controller != "backstepping") for v in VARIANTS}
         rows = []
-        instr = {"float32": [], "double": []}
+        instr: dict[str, list[float]] = {"float32": [], "double": []}
         stack = {"float32": 0, "double": 0}
         for tr, i, sc in scenarios(trials, duration, controller):
             row, meas = _trial(tg, elfs, host_capi, sc, tr, i, timeout)
@@ -379,24 +391,29 @@ def report(rep: dict) -> str:
          f"{'identical' if not pr else f'differs at exponent difference {pr}'}"]
     m = rep.get("softdouble_libgcc_model")
     if m:
-        L.append(f"  libgcc's Arm __adddf3 transcribed in C (embedded/libgcc_dsub_model.c), run on the host: "
-                 f"{'reproduces' if m['model_matches_target'] else 'does NOT reproduce'} the target's results at every "
-                 f"exponent difference; differs from IEEE at {m['model_differs_from_ieee_at']}; 1.0 - 0x3de58f5349ab9317 "
-                 f"-> {m['pil_operand_result']}")
-    for controller, run in rep["controllers"].items():
+        L.append(
+            f"  libgcc's Arm __adddf3 transcribed in C (embedded/libgcc_dsub_model.c), run on the host: "
+            f"{'reproduces' if m['model_matches_target'] else 'does NOT reproduce'} the target's results at every "
+            f"exponent difference; differs from IEEE at {m['model_differs_from_ieee_at']}; 1.0 - 0x3de58f5349ab9317 "
+            f"-> {m['pil_operand_result']}"
+        )
+    for controller, ctl in rep["controllers"].items():
         L += ["", f"  [{controller}]"]
-        for prec, s in run["precisions"].items():
+        for prec, s in ctl["precisions"].items():
             ins = s["instructions"]
             L.append(f"  {prec}: instructions per step inside the loop mean {ins['mean']:.0f} max {ins['max']} over "
                      f"{ins['steps']} steps; stack high-water {s['stack_max_bytes']} B")
         L.append("  trial | host e_f (cm) | PIL double vs newlib host C | PIL double max |d| vs glibc host | "
                  "float32 e_f (cm) | |d e_f| (m) | bound (m)")
-        for r in run["trials"]:
+        for r in ctl["trials"]:
             pd, pf = r["pil_double"], r["pil_float32"]
-            L.append(f"  {r['trajectory']} {r['trial']} | {r['host']['final_error'] * 100:.4f} | "
-                     f"{'identical' if pd['vs_capi_newlib']['identical'] else 'DIFFERS'} | {pd['vs_host']['max_abs_diff']:.3g} | "
-                     f"{pf['final_error'] * 100:.4f} | {pf.get('final_error_diff', float('nan')):.3g} | "
-                     f"{r.get('float32_bound', {}).get('bound', float('nan')):.3g}")
+            L.append(
+                f"  {r['trajectory']} {r['trial']} | {r['host']['final_error'] * 100:.4f} | "
+                f"{'identical' if pd['vs_capi_newlib']['identical'] else 'DIFFERS'} | "
+                f"{pd['vs_host']['max_abs_diff']:.3g} | "
+                f"{pf['final_error'] * 100:.4f} | {pf.get('final_error_diff', float('nan')):.3g} | "
+                f"{r.get('float32_bound', {}).get('bound', float('nan')):.3g}"
+            )
     L.append("")
     for k, (ok, d) in rep["checks"].items():
         L.append(f"  {'PASS' if ok else 'FAIL'}  {k}{': ' + d if d else ''}")
@@ -410,7 +427,9 @@ def main(argv=None) -> int:
     ap.add_argument("--target", default="m4f", help=f"one of {', '.join(T.TARGETS)}, or all")
     ap.add_argument("--trials", type=int, default=2, help="trials per trajectory (study seeds 2019, 2020, ...)")
     ap.add_argument("--duration", type=float, default=None, help="seconds per trial (default: the study's 150 s)")
-    ap.add_argument("--controllers", default=",".join(CONTROLLERS), help=f"comma-separated, of {', '.join(CONTROLLERS)}")
+    ap.add_argument(
+        "--controllers", default=",".join(CONTROLLERS), help=f"comma-separated, of {', '.join(CONTROLLERS)}"
+    )
     a = ap.parse_args(argv)
     if a.trials < 1:
         raise SystemExit("--trials must be >= 1")

@@ -64,7 +64,9 @@ class Target:
     def qemu_cmd(self, elf: pathlib.Path) -> list[str]:
         return [*self.qemu, "-kernel", str(elf)]
 
-    def startup_objects(self, run, gen: pathlib.Path, out: pathlib.Path, opt: str, *, stdio: bool) -> list[pathlib.Path]:
+    def startup_objects(
+        self, run, gen: pathlib.Path, out: pathlib.Path, opt: str, *, stdio: bool
+    ) -> list[pathlib.Path]:
         """Startup object(s) to link: the generated Cortex-M startup (Arm), none on RISC-V (picolibc's crt0)."""
         if not self.arm:
             return []
