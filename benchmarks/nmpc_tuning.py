@@ -91,8 +91,7 @@ def rk4_accuracy(n_sequences: int = 5, holds: int = 20) -> str:
     rng = np.random.default_rng(0)
     err = {n: np.zeros(3) for n in (1, 2, 4)}
     for _ in range(n_sequences):
-        # the generated call is typed to return the base Result (typed per function by issue 13 part B)
-        us = [tail_map(np.array([rng.uniform(-0.87, 0.87), rng.uniform(0.05, 0.52)])).u for _ in range(holds)]  # type: ignore[attr-defined]
+        us = [tail_map(np.array([rng.uniform(-0.87, 0.87), rng.uniform(0.05, 0.52)])).u for _ in range(holds)]
         traj = {}
         for n in (1, 2, 4, 64):
             x, xs = np.array([0.0, 0.0, 0.3, 0.0, 0.0, 0.0]), []

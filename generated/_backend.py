@@ -54,20 +54,26 @@ import sys
 import tempfile
 import threading
 import warnings
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Generic, TypeVar, cast
 
 import numpy as np
 
-from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32
+from ._spec import C_SOURCES, C_SOURCES_F32, FUNCTIONS, SOURCE_SHA256, SOURCE_SHA256_F32, FunctionSpec
+from .parameters import check_hold, validate_cfg, validate_gains, validate_governor, validate_integral_gains
+from .parameters import validate_params
 from .results import FLAG_OUTPUTS, RESULT_TYPES, Result
-from .parameters import check_hold, validate_cfg, validate_gains, validate_governor, validate_integral_gains, validate_params
+
+R = TypeVar("R", bound=Result)  # the result dataclass of one generated function (results.py)
+CReal = type[ctypes.c_double] | type[ctypes.c_float]  # the C real of a precision
+FastArg = np.ndarray | float  # an argument of .fast: an array of the port's size, or a float for a scalar port
 
 _HERE = Path(__file__).resolve().parent
 _LIBS: dict[str, ctypes.CDLL] = {}
 _LIB_LOCK = threading.Lock()
 _WARNED: set[str] = set()
-_FAILED: dict[str, "BackendError"] = {}  # precision -> why no library could be built (not retried)
+_FAILED: dict[str, BackendError] = {}  # precision -> why no library could be built (not retried)
 _LOG = logging.getLogger("robofish")
 
 # Accepted-domain checks by name (the check names of _spec.FUNCTIONS[...]["checks"]); each gets the input
@@ -139,7 +145,10 @@ def _build(sources: tuple[str, ...], target: Path) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         out = Path(tmp) / target.name
-        cmd = [cc, "-O2", "-std=c99", "-fPIC", "-shared", "-pthread", "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm"]
+        cmd = [
+            cc, "-O2", "-std=c99", "-fPIC", "-shared", "-pthread", "-o", str(out),
+            *[str(_HERE / "c" / s) for s in sources], "-lm",
+        ]
         subprocess.run(cmd, check=True, capture_output=True, text=True)
         os.replace(out, target)
 
@@ -188,7 +197,9 @@ def _load(sources: tuple[str, ...], digest: str, tag: str) -> tuple[ctypes.CDLL,
         except (OSError, subprocess.CalledProcessError, BackendError) as exc:
             errors.append(f"{d}: {(getattr(exc, 'stderr', '') or str(exc)).strip()}")
             _LOG.debug("C library cache %s not usable: %s", d, errors[-1])
-    raise BackendError("could not build or load the generated C library: " + "; ".join(e.replace("\n", " ") for e in errors))
+    raise BackendError(
+        "could not build or load the generated C library: " + "; ".join(e.replace("\n", " ") for e in errors)
+    )
 
 
 def library(precision: str = "double") -> ctypes.CDLL:
@@ -198,6 +209,7 @@ def library(precision: str = "double") -> ctypes.CDLL:
         if precision not in _LIBS:
             if precision in _FAILED:
                 raise _FAILED[precision]
+            sources: tuple[str, ...]
             if precision == "double":
                 sources, digest, tag = C_SOURCES, SOURCE_SHA256, "d"
             elif precision == "float32":
@@ -219,15 +231,17 @@ class _Workspace:
 
     __slots__ = ("flat_in", "ins", "flat_out", "out_views", "ptrs", "_keep", "passed")
 
-    def __init__(self, spec: dict[str, Any], dtype: type, ctype: type) -> None:
+    def __init__(self, spec: FunctionSpec, dtype: type, ctype: CReal) -> None:
         sizes_in = [p[1] * p[2] for p in spec["inputs"]]
         sizes_out = [p[1] * p[2] for p in spec["outputs"]]
-        self.flat_in = np.zeros(sum(sizes_in), dtype=dtype)
-        self.flat_out = np.zeros(sum(sizes_out), dtype=dtype)
+        self.flat_in: np.ndarray = np.zeros(sum(sizes_in), dtype=dtype)
+        self.flat_out: np.ndarray = np.zeros(sum(sizes_out), dtype=dtype)
         oi, oo = np.cumsum([0, *sizes_in]), np.cumsum([0, *sizes_out])
         self.ins = [self.flat_in[a:b] for a, b in zip(oi[:-1], oi[1:])]
         outs = [self.flat_out[a:b] for a, b in zip(oo[:-1], oo[1:])]
-        self.out_views = tuple(o if p[2] == 1 else o.reshape(p[1], p[2], order="F") for o, p in zip(outs, spec["outputs"]))
+        self.out_views = tuple(
+            o if p[2] == 1 else o.reshape(p[1], p[2], order="F") for o, p in zip(outs, spec["outputs"])
+        )
         sz_arg, sz_res = spec["sz_arg"], spec["sz_res"]
         arg = (ctypes.c_void_p * sz_arg)(*[b.ctypes.data for b in self.ins], *([None] * (sz_arg - len(self.ins))))
         res = (ctypes.c_void_p * sz_res)(*[b.ctypes.data for b in outs], *([None] * (sz_res - len(outs))))
@@ -239,8 +253,8 @@ class _Workspace:
         self.ptrs = tuple(ctypes.addressof(b) for b in self._keep)
 
 
-class GeneratedFunction:
-    """One generated function; see the module docstring."""
+class GeneratedFunction(Generic[R]):
+    """One generated function; see the module docstring. ``R``: its result dataclass (``result_type``)."""
 
     def __init__(self, name: str, backend: str = "auto", precision: str = "double") -> None:
         if name not in FUNCTIONS:
@@ -256,12 +270,15 @@ class GeneratedFunction:
         self._sizes_in = [p[1] * p[2] for p in self._inputs]
         self._single_shapes = tuple((p[1],) if p[2] == 1 else None for p in self._inputs)  # matrix ports: parsed
         # per output: 0 float array, 1 float, 2 flag (bool), 3 flag vector (bool array)
-        self._out_kinds = tuple((3 if p[0] in FLAG_OUTPUTS else 0) if p[1] * p[2] > 1 else (2 if p[0] in FLAG_OUTPUTS else 1)
-                                for p in self._outputs)
+        self._out_kinds = tuple(
+            (3 if p[0] in FLAG_OUTPUTS else 0) if p[1] * p[2] > 1 else (2 if p[0] in FLAG_OUTPUTS else 1)
+            for p in self._outputs
+        )
         ends = np.cumsum([0, *[p[1] * p[2] for p in self._outputs]]).tolist()
         self._out_slices = tuple(zip(ends[:-1], ends[1:]))
         self._checks = self.spec["checks"]
-        self.result_type = RESULT_TYPES[name]
+        # RESULT_TYPES maps each name to its own dataclass; the typed module attributes (__init__.py) name it
+        self.result_type = cast("type[R]", RESULT_TYPES[name])
         self._tls = threading.local()
         chosen = os.environ.get("ROBOFISH_BACKEND", backend)
         if chosen not in ("auto", "c", "vm"):
@@ -281,9 +298,12 @@ class GeneratedFunction:
                     _WARNED.add(precision)
                 if first:
                     reason = str(exc).split(": ", 1)[-1][:300]
-                    warnings.warn(f"compiled C backend unavailable, using the CasADi VM (same results, about 3x slower; "
-                                  f"set CC or ROBOFISH_CACHE to fix, ROBOFISH_BACKEND=vm to silence): {reason}",
-                                  BackendWarning, stacklevel=3)
+                    warnings.warn(
+                        f"compiled C backend unavailable, using the CasADi VM (same results, about 3x slower; "
+                        f"set CC or ROBOFISH_CACHE to fix, ROBOFISH_BACKEND=vm to silence): {reason}",
+                        BackendWarning,
+                        stacklevel=3,
+                    )
         if self.backend == "vm":
             self._setup_vm()
 
@@ -292,12 +312,16 @@ class GeneratedFunction:
         lines += [f"  {p[0]} ({p[1] * p[2]}): {p[3]}" for p in self.spec["inputs"]]
         lines += ["Outputs:"] + [f"  {p[0]} ({p[1]}x{p[2]}): {p[3]}" for p in self.spec["outputs"]]
         if self.spec["checks"]:
-            lines += ["Checks (as the C API): " + ", ".join(c for c, _ in self.spec["checks"]) + "; non-finite outputs raise"]
+            lines += [
+                "Checks (as the C API): " + ", ".join(c for c, _ in self.spec["checks"]) + "; non-finite outputs raise"
+            ]
         return "\n".join(lines)
 
     # ---- backends --------------------------------------------------------------------------------
     def _setup_c(self) -> None:
         lib = library(self.precision)
+        dtype: type
+        ctype: CReal
         dtype, ctype = (np.float64, ctypes.c_double) if self.precision == "double" else (np.float32, ctypes.c_float)
         c_name = self.spec["c_name"] + ("" if self.precision == "double" else "_f32")
         try:
@@ -312,13 +336,16 @@ class GeneratedFunction:
         bfn = getattr(lib, bname, None)  # None: a library built without the batch loop (rows run one by one)
         if bfn is not None:
             cp, lp = ctypes.c_void_p, ctypes.c_long
-            bfn.argtypes = [cp, lp, ctypes.c_int, cp, cp, ctypes.c_int, cp, cp, ctypes.c_int, ctypes.c_int, cp, lp, cp, lp, ctypes.c_int]
+            bfn.argtypes = [
+                cp, lp, ctypes.c_int, cp, cp, ctypes.c_int, cp, cp, ctypes.c_int, ctypes.c_int, cp, lp, cp, lp,
+                ctypes.c_int,
+            ]
             bfn.restype = ctypes.c_int
         self._batch_fn = bfn
         ws = _Workspace(self.spec, dtype, ctype)  # the .fast path's own buffers
         self._in, self._ptrs, self._out_views = ws.ins, ws.ptrs, ws.out_views
         self._fast_ws = ws
-        self.fast = self._fast_c  # type: ignore[method-assign]
+        self.fast = self._fast_c  # type: ignore[method-assign]  # .fast is bound once per instance, by backend
 
     def _setup_vm(self) -> None:
         import casadi
@@ -326,15 +353,16 @@ class GeneratedFunction:
         text = (_HERE / "casadi" / f"{self.name}.casadi").read_text()
         self._vm = casadi.Function.deserialize(text)
         self._dtype = np.float64
-        self.fast = self._fast_vm  # type: ignore[method-assign]
+        self.fast = self._fast_vm  # type: ignore[method-assign]  # .fast is bound once per instance, by backend
 
-    def _fast_c(self, *args: np.ndarray) -> tuple[np.ndarray, ...]:
+    def _fast_c(self, *args: FastArg) -> tuple[np.ndarray, ...]:
         for buf, a in zip(self._in, args):
             buf[:] = a
         self._run_c(self._ptrs)
         return self._out_views
 
-    def _run_c(self, ptrs: tuple[int, int, int, int]) -> None:
+    def _run_c(self, ptrs: tuple[int, ...]) -> None:
+        """Call the generated C with the pointer table (arg, res, iw, w)."""
         a, r, iw, w = ptrs
         if self._cfn(a, r, iw, w, 0):
             raise RuntimeError(f"{self.name}: generated C returned an error")
@@ -346,15 +374,17 @@ class GeneratedFunction:
             ws = self._tls.ws = _Workspace(self.spec, self._dtype, self._ctype)
         return ws
 
-    def _fast_vm(self, *args: np.ndarray) -> tuple[np.ndarray, ...]:
-        res = self._vm.call([np.asarray(a, dtype=np.float64).reshape(-1, 1, order="F") if np.ndim(a) else float(a) for a in args])
+    def _fast_vm(self, *args: FastArg) -> tuple[np.ndarray, ...]:
+        res = self._vm.call(
+            [np.asarray(a, dtype=np.float64).reshape(-1, 1, order="F") if np.ndim(a) else float(a) for a in args]
+        )
         out = []
         for r, p in zip(res, self._outputs):
             arr = np.asarray(r.full() if hasattr(r, "full") else r, dtype=np.float64)
             out.append(arr.reshape(p[1], p[2], order="F")[:, 0] if p[2] == 1 else arr.reshape(p[1], p[2], order="F"))
         return tuple(out)
 
-    def fast(self, *args: np.ndarray) -> tuple[np.ndarray, ...]:  # replaced per backend in __init__
+    def fast(self, *args: FastArg) -> tuple[np.ndarray, ...]:  # replaced per backend in __init__
         raise NotImplementedError
 
     # ---- batches -------------------------------------------------------------------------------
@@ -368,17 +398,21 @@ class GeneratedFunction:
                 m = a.shape[0]
                 want = (size,) if cols == 1 else (rows, cols)
                 if a.shape[1:] != want and not (size == 1 and a.ndim == 1):
-                    raise ValueError(f"{self.name}: argument '{name}' must have shape {want} or (N, {', '.join(map(str, want))}): "
-                                     f"{doc}; got shape {a.shape}")
+                    raise ValueError(
+                        f"{self.name}: argument '{name}' must have shape {want} or (N, {', '.join(map(str, want))}): "
+                        f"{doc}; got shape {a.shape}"
+                    )
                 flat = a.reshape(m, size) if cols == 1 else np.swapaxes(a.reshape(m, rows, cols), 1, 2).reshape(m, size)
                 if n is not None and m != n:
                     raise ValueError(f"{self.name}: argument '{name}' has {m} rows, another batched argument {n}")
                 n = m
                 batched.append(True)
             else:
-                flat = np.asarray(a).reshape(1, size, order="F") if a.size == size else None
-                if flat is None:
-                    raise ValueError(f"{self.name}: argument '{name}' must have shape ({size},) or (N, {size}): {doc}; got {a.shape}")
+                if a.size != size:
+                    raise ValueError(
+                        f"{self.name}: argument '{name}' must have shape ({size},) or (N, {size}): {doc}; got {a.shape}"
+                    )
+                flat = a.reshape(1, size, order="F")
                 batched.append(False)
             with np.errstate(over="ignore", invalid="ignore"):
                 rows_out.append(np.ascontiguousarray(flat, dtype=self._dtype))
@@ -433,10 +467,13 @@ class GeneratedFunction:
     def _batch_vm(self, arrays: list[np.ndarray]) -> tuple[np.ndarray, ...]:
         n, rows, batched = self._batch_rows(arrays)
         per_row = [self.fast(*[r[i if b else 0] for r, b in zip(rows, batched)]) for i in range(n)]
-        outs = [np.array([np.asarray(pr[j]).reshape(-1, order="F") for pr in per_row]).reshape(n, -1) for j in range(len(self._outputs))]
+        outs = [
+            np.array([np.asarray(pr[j]).reshape(-1, order="F") for pr in per_row]).reshape(n, -1)
+            for j in range(len(self._outputs))
+        ]
         return tuple(self._shape_outputs(outs))
 
-    def _call_batch(self, named: dict[str, Any], threads: int = 1) -> Result:
+    def _call_batch(self, named: dict[str, Any], threads: int = 1) -> R:
         """The validated batch call: every row checked like a single call; errors name the row."""
         arrays = [np.asarray(named[name], dtype=np.float64) for name in self.input_names]
         n, rows, batched = self._batch_rows(arrays)
@@ -445,13 +482,24 @@ class GeneratedFunction:
             if bad.any():
                 i, j = (int(v) for v in np.argwhere(bad)[0])
                 o = orig.reshape(r.shape[0], -1) if orig.ndim > 1 else orig.reshape(1, -1)
-                what = "overflows the call's precision" if np.isfinite(o[min(i, o.shape[0] - 1), j]) else "is not finite"
-                raise ValueError(f"{self.name}: argument '{name}' row {i} element {j} ({elements[j] if j < len(elements) else j}) {what}; "
-                                 "all inputs must be finite")
+                what = (
+                    "overflows the call's precision" if np.isfinite(o[min(i, o.shape[0] - 1), j]) else "is not finite"
+                )
+                raise ValueError(
+                    f"{self.name}: argument '{name}' row {i} element {j} ({elements[j] if j < len(elements) else j}) "
+                    f"{what}; "
+                    "all inputs must be finite"
+                )
         by_name = dict(zip(self.input_names, zip(rows, batched)))
         for check, ports in self._checks:
-            stacked = np.hstack([by_name[p][0] if by_name[p][1] else np.repeat(by_name[p][0], n if any(by_name[q][1] for q in ports) else 1, axis=0)
-                                 for p in ports])
+            stacked = np.hstack(
+                [
+                    by_name[p][0]
+                    if by_name[p][1]
+                    else np.repeat(by_name[p][0], n if any(by_name[q][1] for q in ports) else 1, axis=0)
+                    for p in ports
+                ]
+            )
             uniq, first = np.unique(stacked, axis=0, return_index=True)
             sizes = np.cumsum([0, *[by_name[p][0].shape[1] for p in ports]])
             for row, i in zip(uniq, first):
@@ -460,22 +508,24 @@ class GeneratedFunction:
                 except ValueError as exc:
                     raise ValueError(f"{self.name}: row {int(i)}: {exc}") from None
         outs = self._run_batch(n, rows, batched, threads)
-        for (name, _r, _c, _doc, elements), o in zip(self._outputs, outs):
+        for (name, _r, _c, _doc, _e), o in zip(self._outputs, outs):
             bad = ~np.isfinite(o)
             if bad.any():
                 i, j = (int(v) for v in np.argwhere(bad)[0])
-                raise ValueError(f"{self.name}: numerical overflow in row {i}: output '{name}' element {j} is {o[i, j]} although every "
-                                 "input is finite (the C API reports ERR_NUMERIC)")
+                raise ValueError(
+                    f"{self.name}: numerical overflow in row {i}: output '{name}' element {j} is {o[i, j]} although "
+                    "every input is finite (the C API reports ERR_NUMERIC)"
+                )
         values = []
         for (name, _r, _c, _doc, _e), o in zip(self._outputs, self._shape_outputs(outs)):
             values.append(o > 0.5 if name in FLAG_OUTPUTS else np.asarray(o, dtype=np.float64))
         return self.result_type(*values)
 
-    def clone(self) -> "GeneratedFunction":
+    def clone(self) -> GeneratedFunction[R]:
         """An independent instance with its own ``.fast`` buffers (one per thread)."""
-        return GeneratedFunction(self.name, self.backend, self.precision)
+        return GeneratedFunction[R](self.name, self.backend, self.precision)
 
-    def for_thread(self) -> "GeneratedFunction":
+    def for_thread(self) -> GeneratedFunction[R]:
         """The calling thread's own clone of this function (created on its first use there): its ``.fast`` may
         run while other threads use theirs. For module-level helpers; objects should own a ``clone()``."""
         inst = getattr(self._tls, "clone", None)
@@ -487,7 +537,9 @@ class GeneratedFunction:
     def _parse(self, args: tuple[Any, ...], kwargs: dict[str, Any]) -> list[np.ndarray]:
         """The arguments as flat float64 arrays in port order (shape-checked)."""
         if len(args) > len(self.input_names):
-            raise TypeError(f"{self.name}() takes {len(self.input_names)} arguments {self.input_names}, got {len(args)}")
+            raise TypeError(
+                f"{self.name}() takes {len(self.input_names)} arguments {self.input_names}, got {len(args)}"
+            )
         named = dict(zip(self.input_names, args))
         for k, v in kwargs.items():
             if k not in self.input_names:
@@ -505,10 +557,14 @@ class GeneratedFunction:
             except (TypeError, ValueError):
                 raise ValueError(f"{self.name}: argument '{name}' must be numeric: {doc}") from None
             if a.shape != (n,):
-                ok = a.size == n and (a.shape in ((rows, cols), (n, 1)) or (a.ndim == 0 and n == 1) or (cols == 1 and a.shape == (1, n)))
+                ok = a.size == n and (
+                    a.shape in ((rows, cols), (n, 1)) or (a.ndim == 0 and n == 1) or (cols == 1 and a.shape == (1, n))
+                )
                 if not ok:
                     want = f"({n},)" if cols == 1 else f"({rows}, {cols})"
-                    raise ValueError(f"{self.name}: argument '{name}' must have shape {want}: {doc}; got shape {a.shape}")
+                    raise ValueError(
+                        f"{self.name}: argument '{name}' must have shape {want}: {doc}; got shape {a.shape}"
+                    )
                 a = a.reshape(-1, order="F")
             out.append(a)
         return out
@@ -521,10 +577,14 @@ class GeneratedFunction:
                 i = int(np.argmax(bad))
                 label = elements[i] if i < len(elements) else str(i)
                 if np.isfinite(a[i]):
-                    return ValueError(f"{self.name}: argument '{name}' element {i} ({label}) is {a[i]}, which overflows "
-                                      f"{np.dtype(self._dtype).name} (|value| > {float(np.finfo(self._dtype).max):.4g}); "
-                                      f"all inputs must be finite in that precision")
-                return ValueError(f"{self.name}: argument '{name}' element {i} ({label}) is {a[i]}; all inputs must be finite")
+                    return ValueError(
+                        f"{self.name}: argument '{name}' element {i} ({label}) is {a[i]}, which overflows "
+                        f"{np.dtype(self._dtype).name} (|value| > {float(np.finfo(self._dtype).max):.4g}); "
+                        f"all inputs must be finite in that precision"
+                    )
+                return ValueError(
+                    f"{self.name}: argument '{name}' element {i} ({label}) is {a[i]}; all inputs must be finite"
+                )
         return ValueError(f"{self.name}: non-finite input")  # pragma: no cover - callers check first
 
     def _domain(self, cast: list[np.ndarray], passed: dict[str, bytes] | None = None) -> None:
@@ -533,14 +593,14 @@ class GeneratedFunction:
         named = dict(zip(self.input_names, cast))
         for check, ports in self._checks:
             vals = [named[p] for p in ports]
-            key = b"".join(v.tobytes() for v in vals) if passed is not None else None
-            if key is not None and passed.get(check) == key:
+            key = b"".join(v.tobytes() for v in vals) if passed is not None else b""
+            if passed is not None and passed.get(check) == key:
                 continue
             try:
                 _CHECKS[check](*vals, dtype=self._dtype)
             except ValueError as exc:
                 raise ValueError(f"{self.name}: {exc}") from None
-            if key is not None:
+            if passed is not None:
                 passed[check] = key
 
     def _numeric(self, raw: tuple[np.ndarray, ...]) -> ValueError:
@@ -551,9 +611,11 @@ class GeneratedFunction:
             if bad.any():
                 i = int(np.argmax(bad))
                 label = elements[i] if i < len(elements) else str(i)
-                return ValueError(f"{self.name}: numerical overflow: output '{name}' element {i} ({label}) is {flat[i]} "
-                                  "although every input is finite (the C API reports ERR_NUMERIC); the inputs are outside "
-                                  "the range the generated code can evaluate")
+                return ValueError(
+                    f"{self.name}: numerical overflow: output '{name}' element {i} ({label}) is {flat[i]} "
+                    "although every input is finite (the C API reports ERR_NUMERIC); the inputs are outside "
+                    "the range the generated code can evaluate"
+                )
         return ValueError(f"{self.name}: numerical overflow")  # pragma: no cover
 
     def _is_batch(self, args: tuple[Any, ...], kwargs: dict[str, Any]) -> dict[str, Any] | None:
@@ -562,7 +624,7 @@ class GeneratedFunction:
         named.update({k: v for k, v in kwargs.items() if k in self.input_names})
         if len(named) != len(self.input_names) or len(args) > len(self.input_names):
             return None  # _parse reports the signature error
-        for (name, rows, cols, _doc, _e), size in zip(self._inputs, self._sizes_in):
+        for (name, _rows, cols, _doc, _e), size in zip(self._inputs, self._sizes_in):
             try:
                 nd = np.ndim(named[name])
             except Exception:  # noqa: BLE001 - _parse reports non-numeric input
@@ -571,7 +633,7 @@ class GeneratedFunction:
                 return named
         return None
 
-    def __call__(self, *args: Any, **kwargs: Any) -> Result:
+    def __call__(self, *args: Any, **kwargs: Any) -> R:
         """The validated call; returns this function's result dataclass (``self.result_type``); a batch call
         (leading batch dimension on some argument) returns it with a leading N on every field."""
         if not kwargs and self.backend == "c" and len(args) == len(self._single_shapes) and all(
@@ -588,7 +650,9 @@ class GeneratedFunction:
                 np.concatenate(arrays, out=ws.flat_in)
             else:
                 with np.errstate(over="ignore", invalid="ignore"):
-                    np.concatenate(arrays, out=ws.flat_in, casting="unsafe")  # to the call's precision (overflow -> inf, reported below)
+                    np.concatenate(
+                        arrays, out=ws.flat_in, casting="unsafe"
+                    )  # to the call's precision (overflow -> inf, reported below)
             if not np.isfinite(ws.flat_in).all():
                 raise self._nonfinite(arrays, ws.ins)
             self._domain(ws.ins, ws.passed)
@@ -598,7 +662,7 @@ class GeneratedFunction:
             if finite:  # one copy of every output; scalars from one tolist()
                 flat = ws.flat_out.astype(np.float64)
                 scalars = flat.tolist()
-                values = []
+                values: list[np.ndarray | bool | float] = []
                 for kind, (a, b), p in zip(self._out_kinds, self._out_slices, self._outputs):
                     if kind == 0:
                         values.append(flat[a:b] if p[2] == 1 else flat[a:b].reshape(p[1], p[2], order="F"))
@@ -631,8 +695,8 @@ class GeneratedFunction:
         return f"<generated {self.name}({sig}) -> ({', '.join(self.output_names)}) [{self.backend}, {self.precision}]>"
 
 
-def load(name: str, backend: str = "auto", precision: str = "double") -> GeneratedFunction:
-    """A callable for the generated function ``name``."""
+def load(name: str, backend: str = "auto", precision: str = "double") -> GeneratedFunction[Any]:
+    """A callable for the generated function ``name`` (typed by name: the attributes of robofish.generated)."""
     return GeneratedFunction(name, backend, precision)
 
 

@@ -14,36 +14,45 @@ import warnings
 
 import numpy as np
 
-PARAM_NAMES = ("m_b", "m_ax", "m_ay", "J_bz", "J_az", "rho", "S", "C_D", "C_L", "K_D", "L", "d", "c", "K_f", "K_m", "omega_a", )
-PARAM_UNITS = ("kg", "kg", "kg", "kg m^2", "kg m^2", "kg/m^3", "m^2", "1", "1", "kg m^2", "m", "m", "m", "1", "1", "rad/s", )
-DEFAULT_PARAMS = np.array([0.725, -0.217, -0.7888, 0.00266, -0.000793, 1000.0, 0.03, 0.97, 3.9047, 0.0045, 0.071, 0.04, 0.105, 0.7, 0.45, 9.42477796076938, ])
-GAIN_NAMES = ("K_Xe", "K_Ze", "K_1", "K_2", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "k_ze1", "k_ze2", )
-GAIN_UNITS = ("1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1", "s/m^2", )
-DEFAULT_GAINS = np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ])
+PARAM_NAMES = (
+    "m_b", "m_ax", "m_ay", "J_bz", "J_az", "rho", "S", "C_D", "C_L", "K_D", "L", "d", "c", "K_f", "K_m", "omega_a",
+)
+PARAM_UNITS = (
+    "kg", "kg", "kg", "kg m^2", "kg m^2", "kg/m^3", "m^2", "1", "1", "kg m^2", "m", "m", "m", "1", "1", "rad/s",
+)
+DEFAULT_PARAMS = np.array([
+    0.725, -0.217, -0.7888, 0.00266, -0.000793, 1000.0, 0.03, 0.97, 3.9047, 0.0045, 0.071, 0.04, 0.105, 0.7, 0.45,
+    9.42477796076938,
+])
+GAIN_NAMES = ("K_Xe", "K_Ze", "K_1", "K_2", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "k_ze1", "k_ze2")
+GAIN_UNITS = ("1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1/s", "1", "s/m^2")
+DEFAULT_GAINS = np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3])
 # Named gain sets: the paper's (Sec. IV) and the integral law's default (docs/derivation.md, "sampled-data map").
 GAIN_PRESETS = {
-    "paper": np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3, ]),
-    "sampled_data": np.array([0.37, 0.56, 0.15, 0.46, 0.4, 0.8, 0.9, 0.9, 4.2, 100.0, ]),
+    "paper": np.array([0.6, 0.7, 0.46, 0.2, 0.4, 0.8, 0.9, 0.9, 5.0, 63.3]),
+    "sampled_data": np.array([0.37, 0.56, 0.15, 0.46, 0.4, 0.8, 0.9, 0.9, 4.2, 100.0]),
 }
 GAIN_PRESET_NOTES = {
     "paper": "the paper's gains (Sec. IV), as published (docs/errata.md)",
-    "sampled_data": 'chosen on the sampled-data map, the check that binds for the sampled loop (docs/derivation.md)',
+    "sampled_data": "chosen on the sampled-data map, the check that binds for the sampled loop (docs/derivation.md)",
 }
 # Gains of the integral law variant (controller_step_integral's ki; docs/derivation.md).
-INTEGRAL_GAIN_NAMES = ("k_ix", "k_iy", "band_x", "band_y", "angle_max", )
-INTEGRAL_GAIN_UNITS = ("1/s", "rad/(m s)", "m", "m", "rad", )
-DEFAULT_INTEGRAL_GAINS = np.array([0.09, 0.23, 0.05, 0.05, 0.5, ])
+INTEGRAL_GAIN_NAMES = ("k_ix", "k_iy", "band_x", "band_y", "angle_max")
+INTEGRAL_GAIN_UNITS = ("1/s", "rad/(m s)", "m", "m", "rad")
+DEFAULT_INTEGRAL_GAINS = np.array([0.09, 0.23, 0.05, 0.05, 0.5])
 # Desired-surge governor (reference_governor's gov; docs/derivation.md).
-GOVERNOR_NAMES = ("rho_min", "g_min", )
-DEFAULT_GOVERNOR = np.array([0.4, 0.05, ])
+GOVERNOR_NAMES = ("rho_min", "g_min")
+DEFAULT_GOVERNOR = np.array([0.4, 0.05])
 DT_MAX = 5.0  # s, longest hold period accepted (cfg dt)
 ZETA_DT_MAX = 16.0  # max(zeta_i) * dt for which the auxiliary update is exact
 HALF_PI = 1.5707963267948966
-CFG_NAMES = ("dt", "alpha0_min", "alpha0_max", "alpha_a_max", )
-CFG_UNITS = ("s", "rad", "rad", "rad", )
-DEFAULT_CFG = np.array([0.66, -0.8726646259971648, 0.8726646259971648, 0.5235987755982988, ])
-_ZETA_INDEX = tuple(GAIN_NAMES.index(n) for n in ('zeta_1', 'zeta_2', 'zeta_3', 'zeta_4'))  # the gains of the hold rule (domain.HOLD)
-for _a in (DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_INTEGRAL_GAINS, DEFAULT_GOVERNOR, DEFAULT_CFG, *GAIN_PRESETS.values()):
+CFG_NAMES = ("dt", "alpha0_min", "alpha0_max", "alpha_a_max")
+CFG_UNITS = ("s", "rad", "rad", "rad")
+DEFAULT_CFG = np.array([0.66, -0.8726646259971648, 0.8726646259971648, 0.5235987755982988])
+# the gains of the hold rule (domain.HOLD)
+_ZETA_INDEX = tuple(GAIN_NAMES.index(n) for n in ("zeta_1", "zeta_2", "zeta_3", "zeta_4"))
+for _a in (DEFAULT_PARAMS, DEFAULT_GAINS, DEFAULT_INTEGRAL_GAINS, DEFAULT_GOVERNOR, DEFAULT_CFG,
+           *GAIN_PRESETS.values()):
     _a.flags.writeable = False
 
 _PARAM_RULES = {
@@ -94,37 +103,51 @@ _PARAM_COMBINATIONS = (
 # (cfg element, comparisons that must all hold, message): derivation/codegen/domain.py, the table
 # robofish_check_cfg is rendered from. Operands: cfg element names, guard names (leading "-": negated), numbers.
 CFG_RULES = (
-    ('dt', (('dt', '>', '0'), ('dt', '<=', 'DT_MAX')), "cfg 'dt' must be in (0, {DT_MAX}] s"),
-    ('alpha0_min', (('alpha0_min', '>=', '-HALF_PI'),), 'cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)'),
-    ('alpha0_max', (('alpha0_max', '>', 'alpha0_min'), ('alpha0_max', '<=', 'HALF_PI')), 'cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)'),
-    ('alpha_a_max', (('alpha_a_max', '>', '0'), ('alpha_a_max', '<=', 'HALF_PI')), "cfg 'alpha_a_max' must be in (0, pi/2] rad"),
+    ("dt", (("dt", ">", "0"), ("dt", "<=", "DT_MAX")), "cfg 'dt' must be in (0, {DT_MAX}] s"),
+    ("alpha0_min", (("alpha0_min", ">=", "-HALF_PI"),), "cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)"),
+    (
+        "alpha0_max", (("alpha0_max", ">", "alpha0_min"), ("alpha0_max", "<=", "HALF_PI")),
+        "cfg needs -pi/2 <= alpha0_min < alpha0_max <= pi/2 (rad)",
+    ),
+    (
+        "alpha_a_max", (("alpha_a_max", ">", "0"), ("alpha_a_max", "<=", "HALF_PI")),
+        "cfg 'alpha_a_max' must be in (0, pi/2] rad",
+    ),
 )
 # The same for the desired-surge governor's settings (robofish_check_governor).
 GOV_RULES = (
-    ('rho_min', (('rho_min', '>', '0'), ('rho_min', '<', '1')), "governor 'rho_min' must be in (0, 1)"),
-    ('g_min', (('g_min', '>', '0'), ('g_min', '<=', '1')), "governor 'g_min' must be in (0, 1]"),
+    ("rho_min", (("rho_min", ">", "0"), ("rho_min", "<", "1")), "governor 'rho_min' must be in (0, 1)"),
+    ("g_min", (("g_min", ">", "0"), ("g_min", "<=", "1")), "governor 'g_min' must be in (0, 1]"),
 )
 _GUARD_VALUES = {"DT_MAX": DT_MAX, "ZETA_DT_MAX": ZETA_DT_MAX, "HALF_PI": HALF_PI}
 _OPS = {">": operator.gt, ">=": operator.ge, "<": operator.lt, "<=": operator.le}
 # Each expression of k must be > 0 (derived: derivation/lyapunov.py).
 GAIN_CONDITIONS = (
     ("K_Xe > 0", "V2' < 0 needs the X_e/Z_1 block of Q positive (eq. 45/60)", lambda k: k[0]),
-    ("K_1*K_Xe - 1/4 > 0", "V2' < 0 needs det of the X_e/Z_1 block of Q positive (eq. 45/60)", lambda k: k[0]*k[2] - 1/4),
+    (
+        "K_1*K_Xe - 1/4 > 0",
+        "V2' < 0 needs det of the X_e/Z_1 block of Q positive (eq. 45/60)",
+        lambda k: k[0]*k[2] - 1/4,
+    ),
     ("K_Ze > 0", "V2' < 0 needs the Z_e/Z_2 block of Q positive (eq. 45/60)", lambda k: k[1]),
-    ("K_2*K_Ze - 1/4 > 0", "V2' < 0 needs det of the Z_e/Z_2 block of Q positive (eq. 45/60)", lambda k: k[1]*k[3] - 1/4),
-    ("zeta_1 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[4]),
-    ("zeta_2 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[5]),
-    ("zeta_3 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[6]),
-    ("zeta_4 > 0", 'auxiliary system (lambda) must be Hurwitz when u = v', lambda k: k[7]),
-    ("k_ze1 > 0", 'eq. 25 takes k_ze1 > 0', lambda k: k[8]),
-    ("k_ze2 > 0", 'eq. 25 takes k_ze2 > 0', lambda k: k[9]),
+    (
+        "K_2*K_Ze - 1/4 > 0",
+        "V2' < 0 needs det of the Z_e/Z_2 block of Q positive (eq. 45/60)",
+        lambda k: k[1]*k[3] - 1/4,
+    ),
+    ("zeta_1 > 0", "auxiliary system (lambda) must be Hurwitz when u = v", lambda k: k[4]),
+    ("zeta_2 > 0", "auxiliary system (lambda) must be Hurwitz when u = v", lambda k: k[5]),
+    ("zeta_3 > 0", "auxiliary system (lambda) must be Hurwitz when u = v", lambda k: k[6]),
+    ("zeta_4 > 0", "auxiliary system (lambda) must be Hurwitz when u = v", lambda k: k[7]),
+    ("k_ze1 > 0", "eq. 25 takes k_ze1 > 0", lambda k: k[8]),
+    ("k_ze2 > 0", "eq. 25 takes k_ze2 > 0", lambda k: k[9]),
 )
 # Further conditions of the integral law (derivation/lyapunov.py integral_gain_conditions: the linearised zero
 # dynamics of its integral states), on k and ki.
 INTEGRAL_GAIN_CONDITIONS = (
-    ("k_ix > 0", 'along-track integral (X_e, xi_x) decays on E_x = 0', lambda k, ki: ki[0]),
-    ("k_ze1*k_ze2 > 0", 'lateral (Y_e, xi_y) on Z_e = 0: trace < 0 (per unit V_r^2)', lambda k, ki: k[8]*k[9]),
-    ("k_iy > 0", 'lateral (Y_e, xi_y) on Z_e = 0: det > 0 (per unit V_r)', lambda k, ki: ki[1]),
+    ("k_ix > 0", "along-track integral (X_e, xi_x) decays on E_x = 0", lambda k, ki: ki[0]),
+    ("k_ze1*k_ze2 > 0", "lateral (Y_e, xi_y) on Z_e = 0: trace < 0 (per unit V_r^2)", lambda k, ki: k[8]*k[9]),
+    ("k_iy > 0", "lateral (Y_e, xi_y) on Z_e = 0: det > 0 (per unit V_r)", lambda k, ki: ki[1]),
 )
 
 
@@ -197,7 +220,9 @@ def validate_params(p: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     (np.float32: as the float32 C API compares them)."""
     p = np.asarray(p, dtype=np.float64)
     if p.shape != (len(PARAM_NAMES),):
-        raise ValueError(f"parameter vector must have shape ({len(PARAM_NAMES)},) in order {PARAM_NAMES}, got {p.shape}")
+        raise ValueError(
+            f"parameter vector must have shape ({len(PARAM_NAMES)},) in order {PARAM_NAMES}, got {p.shape}"
+        )
     q = _in_precision(p, PARAM_NAMES, "parameters", dtype)
     _check_elements(q, p, PARAM_NAMES, _PARAM_RULES, _PARAM_MASKS, "parameter")
     values = dict(zip(PARAM_NAMES, _scalars(q, dtype)))
@@ -285,7 +310,10 @@ def validate_integral_gains(ki: np.ndarray, dtype: type = np.float64) -> np.ndar
     """Check the integral law's gains ki (order INTEGRAL_GAIN_NAMES): finite and > 0 (in ``dtype``), else ValueError."""
     ki = np.asarray(ki, dtype=np.float64)
     if ki.shape != (len(INTEGRAL_GAIN_NAMES),):
-        raise ValueError(f"integral gain vector must have shape ({len(INTEGRAL_GAIN_NAMES)},) in order {INTEGRAL_GAIN_NAMES}, got {ki.shape}")
+        raise ValueError(
+            f"integral gain vector must have shape ({len(INTEGRAL_GAIN_NAMES)},) in order {INTEGRAL_GAIN_NAMES}, "
+            f"got {ki.shape}"
+        )
     q = _scalars(_in_precision(ki, INTEGRAL_GAIN_NAMES, "integral gains", dtype), dtype)
     bad = [n for n, x in zip(INTEGRAL_GAIN_NAMES, q) if not x > 0]
     if bad:
@@ -303,7 +331,9 @@ def validate_governor(gov: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     robofish_check_governor is rendered from; evaluated in ``dtype``), else ValueError."""
     gov = np.asarray(gov, dtype=np.float64)
     if gov.shape != (len(GOVERNOR_NAMES),):
-        raise ValueError(f"governor vector must have shape ({len(GOVERNOR_NAMES)},) in order {GOVERNOR_NAMES}, got {gov.shape}")
+        raise ValueError(
+            f"governor vector must have shape ({len(GOVERNOR_NAMES)},) in order {GOVERNOR_NAMES}, got {gov.shape}"
+        )
     q = _scalars(_in_precision(gov, GOVERNOR_NAMES, "governor settings", dtype), dtype)
     _apply_rules(q, gov, GOVERNOR_NAMES, GOV_RULES, dtype)
     return gov
@@ -370,8 +400,8 @@ def check_hold(k: np.ndarray, dt: float, dtype: type = np.float64) -> None:
     if not ok:
         name = GAIN_NAMES[_ZETA_INDEX[zetas.index(zeta_max)]]
         raise ValueError(
-            f"max(zeta_i) * dt = {name} * dt = {float(zeta_max):g} * {float(dt):g} exceeds {ZETA_DT_MAX:g}: the auxiliary "
-            "update would not be exact; shorten dt or lower the zeta gains"
+            f"max(zeta_i) * dt = {name} * dt = {float(zeta_max):g} * {float(dt):g} exceeds {ZETA_DT_MAX:g}: the "
+            "auxiliary update would not be exact; shorten dt or lower the zeta gains"
         )
 
 

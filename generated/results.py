@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Any, Iterator
+from collections.abc import Iterator
+from typing import Any
 
 import numpy as np
 
@@ -31,6 +32,7 @@ class Result:
     @property
     def fields(self) -> tuple[str, ...]:
         """The output names, in order."""
+        # every result type is a dataclass, this base is not: mypy cannot see that self is one
         return tuple(f.name for f in dataclasses.fields(self))  # type: ignore[arg-type]
 
     def as_dict(self) -> dict[str, Any]:
@@ -51,7 +53,8 @@ class Result:
 
 @dataclass(frozen=True, slots=True, eq=False)
 class BacksteppingLawResult(Result):
-    """Outputs of ``backstepping_law``: Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of eq. 46.
+    """Outputs of ``backstepping_law``: Constrained backstepping law (eqs. 48-59); with lam = 0 the unconstrained law of
+    eq. 46.
 
     ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs (eq. 46 at lam = 0), eqs. 58-59
     ``Xe`` (scalar): X_e (m), eq. 16
@@ -89,7 +92,8 @@ class BacksteppingLawResult(Result):
 class AuxRhsResult(Result):
     """Outputs of ``aux_rhs``: Auxiliary system right-hand side (second eq. 38, corrected).
 
-    ``lam_dot`` (4,): [lambda_1', lambda_2', lambda_3', lambda_4'] (m/s, m/s^2, rad/s, rad/s^2): auxiliary system rates (derived input terms; docs/errata.md), eq. 38
+    ``lam_dot`` (4,): [lambda_1', lambda_2', lambda_3', lambda_4'] (m/s, m/s^2, rad/s, rad/s^2): auxiliary system rates
+        (derived input terms; docs/errata.md), eq. 38
     """
 
     lam_dot: np.ndarray
@@ -97,9 +101,11 @@ class AuxRhsResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class LawRatesResult(Result):
-    """Outputs of ``law_rates``: Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).
+    """Outputs of ``law_rates``: Time derivatives used by the law, from the chain-rule operator (verification and
+    diagnostics).
 
-    ``rates`` (9,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] (m/s, m/s, rad/s, rad/s, 1/s, 1/s^2, m/s^2, rad/s^2, ): along the averaged model with inputs u, nominal v
+    ``rates`` (9,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2'] (m/s, m/s, rad/s, rad/s, 1/s,
+        1/s^2, m/s^2, rad/s^2, ): along the averaged model with inputs u, nominal v
     """
 
     rates: np.ndarray
@@ -127,16 +133,13 @@ class TailMapJacobianResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class TailInverseResult(Result):
-    """Outputs of ``tail_inverse``: Invert eqs. 22-23 (consistent variant), saturate, and map back.
-
-    With A = alpha_a^2 and alpha_0 = v2/A, eq. 22 becomes g(A) = 0.375 A^3 - 3 A^2 + v1 A + 1.5 v2^2 = 0.
-    The thrust h(A) = 3A - 0.375A^2 - 1.5 v2^2/A reached at amplitude A is increasing on (0, A_max], so
-    the root in (0, A_max] is unique when v1 < h(A_max); otherwise A = A_max. g is concave there and
-    decreasing at its root, so Newton from any A0 >= root converges monotonically from above; A0 is the
-    root of the quadratic upper bound -a A^2 + v1 A + 1.5 v2^2 (a = 3 - 0.375 A_max), which is >= root.
-    Then alpha_0 = v2/A is clipped to [alpha0_min, alpha0_max] (alpha_0 = 0 if A = 0) and
-    alpha_a = sqrt(A) (<= alpha_a_max). u is recomputed from the clipped tail parameters.
-    
+    """Outputs of ``tail_inverse``: Invert eqs. 22-23 (consistent variant), saturate, and map back.      With A =
+    alpha_a^2 and alpha_0 = v2/A, eq. 22 becomes g(A) = 0.375 A^3 - 3 A^2 + v1 A + 1.5 v2^2 = 0.     The thrust h(A) =
+    3A - 0.375A^2 - 1.5 v2^2/A reached at amplitude A is increasing on (0, A_max], so     the root in (0, A_max] is
+    unique when v1 < h(A_max); otherwise A = A_max. g is concave there and     decreasing at its root, so Newton from
+    any A0 >= root converges monotonically from above; A0 is the     root of the quadratic upper bound -a A^2 + v1 A +
+    1.5 v2^2 (a = 3 - 0.375 A_max), which is >= root.     Then alpha_0 = v2/A is clipped to [alpha0_min, alpha0_max]
+    (alpha_0 = 0 if A = 0) and     alpha_a = sqrt(A) (<= alpha_a_max). u is recomputed from the clipped tail parameters.
 
     ``tail`` (2,): [alpha_0, alpha_a] (rad): feasible tail parameters, eqs. 22-23
     ``u`` (2,): [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23
@@ -150,12 +153,14 @@ class TailInverseResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ControllerStepResult(Result):
-    """Outputs of ``controller_step``: One controller period: law (eqs. 48-59) -> inversion of eqs. 22-23 -> saturation -> auxiliary update.
+    """Outputs of ``controller_step``: One controller period: law (eqs. 48-59) -> inversion of eqs. 22-23 -> saturation
+    -> auxiliary update.
 
     ``tail`` (2,): [alpha_0, alpha_a] (rad): tail bias and amplitude to apply over the next period, eqs. 22-23
     ``u`` (2,): [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23
     ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs, eqs. 58-59
-    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact zero-order-hold discretisation, x and u - v held), eqs. 48-51
+    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact
+        zero-order-hold discretisation, x and u - v held), eqs. 48-51
     ``flags`` (3,): [saturated, ref_slow, eta_singular] (0/1): status flags
     ``eta`` (scalar): eta incl. omega_a^2 (true value, before the floor), eq. 43
     """
@@ -172,7 +177,8 @@ class ControllerStepResult(Result):
 class AveragedDynamicsResult(Result):
     """Outputs of ``averaged_dynamics``: Averaged model (consistent variant).
 
-    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative, eqs. 2-4, 11-13
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative,
+        eqs. 2-4, 11-13
     """
 
     xdot: np.ndarray
@@ -192,9 +198,11 @@ class AveragedDynamicsJacobianResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class AveragedDynamicsPrintedResult(Result):
-    """Outputs of ``averaged_dynamics_printed``: Averaged model exactly as printed (f3 without 1/J3); u still in the units of eqs. 22-23.
+    """Outputs of ``averaged_dynamics_printed``: Averaged model exactly as printed (f3 without 1/J3); u still in the
+    units of eqs. 22-23.
 
-    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative exactly as printed, eqs. 2-4, 11-13
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative
+        exactly as printed, eqs. 2-4, 11-13
     """
 
     xdot: np.ndarray
@@ -222,7 +230,8 @@ class PathSpeedJetResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedDynamicsResult(Result):
-    """Outputs of ``resolved_dynamics``: Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant).
+    """Outputs of ``resolved_dynamics``: Tail-beat-resolved model (Lighthill tip force + tail added mass; default
+    variant).
 
     ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative
     """
@@ -232,7 +241,8 @@ class ResolvedDynamicsResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedRk4Result(Result):
-    """Outputs of ``resolved_rk4``: One RK4 step (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
+    """Outputs of ``resolved_rk4``: One RK4 step (Tail-beat-resolved model (Lighthill tip force + tail added mass;
+    default variant)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
 
     ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one RK4 step
     """
@@ -242,7 +252,8 @@ class ResolvedRk4Result(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedBeatResult(Result):
-    """Outputs of ``resolved_beat``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) from t0, 64 RK4 steps (a loop in C).
+    """Outputs of ``resolved_beat``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force +
+    tail added mass; default variant)) from t0, 64 RK4 steps (a loop in C).
 
     ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
     ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x 64; units of x)
@@ -256,7 +267,8 @@ class ResolvedBeatResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedBeatSensitivityResult(Result):
-    """Outputs of ``resolved_beat_sensitivity``: One beat (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant)) as resolved_beat, with the exact Jacobians of x_end and x_mean (variational RK4).
+    """Outputs of ``resolved_beat_sensitivity``: One beat (Tail-beat-resolved model (Lighthill tip force + tail added
+    mass; default variant)) as resolved_beat, with the exact Jacobians of x_end and x_mean (variational RK4).
 
     ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
     ``x_mean`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): beat mean of the state (trapezoid)
@@ -272,7 +284,8 @@ class ResolvedBeatSensitivityResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedDynamicsTipResult(Result):
-    """Outputs of ``resolved_dynamics_tip``: Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term).
+    """Outputs of ``resolved_dynamics_tip``: Tail-beat-resolved model, Lighthill tip force only (no tail added-mass
+    term).
 
     ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative
     """
@@ -282,7 +295,8 @@ class ResolvedDynamicsTipResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedRk4TipResult(Result):
-    """Outputs of ``resolved_rk4_tip``: One RK4 step (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
+    """Outputs of ``resolved_rk4_tip``: One RK4 step (Tail-beat-resolved model, Lighthill tip force only (no tail
+    added-mass term)) with alpha(t) = alpha_0 + alpha_a sin(omega_a t).
 
     ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one RK4 step
     """
@@ -292,7 +306,8 @@ class ResolvedRk4TipResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedBeatTipResult(Result):
-    """Outputs of ``resolved_beat_tip``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model, Lighthill tip force only (no tail added-mass term)) from t0, 64 RK4 steps (a loop in C).
+    """Outputs of ``resolved_beat_tip``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model, Lighthill tip
+    force only (no tail added-mass term)) from t0, 64 RK4 steps (a loop in C).
 
     ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
     ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x 64; units of x)
@@ -306,7 +321,8 @@ class ResolvedBeatTipResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class BacksteppingLawIntegralResult(Result):
-    """Outputs of ``backstepping_law_integral``: Integral backstepping law (beyond the paper, docs/derivation.md): the design of eqs. 48-59 on E_x = X_e + k_ix xi_x and Z_e = psi_bar_e + phi + k_iy xi_y, xi' = g(e; band), re-derived.
+    """Outputs of ``backstepping_law_integral``: Integral backstepping law (beyond the paper, docs/derivation.md): the
+    design of eqs. 48-59 on E_x = X_e + k_ix xi_x and Z_e = psi_bar_e + phi + k_iy xi_y, xi' = g(e; band), re-derived.
 
     ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs (eq. 46 at lam = 0), eqs. 58-59
     ``Xe`` (scalar): X_e (m), eq. 16
@@ -346,9 +362,11 @@ class BacksteppingLawIntegralResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class LawRatesIntegralResult(Result):
-    """Outputs of ``law_rates_integral``: Time derivatives used by the law, from the chain-rule operator (verification and diagnostics).
+    """Outputs of ``law_rates_integral``: Time derivatives used by the law, from the chain-rule operator (verification
+    and diagnostics).
 
-    ``rates`` (10,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2', E_x'] (m/s, m/s, rad/s, rad/s, 1/s, 1/s^2, m/s^2, rad/s^2, , m/s): along the averaged model with inputs u, nominal v
+    ``rates`` (10,): [X_e', Y_e', psi_bar_e', Z_e', mu', tau', Zbar_1', Zbar_2', Vbar_2', E_x'] (m/s, m/s, rad/s, rad/s,
+        1/s, 1/s^2, m/s^2, rad/s^2, , m/s): along the averaged model with inputs u, nominal v
     """
 
     rates: np.ndarray
@@ -356,13 +374,16 @@ class LawRatesIntegralResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ControllerStepIntegralResult(Result):
-    """Outputs of ``controller_step_integral``: One controller period: integral law -> inversion of eqs. 22-23 -> saturation -> auxiliary update -> integral update.
+    """Outputs of ``controller_step_integral``: One controller period: integral law -> inversion of eqs. 22-23 ->
+    saturation -> auxiliary update -> integral update.
 
     ``tail`` (2,): [alpha_0, alpha_a] (rad): tail bias and amplitude to apply over the next period, eqs. 22-23
     ``u`` (2,): [u1, u2] (rad^2, rad^3): implementable inputs (eqs. 22-23 of the saturated tail), eqs. 22-23
     ``v`` (2,): [v1, v2] (rad^2, rad^3): nominal inputs, eqs. 58-59
-    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact zero-order-hold discretisation, x and u - v held), eqs. 48-51
-    ``xi_next`` (2,): [xi_x, xi_y] (m s): xi after dt: xi + dt g(e) (rectangle rule), frozen while saturated, clamped to |k_ix xi_x| <= band_x, |k_iy xi_y| <= angle_max
+    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (exact
+        zero-order-hold discretisation, x and u - v held), eqs. 48-51
+    ``xi_next`` (2,): [xi_x, xi_y] (m s): xi after dt: xi + dt g(e) (rectangle rule), frozen while saturated, clamped to
+        |k_ix xi_x| <= band_x, |k_iy xi_y| <= angle_max
     ``flags`` (3,): [saturated, ref_slow, eta_singular] (0/1): status flags
     ``eta`` (scalar): eta incl. omega_a^2 (true value, before the floor), eq. 43
     """
@@ -378,17 +399,17 @@ class ControllerStepIntegralResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ReferenceGovernorResult(Result):
-    """Outputs of ``reference_governor``: Desired-surge governor: the reference jet with u_r, u_r', u_r'' scaled by g (docs/derivation.md).
+    """Outputs of ``reference_governor``: Desired-surge governor: the reference jet with u_r, u_r', u_r'' scaled by g
+    (docs/derivation.md).      eta (eq. 43) vanishes on a parabola X_e = 1/(k_ze1 k_ze2 u_r) + K_f c8/(K_m c9) + (k_ze2
+    u_r/k_ze1) Y_e^2 inside     the operating range (fish ahead of its reference); beyond it eta changes sign and the
+    law turns the fish     the wrong way. u_r enters the law only through phi, mu, tau (eqs. 25, 30-31) and eta; a
+    smaller u_r moves the     parabola away (~1/u_r). g is the largest value in [g_min, 1] with rho(g) = eta(X_e, Y_e, g
+    u_r) / eta(u_r = 0)     >= rho_min, found by bisection (eta(u_r = 0) = K_m c9 omega_a^2 < 0); g = 1 (the jet
+    unchanged) whenever     rho(1) >= rho_min. The law itself is untouched; the path X_r, Y_r and its timing are
+    unchanged.
 
-    eta (eq. 43) vanishes on a parabola X_e = 1/(k_ze1 k_ze2 u_r) + K_f c8/(K_m c9) + (k_ze2 u_r/k_ze1) Y_e^2 inside
-    the operating range (fish ahead of its reference); beyond it eta changes sign and the law turns the fish
-    the wrong way. u_r enters the law only through phi, mu, tau (eqs. 25, 30-31) and eta; a smaller u_r moves the
-    parabola away (~1/u_r). g is the largest value in [g_min, 1] with rho(g) = eta(X_e, Y_e, g u_r) / eta(u_r = 0)
-    >= rho_min, found by bisection (eta(u_r = 0) = K_m c9 omega_a^2 < 0); g = 1 (the jet unchanged) whenever
-    rho(1) >= rho_min. The law itself is untouched; the path X_r, Y_r and its timing are unchanged.
-    
-
-    ``ref_gov`` (11,): [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, m/s^2, m/s^3, m, m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3): the reference jet with [u_r, u_r', u_r''] scaled by g
+    ``ref_gov`` (11,): [X_r, X_r', X_r'', X_r''', Y_r, Y_r', Y_r'', Y_r''', u_r, u_r', u_r''] (m, m/s, m/s^2, m/s^3, m,
+        m/s, m/s^2, m/s^3, m/s, m/s^2, m/s^3): the reference jet with [u_r, u_r', u_r''] scaled by g
     ``g`` (scalar): scale of the desired surge u_r (1: unchanged) (1)
     ``rho`` (scalar): eta(X_e, Y_e, g u_r) / eta(u_r = 0) at the chosen g (eta = 0 at rho = 0) (1)
     ``rho_nominal`` (scalar): the same at g = 1 (the jet as given) (1)
@@ -404,9 +425,11 @@ class ReferenceGovernorResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class AuxUpdateResult(Result):
-    """Outputs of ``aux_update``: Exact zero-order-hold update of the auxiliary system over cfg[0] = dt with its input terms held (the last stage of controller_step).
+    """Outputs of ``aux_update``: Exact zero-order-hold update of the auxiliary system over cfg[0] = dt with its input
+    terms held (the last stage of controller_step).
 
-    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (the update controller_step applies), eqs. 48-51
+    ``lam_next`` (4,): [lambda_1, lambda_2, lambda_3, lambda_4] (m, m/s, rad, rad/s): lambda after dt (the update
+        controller_step applies), eqs. 48-51
     """
 
     lam_next: np.ndarray
@@ -414,9 +437,11 @@ class AuxUpdateResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class EkfPredictResult(Result):
-    """Outputs of ``ekf_predict``: EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F P F^T + diag(q) h.
+    """Outputs of ``ekf_predict``: EKF prediction over one RK4 step h of the averaged model, u held: x_next, P_next = F
+    P F^T + diag(q) h.
 
-    ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): predicted state (one RK4 step of the averaged model)
+    ``x_next`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): predicted state (one RK4 step of the
+        averaged model)
     ``cov_next`` (6x6): predicted covariance (6 x 6)
     ``F`` (6x6): d x_next / d x (6 x 6)
     """
@@ -444,9 +469,11 @@ class EkfUpdateResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedDynamicsCurrentResult(Result):
-    """Outputs of ``resolved_dynamics_current``: Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current.
+    """Outputs of ``resolved_dynamics_current``: Tail-beat-resolved model (Lighthill tip force + tail added mass;
+    default variant) in a uniform water current.
 
-    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative (velocities relative to the water)
+    ``xdot`` (6,): [X', Y', psi', V_cx', V_cy', omega_z'] (m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2): state derivative
+        (velocities relative to the water)
     """
 
     xdot: np.ndarray
@@ -454,7 +481,9 @@ class ResolvedDynamicsCurrentResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ResolvedBeatCurrentResult(Result):
-    """Outputs of ``resolved_beat_current``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip force + tail added mass; default variant) in a uniform water current) from t0, 64 RK4 steps (a loop in C), current w(t) = cur[0:2] + cur[2:4] (t - t0).
+    """Outputs of ``resolved_beat_current``: One tail-beat period 2 pi/omega_a (Tail-beat-resolved model (Lighthill tip
+    force + tail added mass; default variant) in a uniform water current) from t0, 64 RK4 steps (a loop in C), current
+    w(t) = cur[0:2] + cur[2:4] (t - t0).
 
     ``x_end`` (6,): [X, Y, psi, V_cx, V_cy, omega_z] (m, m, rad, m/s, m/s, rad/s): state after one beat
     ``x_sub`` (6x64): states after each of the 64 RK4 steps (6 x 64; units of x)
@@ -468,7 +497,8 @@ class ResolvedBeatCurrentResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ControllerStepJacobianResult(Result):
-    """Outputs of ``controller_step_jacobian``: Jacobian of controller_step (sampled-data linearisation, robofish.runtime.sampled_data).
+    """Outputs of ``controller_step_jacobian``: Jacobian of controller_step (sampled-data linearisation,
+    robofish.runtime.sampled_data).
 
     ``J`` (8x10): d(tail, u, lam_next) / d(x, lam); x is the state the controller sees (8 x 10)
     """
@@ -488,7 +518,8 @@ class AveragedRk4JacobianResult(Result):
 
 @dataclass(frozen=True, slots=True, eq=False)
 class ControllerStepIntegralJacobianResult(Result):
-    """Outputs of ``controller_step_integral_jacobian``: Jacobian of controller_step_integral (sampled-data linearisation, robofish.runtime.sampled_data).
+    """Outputs of ``controller_step_integral_jacobian``: Jacobian of controller_step_integral (sampled-data
+    linearisation, robofish.runtime.sampled_data).
 
     ``J`` (10x12): d(tail, u, lam_next, xi_next) / d(x, lam, xi); x is the state the controller sees (10 x 12)
     """

@@ -75,8 +75,7 @@ class EKFEstimator:
         n = max(1, int(np.ceil(span / self.settings.max_step - 1e-12)))
         h = np.float64(span / n)
         for _ in range(n):
-            # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
-            x, P, _F = self._predict(self.x, self.P.reshape(-1, order="F"), self.u, self.p, h, self.q)  # type: ignore[arg-type]
+            x, P, _F = self._predict(self.x, self.P.reshape(-1, order="F"), self.u, self.p, h, self.q)
             self.x, self.P = x.copy(), P.copy()
         self.t = t
 

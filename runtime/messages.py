@@ -30,7 +30,7 @@ def setup_logging(verbosity: int, stream: TextIO | None = None) -> None:
         LOG.removeHandler(h)
     handler = logging.StreamHandler(stream if stream is not None else sys.stderr)
     handler.setFormatter(_Format())
-    handler._robofish_cli = True  # type: ignore[attr-defined]
+    handler._robofish_cli = True  # type: ignore[attr-defined]  # our marker on a stdlib handler (removed above)
     LOG.addHandler(handler)
     LOG.setLevel(_LEVELS[max(-1, min(1, verbosity))])
     LOG.propagate = False

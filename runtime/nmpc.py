@@ -200,8 +200,7 @@ class NMPCController:
         xk = np.array(x, dtype=float)
         n = self.options.n_rk4
         for _ in range(n):
-            # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
-            (xn,) = self._rk4(xk, u, self.p, span / n)  # type: ignore[arg-type]
+            (xn,) = self._rk4(xk, u, self.p, span / n)
             xk = xn.copy()
         return xk
 

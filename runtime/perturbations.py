@@ -157,8 +157,7 @@ class CurrentResolvedPlant(ResolvedPlant):
     def _one_beat(self, x: np.ndarray, t0: float, tail: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         w0, w1 = self.current.velocity(t0), self.current.velocity(t0 + self.t_beat)
         self._cur[:2], self._cur[2:] = w0, (w1 - w0) / self.t_beat
-        # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
-        _, x_sub, x_mean = self._beat_w(x, np.float64(t0), tail, self.p, self._cur)  # type: ignore[arg-type]
+        _, x_sub, x_mean = self._beat_w(x, np.float64(t0), tail, self.p, self._cur)
         return x_sub.copy(), x_mean.copy()
 
 

@@ -78,9 +78,8 @@ def thrust_feedforward_gain(p: np.ndarray) -> float:
     f = G.averaged_dynamics
     x = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0])
     p = np.asarray(p, dtype=float)
-    # the generated call is typed to return the base Result (typed per function by issue 13 part B)
-    d0 = f(x, np.zeros(2), p).xdot  # type: ignore[attr-defined]
-    d1 = f(x, np.array([1.0, 0.0]), p).xdot  # type: ignore[attr-defined]
+    d0 = f(x, np.zeros(2), p).xdot
+    d1 = f(x, np.array([1.0, 0.0]), p).xdot
     b1 = d1[3] - d0[3]  # K_f c7 w_a^2
     if not b1 > 0:
         used = ", ".join(f"{n} = {p[G.PARAM_NAMES.index(n)]:g}"

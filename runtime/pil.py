@@ -19,7 +19,7 @@ import subprocess
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Any
+from typing import IO
 
 import numpy as np
 
@@ -43,7 +43,7 @@ def expected_dims() -> tuple[int, ...]:
     controller_step_integral and reference_governor (the firmware must match)."""
     sizes = {}
     for fn in ("reference_governor", "controller_step_integral", "controller_step"):
-        spec: dict[str, Any] = G.FUNCTIONS[fn]
+        spec = G.FUNCTIONS[fn]
         sizes.update({n: s for n, s, *_ in (*spec["inputs"], *spec["outputs"])})
     return tuple(sizes[n] for n in _DIM_NAMES)
 

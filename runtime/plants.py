@@ -107,8 +107,7 @@ class AveragedPlant:
         xs = np.empty((6, n))
         xk = x
         for i in range(n):
-            # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
-            (xk,) = self._rk4(xk, u, self.p, h)  # type: ignore[arg-type]
+            (xk,) = self._rk4(xk, u, self.p, h)
             xs[:, i] = xk  # copies out of the generated buffer
             xk = xs[:, i]
         return xs

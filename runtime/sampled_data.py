@@ -153,8 +153,7 @@ class OneHoldMap:
             nb = self.plant.beats_per_hold(self.hold)
             xk, j_end = np.ascontiguousarray(x, float), np.hstack([np.eye(6), np.zeros((6, 2))])
             for b in range(nb):
-                # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
-                beat = self._beat(xk, np.float64(b * self.plant.t_beat), tail, self.p)  # type: ignore[arg-type]
+                beat = self._beat(xk, np.float64(b * self.plant.t_beat), tail, self.p)
                 x_end, x_mean, je, jm = (a.copy() for a in beat)
                 # chain: d(end of beat b)/d(x0, tail) = je_x d(start)/d(x0, tail) + [0 | je_tail]
                 j_mean = jm[:, :6] @ j_end + np.hstack([np.zeros((6, 6)), jm[:, 6:]])
@@ -166,10 +165,9 @@ class OneHoldMap:
         xk, j = np.ascontiguousarray(x, float), np.hstack([np.eye(6), np.zeros((6, 2))])
         for _ in range(plant.n_sub):
             if jacobian:
-                # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
-                jk = self._rk4_jac(xk, u, self.p, np.float64(h))[0].copy()  # type: ignore[arg-type]
+                jk = self._rk4_jac(xk, u, self.p, np.float64(h))[0].copy()
                 j = jk[:, :6] @ j + np.hstack([np.zeros((6, 6)), jk[:, 6:]])
-            xk = self._rk4(xk, u, self.p, np.float64(h))[0].copy()  # type: ignore[arg-type]
+            xk = self._rk4(xk, u, self.p, np.float64(h))[0].copy()
         return xk, xk, (j, j)
 
     def __call__(self, z: np.ndarray) -> np.ndarray:

@@ -45,7 +45,7 @@ class ChannelIntegralController(BacksteppingController):
         self._vm = fn
         self.name = "integral_channel"
 
-        def step(*args: np.ndarray) -> tuple[np.ndarray, ...]:
+        def step(*args: np.ndarray | float) -> tuple[np.ndarray, ...]:
             return tuple(np.asarray(r.full()).ravel() for r in self._vm.call([ca.DM(a) for a in args]))
 
         self._step = step
@@ -113,8 +113,7 @@ def steady_errors(candidate: str | None, ki: np.ndarray | None, tr: trj.Trajecto
     lag = 2 * math.pi / P[-1] / 2 if ctrl.ref_at_estimate_time else 0.0
     for j in np.nonzero(r.t[:-1] > r.t[-1] - 20)[0]:
         out = law(r.x_hat[:, j], np.zeros(4), tr.jet(r.t[j] - lag), P, G.DEFAULT_GAINS)
-        # the generated call is typed to return the base Result (typed per function by issue 13 part B)
-        rows.append((out.Xe, out.Ye, out.Ze))  # type: ignore[attr-defined]
+        rows.append((out.Xe, out.Ye, out.Ze))
     xe, ye, ze = np.mean(rows, axis=0)
     return 100 * xe, 100 * ye, ze
 

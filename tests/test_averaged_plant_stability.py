@@ -31,8 +31,7 @@ def box_grid(n_v: int, n_w: int) -> list[np.ndarray]:
 def _reference(x: np.ndarray, u: np.ndarray, holds: int, n: int = 512) -> np.ndarray:
     rk4 = G.averaged_rk4.fast
     for _ in range(holds * n):
-        # generated fast() is annotated ndarray-only, scalars work (typed by issue 13 part B)
-        (x,) = rk4(x, u, G.DEFAULT_PARAMS, HOLD / n)  # type: ignore[arg-type]
+        (x,) = rk4(x, u, G.DEFAULT_PARAMS, HOLD / n)
         x = x.copy()
     return x
 

@@ -107,8 +107,7 @@ def test_eta_singular_is_flagged_and_finite():
     from scipy.optimize import brentq
 
     def eta(xa: float) -> float:
-        # the generated call is typed to return the base Result (typed per function by issue 13 part B)
-        return backstepping_law(np.array([xa, 0, 0, 0.02, 0, 0]), LAM, REF, DEFAULT_PARAMS, DEFAULT_GAINS).eta  # type: ignore[attr-defined]
+        return backstepping_law(np.array([xa, 0, 0, 0.02, 0, 0]), LAM, REF, DEFAULT_PARAMS, DEFAULT_GAINS).eta
 
     xs = brentq(eta, 0.0, 0.5, xtol=1e-15)
     assert 0.1 < xs < 0.15

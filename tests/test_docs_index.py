@@ -114,8 +114,7 @@ def test_derivation_references_exist(tok):
 
 def _outputs(function: str) -> dict[str, list[str]]:
     """Output name -> element names of a generated function (from the generated signatures)."""
-    # generated FUNCTIONS is an untyped dict literal, its values inferred as object (typed by issue 13 part B)
-    return {o[0]: list(o[4]) for o in G.FUNCTIONS[function]["outputs"]}  # type: ignore[attr-defined]
+    return {o[0]: list(o[4]) for o in G.FUNCTIONS[function]["outputs"]}
 
 
 def _generated_function(tok: str) -> str:

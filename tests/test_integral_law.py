@@ -103,8 +103,7 @@ def test_integral_law_rates_match_sympy():
 def _closed_loop_rhs(k, ki, ref_of_t, saturate: bool):
     """[x (6), lam (4), xi (2)] under the continuous-time integral law (xi' = g(e) as derived)."""
     law, dyn, aux, inv = G.backstepping_law_integral.fast, G.averaged_dynamics.fast, G.aux_rhs.fast, G.tail_inverse.fast
-    # generated FUNCTIONS is an untyped dict literal, its values inferred as object (typed by issue 13 part B)
-    idx_v, idx_xi = 0, [o[0] for o in G.FUNCTIONS["backstepping_law_integral"]["outputs"]].index("xi_dot")  # type: ignore[attr-defined]
+    idx_v, idx_xi = 0, [o[0] for o in G.FUNCTIONS["backstepping_law_integral"]["outputs"]].index("xi_dot")
 
     def rhs(t: float, z: np.ndarray) -> np.ndarray:
         x, lam, xi, ref = z[:6], z[6:10], z[10:], ref_of_t(t)

@@ -24,6 +24,7 @@ import sympy as sp
 from ..lyapunov import gain_conditions, integral_gain_conditions
 from ..params import GAIN_NAMES, GAIN_PRESET_NOTES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAMS, Entry
 from . import api_tables
+from . import pyformat  # the Python templates' filters
 from .c_api import render_c_api
 from .domain import CFG_RULES, GOV_RULES, HOLD, checks_for, combination_rules
 from .emit_c import CASADI_VERSION, emit
@@ -55,6 +56,13 @@ def environment() -> jinja2.Environment:
         lstrip_blocks=False,
     )
     env.filters["pyrepr"] = repr
+    # the Python templates' literals and docstrings, wrapped at 120 columns (derivation/codegen/pyformat.py)
+    env.filters["pyfmt"] = pyformat.pyfmt
+    env.filters["pystr"] = pyformat.pystr
+    env.filters["wraptext"] = pyformat.wraptext
+    env.filters["tuple"] = tuple
+    env.filters["preset_value"] = lambda name, over, entries: over.get(name, next(e.default for e in entries
+                                                                                  if e.name == name))
     return env
 
 
