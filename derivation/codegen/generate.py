@@ -61,8 +61,6 @@ def environment() -> jinja2.Environment:
     env.filters["pystr"] = pyformat.pystr
     env.filters["wraptext"] = pyformat.wraptext
     env.filters["tuple"] = tuple
-    env.filters["preset_value"] = lambda name, over, entries: over.get(name, next(e.default for e in entries
-                                                                                  if e.name == name))
     return env
 
 
