@@ -1,12 +1,13 @@
 """Host C tests of the generated API (``make c-test``).
 
 For double and float32, without and with ``-DROBOFISH_WITH_INTEGRAL`` (the integral law and the governor): compile
-``generated/c`` (api/, kernels/, test/: the API, its CasADi files and the copied harness) with ``-std=c99 -Wall -Wextra -Werror -pedantic`` (float32 also
-``-Wdouble-promotion``), once with AddressSanitizer + UndefinedBehaviorSanitizer (``-fno-sanitize-recover=all``) and
-run the API checks and golden vectors (the integral build also the integral law's golden vectors; the plain build
-checks ERR_NOT_BUILT); once at -O2 without sanitizers for the ns/step benchmark. Also compiles a C++11 file
-calling ``robofish_init``/``robofish_step`` and links it against the C-compiled API and CasADi objects (both
-precisions; proves the ``extern "C"`` guards). Exit status non-zero on any failure.
+``generated/c`` (api/, kernels/, test/: the API, its CasADi files and the copied harness) with ``-std=c99 -Wall
+-Wextra -Werror -pedantic`` (float32 also ``-Wdouble-promotion``), once with AddressSanitizer +
+UndefinedBehaviorSanitizer (``-fno-sanitize-recover=all``) and run the API checks and golden vectors (the integral
+build also the integral law's golden vectors; the plain build checks ERR_NOT_BUILT); once at -O2 without sanitizers
+for the ns/step benchmark. Also compiles a C++11 file calling ``robofish_init``/``robofish_step`` and links it against
+the C-compiled API and CasADi objects (both precisions; proves the ``extern "C"`` guards). Exit status non-zero on any
+failure.
 """
 
 from __future__ import annotations
@@ -19,7 +20,10 @@ import shutil
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from _common import API, DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, SANITIZE, STRICT, TEST, VARIANTS, Timer, check_generated, golden, includes, log, run  # noqa: E402
+from _common import (  # noqa: E402
+    API, DEFAULT_BUILD, DEFAULT_GEN, INTEGRAL_DEFS, SANITIZE, STRICT, TEST, VARIANTS, Timer, check_generated, golden,
+    includes, log, run,
+)
 
 
 def build_host(gen: pathlib.Path, out: pathlib.Path, v, *, sanitize: bool, opt: str = "-O1", cc: str = "gcc",
@@ -54,7 +58,8 @@ int main()
     ref[ROBOFISH_REF_X_R1] = static_cast<robofish_real>(0.05);
     ref[ROBOFISH_REF_U_R] = static_cast<robofish_real>(0.05);
     int st = robofish_step(&c, x, ref, cfg[ROBOFISH_CFG_DT], tail);
-    std::printf("cxx [%s]: status 0x%x (%s) tail %g %g\n", ROBOFISH_PRECISION, static_cast<unsigned>(st), robofish_status_str(st),
+    std::printf("cxx [%s]: status 0x%x (%s) tail %g %g\n", ROBOFISH_PRECISION, static_cast<unsigned>(st),
+                robofish_status_str(st),
                 static_cast<double>(tail[0]), static_cast<double>(tail[1]));
     return (st & ROBOFISH_ERR_MASK) ? 2 : 0;
 }
@@ -77,7 +82,22 @@ def cxx_link_check(gen: pathlib.Path, out: pathlib.Path) -> str:
             run(["gcc", *STRICT, *v.defs, "-O1", *includes(gen), "-c", c_src, "-o", o])
             objs.append(o)
         main_o = out / f"cxx_{v.tag}_main.o"
-        run([cxx, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic", *v.defs, *includes(gen), "-c", src, "-o", main_o])
+        run(
+            [
+                cxx,
+                "-std=c++11",
+                "-Wall",
+                "-Wextra",
+                "-Werror",
+                "-pedantic",
+                *v.defs,
+                *includes(gen),
+                "-c",
+                src,
+                "-o",
+                main_o,
+            ]
+        )
         exe = out / f"cxx_{v.tag}"
         run([cxx, main_o, *objs, "-lm", "-o", exe])
         log(run([exe]).stdout.strip())
@@ -112,7 +132,9 @@ def main(argv=None) -> int:
                 ok = False
                 log(p.stderr.strip())
             rr = r.setdefault("integral build", {}) if integral else r
-            m = re.search(r"max err tail (\S+) .*?u/v/lam_next (\S+) .*?flag differences (\d+), failures (\d+)", p.stdout)
+            m = re.search(
+                r"max err tail (\S+) .*?u/v/lam_next (\S+) .*?flag differences (\d+), failures (\d+)", p.stdout
+            )
             rr.update(rc=p.returncode, seconds=round(t.s, 2))
             if m:
                 rr.update(max_err_tail=float(m.group(1)), max_err_other=float(m.group(2)), flag_diff=int(m.group(3)),

@@ -7,7 +7,8 @@
 | rv32 | RISC-V rv32imafc | virt | float32 in hardware (F), double in software | picolibc 1.8 (Debian) |
 
 Every target runs the test and PIL firmware under ``-icount shift=0`` with semihosting (exit status, stdio, the
-PIL link). Instruction counters: SysTick on the Cortex-M boards, minstret on RISC-V (generated/c/test/robofish_fw_port.h).
+PIL link). Instruction counters: SysTick on the Cortex-M boards, minstret on RISC-V
+(generated/c/test/robofish_fw_port.h).
 """
 
 from __future__ import annotations
@@ -64,7 +65,9 @@ class Target:
     def qemu_cmd(self, elf: pathlib.Path) -> list[str]:
         return [*self.qemu, "-kernel", str(elf)]
 
-    def startup_objects(self, run, gen: pathlib.Path, out: pathlib.Path, opt: str, *, stdio: bool) -> list[pathlib.Path]:
+    def startup_objects(
+        self, run, gen: pathlib.Path, out: pathlib.Path, opt: str, *, stdio: bool
+    ) -> list[pathlib.Path]:
         """Startup object(s) to link: the generated Cortex-M startup (Arm; ``gen``/test/, gen = generated/c), none
         on RISC-V (picolibc's crt0)."""
         if not self.arm:

@@ -24,6 +24,7 @@ import sympy as sp
 from ..lyapunov import gain_conditions, integral_gain_conditions
 from ..params import GAIN_NAMES, GAIN_PRESET_NOTES, GAIN_PRESETS, GAINS, GOVERNOR, INTEGRAL_GAINS, PARAMS, Entry
 from . import api_tables
+from . import pyformat  # the Python templates' filters
 from .c_api import render_c_api
 from .domain import CFG_RULES, GOV_RULES, HOLD, checks_for, combination_rules
 from .emit_c import CASADI_VERSION, emit
@@ -55,6 +56,11 @@ def environment() -> jinja2.Environment:
         lstrip_blocks=False,
     )
     env.filters["pyrepr"] = repr
+    # the Python templates' literals and docstrings, wrapped at 120 columns (derivation/codegen/pyformat.py)
+    env.filters["pyfmt"] = pyformat.pyfmt
+    env.filters["pystr"] = pyformat.pystr
+    env.filters["wraptext"] = pyformat.wraptext
+    env.filters["tuple"] = tuple
     return env
 
 
@@ -244,7 +250,7 @@ def generate(out: Path) -> list[Path]:
         "c_sources_f32": c_sources_f32,
         "source_sha256": digest(c_sources),
         "source_sha256_f32": digest(c_sources_f32),
-        "c_include_dirs": list(ROLES),  # the shared library's -I folders (sim_loop.c includes kernel headers)
+        "c_include_dirs": ROLES,  # the shared library's -I folders (sim_loop.c includes kernel headers)
         "params": PARAMS,
         "gains": GAINS,
         "integral_gains": INTEGRAL_GAINS,
