@@ -1,7 +1,8 @@
 """The generated functions: a flat registry of small builders, one per function, in generation order.
 
 Each builder returns the typed ``FunctionSpec`` (spec.py) of one function: its input ports by name
-(ports.INPUTS), its outputs as (Port, SX) pairs, its doc and precisions. The maths lives in law.py (the laws and
+(ports.INPUTS), its outputs as (Port, SX) pairs, its doc, precisions and role (spec.KERNEL, the default: the
+controller's functions the C API and a firmware call; spec.SIM: host only). The maths lives in law.py (the laws and
 the controller period), numerics.py (tail inversion, matrix exponential / zero-order hold, RK4) and guards.py;
 the builders only choose inputs and name outputs. Adding an output to a function is one line in its builder:
 the C, the Python callables, their result types, the docs' port lists and the C API's index macros all follow

@@ -1,4 +1,4 @@
-"""The typed spec of one generated function: its CasADi Function, typed ports, doc, precisions, sizes.
+"""The typed spec of one generated function: its CasADi Function, typed ports, doc, precisions, role, sizes.
 
 ``make(name, inputs, outputs, doc)`` is the one constructor the builders of functions.py use: inputs are port
 names of ``ports.INPUTS`` with their CasADi symbols, outputs ``(Port, SX)`` pairs (densified: the C buffers hold
