@@ -151,6 +151,11 @@ INTEGRAL_GAIN_CONDITIONS = (
 )
 
 
+def _quoted(names: list[str]) -> str:
+    """'a', 'b': element names for a message (as the single-name messages quote them)."""
+    return ", ".join(f"'{n}'" for n in names)
+
+
 def _in_precision(v: np.ndarray, names: tuple[str, ...], what: str, dtype: type) -> np.ndarray:
     """``v`` as the generated code of precision ``dtype`` sees it; ValueError naming non-finite elements
     (including finite float64 values that overflow ``dtype``)."""
@@ -164,8 +169,8 @@ def _in_precision(v: np.ndarray, names: tuple[str, ...], what: str, dtype: type)
     bad = [n for n, x in zip(names, q) if not np.isfinite(x)]
     if bad:
         over = [n for n, a, x in zip(names, v, q) if np.isfinite(a) and not np.isfinite(x)]
-        why = f" ({over} overflow {np.dtype(dtype).name})" if over else ""
-        raise ValueError(f"{what} {bad} must be finite{why}")
+        why = f" ({_quoted(over)} overflow {np.dtype(dtype).name})" if over else ""
+        raise ValueError(f"{what} {_quoted(bad)} must be finite{why}")
     return q
 
 
@@ -209,7 +214,7 @@ def _vector(names: tuple[str, ...], defaults: np.ndarray, overrides: dict[str, f
                 raise ValueError(f"{what} '{n}' must be a number, got {overrides[n]!r}") from None
     bad = [n for n, x in zip(names, out) if not np.isfinite(x)]
     if bad:
-        raise ValueError(f"{what} {bad} must be finite")
+        raise ValueError(f"{what} {_quoted(bad)} must be finite")
     return out
 
 
@@ -317,7 +322,7 @@ def validate_integral_gains(ki: np.ndarray, dtype: type = np.float64) -> np.ndar
     q = _scalars(_in_precision(ki, INTEGRAL_GAIN_NAMES, "integral gains", dtype), dtype)
     bad = [n for n, x in zip(INTEGRAL_GAIN_NAMES, q) if not x > 0]
     if bad:
-        raise ValueError(f"integral gains {bad} must be finite and > 0")
+        raise ValueError(f"integral gains {_quoted(bad)} must be finite and > 0")
     return ki
 
 

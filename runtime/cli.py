@@ -25,9 +25,11 @@ import argparse
 import dataclasses
 import json
 import logging
+import math
 import sys
 import tomllib
 from pathlib import Path
+from typing import NoReturn
 
 from . import messages
 from .messages import LOG
@@ -87,6 +89,14 @@ def _names(units: tuple[str, ...], names: tuple[str, ...]) -> str:
     return ", ".join(f"{n} [{u}]" if u else n for n, u in zip(names, units))
 
 
+class _OneLineErrors(argparse.ArgumentParser):
+    """argparse with a one-line usage error (``PROG: error: ...``, exit 2) instead of the whole usage block; the
+    sub-command parsers inherit it (add_subparsers uses the parent's class)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def _parser() -> argparse.ArgumentParser:
     from robofish import generated as G
 
@@ -96,12 +106,12 @@ def _parser() -> argparse.ArgumentParser:
     from .scenario import CONTROLLER_PRESETS, PLANTS, Scenario, controller_names
 
     fmt = argparse.RawDescriptionHelpFormatter
-    common = argparse.ArgumentParser(add_help=False)
+    common = _OneLineErrors(add_help=False)
     common.add_argument("-q", "--quiet", action="count", default=0,
                         help="errors only: no notes, warnings or progress bar")
     common.add_argument("-v", "--verbose", action="count", default=0,
                         help="details on stderr: backend and cache folder, settings used, files written")
-    ap = argparse.ArgumentParser(
+    ap = _OneLineErrors(
         prog="robofish", formatter_class=fmt,
         description="Backstepping vs PI trajectory tracking for a tail-actuated robotic fish (Castano & Tan): "
                     "reproduce the paper's study, simulate one run, check a gain set, run sweeps and the "
@@ -162,7 +172,8 @@ def _parser() -> argparse.ArgumentParser:
                         + _names(G.parameters.PARAM_UNITS, G.PARAM_NAMES))
     s.add_argument("--x0", type=float, nargs=6, metavar=("X", "Y", "PSI", "VX", "VY", "WZ"),
                    help="initial state (m, m, rad, m/s, m/s, rad/s); default: drawn from --seed as a study trial")
-    s.add_argument("--duration", type=float, metavar="S", help=f"simulated time (s, default {d.duration:g})")
+    s.add_argument("--duration", type=float, metavar="S",
+                   help=f"simulated time (s, default {d.duration:g}; rounded up to whole holds, with a note)")
     s.add_argument("--seed", type=int, metavar="N", help=f"seed of the random start without --x0 (default {d.seed})")
     s.add_argument("--t-s", dest="t_s", type=float, metavar="S",
                    help=f"controller period (s, default {d.t_s:g}; the resolved plant holds whole tail beats)")
@@ -334,6 +345,14 @@ def _say_created(path: str) -> None:
         LOG.info("creating folder %s", parent)
 
 
+def _note_rounded_duration(duration: float, hold: float) -> None:
+    """A note when the run covers more than ``duration`` (s): the loop runs whole holds of ``hold`` s."""
+    n = max(1, math.ceil(duration / hold - 1e-9))
+    if n * hold > duration * (1 + 1e-9):
+        LOG.info("simulating %.6g s: the duration %.6g s is rounded up to whole holds of %.6g s", n * hold, duration,
+                 hold)
+
+
 def _simulate(args: argparse.Namespace, router: messages.WarningRouter) -> int:
     from .result import format_metrics
     from .scenario import Scenario
@@ -349,6 +368,7 @@ def _simulate(args: argparse.Namespace, router: messages.WarningRouter) -> int:
         LOG.debug("settings: %s", json.dumps({k: config[k] for k in ("gains_used", "hold_period", "estimator_used")},
                                              default=float))
         router.flush_gains()
+        _note_rounded_duration(sc.duration, float(config["hold_period"]))
         res, pil_note = sc.run(progress=progress), None
     status = "ok" if res.ok else f"FAILED at t = {res.fail_time:.2f} s: {res.fail_cause}"
     print(f"{sc.controller} / {res.config.get('trajectory')} / {sc.plant}: {status}")

@@ -68,7 +68,8 @@ def _need(module: str):
         return importlib.import_module(module)
     except ImportError:
         raise ValueError(f"robofish sweeps need {module.split('.')[0]} "
-                         "(install the extra: pip install -e '.[sweep]')") from None
+                         "(install the extra: pip install 'robofish[sweep]'; in a source checkout: make setup-python)"
+                         ) from None
 
 
 def trial_metrics(res) -> dict:

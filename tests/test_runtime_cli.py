@@ -171,7 +171,7 @@ def test_simulate_pi_tail_and_units_printed(capsys):
 
 
 def test_warning_once_quiet_and_verbose(capsys):
-    assert main(["simulate", "--duration", "3"]) == 0
+    assert main(["simulate", "--duration", "4"]) == 0  # 6 whole holds of 2/3 s: no rounding note
     err = [ln for ln in capsys.readouterr().err.strip().splitlines() if not ln.startswith("robofish: compiling")]
     assert len(err) == 1 and err[0].startswith("robofish: warning: gain preset 'paper' violates K_2*K_Ze"), err
     assert "sampled_data" in err[0] and "Warning:" not in err[0]
@@ -180,6 +180,23 @@ def test_warning_once_quiet_and_verbose(capsys):
     assert main(["simulate", "--duration", "3", "-v", "--preset", "sampled_data"]) == 0
     err = capsys.readouterr().err
     assert "settings:" in err and "K_1*K_Xe" in err and "K_2*K_Ze" not in err
+
+
+def test_duration_rounded_up_to_whole_holds_is_said(capsys):
+    assert main(["simulate", "--duration", "1e-9", "--preset", "sampled_data"]) == 0
+    err = capsys.readouterr().err
+    assert "robofish: simulating 0.666667 s: the duration 1e-09 s is rounded up to whole holds of 0.666667 s" in err
+    assert main(["simulate", "--duration", "1e-9", "-q"]) == 0
+    assert capsys.readouterr().err == ""
+
+
+def test_usage_errors_are_one_line(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["simulate", "--controller", "nope"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert exc.value.code == 2 and len(err) == 1, err
+    assert err[0].startswith("robofish simulate: error: argument --controller: invalid choice: 'nope'")
+    assert err[0].endswith("(see robofish simulate --help)")
 
 
 def test_reproduce_says_the_gain_conditions_once(tmp_path, capsys):

@@ -291,6 +291,7 @@ def build_context(ctx: dict[str, Any]) -> dict[str, Any]:
         "prefix": prefix,
         "PREFIX": prefix.upper(),
         "api_dir": API,
+        "kernel_dir": KERNEL,
         "test_dir": TEST,
         "include_dirs": list(API_INCLUDE_DIRS),
         "casadi_version": str(ctx["casadi_version"]),

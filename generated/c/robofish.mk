@@ -50,7 +50,8 @@ $(error ROBOFISH_INTEGRAL must be 0 or 1, not $(ROBOFISH_INTEGRAL))
 endif
 ROBOFISH_API_SRC := $(ROBOFISH_DIR)/api/robofish.c
 ROBOFISH_SRCS := $(ROBOFISH_API_SRC) $(ROBOFISH_GEN_SRC) $(ROBOFISH_INTEGRAL_SRC)
-ROBOFISH_CFLAGS := $(ROBOFISH_DEFS) -I$(ROBOFISH_DIR)/api -I$(ROBOFISH_DIR)/kernels# -fno-math-errno lets sqrtf compile to vsqrt.f32; do not use -ffast-math (NaN/inf checks rely on IEEE 754).
+ROBOFISH_CFLAGS := $(ROBOFISH_DEFS) -I$(ROBOFISH_DIR)/api -I$(ROBOFISH_DIR)/kernels
+# -fno-math-errno lets sqrtf compile to vsqrt.f32; do not use -ffast-math (NaN/inf checks rely on IEEE 754).
 ROBOFISH_SRC_CFLAGS := -std=c99 -fno-math-errno
 ROBOFISH_LDLIBS := -lm
 # Cortex-M4F hard float, and the test-board (mps2-an386 / QEMU) startup and linker script.
