@@ -25,7 +25,6 @@ import argparse
 import dataclasses
 import json
 import logging
-import math
 import sys
 import tomllib
 from pathlib import Path
@@ -347,7 +346,9 @@ def _say_created(path: str) -> None:
 
 def _note_rounded_duration(duration: float, hold: float) -> None:
     """A note when the run covers more than ``duration`` (s): the loop runs whole holds of ``hold`` s."""
-    n = max(1, math.ceil(duration / hold - 1e-9))
+    from .loop import hold_count
+
+    n = hold_count(duration, hold)
     if n * hold > duration * (1 + 1e-9):
         LOG.info("simulating %.6g s: the duration %.6g s is rounded up to whole holds of %.6g s", n * hold, duration,
                  hold)

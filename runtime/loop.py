@@ -69,6 +69,11 @@ class RunBudget:
 _SECONDS_PER_STEP_MIN = 1.5e-7
 
 
+def hold_count(duration: float, hold: float) -> int:
+    """Updates a run of ``duration`` s makes with holds of ``hold`` s: whole holds, rounded up, at least one."""
+    return max(1, int(math.ceil(duration / hold - 1e-9)))
+
+
 def estimate_run(plant, duration: float, t_s: float, fine_per_hold: int = 8) -> tuple[float, float, float]:
     """(hold periods, plant RK4 steps, bytes) a run of ``duration`` s would need (inf for a zero hold period).
 
@@ -77,7 +82,7 @@ def estimate_run(plant, duration: float, t_s: float, fine_per_hold: int = 8) -> 
     (~240 B per sub-step). Checked against tracemalloc's peak: 80 vs 72 MB for 30 000 updates, 6.0 vs 5.8 MB
     for a hold of 20 000 sub-steps."""
     hold = plant.hold_period(t_s)
-    n = math.ceil(duration / hold - 1e-9) if hold > 0 else math.inf
+    n = hold_count(duration, hold) if hold > 0 else math.inf
     m = float(getattr(plant, "steps_per_hold", lambda _t: 1)(t_s))
     per_update = 8 * (18 + 10 + 4 + 11 + 12) + 1 + 4 * 112 + 32 + 3 * 8 * 9 * min(fine_per_hold, m)
     return n, n * m, n * per_update + 3 * 8 * 10 * m
@@ -260,7 +265,7 @@ def simulate(
     check_budget(plant, duration, t_s, budget, fine_per_hold)
     wall0 = time.perf_counter()
     hold = plant.hold_period(t_s)
-    n = max(1, int(math.ceil(duration / hold - 1e-9)))
+    n = hold_count(duration, hold)
     t_grid = hold * np.arange(n + 1)
     estimator = estimator or StateEstimator("latest")
     estimator.reset(x0)
