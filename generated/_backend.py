@@ -26,8 +26,9 @@ unchecked ``.batch(*arrays, threads=1)`` returns fresh output arrays of shape (N
 (``sim/robofish_batch.c``), optionally over ``threads`` POSIX threads; in double the rows are bit-identical to
 single calls.
 
-The C library is compiled on first use from generated/c/kernels and generated/c/sim (cc -O2 -std=c99 -fPIC
--shared; $CC if set) into a cache keyed by the sources' SHA-256, the first of these folders that works:
+The C library is compiled on first use from generated/c/kernels and generated/c/sim (``cc`` with ``CFLAGS``, plus
+``CFLAGS_FAST`` where the compiler accepts them; $CC if set) into a cache keyed by the sources' SHA-256 and the
+flags, the first of these folders that works:
 
 1. ``$ROBOFISH_CACHE`` if set and not empty;
 2. the user cache folder, as ``platformdirs.user_cache_dir("robofish")`` places it: ``$XDG_CACHE_HOME/robofish``
@@ -46,6 +47,7 @@ generated/casadi/*.casadi). ``cache_dir()`` is the folder in use.
 from __future__ import annotations
 
 import ctypes
+import hashlib
 import logging
 import os
 import shutil
@@ -138,6 +140,20 @@ def cache_dir(precision: str = "double") -> Path | None:
     return _CACHE_IN_USE.get(precision)
 
 
+# The library's compiler flags. CFLAGS_FAST changes no computed value: -fno-semantic-interposition lets the
+# compiler inline the library's own small functions (CasADi's casadi_sq, casadi_fabs, ...), which -fPIC otherwise
+# calls through the PLT (5-10 % of a batch of backstepping_law or of a resolved beat, `make bench`); compilers
+# that refuse it get CFLAGS alone.
+CFLAGS = ("-O2", "-std=c99", "-fPIC", "-shared", "-pthread")
+CFLAGS_FAST = ("-fno-semantic-interposition",)
+
+
+def _library_name(tag: str, digest: str) -> str:
+    """Cache file name of the library: the sources' digest and the flags (a change of either is a new file)."""
+    key = hashlib.sha256(" ".join((digest, *CFLAGS, *CFLAGS_FAST)).encode()).hexdigest()
+    return f"librobofish_{tag}_{key[:16]}.so"
+
+
 def _build(sources: tuple[str, ...], target: Path) -> None:
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
     if not cc:
@@ -145,11 +161,12 @@ def _build(sources: tuple[str, ...], target: Path) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         out = Path(tmp) / target.name
-        cmd = [
-            cc, "-O2", "-std=c99", "-fPIC", "-shared", "-pthread", *[f"-I{_HERE / 'c' / d}" for d in C_INCLUDE_DIRS],
-            "-o", str(out), *[str(_HERE / "c" / s) for s in sources], "-lm",
-        ]
-        subprocess.run(cmd, check=True, capture_output=True, text=True)
+        rest = [*[f"-I{_HERE / 'c' / d}" for d in C_INCLUDE_DIRS], "-o", str(out),
+                *[str(_HERE / "c" / s) for s in sources], "-lm"]
+        try:
+            subprocess.run([cc, *CFLAGS, *CFLAGS_FAST, *rest], check=True, capture_output=True, text=True)
+        except subprocess.CalledProcessError:
+            subprocess.run([cc, *CFLAGS, *rest], check=True, capture_output=True, text=True)
         os.replace(out, target)
 
 
@@ -179,7 +196,7 @@ def _load(sources: tuple[str, ...], digest: str, tag: str) -> tuple[ctypes.CDLL,
     symbol = Path(sources[0]).stem  # CasADi names each file's function after the file
     errors = []
     for d in _cache_dirs():
-        target = d / f"librobofish_{tag}_{digest[:16]}.so"
+        target = d / _library_name(tag, digest)
         try:
             if d == _private_tmp_dir():
                 _claim_private(d)

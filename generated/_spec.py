@@ -568,9 +568,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
                 ["X'", "Y'", "psi'", "V_cx'", "V_cy'", "omega_z'"],
             ),
         ),
-        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 76,
+        "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 49,
         "checks": (("params", ("p",)),),
-        "n_instructions": 548, "sympy_size": 7732, "has_f32": False,
+        "n_instructions": 415, "sympy_size": 7366, "has_f32": False,
     },
     "resolved_rk4": {
         "c_name": "robofish_resolved_rk4",
@@ -609,9 +609,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
                 ["X", "Y", "psi", "V_cx", "V_cy", "omega_z"],
             ),
         ),
-        "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 139,
+        "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 107,
         "checks": (("params", ("p",)),),
-        "n_instructions": 1906, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 1392, "sympy_size": 0, "has_f32": False,
     },
     "resolved_beat": {
         "c_name": "robofish_resolved_beat",
@@ -654,9 +654,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
                 ["X", "Y", "psi", "V_cx", "V_cy", "omega_z"],
             ),
         ),
-        "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2175,
+        "sz_arg": 16, "sz_res": 6, "sz_iw": 0, "sz_w": 2498,
         "checks": (("params", ("p",)),),
-        "n_instructions": 152448, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 90088, "sympy_size": 0, "has_f32": False,
     },
     "resolved_beat_sensitivity": {
         "c_name": "robofish_resolved_beat_sensitivity",
@@ -700,9 +700,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
             ("J_end", 6, 8, "d x_end / d(x, tail); columns X..omega_z, alpha_0, alpha_a (6 x 8)", []),
             ("J_mean", 6, 8, "d x_mean / d(x, tail) (6 x 8)", []),
         ),
-        "sz_arg": 19, "sz_res": 13, "sz_iw": 0, "sz_w": 9726,
+        "sz_arg": 19, "sz_res": 10, "sz_iw": 0, "sz_w": 9765,
         "checks": (("params", ("p",)),),
-        "n_instructions": 840064, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 529984, "sympy_size": 0, "has_f32": False,
     },
     "resolved_dynamics_tip": {
         "c_name": "robofish_resolved_dynamics_tip",
@@ -825,9 +825,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
                 ["X", "Y", "psi", "V_cx", "V_cy", "omega_z"],
             ),
         ),
-        "sz_arg": 16, "sz_res": 9, "sz_iw": 0, "sz_w": 2078,
+        "sz_arg": 16, "sz_res": 6, "sz_iw": 0, "sz_w": 2457,
         "checks": (("params", ("p",)),),
-        "n_instructions": 35136, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 33896, "sympy_size": 0, "has_f32": False,
     },
     "backstepping_law_integral": {
         "c_name": "robofish_backstepping_law_integral",
@@ -1319,9 +1319,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
                 ["X'", "Y'", "psi'", "V_cx'", "V_cy'", "omega_z'"],
             ),
         ),
-        "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 76,
+        "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 49,
         "checks": (("params", ("p",)),),
-        "n_instructions": 552, "sympy_size": 7734, "has_f32": False,
+        "n_instructions": 419, "sympy_size": 7368, "has_f32": False,
     },
     "resolved_beat_current": {
         "c_name": "robofish_resolved_beat_current",
@@ -1373,9 +1373,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
                 ["X", "Y", "psi", "V_cx", "V_cy", "omega_z"],
             ),
         ),
-        "sz_arg": 23, "sz_res": 9, "sz_iw": 0, "sz_w": 2451,
+        "sz_arg": 23, "sz_res": 9, "sz_iw": 0, "sz_w": 2427,
         "checks": (("params", ("p",)),),
-        "n_instructions": 182400, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 131264, "sympy_size": 0, "has_f32": False,
     },
     "controller_step_jacobian": {
         "c_name": "robofish_controller_step_jacobian",
@@ -1597,7 +1597,7 @@ C_SOURCES_F32 = (
     "sim/robofish_batch_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "36a362a41ebbe8e753e3a78015e3259e8d75736d37598ffe5ce25278c59ef715"
+SOURCE_SHA256 = "757b7369a74bd4e28b5080917202dfa24206458a882247783fdfe7c3f7f588a3"
 SOURCE_SHA256_F32 = "09133a87ea2913acc9be184397838588ea07e8d2589dcff1914cebc165f65c3d"
 C_INCLUDE_DIRS = ("kernels", "sim")
 

@@ -42,7 +42,7 @@ def private_cache(tmp_path, monkeypatch):
     monkeypatch.setattr(_backend, "_CACHE_IN_USE", {})
     monkeypatch.setattr(_backend, "C_SOURCES", (SOURCE,))
     monkeypatch.setattr(_backend, "SOURCE_SHA256", DIGEST)
-    return tmp_path / f"librobofish_d_{DIGEST[:16]}.so"
+    return tmp_path / _backend._library_name("d", DIGEST)
 
 
 @pytest.mark.parametrize("content", [b"this is not an ELF file at all" * 10, b"\x7fELF\x02", "foreign"])
@@ -65,9 +65,26 @@ def test_unbuildable_library_falls_back_to_the_vm_with_a_warning(private_cache, 
         _backend.GeneratedFunction("tail_map", backend="c")
 
 
+def test_a_compiler_refusing_the_fast_flags_gets_the_base_flags(private_cache, monkeypatch, tmp_path):
+    """A compiler that rejects CFLAGS_FAST still builds the library (with CFLAGS alone), and the cache name
+    changes with the flags (a library built with other flags is never loaded for these)."""
+    wrapper = tmp_path / "cc_no_fast"
+    real = shutil.which("cc") or shutil.which("gcc")
+    wrapper.write_text("#!/bin/sh\n"
+                       "for a in \"$@\"; do case $a in -fno-semantic-interposition) exit 1;; esac; done\n"
+                       f'exec {real} "$@"\n')
+    wrapper.chmod(0o755)
+    monkeypatch.setenv("CC", str(wrapper))
+    f = _backend.GeneratedFunction("tail_map")
+    assert f.backend == "c" and private_cache.exists()
+    np.testing.assert_array_equal(f(TAIL).u, G.load("tail_map", backend="vm")(TAIL).u)
+    monkeypatch.setattr(_backend, "CFLAGS_FAST", ())
+    assert _backend._library_name("d", DIGEST) != private_cache.name
+
+
 def test_import_succeeds_with_a_corrupted_cache_file(tmp_path):
     """End to end, as reported: a truncated library in the cache no longer breaks the import."""
-    name = f"librobofish_d_{_backend.SOURCE_SHA256[:16]}.so"
+    name = _backend._library_name("d", _backend.SOURCE_SHA256)
     (tmp_path / name).write_bytes(b"\x7fELF")
     env = dict(os.environ, ROBOFISH_CACHE=str(tmp_path))
     code = "import robofish.generated as g; print(g.controller_step.backend, g.tail_map([0.1, 0.4]).u[0])"

@@ -12,8 +12,10 @@ import sympy as sp
 from robofish.derivation.params import DEFAULT_PARAMS, P, P_VECTOR, derived_constants
 from robofish.derivation.resolved_model import (
     VARIANTS,
+    _integral_term,
     generalized_system,
     resolved_dynamics,
+    solve_staged,
     tail_tip_kinematics,
 )
 from robofish.derivation.symbols import ALPHA_JET, STATE
@@ -77,6 +79,43 @@ def test_mass_matrix_symmetric_positive():
     Mf = sp.lambdify([ALPHA_JET, P_VECTOR], M, "numpy")
     for a in np.deg2rad([-80, -30, 0, 25, 60]):
         assert np.all(np.linalg.eigvalsh(np.array(Mf([a, 0, 0], PV), float)) > 0)
+
+
+def _random_points(n, seed=11):
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        x = rng.normal(size=6) * [1, 1, 3, 0.3, 0.05, 1.5]
+        jet = rng.normal(size=3) * [0.5, 3, 20]
+        yield x, jet
+
+
+def test_factored_added_mass_term_equals_the_expanded_one():
+    """generalized_system takes A = d f_int / d acc and f_int(acc = 0) of the unexpanded tail added-mass term;
+    the expanded form through linear_eq_to_matrix (f_int = A acc - rest) is the same system."""
+    acc = sp.symbols("a_vx a_vy a_wz", real=True)
+    f_int = _integral_term(STATE, ALPHA_JET, acc)
+    A_exp, rest = sp.linear_eq_to_matrix(list(sp.expand(f_int)), list(acc))
+    M, b = generalized_system("added_mass")
+    M_ref = sp.diag(*[getattr(derived_constants(), n) for n in ("m1", "m2", "J3")]) - A_exp
+    args = [STATE, ALPHA_JET, P_VECTOR]
+    f_new = sp.lambdify(args, [M, b], "numpy")
+    b_rest = generalized_system("tip")[1]
+    f_ref = sp.lambdify(args, [M_ref, b_rest - rest], "numpy")
+    for x, jet in _random_points(50):
+        (m1, b1), (m2, b2) = f_new(x, jet, PV), f_ref(x, jet, PV)
+        np.testing.assert_allclose(np.array(m1, float), np.array(m2, float), rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(np.array(b1, float).ravel(), np.array(b2, float).ravel(), rtol=1e-11, atol=1e-13)
+
+
+def test_staged_solve_is_the_lu_solution():
+    """solve_staged(M, b) is M^-1 b: M times it gives b, and it equals SymPy's LUsolve of the same system."""
+    M, b = generalized_system("added_mass")
+    args = [STATE, ALPHA_JET, P_VECTOR]
+    f = sp.lambdify(args, [M, b, solve_staged(M, b), M.LUsolve(b)], "numpy")
+    for x, jet in _random_points(50):
+        m, bv, staged, lu = (np.array(v, float) for v in f(x, jet, PV))
+        np.testing.assert_allclose(m @ staged.ravel(), bv.ravel(), rtol=1e-10, atol=1e-12 * np.abs(bv).max())
+        np.testing.assert_allclose(staged, lu, rtol=1e-10, atol=1e-14)
 
 
 def test_bad_variant():

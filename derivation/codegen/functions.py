@@ -11,6 +11,7 @@ from the spec.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from functools import lru_cache, cache
 
@@ -24,7 +25,7 @@ from ..reference import path_quantities, path_speed_jet as _path_speed_jet
 from ..tracking import BacksteppingDesign, aux_rhs_expressions, error_definitions
 from .guards import N_SUB_BEAT, guarded_jet
 from .law import LawGraph, StepGraph, Symbols, governor_graph, law_graph, step_graph, step_of, zeta_of
-from .numerics import aux_zoh, inv3, rk4, u_of_tail
+from .numerics import aux_zoh, inv3, rk4, rk4_stages, u_of_tail
 from .numerics import tail_inverse as invert_tail
 from .ports import FLAGS, INPUTS, LAM, TAIL, U, V, X, XI, matrix, scalar, vector
 from .spec import DOUBLE, SIM, FunctionSpec, Output, make, make_mx, sympy_size
@@ -515,17 +516,47 @@ def _beat_means(x_sub: ca.MX, x0: ca.MX) -> tuple[ca.MX, ca.MX]:
     return x_end, (ca.sum2(x_sub) - x_end / 2 + x0 / 2) / N_SUB_BEAT
 
 
-def resolved_beat(variant: str = "added_mass") -> FunctionSpec:
-    """One beat as a loop in the generated C (mapaccum over an MX graph), not unrolled."""
-    sfx = _RESOLVED_SFX[variant]
-    step = _resolved(variant)[4]
-    xs, ts = ca.SX.sym("xs", 6), ca.SX.sym("ts")
+def _phase_table() -> ca.Function:
+    """sin and cos of the tail phase omega_a t at the start, middle and end of each RK4 step of a beat from t0
+    (6 x N_SUB_BEAT), by the angle sum from sin/cos(omega_a t0) and the constant sin/cos of 2 pi j / (2 N): one
+    sincos per beat instead of three per step (the same values to rounding)."""
+    t0, p_s = ca.SX.sym("t0"), ca.SX.sym("p_s", len(PARAMS))
+    ph0 = p_s[_OMEGA_INDEX] * t0
+    s0, c0 = ca.sin(ph0), ca.cos(ph0)
+    th = [2 * math.pi * j / (2 * N_SUB_BEAT) for j in range(2 * N_SUB_BEAT + 1)]
+    s = [s0 * math.cos(a) + c0 * math.sin(a) if j else s0 for j, a in enumerate(th)]
+    c = [c0 * math.cos(a) - s0 * math.sin(a) if j else c0 for j, a in enumerate(th)]
+    cols = [ca.vertcat(s[2 * i], c[2 * i], s[2 * i + 1], c[2 * i + 1], s[2 * i + 2], c[2 * i + 2])
+            for i in range(N_SUB_BEAT)]
+    return ca.Function("robofish_beat_phase", [t0, p_s], [ca.horzcat(*cols)], {"cse": True})
+
+
+def _beat_step(variant: str) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
+    """Symbols (x, tail, p, ph) and the RK4 step of the beat loops: resolved_rk4's step with the tail phase's
+    sin/cos at its start, middle and end given (ph, a column of ``_phase_table``)."""
+    inp, _, xdot, _, _ = _resolved(variant)
+    f_res = ca.Function("f_res", [inp["x"], inp["alpha_jet"], inp["p"]], [xdot])
+    xs, ph = ca.SX.sym("xs", 6), ca.SX.sym("ph", 6)
     tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
-    hb = 2 * ca.pi / p_s[_OMEGA_INDEX] / N_SUB_BEAT
-    body = ca.Function(f"robofish_beat_body{sfx}", [xs, ts, tail_s, p_s], [step(xs, ts, hb, tail_s, p_s), ts + hb])
-    acc = body.mapaccum(f"robofish_beat_loop{sfx}", N_SUB_BEAT, [0, 1], [0, 1])
+    w = p_s[_OMEGA_INDEX]
+    a0, aa = tail_s[0], tail_s[1]
+
+    def rhs(xx: ca.SX, sc: tuple[ca.SX, ca.SX]) -> ca.SX:  # eq. 1 from sin/cos of the phase
+        return f_res(xx, ca.vertcat(a0 + aa * sc[0], aa * w * sc[1], -aa * w * w * sc[0]), p_s)
+
+    hb = 2 * ca.pi / w / N_SUB_BEAT
+    return xs, tail_s, p_s, ph, rk4_stages(rhs, xs, hb, ((ph[0], ph[1]), (ph[2], ph[3]), (ph[4], ph[5])))
+
+
+def resolved_beat(variant: str = "added_mass") -> FunctionSpec:
+    """One beat as a loop in the generated C (mapaccum over an MX graph), not unrolled; the tail phase's sin/cos
+    at the RK4 stages from one table per beat (``_phase_table``), the step itself as resolved_rk4's."""
+    sfx = _RESOLVED_SFX[variant]
+    xs, tail_s, p_s, ph, x_next = _beat_step(variant)
+    body = ca.Function(f"robofish_beat_body{sfx}", [xs, tail_s, p_s, ph], [x_next], {"cse": True})
+    acc = body.mapaccum(f"robofish_beat_loop{sfx}", N_SUB_BEAT, [0], [0])
     xm, t0m, tailm, pm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS))
-    x_sub, _ = acc(xm, t0m, tailm, pm)
+    x_sub = acc(xm, tailm, pm, _phase_table()(t0m, pm))
     x_end, x_mean = _beat_means(x_sub, xm)
     outs = [X_END, X_SUB, X_MEAN]
     fb = ca.Function(
@@ -536,7 +567,8 @@ def resolved_beat(variant: str = "added_mass") -> FunctionSpec:
         [o.name for o in outs],
     )
     doc = f"One tail-beat period 2 pi/omega_a ({_RESOLVED_DOC[variant]}) from t0, {N_SUB_BEAT} RK4 steps (a loop in C)."
-    return make_mx(f"resolved_beat{sfx}", fb, outs, doc, N_SUB_BEAT * body.n_instructions(), DOUBLE, role=SIM)
+    n_ops = N_SUB_BEAT * body.n_instructions() + _phase_table().n_instructions()
+    return make_mx(f"resolved_beat{sfx}", fb, outs, doc, n_ops, DOUBLE, role=SIM)
 
 
 def resolved_beat_sensitivity(variant: str = "added_mass") -> FunctionSpec:
@@ -548,21 +580,17 @@ def resolved_beat_sensitivity(variant: str = "added_mass") -> FunctionSpec:
     trapezoid over the S_i.
     """
     sfx = _RESOLVED_SFX[variant]
-    step = _resolved(variant)[4]
-    xs, ts = ca.SX.sym("xs", 6), ca.SX.sym("ts")
+    xs, tail_s, p_s, ph, xn = _beat_step(variant)  # the step resolved_beat loops over (the same states)
     sv = ca.SX.sym("S", 48)
-    tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
-    hb = 2 * ca.pi / p_s[_OMEGA_INDEX] / N_SUB_BEAT
-    xn = step(xs, ts, hb, tail_s, p_s)
     sens = ca.reshape(sv, 6, 8)
     s_next = ca.mtimes(ca.jacobian(xn, xs), sens) + ca.horzcat(ca.SX.zeros(6, 6), ca.jacobian(xn, tail_s))
     body = ca.Function(
-        f"robofish_beat_sens_body{sfx}", [xs, sv, ts, tail_s, p_s], [xn, ca.reshape(s_next, 48, 1), ts + hb]
+        f"robofish_beat_sens_body{sfx}", [xs, sv, tail_s, p_s, ph], [xn, ca.reshape(s_next, 48, 1)], {"cse": True}
     )
-    acc = body.mapaccum(f"robofish_beat_sens_loop{sfx}", N_SUB_BEAT, [0, 1, 2], [0, 1, 2])
+    acc = body.mapaccum(f"robofish_beat_sens_loop{sfx}", N_SUB_BEAT, [0, 1], [0, 1])
     xm, t0m, tailm, pm = ca.MX.sym("x", 6), ca.MX.sym("t0"), ca.MX.sym("tail", 2), ca.MX.sym("p", len(PARAMS))
     s0 = ca.reshape(ca.horzcat(ca.MX.eye(6), ca.MX.zeros(6, 2)), 48, 1)
-    x_sub, s_sub, _ = acc(xm, s0, t0m, tailm, pm)
+    x_sub, s_sub = acc(xm, s0, tailm, pm, _phase_table()(t0m, pm))
     x_end, x_mean = _beat_means(x_sub, xm)
     s_end, s_mean = _beat_means(s_sub, s0)
     outs = [

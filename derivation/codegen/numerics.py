@@ -95,10 +95,17 @@ def aux_zoh(lam: ca.SX, delta2: ca.SX, delta4: ca.SX, zeta: ca.SX, dt: ca.SX) ->
 
 def rk4(f: Callable[[ca.SX, Any], ca.SX], x: ca.SX, t: ca.SX | float, h: ca.SX) -> ca.SX:
     """One classical RK4 step of x' = f(x, t) from t over h (t: a symbol or a number; f takes either)."""
-    k1 = f(x, t)
-    k2 = f(x + h / 2 * k1, t + h / 2)
-    k3 = f(x + h / 2 * k2, t + h / 2)
-    k4 = f(x + h * k3, t + h)
+    return rk4_stages(f, x, h, (t, t + h / 2, t + h))
+
+
+def rk4_stages(f: Callable[[ca.SX, Any], ca.SX], x: ca.SX, h: ca.SX, at: tuple[Any, Any, Any]) -> ca.SX:
+    """The RK4 step of ``rk4`` with f's second argument given for the step's start, middle and end: what f needs
+    of the time there (the time itself, or values precomputed from it)."""
+    start, middle, end = at
+    k1 = f(x, start)
+    k2 = f(x + h / 2 * k1, middle)
+    k3 = f(x + h / 2 * k2, middle)
+    k4 = f(x + h * k3, end)
     return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 

@@ -93,6 +93,15 @@ typedef struct {
     int eta_changes;
 } robofish_sim_out;
 
+/* hypot(a, b) > lim, the same decision as the Python loop's np.hypot(a, b) > lim: a sum |a| + |b| clearly below
+ * lim settles it without hypot (hypot <= |a| + |b|; the factor covers both roundings), else hypot decides. */
+static int sim_norm_above(double a, double b, double lim)
+{
+    const double s = fabs(a) + fabs(b);
+    if (s + s * 1e-15 < lim) return 0;
+    return hypot(a, b) > lim;
+}
+
 static int sim_finite(const double *v, int n)
 {
     int i, ok = 1;
@@ -201,11 +210,11 @@ long robofish_sim_loop(const robofish_sim_setup *s, robofish_sim_out *o)
             int test;
             for (i = 0; i < m; ++i) {
                 const double *xi_ = xs + 6 * i;
-                double e = hypot(xi_[0] - pr[2 * i], xi_[1] - pr[2 * i + 1]);
+                const double ex = xi_[0] - pr[2 * i], ey = xi_[1] - pr[2 * i + 1];
                 if (first[0] < 0 && !sim_finite(xi_, 6)) first[0] = i;
-                if (first[1] < 0 && e > s->max_position_error) first[1] = i;
-                if (first[2] < 0 && e > s->err0 + s->max_error_growth) first[2] = i;
-                if (first[3] < 0 && hypot(xi_[3], xi_[4]) > s->max_speed) first[3] = i;
+                if (first[1] < 0 && sim_norm_above(ex, ey, s->max_position_error)) first[1] = i;
+                if (first[2] < 0 && sim_norm_above(ex, ey, s->err0 + s->max_error_growth)) first[2] = i;
+                if (first[3] < 0 && sim_norm_above(xi_[3], xi_[4], s->max_speed)) first[3] = i;
                 if (first[4] < 0 && fabs(xi_[5]) > s->max_yaw_rate) first[4] = i;
             }
             for (test = 0; test < 5; ++test)
