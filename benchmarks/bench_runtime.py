@@ -1,7 +1,9 @@
 """`make bench-runtime`: the runtime's speed, every ratio measured in this run.
 
 1. One trial per simulated second, Python loop vs the C loop (``loop.simulate(engine=...)``), for the
-   study's controllers. Target: a backstepping trial >= 3x faster with the C loop.
+   study's controllers, and the same backstepping trial against the code of the day the issue was filed
+   (commit ``PRE_ISSUE``, exported from git history into a temporary folder and run in its own processes,
+   interleaved with the current code's). Target: a backstepping trial >= 3x faster than then.
 2. The study (``run_study``, the default engines) and ``write_outputs`` split into tables and figures.
 3. ``robofish reproduce`` end to end: process start to the last file written (a subprocess, wall clock).
 4. The baseline a user could write: ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, atol 1e-9) on the resolved
@@ -20,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import subprocess
 import sys
 import tempfile
@@ -68,9 +71,73 @@ def _trial_speed() -> dict:
         ratio = times["python"] / times["c"] if "c" in times else None
         print(f"  {ctrl:22s} {line}" + ("" if ratio is None else f"  -> C loop {ratio:.1f}x faster"))
         out[ctrl] = {**{f"{e}_s": t for e, t in times.items()}, "speedup": ratio}
-    r = out["backstepping"]["speedup"]
-    print(f"  -> target: backstepping trial >= 3x faster with the C loop: {'met' if r >= 3 else 'NOT met'} ({r:.1f}x)")
+    print(f"  -> the C loop alone (same plant and controller code): {out['backstepping']['speedup']:.1f}x")
+    out["against_pre_issue"] = _trial_against_pre_issue()
     return out
+
+
+PRE_ISSUE = "a641d73"  # main when issue 9 was filed (its text: "a backstepping trial costs 101 us ... per beat")
+_TRIAL_SNIPPET = """
+import math, sys, time, warnings
+root = sys.argv[1]
+if root != "-":  # import robofish from ``root``, not from the editable install of the current tree
+    sys.meta_path[:] = [f for f in sys.meta_path if "editable" not in type(f).__name__.lower()]
+    sys.path.insert(0, root)
+warnings.simplefilter("ignore")
+import robofish.runtime.scenario as S
+assert root == "-" or S.__file__.startswith(root), S.__file__
+sc = S.Scenario(trajectory="circle", controller="backstepping", duration=150.0, seed=3)
+sc.run()
+best = math.inf
+for _ in range(7):
+    t0 = time.process_time()
+    sc.run()
+    best = min(best, time.process_time() - t0)
+print(best)
+"""
+
+
+def _export_pre_issue(tmp: Path) -> Path | None:
+    """The PRE_ISSUE tree as an importable ``robofish`` package under ``tmp`` (its package-dir layout), or None
+    without git history."""
+    src = tmp / "src"
+    src.mkdir()
+    try:
+        archive = subprocess.run(["git", "-C", str(ROOT), "archive", PRE_ISSUE], check=True, capture_output=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(src)], input=archive, check=True, capture_output=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    pkg = tmp / "root" / "robofish"
+    pkg.mkdir(parents=True)
+    (pkg / "__init__.py").write_bytes((src / "robofish" / "__init__.py").read_bytes())
+    for sub in ("derivation", "generated", "runtime"):
+        (pkg / sub).symlink_to(src / sub)
+    return tmp / "root"
+
+
+def _trial_against_pre_issue() -> dict | None:
+    """Best CPU time of the circle backstepping trial, current code vs PRE_ISSUE, each in its own processes,
+    three interleaved rounds (best of each side)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        root = _export_pre_issue(Path(tmp))
+        if root is None:
+            print(f"  (the code of {PRE_ISSUE} is not available: no git history; comparison skipped)")
+            return None
+        env = {**os.environ, "ROBOFISH_CACHE": str(Path(tmp) / "cache")}  # the old tree's own compiled library
+
+        def trial(where: str) -> float:
+            out = subprocess.run([sys.executable, "-c", _TRIAL_SNIPPET, where], check=True, capture_output=True,
+                                 text=True, env=env if where != "-" else None, cwd=tmp)
+            return float(out.stdout.split()[-1])
+
+        trial(str(root))  # compiles the old tree's library once
+        old, new = math.inf, math.inf
+        for _ in range(3):
+            old, new = min(old, trial(str(root))), min(new, trial("-"))
+    r = old / new
+    print(f"  backstepping trial, code of {PRE_ISSUE} (issue filed) {old * 1e3:.1f} ms vs now {new * 1e3:.1f} ms "
+          f"(separate processes, best of 3 x 7) -> {r:.2f}x faster; target >= 3x: {'met' if r >= 3 else 'NOT met'}")
+    return {"pre_issue_commit": PRE_ISSUE, "pre_issue_s": old, "now_s": new, "speedup": r}
 
 
 def _study() -> tuple[dict, object, object]:

@@ -15,6 +15,9 @@ This class only carries the controller state (lambda, and xi for the integral la
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
+
 import numpy as np
 
 from robofish import generated as G
@@ -58,18 +61,25 @@ class BacksteppingController:
         if law == "integral":
             self.ki = np.ascontiguousarray(G.DEFAULT_INTEGRAL_GAINS if ki is None else ki, dtype=float)
             G.validate_integral_gains(self.ki)
-            self._step = G.controller_step_integral.clone().fast
         else:
             self.ki = None
-            self._step = G.controller_step.clone().fast
         self.governor = None if governor is None else G.validate_governor(np.array(governor, dtype=float))
-        # evaluated at every update, also without the governor: its rho is the eta-margin diagnostic
-        self._govern = G.reference_governor.clone().fast
         self._gov_settings = G.DEFAULT_GOVERNOR if self.governor is None else self.governor
         self._cfg_dt: float | None = None
         self._cfg: np.ndarray | None = None
         self.lam = np.zeros(4)
         self.xi = np.zeros(2)
+
+    # Own clones of the generated functions (threads may run controllers in parallel), made on first use: a run
+    # of the C loop (runtime/c_loop.py) never calls them.
+    @functools.cached_property
+    def _step(self) -> Callable[..., tuple[np.ndarray, ...]]:
+        return (G.controller_step_integral if self.law == "integral" else G.controller_step).clone().fast
+
+    @functools.cached_property
+    def _govern(self) -> Callable[..., tuple[np.ndarray, ...]]:
+        """The governor, evaluated at every update, also without the governor on: its rho is the eta margin."""
+        return G.reference_governor.clone().fast
 
     def reset(self) -> None:
         self.lam = np.zeros(4)

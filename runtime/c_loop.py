@@ -97,7 +97,7 @@ def run(plant: ResolvedPlant, controller: BacksteppingController, n: int, hold: 
         "x": np.full((n + 1, 6), np.nan), "x_hat": np.full((n, 6), np.nan), "tail": np.full((n, 2), np.nan),
         "u": np.full((n, 2), np.nan), "v": np.full((n, 2), np.nan), "saturated": np.zeros(n, dtype=np.uint8),
         "ctrl_state": np.full((n + 1, q), np.nan), "diag": np.full((n, len(DIAG)), np.nan),
-        "x_sub": np.full((n, m, 6), np.nan),
+        "x_sub": np.empty((n, m, 6)),  # read only where the C loop wrote it (holds done, a failed one's start)
     }
     setup = _Setup(
         n=n, law=int(controller.ki is not None), use_governor=int(controller.governor is not None),

@@ -18,7 +18,9 @@ Both advance the state over one hold period with the generated explicit classica
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -144,10 +146,15 @@ class ResolvedPlant:
         self.n_sub = int(n_sub)
         self.omega_a = float(self.p[-1])
         self.t_beat = 2 * math.pi / self.omega_a
-        if self.n_sub == N_SUB_BEAT:  # own buffers (clone): plants may run in parallel threads
-            self._beat = getattr(G, self._beat_name).clone().fast
-        else:
-            self._rk4 = getattr(G, self._rk4_name).clone().fast
+
+    # own buffers (clones, made on first use: the C loop never calls them): plants may run in parallel threads
+    @functools.cached_property
+    def _beat(self) -> Callable[..., tuple[np.ndarray, ...]]:
+        return getattr(G, self._beat_name).clone().fast
+
+    @functools.cached_property
+    def _rk4(self) -> Callable[..., tuple[np.ndarray, ...]]:
+        return getattr(G, self._rk4_name).clone().fast
 
     def beats_per_hold(self, t_s: float) -> int:
         return max(1, int(round(t_s / self.t_beat)))
