@@ -1373,9 +1373,9 @@ FUNCTIONS: dict[str, FunctionSpec] = {
                 ["X", "Y", "psi", "V_cx", "V_cy", "omega_z"],
             ),
         ),
-        "sz_arg": 23, "sz_res": 9, "sz_iw": 0, "sz_w": 2427,
+        "sz_arg": 26, "sz_res": 9, "sz_iw": 0, "sz_w": 2899,
         "checks": (("params", ("p",)),),
-        "n_instructions": 131264, "sympy_size": 0, "has_f32": False,
+        "n_instructions": 90944, "sympy_size": 0, "has_f32": False,
     },
     "controller_step_jacobian": {
         "c_name": "robofish_controller_step_jacobian",
@@ -1597,7 +1597,7 @@ C_SOURCES_F32 = (
     "sim/robofish_batch_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "757b7369a74bd4e28b5080917202dfa24206458a882247783fdfe7c3f7f588a3"
+SOURCE_SHA256 = "21ea737d7b565f19907ada444036c3ffb7b0149fb0a610727ae454eeee63f4fd"
 SOURCE_SHA256_F32 = "09133a87ea2913acc9be184397838588ea07e8d2589dcff1914cebc165f65c3d"
 C_INCLUDE_DIRS = ("kernels", "sim")
 

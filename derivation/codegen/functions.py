@@ -539,13 +539,17 @@ def _beat_step(variant: str) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
     xs, ph = ca.SX.sym("xs", 6), ca.SX.sym("ph", 6)
     tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
     w = p_s[_OMEGA_INDEX]
-    a0, aa = tail_s[0], tail_s[1]
 
-    def rhs(xx: ca.SX, sc: tuple[ca.SX, ca.SX]) -> ca.SX:  # eq. 1 from sin/cos of the phase
-        return f_res(xx, ca.vertcat(a0 + aa * sc[0], aa * w * sc[1], -aa * w * w * sc[0]), p_s)
+    def rhs(xx: ca.SX, sc: tuple[ca.SX, ca.SX]) -> ca.SX:
+        return f_res(xx, _jet_of_phase(tail_s, w, *sc), p_s)
 
     hb = 2 * ca.pi / w / N_SUB_BEAT
     return xs, tail_s, p_s, ph, rk4_stages(rhs, xs, hb, ((ph[0], ph[1]), (ph[2], ph[3]), (ph[4], ph[5])))
+
+
+def _jet_of_phase(tail: ca.SX, w: ca.SX, s: ca.SX, c: ca.SX) -> ca.SX:
+    """[alpha, alpha', alpha''] of eq. 1 from s, c = sin, cos of the phase omega_a t (tail = [alpha_0, alpha_a])."""
+    return ca.vertcat(tail[0] + tail[1] * s, tail[1] * w * c, -tail[1] * w * w * s)
 
 
 def resolved_beat(variant: str = "added_mass") -> FunctionSpec:
@@ -652,14 +656,15 @@ def resolved_beat_current() -> FunctionSpec:
     w_a = p_s[_OMEGA_INDEX]
     hb = 2 * ca.pi / w_a / N_SUB_BEAT
 
-    def rhs(xx: ca.SX, tt: ca.SX) -> ca.SX:
-        ph = w_a * tt
-        jet = ca.vertcat(
-            tail_s[0] + tail_s[1] * ca.sin(ph), tail_s[1] * w_a * ca.cos(ph), -tail_s[1] * w_a * w_a * ca.sin(ph)
-        )
-        return f_res(xx, jet, p_s, cur_s[0:2] + cur_s[2:4] * (tt - t0s))
+    ph = ca.SX.sym("ph", 6)
 
-    body = ca.Function("robofish_beat_body_current", [xs, ts, tail_s, p_s, cur_s, t0s], [rk4(rhs, xs, ts, hb), ts + hb])
+    def rhs(xx: ca.SX, at: tuple[ca.SX, ca.SX, ca.SX]) -> ca.SX:  # at: sin, cos of the phase and the time
+        s, c, tt = at
+        return f_res(xx, _jet_of_phase(tail_s, w_a, s, c), p_s, cur_s[0:2] + cur_s[2:4] * (tt - t0s))
+
+    x_next = rk4_stages(rhs, xs, hb, ((ph[0], ph[1], ts), (ph[2], ph[3], ts + hb / 2), (ph[4], ph[5], ts + hb)))
+    body = ca.Function("robofish_beat_body_current", [xs, ts, tail_s, p_s, cur_s, t0s, ph], [x_next, ts + hb],
+                       {"cse": True})
     acc = body.mapaccum("robofish_beat_loop_current", N_SUB_BEAT, [0, 1], [0, 1])
     xm, t0m, tailm, pm, curm = (
         ca.MX.sym("x", 6),
@@ -668,7 +673,7 @@ def resolved_beat_current() -> FunctionSpec:
         ca.MX.sym("p", len(PARAMS)),
         ca.MX.sym("cur", 4),
     )
-    x_sub, _ = acc(xm, t0m, tailm, pm, curm, t0m)
+    x_sub, _ = acc(xm, t0m, tailm, pm, curm, t0m, _phase_table()(t0m, pm))
     x_end, x_mean = _beat_means(x_sub, xm)
     outs = [X_END, X_SUB, X_MEAN]
     fb = ca.Function(
