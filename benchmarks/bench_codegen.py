@@ -8,7 +8,8 @@
 2. One call from Python: the validated call and `.fast` against CasADi Function (numpy and DM arguments),
    `casadi.external` on the same compiled library, `sympy.lambdify` (numpy, and `cse=True` with numpy and math).
 3. Batches (N = 10^4, 10^5, 10^6): the validated batch, `.batch` with 1 and 2 threads, a plain C loop over N
-   states in memory writing N fresh output rows (in the part-1 binary), vectorised `lambdify(cse=True)` (numpy).
+   states in memory writing N fresh output rows (in the part-1 binary), vectorised `lambdify(cse=True)` (numpy;
+   parameters and gains as arrays and as scalars, the faster of the two is the baseline).
    Targets: `.batch` within 1.5x of the plain C loop per state; >= 5x faster than vectorised lambdify at every N.
 4. `make generate` wall time from a clean tree (target < 30 s).
 """
@@ -235,19 +236,24 @@ def part3(exe: Path) -> dict:
                              1, 3) / n
         t_val = best_per_call(lambda: backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n  # noqa: B023
         cols = [*x.T, *lam.T, *ref.T, *[np.full(n, v) for v in DEFAULT_PARAMS], *[np.full(n, v) for v in DEFAULT_GAINS]]
-        t_lam = best_per_call(lambda: lam_vec(*cols), 1, 2) / n  # noqa: B023
+        t_lam_arr = best_per_call(lambda: lam_vec(*cols), 1, 2) / n  # noqa: B023
+        # parameters and gains as scalars (numpy broadcasts them): their sub-expressions are scalar work, the
+        # stronger way to call it
+        cols_s = [*x.T, *lam.T, *ref.T, *map(float, DEFAULT_PARAMS), *map(float, DEFAULT_GAINS)]
+        t_lam = min(t_lam_arr, best_per_call(lambda: lam_vec(*cols_s), 1, 2) / n)  # noqa: B023
         print(f"  N = {n:>9,}: .batch {t_b1 * 1e9:7.1f} ns ({t_b1 * 1e9 / c_loop_ns[n]:4.2f}x the plain C loop's "
               f"{c_loop_ns[n]:.0f} ns), "
               f"2 threads {t_b2 * 1e9:7.1f} ns, validated batch {t_val * 1e9:7.1f} ns, "
-              f"lambdify(cse=True) numpy {t_lam * 1e9:7.1f} ns -> .batch {t_lam / t_b1:5.1f}x faster")
+              f"lambdify(cse=True) numpy {t_lam_arr * 1e9:7.1f} ns (all arrays), {t_lam * 1e9:7.1f} ns (the faster "
+              f"of arrays / scalar parameters) -> .batch {t_lam / t_b1:5.1f}x faster, 2 threads {t_lam / t_b2:5.1f}x")
         out[n] = {"batch_ns": t_b1 * 1e9, "batch_2threads_ns": t_b2 * 1e9, "validated_ns": t_val * 1e9,
-                  "lambdify_cse_ns": t_lam * 1e9,
+                  "lambdify_cse_ns": t_lam * 1e9, "lambdify_cse_arrays_ns": t_lam_arr * 1e9,
                   "ratio_to_c_loop": t_b1 * 1e9 / c_loop_ns[n], "speedup_vs_lambdify": t_lam / t_b1}
     worst_c = max(v["ratio_to_c_loop"] for v in out.values())
     worst_l = min(v["speedup_vs_lambdify"] for v in out.values())
     print(f"  -> targets: within 1.5x of the plain C loop: {'met' if worst_c <= 1.5 else 'NOT met'} "
-          f"(worst {worst_c:.2f}x); >= 5x faster than lambdify(cse=True): {'met' if worst_l >= 5 else 'NOT met'} "
-          f"(worst {worst_l:.1f}x)")
+          f"(worst {worst_c:.2f}x); >= 5x faster than lambdify(cse=True), one thread each: "
+          f"{'met' if worst_l >= 5 else 'NOT met'} (worst {worst_l:.1f}x)")
     return out
 
 
