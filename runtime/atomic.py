@@ -96,4 +96,6 @@ def save_npz(path: str | os.PathLike, **arrays) -> Path:
 def save_figure(path: str | os.PathLike, fig, **kwargs) -> Path:
     """Atomically save a matplotlib figure (format from the file suffix)."""
     fmt = Path(path).suffix.lstrip(".") or "png"
+    if fmt == "png":
+        kwargs.setdefault("pil_kwargs", {"compress_level": 1})
     return _write_atomic(path, lambda fh: fig.savefig(fh, format=fmt, **kwargs))

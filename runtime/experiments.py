@@ -521,6 +521,8 @@ def _error_figure(results: dict, tr: str, ctrls: list[str], bands: tuple[float, 
     """Mean +- std of |C - P_r| (cm) over the successful trials of each controller, with every band reported."""
     from matplotlib.figure import Figure  # no pyplot: figures of studies in parallel threads do not share state
 
+    from .figure_ticks import in_view_ticks
+
     fig = Figure(figsize=(8, 4.5))
     ax = fig.subplots()
     for ctrl in ctrls:
@@ -539,9 +541,11 @@ def _error_figure(results: dict, tr: str, ctrls: list[str], bands: tuple[float, 
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("position error |C − Pᵣ| (cm)")
     ax.set_ylim(bottom=0)
-    ax.set_title(f"{tr}: {title}, mean ± std over the successful trials (of {n_trials})")
+    # y=1.0: the place matplotlib finds (x ticks below), without its search over every tick label's extent
+    ax.set_title(f"{tr}: {title}, mean ± std over the successful trials (of {n_trials})", y=1.0)
     ax.legend(fontsize=7, loc="upper right", ncol=2, framealpha=0.85)  # the errors decay: the upper right is freest
     _margins(fig, left=0.75, right=0.15, bottom=0.55, top=0.4)
+    in_view_ticks(fig, 5)
     return fig
 
 
@@ -563,6 +567,8 @@ def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
     (matplotlib's mathtext parser is not thread-safe; studies may be drawn in parallel threads)."""
     from matplotlib.figure import Figure
 
+    from .figure_ticks import in_view_ticks
+
     runs = [r for k in ctrls for r in study.results[(tr, k)]]
     x0, x1, y0, y1 = _bounds(runs)
     wide = (x1 - x0) > 3 * (y1 - y0)
@@ -571,10 +577,9 @@ def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
     w = 12.0 if ncol == 1 else 6.0
     h = max(1.2, 0.85 * w * (y1 - y0) / (x1 - x0)) + 1.0  # equal aspect (axes ~85 % of the width) + labels
     fig = Figure(figsize=(w * ncol, h * nrow))
-    axes = fig.subplots(nrow, ncol, squeeze=False)
-    for ax in axes.flat[len(ctrls):]:
-        ax.set_visible(False)
-    for ax, ctrl in zip(axes.flat, ctrls):
+    grid = fig.add_gridspec(nrow, ncol)  # only the panels drawn: an empty grid cell costs no Axes
+    for i, ctrl in enumerate(ctrls):
+        ax = fig.add_subplot(grid[i // ncol, i % ncol])
         rs = study.results[(tr, ctrl)]
         ref = max(rs, key=lambda r: r.t_fine.size)
         ax.plot(ref.ref_fine[0], ref.ref_fine[1], "k--", lw=1.5, label="reference Pᵣ")
@@ -586,7 +591,7 @@ def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
         if ref.ref.shape[1]:
             ax.plot(ref.ref[0, 0], ref.ref[4, 0], "o", color="g", ms=9, label="path start Pᵣ(0)")
         ok = sum(r.ok for r in rs)
-        ax.set_title(f"{tr}: {ctrl} ({ok}/{len(rs)} ok" + (", failed dotted)" if ok < len(rs) else ")"))
+        ax.set_title(f"{tr}: {ctrl} ({ok}/{len(rs)} ok" + (", failed dotted)" if ok < len(rs) else ")"), y=1.0)
         ax.set_xlabel("X (m)")
         ax.set_ylabel("Y (m)")
         ax.set_xlim(x0, x1)
@@ -594,25 +599,29 @@ def _trajectory_figure(study: StudyResult, tr: str, ctrls: list[str]):
         ax.set_aspect("equal", adjustable="box")
         ax.legend(fontsize=7, loc="best", ncol=4 if wide else 1)
     _margins(fig, left=0.7, right=0.15, bottom=0.55, top=0.35, wspace=0.8, hspace=0.95)
+    in_view_ticks(fig, 5, nbins_x="auto" if wide else 5)  # a long strip keeps its denser X ticks
     return fig
 
 
 def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
     """The control inputs per controller (columns): alpha_0 and alpha_a (deg) of every trial against time, with
     the tail limits, and the share of trials saturated at each update (%)."""
+    from matplotlib.cbook import pts_to_poststep
+    from matplotlib.collections import LineCollection
     from matplotlib.figure import Figure
 
     from .actuation import TailLimits
+    from .figure_ticks import in_view_ticks
 
     fig = Figure(figsize=(4.2 * len(ctrls), 8))
     axes = fig.subplots(3, len(ctrls), squeeze=False, sharex=True, sharey="row")
     for j, ctrl in enumerate(ctrls):
         rs = [r for r in study.results[(tr, ctrl)] if r.tail.shape[1]]
         lim = TailLimits(**(rs[0].config.get("limits") or {})) if rs else TailLimits()
-        for r in rs:
-            t = r.t[: r.tail.shape[1]]
-            for row in (0, 1):
-                axes[row, j].step(t, np.degrees(r.tail[row]), where="post", lw=0.7, color=COLORS.get(ctrl), alpha=0.45)
+        for row in (0, 1):  # one collection of post-steps per panel: the pixels of one step line per trial
+            steps = [pts_to_poststep(r.t[: r.tail.shape[1]], np.degrees(r.tail[row])).T for r in rs]
+            axes[row, j].add_collection(LineCollection(steps, lw=0.7, color=COLORS.get(ctrl), alpha=0.45,
+                                                       capstyle="projecting", joinstyle="round"))
         for y in (lim.alpha0_min_deg, lim.alpha0_max_deg):
             axes[0, j].axhline(y, color="gray", ls="--", lw=0.8)
         axes[1, j].axhline(lim.alpha_a_max_deg, color="gray", ls="--", lw=0.8)
@@ -622,7 +631,7 @@ def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
             S = np.array([r.saturated[:n] for r in rs], dtype=float)
             axes[2, j].step(rs[0].t[:n], 100 * S.mean(axis=0), where="post", color=COLORS.get(ctrl), lw=1)
         axes[0, j].set_title(f"{tr}: {ctrl} ({len(rs)} trials)\nsaturated in {100 * share:.0f} % of the updates",
-                             fontsize=9)
+                             fontsize=9, y=1.0)
         axes[2, j].set_xlabel("time t (s)")
     axes[0, 0].set_ylabel("tail bias α₀ (deg)")
     axes[1, 0].set_ylabel("tail amplitude αₐ (deg)")
@@ -631,6 +640,7 @@ def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
     axes[0, 0].plot([], [], color="gray", ls="--", lw=0.8, label="tail limits")
     axes[0, 0].legend(fontsize=7, loc="lower right")
     _margins(fig, left=0.75, right=0.15, bottom=0.55, top=0.55, wspace=0.15, hspace=0.15)
+    in_view_ticks(fig, 4)
     return fig
 
 

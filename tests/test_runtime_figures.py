@@ -1,0 +1,118 @@
+"""The study figures' cheaper drawing (issue 9): the same pixels where promised, ticks only in view, the PNG
+compression level reaching Pillow."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+
+pytest.importorskip("matplotlib")
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.cbook import pts_to_poststep  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from PIL import Image  # noqa: E402
+
+from robofish.runtime import atomic, experiments  # noqa: E402
+from robofish.runtime.figure_ticks import InViewLocator, in_view_ticks  # noqa: E402
+
+pytestmark = pytest.mark.usefixtures("quiet_warnings")
+
+
+def _pixels(fig) -> np.ndarray:
+    FigureCanvasAgg(fig).draw()
+    return np.asarray(fig.canvas.buffer_rgba()).copy()
+
+
+def _panel(x, y):
+    fig = Figure(figsize=(4, 3), dpi=80)
+    ax = fig.subplots()
+    ax.plot(x, y)
+    return fig, ax
+
+
+@pytest.mark.parametrize("lim", [(0.0, 150.0), (-0.33, 0.35), (-47.0, 53.0), (1e-3, 2e-3)])
+def test_in_view_locator_draws_the_default_ticks_and_builds_no_others(lim):
+    x = np.linspace(*lim, 50)
+    ref, ax_ref = _panel(x, np.sin(x))
+    new, ax_new = _panel(x, np.sin(x))
+    in_view_ticks(new)
+    np.testing.assert_array_equal(_pixels(ref), _pixels(new))  # same figure
+    for a_ref, a_new in ((ax_ref.xaxis, ax_new.xaxis), (ax_ref.yaxis, ax_new.yaxis)):
+        drawn = [t.get_loc() for t in a_ref._update_ticks()]
+        assert list(a_new.get_majorticklocs()) == drawn  # exactly the ticks the default locator draws
+        assert len(a_new.majorTicks) == len(drawn) < len(a_ref.majorTicks)  # none built outside the view
+
+
+def test_in_view_locator_caps_the_count_and_stays_in_view():
+    fig, ax = _panel(np.linspace(0, 150, 10), np.linspace(-50, 50, 10))
+    in_view_ticks(fig, 4, nbins_x=3)
+    _pixels(fig)
+    for axis, nb in ((ax.xaxis, 3), (ax.yaxis, 4)):
+        lo, hi = sorted(axis.get_view_interval())
+        locs = axis.get_majorticklocs()
+        assert 2 <= len(locs) <= nb + 1 and np.all((locs >= lo) & (locs <= hi))
+    assert isinstance(ax.xaxis.get_major_locator(), InViewLocator)
+
+
+def test_title_at_y1_is_where_matplotlib_puts_it():
+    def fig(**title_kw):
+        f = Figure(figsize=(3, 2), dpi=80)
+        f.subplots().plot([0, 1], [0, 1])
+        f.axes[0].set_title("a title", **title_kw)
+        return f
+
+    np.testing.assert_array_equal(_pixels(fig()), _pixels(fig(y=1.0)))
+
+
+def test_step_collection_draws_the_pixels_of_step_lines():
+    rng = np.random.default_rng(3)
+    t = np.arange(40) * 0.7
+    ys = [np.cumsum(rng.normal(size=40)) for _ in range(4)]
+    a = Figure(figsize=(4, 3), dpi=90)
+    ax = a.subplots()
+    for y in ys:
+        ax.step(t, y, where="post", lw=0.7, color="tab:red", alpha=0.45)
+    b = Figure(figsize=(4, 3), dpi=90)
+    bx = b.subplots()
+    bx.add_collection(LineCollection([pts_to_poststep(t, y).T for y in ys], lw=0.7, color="tab:red",
+                                     alpha=0.45, capstyle="projecting", joinstyle="round"))
+    np.testing.assert_array_equal(_pixels(a), _pixels(b))
+
+
+def test_save_figure_png_compression_reaches_pillow(tmp_path, monkeypatch):
+    fig, _ = _panel(np.linspace(0, 1, 50), np.linspace(0, 1, 50) ** 2)
+    seen = []
+    real = Image.Image.save
+
+    def spy(self, fp, format=None, **params):
+        seen.append(params.get("compress_level"))
+        return real(self, fp, format, **params)
+
+    monkeypatch.setattr(Image.Image, "save", spy)
+    p1 = atomic.save_figure(tmp_path / "a.png", fig, dpi=80)
+    p6 = atomic.save_figure(tmp_path / "b.png", fig, dpi=80, pil_kwargs={"compress_level": 6})  # caller wins
+    assert seen == [1, 6]
+    a, b = np.asarray(Image.open(p1)), np.asarray(Image.open(p6))
+    np.testing.assert_array_equal(a, b)  # lossless either way
+    assert p1.read_bytes() != p6.read_bytes()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=80, pil_kwargs={"compress_level": 1})
+    assert p1.read_bytes() == buf.getvalue()
+
+
+def test_trajectory_figure_builds_only_the_panels_it_draws():
+    cfg = experiments.StudyConfig(trajectories=("circle",), controllers=("backstepping", "pi", "pi_tail"),
+                                  n_trials=1, duration=3.0, ahead_trials=0)
+    results = {("circle", c): [cfg.scenario("paper", "circle", c, 0).run()] for c in cfg.controllers}
+    study = experiments.StudyResult(config=cfg, results=results, wall_time=0.0)
+    fig = experiments._trajectory_figure(study, "circle", list(cfg.controllers))
+    assert len(fig.axes) == 3 and all(ax.get_visible() for ax in fig.axes)
+    assert [ax.get_subplotspec().get_geometry()[:2] for ax in fig.axes] == [(2, 2)] * 3
+    fig = experiments._inputs_figure(study, "circle", list(cfg.controllers))
+    assert len(fig.axes) == 9 and all(len(ax.collections) == 1 for ax in fig.axes[:6])
+    _pixels(fig)
+    assert all(len(ax.yaxis.get_majorticklocs()) <= 5 for ax in fig.axes)
