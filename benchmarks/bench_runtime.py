@@ -96,35 +96,54 @@ def _study() -> tuple[dict, object, object]:
 
 
 def _figure_cost(study) -> dict:
-    """CPU time of the study's figures as drawn now (fixed margins, fixed legend places) and with the layout they
-    had before (tight_layout on every figure, legends placed by matplotlib's "best" search), same figures, same
-    run, best of 3 each."""
+    """CPU and wall time of the study's figures as drawn now and as drawn before issue 9's figure work (a frozen
+    copy of that code, benchmarks/figures_before_issue9.py: tight_layout, legends at "best", default tick
+    locators, one marker artist per trial start, Pillow's default PNG compression), same study, same run, best of
+    5 each (interleaved, so that load from other sessions hits both alike); then the cost of each file now."""
     from unittest import mock
 
-    import matplotlib.axes
-
+    from robofish.runtime import atomic
     from robofish.runtime import experiments as E
 
-    def cost() -> tuple[float, int]:
-        """Best CPU time of drawing the study's figures (s), and how many files they are."""
-        best = math.inf
-        with tempfile.TemporaryDirectory() as tmp:
-            for _ in range(3):
-                t0 = time.process_time()
-                paths = E._figures(study, Path(tmp))
-                best = min(best, time.process_time() - t0)
-        return best, len(paths)
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import figures_before_issue9 as before_code
 
-    now, n_files = cost()
-    legend = matplotlib.axes.Axes.legend
-    with (mock.patch.object(E, "_margins", lambda fig, *a, **k: fig.tight_layout()),
-          mock.patch.object(matplotlib.axes.Axes, "legend",
-                            lambda self, *a, **k: legend(self, *a, **{**k, "loc": "best"}))):
-        before, _ = cost()
-    r = before / now
-    print(f"  figures ({n_files} files, CPU, best of 3): {now:.2f} s now vs {before:.2f} s with the previous layout "
-          f"(tight_layout, legends at 'best') -> {r:.2f}x cheaper; target >= 2x: {'met' if r >= 2 else 'NOT met'}")
-    return {"figures_cpu_s": now, "figures_cpu_previous_layout_s": before, "figures_ratio": r}
+    def once(draw, tmp: Path) -> tuple[float, float, int]:
+        t0, w0 = time.process_time(), time.perf_counter()
+        paths = draw(study, tmp)
+        return time.process_time() - t0, time.perf_counter() - w0, len(paths)
+
+    best = {"now": [math.inf, math.inf], "before": [math.inf, math.inf]}
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(5):
+            for key, draw in (("now", E._figures), ("before", before_code.figures)):
+                cpu, wall, n_files = once(draw, Path(tmp))
+                best[key] = [min(best[key][0], cpu), min(best[key][1], wall)]
+        per_file: dict[str, float] = {}
+        save, last = atomic.save_figure, [0.0]
+
+        def timed_save(path, fig, **kw):  # the figure was built just before: time from the last save to this one
+            out = save(path, fig, **kw)
+            now = time.process_time()
+            per_file[Path(path).name] = min(per_file.get(Path(path).name, math.inf), now - last[0])
+            last[0] = now
+            return out
+
+        with mock.patch.object(atomic, "save_figure", timed_save):
+            for _ in range(3):
+                last[0] = time.process_time()
+                E._figures(study, Path(tmp))
+    (now_cpu, now_wall), (before_cpu, before_wall) = best["now"], best["before"]
+    r, rw = before_cpu / now_cpu, before_wall / now_wall
+    print(f"  figures ({n_files} files, best of 5, drawn one after the other): CPU {now_cpu:.2f} s now vs "
+          f"{before_cpu:.2f} s with the code before issue 9's figure work (benchmarks/figures_before_issue9.py) "
+          f"-> {r:.2f}x cheaper; target >= 2x: {'met' if r >= 2 else 'NOT met'}")
+    print(f"  figures, wall clock: {now_wall:.2f} s now vs {before_wall:.2f} s before -> {rw:.2f}x")
+    print("  figures now, CPU per file (build + draw + PNG, best of 3): "
+          + ", ".join(f"{k} {v:.3f} s" for k, v in per_file.items()))
+    return {"figures_cpu_s": now_cpu, "figures_cpu_before_s": before_cpu, "figures_ratio": r,
+            "figures_wall_s": now_wall, "figures_wall_before_s": before_wall, "figures_wall_ratio": rw,
+            "figures_cpu_per_file_s": per_file}
 
 
 def _reproduce_end_to_end() -> float:
