@@ -93,6 +93,33 @@ def save_npz(path: str | os.PathLike, **arrays) -> Path:
     return _write_atomic(path, lambda fh: np.savez_compressed(fh, **arrays))
 
 
+def render_png(fig, dpi: float):
+    """``fig`` drawn by Agg at ``dpi`` into a PIL image: RGB when every pixel is opaque (a quarter less to
+    encode; the same pixels as ``savefig``'s RGBA PNG), RGBA otherwise. Holds no reference to ``fig``, so the
+    image can be encoded in another thread while the caller draws the next figure (``write_png``)."""
+    import numpy as np
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    old_dpi = fig.dpi
+    fig.set_dpi(dpi)
+    try:
+        canvas = FigureCanvasAgg(fig)
+        canvas.draw()
+        rgba = np.array(canvas.buffer_rgba())  # a copy: the canvas' buffer goes with the figure
+    finally:
+        fig.set_dpi(old_dpi)
+    if np.all(rgba[..., 3] == 255):
+        return Image.fromarray(np.ascontiguousarray(rgba[..., :3]), "RGB")
+    return Image.fromarray(rgba, "RGBA")
+
+
+def write_png(path: str | os.PathLike, image, compress_level: int = 1) -> Path:
+    """Atomically write a PIL image as PNG (zlib level 1 by default: lossless, several times faster to encode
+    than level 6, files 5-20 % larger)."""
+    return _write_atomic(path, lambda fh: image.save(fh, format="png", compress_level=compress_level))
+
+
 def save_figure(path: str | os.PathLike, fig, **kwargs) -> Path:
     """Atomically save a matplotlib figure (format from the file suffix)."""
     fmt = Path(path).suffix.lstrip(".") or "png"

@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import functools
 import glob
 import io
 import json
@@ -45,8 +46,10 @@ import os
 import shutil
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -644,23 +647,30 @@ def _inputs_figure(study: StudyResult, tr: str, ctrls: list[str]):
     return fig
 
 
-def _figures(study: StudyResult, out: Path) -> list[Path]:
-    written = []
+def _figure_specs(study: StudyResult) -> list[tuple[str, Callable[[], Any], int]]:
+    """(file name, figure builder, dpi) of every study figure, in the order they are written."""
+    specs: list[tuple[str, Callable[[], Any], int]] = []
     c = study.config
     for tr in c.trajectories:
         names = FIG_NAMES.get(tr, (f"fig_{tr}_trajectories.png", f"fig_{tr}_error.png", f"fig_{tr}_ahead_error.png",
                                    f"fig_{tr}_inputs.png"))
         ctrls = [k for k in c.controllers if (tr, k) in study.results]
-        written.append(atomic.save_figure(out / names[0], _trajectory_figure(study, tr, ctrls), dpi=120))
-        fig = _error_figure(study.results, tr, ctrls, (c.band, c.band2), c.n_trials, "position error")
-        written.append(atomic.save_figure(out / names[1], fig, dpi=120))
+        specs.append((names[0], functools.partial(_trajectory_figure, study, tr, ctrls), 120))
+        specs.append((names[1], functools.partial(_error_figure, study.results, tr, ctrls, (c.band, c.band2),
+                                                  c.n_trials, "position error"), 120))
         ahead = [k for k in c.ahead_controllers if (tr, k) in study.ahead]
         if ahead:
-            fig = _error_figure(study.ahead, tr, ahead, (c.band, c.band2), c.ahead_trials,
-                                "starts ahead, position error")
-            written.append(atomic.save_figure(out / names[2], fig, dpi=120))
-        written.append(atomic.save_figure(out / names[3], _inputs_figure(study, tr, ctrls), dpi=110))
-    return written
+            specs.append((names[2], functools.partial(_error_figure, study.ahead, tr, ahead, (c.band, c.band2),
+                                                      c.ahead_trials, "starts ahead, position error"), 120))
+        specs.append((names[3], functools.partial(_inputs_figure, study, tr, ctrls), 110))
+    return specs
+
+
+def _figures(study: StudyResult, out: Path) -> list[Path]:
+    """Draw and write the study's figures, one after the other (PNG from Agg's pixels: atomic.render_png).
+    Encoding in a worker thread while the next figure is drawn was measured: 0.19 s less wall clock, 0.08 s
+    more CPU for the 8 figures (make bench-runtime); not done."""
+    return [atomic.write_png(out / name, atomic.render_png(build(), dpi)) for name, build, dpi in _figure_specs(study)]
 
 
 def _replaceable(out: Path) -> bool:

@@ -116,3 +116,21 @@ def test_trajectory_figure_builds_only_the_panels_it_draws():
     assert len(fig.axes) == 9 and all(len(ax.collections) == 1 for ax in fig.axes[:6])
     _pixels(fig)
     assert all(len(ax.yaxis.get_majorticklocs()) <= 5 for ax in fig.axes)
+
+
+def test_render_png_has_the_pixels_of_savefig(tmp_path):
+    """The study writes PNGs from Agg's pixels (atomic.render_png + write_png): the same pixels as savefig's
+    RGBA PNG at the same dpi, as RGB when opaque; a figure with transparent pixels keeps its alpha channel."""
+    fig, ax = _panel(np.linspace(0, 1, 200), np.linspace(0, 1, 200) ** 3)
+    ax.set_title("α₀ (deg)")
+    ax.legend(["a line"], loc="upper left")
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=97)
+    ref = np.asarray(Image.open(buf).convert("RGBA"))
+    path = atomic.write_png(tmp_path / "f.png", atomic.render_png(fig, 97))
+    got = Image.open(path)
+    assert got.mode == "RGB" and fig.dpi == 80  # the figure's own dpi is restored
+    np.testing.assert_array_equal(np.asarray(got.convert("RGBA")), ref)
+    fig.patch.set_alpha(0.0)
+    see_through = atomic.render_png(fig, 50)
+    assert see_through.mode == "RGBA" and np.asarray(see_through)[..., 3].min() < 255
