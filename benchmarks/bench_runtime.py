@@ -86,6 +86,8 @@ if root != "-":  # import robofish from ``root``, not from the editable install 
 warnings.simplefilter("ignore")
 import robofish.runtime.scenario as S
 assert root == "-" or S.__file__.startswith(root), S.__file__
+import numpy as np
+import robofish.generated as G
 sc = S.Scenario(trajectory="circle", controller="backstepping", duration=150.0, seed=3)
 sc.run()
 best = math.inf
@@ -93,7 +95,15 @@ for _ in range(7):
     t0 = time.process_time()
     sc.run()
     best = min(best, time.process_time() - t0)
-print(best)
+beat, p = G.resolved_beat.fast, np.asarray(G.DEFAULT_PARAMS, float)
+x, tail = np.array([0.1, -0.2, 0.4, 0.05, 0.002, 0.1]), np.array([0.2, 0.4])
+best_beat = math.inf
+for _ in range(7):
+    t0 = time.process_time()
+    for i in range(200):
+        beat(x, np.float64(0.6 * i), tail, p)
+    best_beat = min(best_beat, (time.process_time() - t0) / 200)
+print(best, best_beat)
 """
 
 
@@ -125,19 +135,25 @@ def _trial_against_pre_issue() -> dict | None:
             return None
         env = {**os.environ, "ROBOFISH_CACHE": str(Path(tmp) / "cache")}  # the old tree's own compiled library
 
-        def trial(where: str) -> float:
+        def trial(where: str) -> tuple[float, float]:
+            """(best trial CPU time, best CPU time of one resolved_beat call) in a fresh process (s)."""
             out = subprocess.run([sys.executable, "-c", _TRIAL_SNIPPET, where], check=True, capture_output=True,
                                  text=True, env=env if where != "-" else None, cwd=tmp)
-            return float(out.stdout.split()[-1])
+            t_trial, t_beat = map(float, out.stdout.split()[-2:])
+            return t_trial, t_beat
 
         trial(str(root))  # compiles the old tree's library once
-        old, new = math.inf, math.inf
+        old, new = (math.inf, math.inf), (math.inf, math.inf)
         for _ in range(3):
-            old, new = min(old, trial(str(root))), min(new, trial("-"))
-    r = old / new
-    print(f"  backstepping trial, code of {PRE_ISSUE} (issue filed) {old * 1e3:.1f} ms vs now {new * 1e3:.1f} ms "
+            o, n = trial(str(root)), trial("-")
+            old, new = (min(old[0], o[0]), min(old[1], o[1])), (min(new[0], n[0]), min(new[1], n[1]))
+    r = old[0] / new[0]
+    print(f"  backstepping trial, code of {PRE_ISSUE} (issue filed) {old[0] * 1e3:.1f} ms vs now {new[0] * 1e3:.1f} ms "
           f"(separate processes, best of 3 x 7) -> {r:.2f}x faster; target >= 3x: {'met' if r >= 3 else 'NOT met'}")
-    return {"pre_issue_commit": PRE_ISSUE, "pre_issue_s": old, "now_s": new, "speedup": r}
+    print(f"  of which the plant: resolved_beat (.fast, one beat of 64 RK4 steps) {old[1] * 1e6:.1f} us then, "
+          f"{new[1] * 1e6:.1f} us now ({old[1] / new[1]:.2f}x); 225 beats per trial")
+    return {"pre_issue_commit": PRE_ISSUE, "pre_issue_s": old[0], "now_s": new[0], "speedup": r,
+            "beat_pre_issue_s": old[1], "beat_now_s": new[1]}
 
 
 def _study() -> tuple[dict, object, object]:
@@ -167,8 +183,6 @@ def _figure_cost(study) -> dict:
     copy of that code, benchmarks/figures_before_issue9.py: tight_layout, legends at "best", default tick
     locators, one marker artist per trial start, Pillow's default PNG compression), same study, same run, best of
     5 each (interleaved, so that load from other sessions hits both alike); then the cost of each file now."""
-    from unittest import mock
-
     from robofish.runtime import atomic
     from robofish.runtime import experiments as E
 
@@ -187,19 +201,11 @@ def _figure_cost(study) -> dict:
                 cpu, wall, n_files = once(draw, Path(tmp))
                 best[key] = [min(best[key][0], cpu), min(best[key][1], wall)]
         per_file: dict[str, float] = {}
-        save, last = atomic.save_figure, [0.0]
-
-        def timed_save(path, fig, **kw):  # the figure was built just before: time from the last save to this one
-            out = save(path, fig, **kw)
-            now = time.process_time()
-            per_file[Path(path).name] = min(per_file.get(Path(path).name, math.inf), now - last[0])
-            last[0] = now
-            return out
-
-        with mock.patch.object(atomic, "save_figure", timed_save):
-            for _ in range(3):
-                last[0] = time.process_time()
-                E._figures(study, Path(tmp))
+        for _ in range(3):  # each file as _figures writes it: build, draw, encode
+            for name, build, dpi in E._figure_specs(study):
+                t0 = time.process_time()
+                atomic.write_png(Path(tmp) / name, atomic.render_png(build(), dpi))
+                per_file[name] = min(per_file.get(name, math.inf), time.process_time() - t0)
     (now_cpu, now_wall), (before_cpu, before_wall) = best["now"], best["before"]
     r, rw = before_cpu / now_cpu, before_wall / now_wall
     print(f"  figures ({n_files} files, best of 5, drawn one after the other): CPU {now_cpu:.2f} s now vs "

@@ -94,30 +94,52 @@ def save_npz(path: str | os.PathLike, **arrays) -> Path:
 
 
 def render_png(fig, dpi: float):
-    """``fig`` drawn by Agg at ``dpi`` into a PIL image: RGB when every pixel is opaque (a quarter less to
-    encode; the same pixels as ``savefig``'s RGBA PNG), RGBA otherwise. Holds no reference to ``fig``, so the
-    image can be encoded in another thread while the caller draws the next figure (``write_png``)."""
+    """``fig`` drawn by Agg at ``dpi``: its pixels as a (height, width, 3) uint8 array when every pixel is opaque
+    (the same pixels as ``savefig``'s RGBA PNG, a quarter less to encode), (height, width, 4) RGBA otherwise.
+    Holds no reference to ``fig``."""
     import numpy as np
     from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from PIL import Image
 
     old_dpi = fig.dpi
     fig.set_dpi(dpi)
     try:
         canvas = FigureCanvasAgg(fig)
         canvas.draw()
-        rgba = np.array(canvas.buffer_rgba())  # a copy: the canvas' buffer goes with the figure
+        rgba = np.asarray(canvas.buffer_rgba())
+        return np.ascontiguousarray(rgba[..., :3]) if np.all(rgba[..., 3] == 255) else rgba.copy()
     finally:
         fig.set_dpi(old_dpi)
-    if np.all(rgba[..., 3] == 255):
-        return Image.fromarray(np.ascontiguousarray(rgba[..., :3]), "RGB")
-    return Image.fromarray(rgba, "RGBA")
 
 
-def write_png(path: str | os.PathLike, image, compress_level: int = 1) -> Path:
-    """Atomically write a PIL image as PNG (zlib level 1 by default: lossless, several times faster to encode
-    than level 6, files 5-20 % larger)."""
-    return _write_atomic(path, lambda fh: image.save(fh, format="png", compress_level=compress_level))
+def png_bytes(pixels, compress_level: int = 1) -> bytes:
+    """A PNG file of ``pixels`` ((h, w, 3) RGB or (h, w, 4) RGBA, uint8): 8-bit, not interlaced, every row with
+    PNG filter 0 (none) and zlib at ``compress_level``. Lossless like any PNG; Pillow's writer has no choice of
+    filter and spends 2/3 of its time choosing one per row (0.041 against 0.015 s for a 1440 x 1680 study figure,
+    files of the same size; ``make bench-runtime``)."""
+    import struct
+    import zlib
+
+    import numpy as np
+
+    a = np.asarray(pixels)
+    if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] not in (3, 4) or min(a.shape[:2]) < 1:
+        raise ValueError(f"PNG pixels must be a non-empty (h, w, 3 or 4) uint8 array, got {a.dtype} {a.shape}")
+    h, w, c = a.shape
+    rows = np.zeros((h, 1 + w * c), dtype=np.uint8)  # a filter-type byte (0) before each row
+    rows[:, 1:] = a.reshape(h, w * c)
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    header = struct.pack(">IIBBBBB", w, h, 8, 2 if c == 3 else 6, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+            + chunk(b"IDAT", zlib.compress(rows.tobytes(), compress_level)) + chunk(b"IEND", b""))
+
+
+def write_png(path: str | os.PathLike, pixels, compress_level: int = 1) -> Path:
+    """Atomically write ``pixels`` (``render_png``) as a PNG file (``png_bytes``; zlib level 1: lossless, several
+    times faster than level 6, files 5-20 % larger)."""
+    return write_bytes(path, png_bytes(pixels, compress_level))
 
 
 def save_figure(path: str | os.PathLike, fig, **kwargs) -> Path:

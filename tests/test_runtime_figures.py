@@ -133,4 +133,21 @@ def test_render_png_has_the_pixels_of_savefig(tmp_path):
     np.testing.assert_array_equal(np.asarray(got.convert("RGBA")), ref)
     fig.patch.set_alpha(0.0)
     see_through = atomic.render_png(fig, 50)
-    assert see_through.mode == "RGBA" and np.asarray(see_through)[..., 3].min() < 255
+    assert see_through.shape[2] == 4 and see_through[..., 3].min() < 255
+
+
+@pytest.mark.parametrize("shape", [(1, 1, 3), (7, 5, 4), (300, 211, 3), (64, 129, 4)])
+def test_png_bytes_round_trip_through_pillow(shape):
+    """atomic.png_bytes is a valid, lossless PNG for RGB and RGBA of any size (Pillow reads it back exactly,
+    CRCs checked), at every compression level; bad input is refused."""
+    rng = np.random.default_rng(sum(shape))
+    a = rng.integers(0, 256, shape, dtype=np.uint8)
+    a[: shape[0] // 2] = 255  # flat rows as in a figure, and noise
+    for level in (0, 1, 9):
+        im = Image.open(io.BytesIO(atomic.png_bytes(a, level)))
+        im.load()
+        assert im.mode == ("RGB" if shape[2] == 3 else "RGBA")
+        np.testing.assert_array_equal(np.asarray(im), a)
+    for bad in (a.astype(np.uint16), a[..., :2], a[0], np.zeros((0, 4, 3), np.uint8)):
+        with pytest.raises(ValueError, match="PNG pixels"):
+            atomic.png_bytes(bad)
