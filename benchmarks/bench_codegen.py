@@ -7,8 +7,8 @@
    (callgrind, deterministic) when valgrind is installed. Target: ours <= 0.9 x the fastest anchor.
 2. One call from Python: the validated call and `.fast` against CasADi Function (numpy and DM arguments),
    `casadi.external` on the same compiled library, `sympy.lambdify` (numpy, and `cse=True` with numpy and math).
-3. Batches (N = 10^4, 10^5, 10^6): the validated batch, `.batch` with 1 and 2 threads, a plain C loop over N
-   states in memory writing N fresh output rows (in the part-1 binary), vectorised `lambdify(cse=True)` (numpy;
+3. Batches (N = 10^4, 10^5, 10^6): the validated batch, `.batch` with 1 and 2 threads, a plain C loop over the
+   same N states in memory writing N fresh output rows (in the part-1 binary), vectorised `lambdify(cse=True)` (numpy;
    parameters and gains as arrays and as scalars, the faster of the two is the baseline).
    Targets: `.batch` within 1.5x of the plain C loop per state; >= 5x faster than vectorised lambdify at every N.
 4. `make generate` wall time from a clean tree (target < 30 s).
@@ -114,9 +114,11 @@ def callgrind_instructions(exe: Path, variant: str, n: int = 20000) -> float | N
         return (total - (base or 0)) / n
 
 
-def plain_loop_ns(exe: Path, n: int) -> float:
-    """ns per state of the anchor binary's plain C loop over ``n`` states (best of 3 inside the binary)."""
-    return float(subprocess.run([str(exe), "loop", str(n)], check=True, capture_output=True, text=True).stdout)
+def plain_loop_ns(exe: Path, states: Path, n: int) -> float:
+    """ns per state of the anchor binary's plain C loop over the ``n`` states in ``states`` (rows of x, lam, ref
+    as doubles; best of 3 inside the binary)."""
+    return float(subprocess.run([str(exe), "loop", str(n), str(states)], check=True, capture_output=True,
+                                text=True).stdout)
 
 
 def part1(pts, tmp: Path) -> dict:
@@ -227,8 +229,10 @@ def part3(exe: Path) -> dict:
         # between the two does not enter their ratio
         # (B023: each timed lambda runs within this iteration, on this iteration's arrays)
         t_b1, t_c = math.inf, math.inf
+        states = exe.parent / "states.bin"  # the batch's own states for the plain loop (same inputs, same order)
+        states.write_bytes(np.hstack([x, lam, ref]).astype(np.float64).tobytes())
         for _ in range(3):
-            t_c = min(t_c, plain_loop_ns(exe, n))
+            t_c = min(t_c, plain_loop_ns(exe, states, n))
             t_b1 = min(t_b1, best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS,  # noqa: B023
                                                                           DEFAULT_GAINS), 1, 2) / n)
         c_loop_ns = {n: t_c}
