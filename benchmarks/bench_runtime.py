@@ -41,7 +41,7 @@ def _trial_speed() -> dict:
     from robofish.runtime.scenario import Scenario
 
     print("== 1. one 150 s trial (circle, resolved plant): Python loop vs C loop, same run (CPU time, best of 7) ==")
-    out: dict[str, dict[str, Any]] = {}
+    out: dict[str, Any] = {}  # per controller, and the comparison with the pre-issue code
     for ctrl in ("backstepping", "backstepping_integral", "pi"):
         sc = Scenario(trajectory="circle", controller=ctrl, duration=150.0, seed=3)
         times = {}
