@@ -160,7 +160,8 @@ def solve_staged(M: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
     """M^-1 b as SymPy's LU solution of a 3x3 system of placeholders with M and b put in afterwards: the same
     formula as ``M.LUsolve(b)`` (no pivoting needed: M is symmetric positive definite, the body inertia plus the
     tail's added mass; tests/test_resolved_model.py), but the entries of M and b stay
-    shared sub-trees instead of being multiplied out (half the operations in the generated code)."""
+    shared sub-trees instead of being multiplied out (with the unexpanded added-mass term: 394 instead of 548
+    CasADi instructions per right-hand side)."""
     m_sym = sp.Matrix(3, 3, sp.symbols("M_0:9"))
     b_sym = sp.Matrix(sp.symbols("b_0:3"))
     sol = m_sym.LUsolve(b_sym)

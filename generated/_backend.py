@@ -142,7 +142,7 @@ def cache_dir(precision: str = "double") -> Path | None:
 
 # The library's compiler flags. CFLAGS_FAST changes no computed value: -fno-semantic-interposition lets the
 # compiler inline the library's own small functions (CasADi's casadi_sq, casadi_fabs, ...), which -fPIC otherwise
-# calls through the PLT (5-10 % of a batch of backstepping_law or of a resolved beat, `make bench`); compilers
+# calls through the PLT (measured: 4 % of a resolved beat, 7-10 % of a batch of backstepping_law); compilers
 # that refuse it get CFLAGS alone.
 CFLAGS = ("-O2", "-std=c99", "-fPIC", "-shared", "-pthread")
 CFLAGS_FAST = ("-fno-semantic-interposition",)

@@ -462,29 +462,25 @@ _RESOLVED_SFX = {"added_mass": "", "tip": "_tip"}
 
 
 @cache
-def _resolved(variant: str) -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX, ca.Function]:
-    """Symbols, the SymPy state derivative, its SX, one RK4 step with alpha(t) = alpha_0 + alpha_a sin(omega_a t),
-    and that step as a Function (x, t, h, tail, p)."""
+def _resolved(variant: str) -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX]:
+    """Symbols, the SymPy state derivative, its SX, and one RK4 step (x, t, h, tail, p) with
+    alpha(t) = alpha_0 + alpha_a sin(omega_a t) (the phase's sin/cos at each stage's time)."""
     from ..resolved_model import resolved_dynamics as _dynamics
 
     inp = Symbols()
     exprs = list(_dynamics(variant))
     xdot = Translator(inp.base_map()).many(exprs)
     f_res = ca.Function("f_res", [inp["x"], inp["alpha_jet"], inp["p"]], [xdot])
-    w = inp["p"][_OMEGA_INDEX]
+    w, tail, p = inp["p"][_OMEGA_INDEX], inp["tail"], inp["p"]
 
-    def rhs(x: ca.SX, t: ca.SX, a0: ca.SX, aa: ca.SX, p: ca.SX) -> ca.SX:
-        ph = w * t
-        return f_res(x, ca.vertcat(a0 + aa * ca.sin(ph), aa * w * ca.cos(ph), -aa * w * w * ca.sin(ph)), p)
+    def rhs(x: ca.SX, t: ca.SX) -> ca.SX:
+        return f_res(x, _jet_of_phase(tail, w, ca.sin(w * t), ca.cos(w * t)), p)
 
-    a0, aa, p = inp["tail"][0], inp["tail"][1], inp["p"]
-    x_next = rk4(lambda xx, tt: rhs(xx, tt, a0, aa, p), inp["x"], inp["t"], inp["h"])
-    step = ca.Function("res_step", [inp["x"], inp["t"], inp["h"], inp["tail"], inp["p"]], [x_next])
-    return inp, exprs, xdot, x_next, step
+    return inp, exprs, xdot, rk4(rhs, inp["x"], inp["t"], inp["h"])
 
 
 def resolved_dynamics(variant: str = "added_mass") -> FunctionSpec:
-    inp, exprs, xdot, _, _ = _resolved(variant)
+    inp, exprs, xdot, _ = _resolved(variant)
     return make(
         f"resolved_dynamics{_RESOLVED_SFX[variant]}",
         inp.sx,
@@ -498,7 +494,7 @@ def resolved_dynamics(variant: str = "added_mass") -> FunctionSpec:
 
 
 def resolved_rk4(variant: str = "added_mass") -> FunctionSpec:
-    inp, _, _, x_next, _ = _resolved(variant)
+    inp, _, _, x_next = _resolved(variant)
     return make(
         f"resolved_rk4{_RESOLVED_SFX[variant]}",
         inp.sx,
@@ -534,7 +530,7 @@ def _phase_table() -> ca.Function:
 def _beat_step(variant: str) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
     """Symbols (x, tail, p, ph) and the RK4 step of the beat loops: resolved_rk4's step with the tail phase's
     sin/cos at its start, middle and end given (ph, a column of ``_phase_table``)."""
-    inp, _, xdot, _, _ = _resolved(variant)
+    inp, _, xdot, _ = _resolved(variant)
     f_res = ca.Function("f_res", [inp["x"], inp["alpha_jet"], inp["p"]], [xdot])
     xs, ph = ca.SX.sym("xs", 6), ca.SX.sym("ph", 6)
     tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
