@@ -214,9 +214,36 @@ def _figure_cost(study) -> dict:
     print(f"  figures, wall clock: {now_wall:.2f} s now vs {before_wall:.2f} s before -> {rw:.2f}x")
     print("  figures now, CPU per file (build + draw + PNG, best of 3): "
           + ", ".join(f"{k} {v:.3f} s" for k, v in per_file.items()))
-    return {"figures_cpu_s": now_cpu, "figures_cpu_before_s": before_cpu, "figures_ratio": r,
+    png = _png_encoders(study)
+    return {**png, "figures_cpu_s": now_cpu, "figures_cpu_before_s": before_cpu, "figures_ratio": r,
             "figures_wall_s": now_wall, "figures_wall_before_s": before_wall, "figures_wall_ratio": rw,
             "figures_cpu_per_file_s": per_file}
+
+
+def _png_encoders(study) -> dict:
+    """Encoding the pixels of the largest study figure: Pillow at zlib level 1 (it chooses a PNG filter per row)
+    against atomic.png_bytes (filter 0 on every row, level 1); CPU, best of 5, and the file sizes."""
+    import io
+
+    from PIL import Image
+
+    from robofish.runtime import atomic
+    from robofish.runtime import experiments as E
+
+    # the figure with the most pixels (figures are built, not drawn, to find it)
+    name, build, dpi = max(E._figure_specs(study), key=lambda spec: spec[2] ** 2 * spec[1]().get_size_inches().prod())
+    pixels = atomic.render_png(build(), dpi)
+    t_pil, t_own, n_pil, n_own = math.inf, math.inf, 0, 0
+    for _ in range(5):
+        buf, t0 = io.BytesIO(), time.process_time()
+        Image.fromarray(pixels).save(buf, format="png", compress_level=1)
+        t_pil, n_pil = min(t_pil, time.process_time() - t0), len(buf.getvalue())
+        t0 = time.process_time()
+        n_own = len(atomic.png_bytes(pixels))
+        t_own = min(t_own, time.process_time() - t0)
+    print(f"  PNG of {name} ({pixels.shape[1]} x {pixels.shape[0]}): Pillow level 1 {t_pil:.3f} s, "
+          f"{n_pil / 1e3:.0f} kB; atomic.png_bytes {t_own:.3f} s, {n_own / 1e3:.0f} kB")
+    return {"png_pillow_s": t_pil, "png_own_s": t_own, "png_pillow_bytes": n_pil, "png_own_bytes": n_own}
 
 
 def _reproduce_end_to_end() -> float:

@@ -114,8 +114,8 @@ def render_png(fig, dpi: float):
 def png_bytes(pixels, compress_level: int = 1) -> bytes:
     """A PNG file of ``pixels`` ((h, w, 3) RGB or (h, w, 4) RGBA, uint8): 8-bit, not interlaced, every row with
     PNG filter 0 (none) and zlib at ``compress_level``. Lossless like any PNG; Pillow's writer has no choice of
-    filter and spends 2/3 of its time choosing one per row (0.041 against 0.015 s for a 1440 x 1680 study figure,
-    files of the same size; ``make bench-runtime``)."""
+    filter and spends most of its time choosing one per row (``make bench-runtime`` prints both for a study
+    figure; the study's mostly flat figures come out smaller without filters)."""
     import struct
     import zlib
 
@@ -137,8 +137,7 @@ def png_bytes(pixels, compress_level: int = 1) -> bytes:
 
 
 def write_png(path: str | os.PathLike, pixels, compress_level: int = 1) -> Path:
-    """Atomically write ``pixels`` (``render_png``) as a PNG file (``png_bytes``; zlib level 1: lossless, several
-    times faster than level 6, files 5-20 % larger)."""
+    """Atomically write ``pixels`` (``render_png``) as a PNG file (``png_bytes``; zlib level 1 by default)."""
     return write_bytes(path, png_bytes(pixels, compress_level))
 
 
