@@ -462,9 +462,9 @@ _RESOLVED_SFX = {"added_mass": "", "tip": "_tip"}
 
 
 @cache
-def _resolved(variant: str) -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX]:
-    """Symbols, the SymPy state derivative, its SX, and one RK4 step (x, t, h, tail, p) with
-    alpha(t) = alpha_0 + alpha_a sin(omega_a t) (the phase's sin/cos at each stage's time)."""
+def _resolved(variant: str) -> tuple[Symbols, list[sp.Expr], ca.SX, ca.Function, ca.SX]:
+    """Symbols, the SymPy state derivative, its SX, that as a Function (x, alpha_jet, p), and one RK4 step
+    (x, t, h, tail, p) with alpha(t) = alpha_0 + alpha_a sin(omega_a t) (the phase's sin/cos at each stage's time)."""
     from ..resolved_model import resolved_dynamics as _dynamics
 
     inp = Symbols()
@@ -476,11 +476,11 @@ def _resolved(variant: str) -> tuple[Symbols, list[sp.Expr], ca.SX, ca.SX]:
     def rhs(x: ca.SX, t: ca.SX) -> ca.SX:
         return f_res(x, _jet_of_phase(tail, w, ca.sin(w * t), ca.cos(w * t)), p)
 
-    return inp, exprs, xdot, rk4(rhs, inp["x"], inp["t"], inp["h"])
+    return inp, exprs, xdot, f_res, rk4(rhs, inp["x"], inp["t"], inp["h"])
 
 
 def resolved_dynamics(variant: str = "added_mass") -> FunctionSpec:
-    inp, exprs, xdot, _ = _resolved(variant)
+    inp, exprs, xdot, _, _ = _resolved(variant)
     return make(
         f"resolved_dynamics{_RESOLVED_SFX[variant]}",
         inp.sx,
@@ -494,7 +494,7 @@ def resolved_dynamics(variant: str = "added_mass") -> FunctionSpec:
 
 
 def resolved_rk4(variant: str = "added_mass") -> FunctionSpec:
-    inp, _, _, x_next = _resolved(variant)
+    inp, _, _, _, x_next = _resolved(variant)
     return make(
         f"resolved_rk4{_RESOLVED_SFX[variant]}",
         inp.sx,
@@ -512,6 +512,7 @@ def _beat_means(x_sub: ca.MX, x0: ca.MX) -> tuple[ca.MX, ca.MX]:
     return x_end, (ca.sum2(x_sub) - x_end / 2 + x0 / 2) / N_SUB_BEAT
 
 
+@cache
 def _phase_table() -> ca.Function:
     """sin and cos of the tail phase omega_a t at the start, middle and end of each RK4 step of a beat from t0
     (6 x N_SUB_BEAT), by the angle sum from sin/cos(omega_a t0) and the constant sin/cos of 2 pi j / (2 N): one
@@ -530,8 +531,7 @@ def _phase_table() -> ca.Function:
 def _beat_step(variant: str) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
     """Symbols (x, tail, p, ph) and the RK4 step of the beat loops: resolved_rk4's step with the tail phase's
     sin/cos at its start, middle and end given (ph, a column of ``_phase_table``)."""
-    inp, _, xdot, _ = _resolved(variant)
-    f_res = ca.Function("f_res", [inp["x"], inp["alpha_jet"], inp["p"]], [xdot])
+    f_res = _resolved(variant)[3]
     xs, ph = ca.SX.sym("xs", 6), ca.SX.sym("ph", 6)
     tail_s, p_s = ca.SX.sym("tail_s", 2), ca.SX.sym("p_s", len(PARAMS))
     w = p_s[_OMEGA_INDEX]
