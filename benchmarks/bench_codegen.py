@@ -225,32 +225,42 @@ def part3(exe: Path) -> dict:
         pts = random_points(min(n, 100_000), seed=5)
         rep = n // len(pts.x)
         x, lam, ref = (np.tile(a, (rep, 1)) for a in (pts.x, pts.lam, pts.ref))
-        # the plain C loop and .batch interleaved (3 rounds, best of each), so that a change of the machine's load
-        # between the two does not enter their ratio
-        # (B023: each timed lambda runs within this iteration, on this iteration's arrays)
-        t_b1, t_c = math.inf, math.inf
+        cols = [*x.T, *lam.T, *ref.T, *[np.full(n, v) for v in DEFAULT_PARAMS], *[np.full(n, v) for v in DEFAULT_GAINS]]
+        # parameters and gains as scalars (numpy broadcasts them): their sub-expressions are scalar work, the
+        # stronger way to call lambdify
+        cols_s = [*x.T, *lam.T, *ref.T, *map(float, DEFAULT_PARAMS), *map(float, DEFAULT_GAINS)]
         states = exe.parent / "states.bin"  # the batch's own states for the plain loop (same inputs, same order)
         states.write_bytes(np.hstack([x, lam, ref]).astype(np.float64).tobytes())
+        # every contender once per round, 3 rounds, best of each: a change of the machine's load (it is shared)
+        # hits all of them, not one (B023: each timed lambda runs within this iteration, on its arrays)
+        timed = {
+            "batch": lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS),  # noqa: B023
+            "rows": lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS,  # noqa: B023
+                                                   lanes=False),
+            "threads2": lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS,  # noqa: B023
+                                                       threads=2),
+            "validated": lambda: backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS),  # noqa: B023
+            "lambdify_arrays": lambda: lam_vec(*cols),  # noqa: B023
+            "lambdify_scalars": lambda: lam_vec(*cols_s),  # noqa: B023
+        }
+        best = dict.fromkeys([*timed, "c_loop"], math.inf)
+        repeat = 3 if n <= 100_000 else 2
         for _ in range(3):
-            t_c = min(t_c, plain_loop_ns(exe, states, n))
-            t_b1 = min(t_b1, best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS,  # noqa: B023
-                                                                          DEFAULT_GAINS), 1, 2) / n)
-        c_loop_ns = {n: t_c}
-        t_b2 = best_per_call(lambda: backstepping_law.batch(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS, threads=2),  # noqa: B023
-                             1, 3) / n
-        t_val = best_per_call(lambda: backstepping_law(x, lam, ref, DEFAULT_PARAMS, DEFAULT_GAINS), 1, 3) / n  # noqa: B023
-        cols = [*x.T, *lam.T, *ref.T, *[np.full(n, v) for v in DEFAULT_PARAMS], *[np.full(n, v) for v in DEFAULT_GAINS]]
-        t_lam_arr = best_per_call(lambda: lam_vec(*cols), 1, 2) / n  # noqa: B023
-        # parameters and gains as scalars (numpy broadcasts them): their sub-expressions are scalar work, the
-        # stronger way to call it
-        cols_s = [*x.T, *lam.T, *ref.T, *map(float, DEFAULT_PARAMS), *map(float, DEFAULT_GAINS)]
-        t_lam = min(t_lam_arr, best_per_call(lambda: lam_vec(*cols_s), 1, 2) / n)  # noqa: B023
+            best["c_loop"] = min(best["c_loop"], plain_loop_ns(exe, states, n) * 1e-9)
+            for key, fn in timed.items():
+                best[key] = min(best[key], best_per_call(fn, 1, repeat) / n)
+        t_b1, t_rows, t_b2, t_val = best["batch"], best["rows"], best["threads2"], best["validated"]
+        t_lam_arr = best["lambdify_arrays"]
+        t_lam = min(t_lam_arr, best["lambdify_scalars"])
+        c_loop_ns = {n: best["c_loop"] * 1e9}
         print(f"  N = {n:>9,}: .batch {t_b1 * 1e9:7.1f} ns ({t_b1 * 1e9 / c_loop_ns[n]:4.2f}x the plain C loop's "
-              f"{c_loop_ns[n]:.0f} ns), "
+              f"{c_loop_ns[n]:.0f} ns; lane kernel {'on' if backstepping_law.lane_kernel else 'not available'}, "
+              f"rows one by one {t_rows * 1e9:.1f} ns), "
               f"2 threads {t_b2 * 1e9:7.1f} ns, validated batch {t_val * 1e9:7.1f} ns, "
               f"lambdify(cse=True) numpy {t_lam_arr * 1e9:7.1f} ns (all arrays), {t_lam * 1e9:7.1f} ns (the faster "
               f"of arrays / scalar parameters) -> .batch {t_lam / t_b1:5.1f}x faster, 2 threads {t_lam / t_b2:5.1f}x")
-        out[n] = {"batch_ns": t_b1 * 1e9, "batch_2threads_ns": t_b2 * 1e9, "validated_ns": t_val * 1e9,
+        out[n] = {"batch_ns": t_b1 * 1e9, "batch_rows_ns": t_rows * 1e9, "batch_2threads_ns": t_b2 * 1e9,
+                  "validated_ns": t_val * 1e9,
                   "lambdify_cse_ns": t_lam * 1e9, "lambdify_cse_arrays_ns": t_lam_arr * 1e9,
                   "ratio_to_c_loop": t_b1 * 1e9 / c_loop_ns[n], "speedup_vs_lambdify": t_lam / t_b1}
     worst_c = max(v["ratio_to_c_loop"] for v in out.values())

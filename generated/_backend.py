@@ -22,9 +22,10 @@ buffers (valid until the next call on that instance; not re-entrant: use ``.clon
 Batches: any argument may carry a leading batch dimension N ((N, n) for a vector port); arguments without it
 are shared by every row (broadcast). The validated call then checks every row (the element and domain rules
 once per distinct row of each checked port) and returns the same result fields with a leading N; the
-unchecked ``.batch(*arrays, threads=1)`` returns fresh output arrays of shape (N, ...). Both loop in C
-(``sim/robofish_batch.c``), optionally over ``threads`` POSIX threads; in double the rows are bit-identical to
-single calls.
+unchecked ``.batch(*arrays, threads=1, lanes=True)`` returns fresh output arrays of shape (N, ...). Both loop in
+C (``sim/robofish_batch.c``), optionally over ``threads`` POSIX threads; in double, functions with a lane kernel
+(``sim/robofish_batch_lanes.c``, on CPUs with AVX2) run four rows per call (``lanes=False``: one by one). In
+double the rows are bit-identical to single calls either way.
 
 The C library is compiled on first use from generated/c/kernels and generated/c/sim (``cc`` with ``CFLAGS``, plus
 ``CFLAGS_FAST`` where the compiler accepts them; $CC if set) into a cache keyed by the sources' SHA-256 and the
@@ -47,6 +48,7 @@ generated/casadi/*.casadi). ``cache_dir()`` is the folder in use.
 from __future__ import annotations
 
 import ctypes
+import functools
 import hashlib
 import logging
 import os
@@ -242,6 +244,22 @@ def library(precision: str = "double") -> ctypes.CDLL:
         return _LIBS[precision]
 
 
+@functools.cache
+def _lane_width(lib: ctypes.CDLL) -> int:
+    """4 if ``lib`` has the lane kernels and this CPU runs them (AVX2), else 0."""
+    fn = getattr(lib, "robofish_batch_lanes_width", None)
+    if fn is None:
+        return 0
+    fn.argtypes, fn.restype = [], ctypes.c_int
+    return int(fn())
+
+
+def _lane_kernel(lib: ctypes.CDLL, c_name: str) -> int | None:
+    """The address of ``<c_name>_x4`` (four rows per call) if this CPU runs it, else None."""
+    fn = getattr(lib, c_name + "_x4", None) if _lane_width(lib) == 4 else None
+    return None if fn is None else ctypes.cast(fn, ctypes.c_void_p).value
+
+
 class _Workspace:
     """Buffers of one C caller: inputs and outputs (views into one flat array each, so that one finiteness
     check covers all), the CasADi work arrays and the pointer tables (raw addresses)."""
@@ -285,6 +303,7 @@ class GeneratedFunction(Generic[R]):
         self.input_names = tuple(p[0] for p in self._inputs)
         self.output_names = tuple(p[0] for p in self._outputs)
         self._sizes_in = [p[1] * p[2] for p in self._inputs]
+        self._sizes_out = [p[1] * p[2] for p in self._outputs]
         self._single_shapes = tuple((p[1],) if p[2] == 1 else None for p in self._inputs)  # matrix ports: parsed
         # per output: 0 float array, 1 float, 2 flag (bool), 3 flag vector (bool array)
         self._out_kinds = tuple(
@@ -354,11 +373,16 @@ class GeneratedFunction(Generic[R]):
         if bfn is not None:
             cp, lp = ctypes.c_void_p, ctypes.c_long
             bfn.argtypes = [
-                cp, lp, ctypes.c_int, cp, cp, ctypes.c_int, cp, cp, ctypes.c_int, ctypes.c_int, cp, lp, cp, lp,
+                cp, cp, lp, ctypes.c_int, cp, cp, ctypes.c_int, cp, cp, ctypes.c_int, ctypes.c_int, cp, lp, cp, lp,
                 ctypes.c_int,
             ]
             bfn.restype = ctypes.c_int
         self._batch_fn = bfn
+        self._batch_fn4 = _lane_kernel(lib, c_name) if bfn is not None and self.precision == "double" else None
+        self._in_base_t = ctypes.c_void_p * len(self._inputs)
+        self._in_stride_t = ctypes.c_long * len(self._inputs)
+        self._out_base_t = ctypes.c_void_p * len(self._outputs)
+        self._out_stride = (ctypes.c_long * len(self._outputs))(*self._sizes_out)
         ws = _Workspace(self.spec, dtype, ctype)  # the .fast path's own buffers
         self._in, self._ptrs, self._out_views = ws.ins, ws.ptrs, ws.out_views
         self._fast_ws = ws
@@ -435,9 +459,18 @@ class GeneratedFunction(Generic[R]):
                 rows_out.append(np.ascontiguousarray(flat, dtype=self._dtype))
         return (1 if n is None else n), rows_out, batched
 
-    def _run_batch(self, n: int, rows: list[np.ndarray], batched: list[bool], threads: int) -> list[np.ndarray]:
-        """Outputs (N, size) each, filled by the C batch loop."""
-        outs = [np.empty((n, p[1] * p[2]), dtype=self._dtype) for p in self._outputs]
+    def _run_batch(
+        self, n: int, rows: list[np.ndarray], batched: list[bool], threads: int, lanes: bool = True
+    ) -> list[np.ndarray]:
+        """Outputs (N, size) each, filled by the C batch loop (four rows per call with the lane kernel). The outputs
+        are consecutive C-contiguous parts of one fresh block (one allocation, one address: the per-call cost of
+        a batch is dominated by ctypes address look-ups otherwise)."""
+        sizes = self._sizes_out
+        block = np.empty(n * sum(sizes), dtype=self._dtype)
+        outs, at = [], 0
+        for size in sizes:
+            outs.append(block[at : at + n * size].reshape(n, size))
+            at += n * size
         if n == 0:
             return outs
         if self._batch_fn is None:
@@ -448,17 +481,20 @@ class GeneratedFunction(Generic[R]):
                 for o, v in zip(outs, self._out_views):
                     o[i] = np.asarray(v).reshape(-1, order="F")
             return outs
-        vp = ctypes.c_void_p
-        in_base = (vp * len(rows))(*[r.ctypes.data for r in rows])
-        in_stride = (ctypes.c_long * len(rows))(*[r.shape[1] if b else 0 for r, b in zip(rows, batched)])
-        out_base = (vp * len(outs))(*[o.ctypes.data for o in outs])
-        out_stride = (ctypes.c_long * len(outs))(*[o.shape[1] for o in outs])
+        base, item, at = block.ctypes.data, block.itemsize, 0
+        out_base = []
+        for size in sizes:
+            out_base.append(base + item * at)
+            at += n * size
+        in_base = self._in_base_t(*[r.ctypes.data for r in rows])
+        in_stride = self._in_stride_t(*[r.shape[1] if b else 0 for r, b in zip(rows, batched)])
         threads = max(1, min(int(threads), 64, n))
         sz_iw, sz_w = max(1, self.spec["sz_iw"]), max(1, self.spec["sz_w"])
         iw = (ctypes.c_int * (threads * sz_iw))()
         w = (self._ctype * (threads * sz_w))()
-        st = self._batch_fn(self._fn_addr, n, len(rows), in_base, in_stride, len(outs), out_base, out_stride,
-                            self.spec["sz_arg"], self.spec["sz_res"], iw, sz_iw, w, sz_w, threads)
+        st = self._batch_fn(self._fn_addr, self._batch_fn4 if lanes else None, n, len(rows), in_base, in_stride,
+                            len(outs), self._out_base_t(*out_base), self._out_stride, self.spec["sz_arg"],
+                            self.spec["sz_res"], iw, sz_iw, w, sz_w, threads)
         if st:
             raise RuntimeError(f"{self.name}: generated C returned an error in the batch")
         return outs
@@ -474,12 +510,18 @@ class GeneratedFunction(Generic[R]):
                 shaped.append(np.swapaxes(o.reshape(o.shape[0], p[2], p[1]), 1, 2))
         return shaped
 
-    def batch(self, *args: np.ndarray, threads: int = 1) -> tuple[np.ndarray, ...]:
-        """Unchecked batch call (see the module docstring): outputs with a leading N, fresh arrays."""
+    def batch(self, *args: np.ndarray, threads: int = 1, lanes: bool = True) -> tuple[np.ndarray, ...]:
+        """Unchecked batch call (see the module docstring): outputs with a leading N, fresh arrays. ``lanes=False``
+        runs the rows one by one even where a lane kernel is available (same results)."""
         if self.backend != "c" or self._batch_fn is None:
             return self._batch_vm(list(args))
         n, rows, batched = self._batch_rows(list(args))
-        return tuple(self._shape_outputs(self._run_batch(n, rows, batched, threads)))
+        return tuple(self._shape_outputs(self._run_batch(n, rows, batched, threads, lanes)))
+
+    @property
+    def lane_kernel(self) -> bool:
+        """True if batches of this function run four rows per call (a lane kernel, on a CPU with AVX2)."""
+        return getattr(self, "_batch_fn4", None) is not None
 
     def _batch_vm(self, arrays: list[np.ndarray]) -> tuple[np.ndarray, ...]:
         n, rows, batched = self._batch_rows(arrays)

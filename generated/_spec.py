@@ -25,6 +25,7 @@ class FunctionSpec(TypedDict):
     n_instructions: int
     sympy_size: int
     has_f32: bool
+    lane_kernel: bool  # a four-row batch kernel in c/sim/robofish_batch_lanes.c (double)
 
 
 FUNCTIONS: dict[str, FunctionSpec] = {
@@ -93,6 +94,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 5, "sz_res": 14, "sz_iw": 0, "sz_w": 75,
         "checks": (("params", ("p",)), ("gains", ("k",))),
         "n_instructions": 519, "sympy_size": 2919, "has_f32": True,
+        "lane_kernel": True,
     },
     "aux_rhs": {
         "c_name": "robofish_aux_rhs",
@@ -155,6 +157,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 7, "sz_res": 1, "sz_iw": 0, "sz_w": 20,
         "checks": (("params", ("p",)), ("gains", ("k",))),
         "n_instructions": 121, "sympy_size": 90, "has_f32": True,
+        "lane_kernel": True,
     },
     "law_rates": {
         "c_name": "robofish_law_rates",
@@ -217,6 +220,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 7, "sz_res": 1, "sz_iw": 0, "sz_w": 86,
         "checks": (("params", ("p",)), ("gains", ("k",))),
         "n_instructions": 700, "sympy_size": 2274, "has_f32": True,
+        "lane_kernel": True,
     },
     "tail_map": {
         "c_name": "robofish_tail_map",
@@ -233,6 +237,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 1, "sz_res": 1, "sz_iw": 0, "sz_w": 5,
         "checks": (),
         "n_instructions": 15, "sympy_size": 12, "has_f32": True,
+        "lane_kernel": True,
     },
     "tail_map_jacobian": {
         "c_name": "robofish_tail_map_jacobian",
@@ -246,6 +251,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 1, "sz_res": 1, "sz_iw": 0, "sz_w": 6,
         "checks": (),
         "n_instructions": 25, "sympy_size": 0, "has_f32": True,
+        "lane_kernel": True,
     },
     "tail_inverse": {
         "c_name": "robofish_tail_inverse",
@@ -279,6 +285,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 2, "sz_res": 3, "sz_iw": 0, "sz_w": 17,
         "checks": (("cfg", ("cfg",)),),
         "n_instructions": 173, "sympy_size": 0, "has_f32": True,
+        "lane_kernel": True,
     },
     "controller_step": {
         "c_name": "robofish_controller_step",
@@ -360,6 +367,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 6, "sz_res": 6, "sz_iw": 0, "sz_w": 60,
         "checks": (("params", ("p",)), ("gains", ("k",)), ("cfg", ("cfg",)), ("hold", ("k", "cfg"))),
         "n_instructions": 1021, "sympy_size": 2919, "has_f32": True,
+        "lane_kernel": True,
     },
     "averaged_dynamics": {
         "c_name": "robofish_averaged_dynamics",
@@ -399,6 +407,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 23,
         "checks": (("params", ("p",)),),
         "n_instructions": 142, "sympy_size": 146, "has_f32": True,
+        "lane_kernel": True,
     },
     "averaged_dynamics_jacobian": {
         "c_name": "robofish_averaged_dynamics_jacobian",
@@ -432,6 +441,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 3, "sz_res": 2, "sz_iw": 0, "sz_w": 31,
         "checks": (("params", ("p",)),),
         "n_instructions": 230, "sympy_size": 0, "has_f32": True,
+        "lane_kernel": True,
     },
     "averaged_dynamics_printed": {
         "c_name": "robofish_averaged_dynamics_printed",
@@ -471,6 +481,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 23,
         "checks": (("params", ("p",)),),
         "n_instructions": 141, "sympy_size": 144, "has_f32": True,
+        "lane_kernel": True,
     },
     "averaged_rk4": {
         "c_name": "robofish_averaged_rk4",
@@ -508,6 +519,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 50,
         "checks": (("params", ("p",)),),
         "n_instructions": 398, "sympy_size": 0, "has_f32": True,
+        "lane_kernel": True,
     },
     "path_speed_jet": {
         "c_name": "robofish_path_speed_jet",
@@ -532,6 +544,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 1, "sz_res": 1, "sz_iw": 0, "sz_w": 9,
         "checks": (),
         "n_instructions": 59, "sympy_size": 49, "has_f32": True,
+        "lane_kernel": True,
     },
     "resolved_dynamics": {
         "c_name": "robofish_resolved_dynamics",
@@ -571,6 +584,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 49,
         "checks": (("params", ("p",)),),
         "n_instructions": 415, "sympy_size": 7366, "has_f32": False,
+        "lane_kernel": True,
     },
     "resolved_rk4": {
         "c_name": "robofish_resolved_rk4",
@@ -612,6 +626,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 107,
         "checks": (("params", ("p",)),),
         "n_instructions": 1392, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": True,
     },
     "resolved_beat": {
         "c_name": "robofish_resolved_beat",
@@ -657,6 +672,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 16, "sz_res": 6, "sz_iw": 0, "sz_w": 2498,
         "checks": (("params", ("p",)),),
         "n_instructions": 90088, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
     "resolved_beat_sensitivity": {
         "c_name": "robofish_resolved_beat_sensitivity",
@@ -703,6 +719,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 19, "sz_res": 10, "sz_iw": 0, "sz_w": 9765,
         "checks": (("params", ("p",)),),
         "n_instructions": 529984, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
     "resolved_dynamics_tip": {
         "c_name": "robofish_resolved_dynamics_tip",
@@ -742,6 +759,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 3, "sz_res": 1, "sz_iw": 0, "sz_w": 26,
         "checks": (("params", ("p",)),),
         "n_instructions": 144, "sympy_size": 309, "has_f32": False,
+        "lane_kernel": True,
     },
     "resolved_rk4_tip": {
         "c_name": "robofish_resolved_rk4_tip",
@@ -783,6 +801,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 5, "sz_res": 1, "sz_iw": 0, "sz_w": 66,
         "checks": (("params", ("p",)),),
         "n_instructions": 514, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": True,
     },
     "resolved_beat_tip": {
         "c_name": "robofish_resolved_beat_tip",
@@ -828,6 +847,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 16, "sz_res": 6, "sz_iw": 0, "sz_w": 2457,
         "checks": (("params", ("p",)),),
         "n_instructions": 33896, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
     "backstepping_law_integral": {
         "c_name": "robofish_backstepping_law_integral",
@@ -905,6 +925,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 7, "sz_res": 16, "sz_iw": 0, "sz_w": 84,
         "checks": (("params", ("p",)), ("gains", ("k",)), ("integral_gains", ("ki",))),
         "n_instructions": 582, "sympy_size": 3336, "has_f32": True,
+        "lane_kernel": True,
     },
     "law_rates_integral": {
         "c_name": "robofish_law_rates_integral",
@@ -973,6 +994,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 9, "sz_res": 1, "sz_iw": 0, "sz_w": 99,
         "checks": (("params", ("p",)), ("gains", ("k",)), ("integral_gains", ("ki",))),
         "n_instructions": 794, "sympy_size": 2731, "has_f32": True,
+        "lane_kernel": True,
     },
     "controller_step_integral": {
         "c_name": "robofish_controller_step_integral",
@@ -1074,6 +1096,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
             ("hold", ("k", "cfg")),
         ),
         "n_instructions": 1091, "sympy_size": 3336, "has_f32": True,
+        "lane_kernel": True,
     },
     "reference_governor": {
         "c_name": "robofish_reference_governor",
@@ -1143,6 +1166,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 5, "sz_res": 5, "sz_iw": 0, "sz_w": 21,
         "checks": (("params", ("p",)), ("gains", ("k",)), ("governor", ("gov",))),
         "n_instructions": 371, "sympy_size": 0, "has_f32": True,
+        "lane_kernel": True,
     },
     "aux_update": {
         "c_name": "robofish_aux_update",
@@ -1191,6 +1215,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 42,
         "checks": (("gains", ("k",)), ("cfg", ("cfg",)), ("hold", ("k", "cfg"))),
         "n_instructions": 398, "sympy_size": 0, "has_f32": True,
+        "lane_kernel": True,
     },
     "ekf_predict": {
         "c_name": "robofish_ekf_predict",
@@ -1244,6 +1269,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 6, "sz_res": 3, "sz_iw": 0, "sz_w": 140,
         "checks": (("params", ("p",)),),
         "n_instructions": 2005, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
     "ekf_update": {
         "c_name": "robofish_ekf_update",
@@ -1276,6 +1302,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 4, "sz_res": 4, "sz_iw": 0, "sz_w": 95,
         "checks": (),
         "n_instructions": 985, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": True,
     },
     "resolved_dynamics_current": {
         "c_name": "robofish_resolved_dynamics_current",
@@ -1322,6 +1349,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 49,
         "checks": (("params", ("p",)),),
         "n_instructions": 419, "sympy_size": 7368, "has_f32": False,
+        "lane_kernel": True,
     },
     "resolved_beat_current": {
         "c_name": "robofish_resolved_beat_current",
@@ -1376,6 +1404,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 26, "sz_res": 9, "sz_iw": 0, "sz_w": 2899,
         "checks": (("params", ("p",)),),
         "n_instructions": 90944, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
     "controller_step_jacobian": {
         "c_name": "robofish_controller_step_jacobian",
@@ -1434,6 +1463,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 6, "sz_res": 1, "sz_iw": 0, "sz_w": 258,
         "checks": (("params", ("p",)), ("gains", ("k",)), ("cfg", ("cfg",)), ("hold", ("k", "cfg"))),
         "n_instructions": 3773, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
     "averaged_rk4_jacobian": {
         "c_name": "robofish_averaged_rk4_jacobian",
@@ -1467,6 +1497,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
         "sz_arg": 4, "sz_res": 1, "sz_iw": 0, "sz_w": 121,
         "checks": (("params", ("p",)),),
         "n_instructions": 1865, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
     "controller_step_integral_jacobian": {
         "c_name": "robofish_controller_step_integral_jacobian",
@@ -1537,6 +1568,7 @@ FUNCTIONS: dict[str, FunctionSpec] = {
             ("hold", ("k", "cfg")),
         ),
         "n_instructions": 4456, "sympy_size": 0, "has_f32": False,
+        "lane_kernel": False,
     },
 }
 
@@ -1574,6 +1606,7 @@ C_SOURCES = (
     "sim/robofish_averaged_rk4_jacobian.c",
     "sim/robofish_controller_step_integral_jacobian.c",
     "sim/robofish_batch.c",
+    "sim/robofish_batch_lanes.c",
     "sim/robofish_sim_loop.c",
 )
 C_SOURCES_F32 = (
@@ -1597,8 +1630,8 @@ C_SOURCES_F32 = (
     "sim/robofish_batch_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "21ea737d7b565f19907ada444036c3ffb7b0149fb0a610727ae454eeee63f4fd"
-SOURCE_SHA256_F32 = "09133a87ea2913acc9be184397838588ea07e8d2589dcff1914cebc165f65c3d"
+SOURCE_SHA256 = "1a3e79689843b063c3792f1d30d0dd6fb84a8a493c0dfc6dceae2b8e60bb8eab"
+SOURCE_SHA256_F32 = "274a5b70ebfc29acddd65ecf4de89b01c1b1c504a2a60a4ec74c85ca178a5be8"
 C_INCLUDE_DIRS = ("kernels", "sim")
 
 # The C API's contract (derivation/codegen/api_tables.py, the tables robofish.h is rendered from):

@@ -50,7 +50,8 @@ def test_generated_c_is_laid_out_by_role():
     c = GEN / "c"
     assert sorted(p.name for p in c.iterdir()) == ["api", "kernels", "robofish.mk", "sim", "test"]
     specs = {s.name: s for s in build_functions()}
-    want = {KERNEL: set(), SIM: {"robofish_batch.c", "robofish_batch_f32.c", "robofish_sim_loop.c"}}
+    host_only = {"robofish_batch.c", "robofish_batch_f32.c", "robofish_batch_lanes.c", "robofish_sim_loop.c"}
+    want = {KERNEL: set(), SIM: host_only}
     for s in specs.values():
         for sfx in ("" if p == "double" else "_f32" for p in s.precisions):
             want[s.role] |= {f"robofish_{s.name}{sfx}.c", f"robofish_{s.name}{sfx}.h"}

@@ -15,6 +15,7 @@ import hashlib
 import shutil
 import sys
 import tempfile
+import textwrap
 import time
 from pathlib import Path
 
@@ -28,6 +29,7 @@ from . import pyformat  # the Python templates' filters
 from .c_api import render_c_api
 from .domain import CFG_RULES, GOV_RULES, HOLD, checks_for, combination_rules
 from .emit_c import CASADI_VERSION, emit
+from .emit_lanes import LANE_MAX_OPS, LANES, SHARED_PORTS, lane_kernel
 from .functions import build_functions
 from .guards import GUARDS, N_SUB_BEAT
 from .ports import CFG, INPUTS, Port
@@ -102,6 +104,7 @@ def _function_context(spec: FunctionSpec) -> dict:
         "n_instructions": spec.op_count,
         "sympy_size": spec.sympy_size,
         "has_f32": "float32" in spec.precisions,
+        "lane_kernel": "double" in spec.precisions and spec.op_count <= LANE_MAX_OPS,
         "role": spec.role,  # its folder of generated/c (spec.KERNEL or spec.SIM)
         # of generated/casadi/<name>.casadi (the bytes `make generate` writes)
         "serialized_sha256": hashlib.sha256((f.serialize() + "\n").encode()).hexdigest(),
@@ -201,9 +204,14 @@ def generate(out: Path) -> list[Path]:
     fn_ctx = []
     c_sources: list[str] = []
     c_sources_f32: list[str] = []
+    lane_kernels: list[tuple[str, str]] = []
     for spec in build_functions():
         for prec in spec.precisions:
             e = emit(spec, prec, banner)
+            if prec == "double" and spec.op_count <= LANE_MAX_OPS:  # (as _function_context's lane_kernel)
+                fn = spec.function
+                shared = frozenset(k for k, name in enumerate(fn.name_in()) if name in SHARED_PORTS)
+                lane_kernels.append((e.c_name, lane_kernel(e.c_name, e.source, fn.n_in(), fn.n_out(), shared)))
             written.append(_write(out / "c" / spec.role / f"{e.c_name}.c", e.source))
             written.append(_write(out / "c" / spec.role / f"{e.c_name}.h", e.header))
             (c_sources if prec == "double" else c_sources_f32).append(f"{spec.role}/{e.c_name}.c")
@@ -221,6 +229,15 @@ def generate(out: Path) -> list[Path]:
             )
         )
         lst.append(f"{SIM}/{name}.c")
+    lanes_src = env.get_template("c/robofish_batch_lanes.c.jinja").render(
+        template_name="templates/c/robofish_batch_lanes.c.jinja",
+        c_name="robofish_batch_lanes",
+        lanes=LANES,
+        kernel_list="\n".join(" *   " + line for line in textwrap.wrap(", ".join(n for n, _ in lane_kernels), 105)),
+        kernel_sources=[k for _, k in lane_kernels],
+    )
+    written.append(_write(out / "c" / SIM / "robofish_batch_lanes.c", lanes_src))
+    c_sources.append(f"{SIM}/robofish_batch_lanes.c")
 
     # the closed loop of runtime/loop.py in C for the built-in backstepping controllers (host, double)
     loop_src = env.get_template("c/robofish_sim_loop.c.jinja").render(
