@@ -142,8 +142,16 @@ def write_png(path: str | os.PathLike, pixels, compress_level: int = 1) -> Path:
 
 
 def save_figure(path: str | os.PathLike, fig, **kwargs) -> Path:
-    """Atomically save a matplotlib figure (format from the file suffix)."""
+    """Atomically save a matplotlib figure (format from the file suffix). A PNG with no option but ``dpi`` is
+    drawn and written like the study's figures (``render_png`` + ``write_png``: the pixels of ``savefig``,
+    filter 0, zlib level 1); any other option goes to ``savefig`` (PNG through Pillow at zlib level 1 unless
+    ``pil_kwargs`` say otherwise)."""
     fmt = Path(path).suffix.lstrip(".") or "png"
+    if fmt == "png" and set(kwargs) <= {"dpi"}:
+        import matplotlib as mpl
+
+        dpi = kwargs.get("dpi", mpl.rcParams["savefig.dpi"])
+        return write_png(path, render_png(fig, fig.dpi if dpi == "figure" else float(dpi)))
     if fmt == "png":
         kwargs.setdefault("pil_kwargs", {"compress_level": 1})
     return _write_atomic(path, lambda fh: fig.savefig(fh, format=fmt, **kwargs))

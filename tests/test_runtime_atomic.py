@@ -13,26 +13,36 @@ class _Boom(Exception):
 
 
 class _HalfFigure:
-    """savefig writes some bytes and then fails, like an interrupted run."""
+    """savefig writes some bytes and then fails, like an interrupted run (an SVG: save_figure streams savefig's
+    output into the temporary file; a PNG of only dpi is rendered first and written in one piece)."""
 
     def savefig(self, fh, **kw):
-        fh.write(b"partial-png-bytes")
+        fh.write(b"partial-svg-bytes")
         raise _Boom("interrupted")
 
 
 def test_interrupted_write_keeps_old_file_and_leaves_no_temp(tmp_path):
-    target = tmp_path / "fig.png"
+    target = tmp_path / "fig.svg"
     target.write_bytes(b"old")
     with pytest.raises(_Boom):
         atomic.save_figure(target, _HalfFigure())
     assert target.read_bytes() == b"old"
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig.svg"]
 
 
 def test_interrupted_first_write_creates_nothing(tmp_path):
     with pytest.raises(_Boom):
-        atomic.save_figure(tmp_path / "new.png", _HalfFigure())
+        atomic.save_figure(tmp_path / "new.svg", _HalfFigure())
     assert list(tmp_path.iterdir()) == []
+
+
+def test_failed_png_render_keeps_old_file(tmp_path):
+    target = tmp_path / "fig.png"
+    target.write_bytes(b"old")
+    with pytest.raises(AttributeError):  # not a matplotlib figure: render_png fails before anything is written
+        atomic.save_figure(target, _HalfFigure(), dpi=80)
+    assert target.read_bytes() == b"old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig.png"]
 
 
 def test_complete_writes(tmp_path):

@@ -83,7 +83,9 @@ def test_step_collection_draws_the_pixels_of_step_lines():
     np.testing.assert_array_equal(_pixels(a), _pixels(b))
 
 
-def test_save_figure_png_compression_reaches_pillow(tmp_path, monkeypatch):
+def test_save_figure_png_writes_savefigs_pixels(tmp_path, monkeypatch):
+    """A PNG with only ``dpi`` goes through ``render_png`` + ``png_bytes`` (not Pillow), with savefig's pixels;
+    with other options (here ``pil_kwargs``) through ``savefig``, and the caller's compression reaches Pillow."""
     fig, _ = _panel(np.linspace(0, 1, 50), np.linspace(0, 1, 50) ** 2)
     seen = []
     real = Image.Image.save
@@ -95,13 +97,19 @@ def test_save_figure_png_compression_reaches_pillow(tmp_path, monkeypatch):
     monkeypatch.setattr(Image.Image, "save", spy)
     p1 = atomic.save_figure(tmp_path / "a.png", fig, dpi=80)
     p6 = atomic.save_figure(tmp_path / "b.png", fig, dpi=80, pil_kwargs={"compress_level": 6})  # caller wins
-    assert seen == [1, 6]
-    a, b = np.asarray(Image.open(p1)), np.asarray(Image.open(p6))
-    np.testing.assert_array_equal(a, b)  # lossless either way
-    assert p1.read_bytes() != p6.read_bytes()
+    p0 = atomic.save_figure(tmp_path / "c.png", fig)  # rcParams' dpi
+    assert seen == [6]
+    assert p1.read_bytes() == atomic.png_bytes(atomic.render_png(fig, 80), 1)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=80, pil_kwargs={"compress_level": 1})
-    assert p1.read_bytes() == buf.getvalue()
+    fig.savefig(buf, format="png", dpi=80)
+    want = np.asarray(Image.open(buf))
+    a, b = np.asarray(Image.open(p1)), np.asarray(Image.open(p6))
+    np.testing.assert_array_equal(a, want[..., : a.shape[2]])  # RGB of savefig's opaque RGBA
+    np.testing.assert_array_equal(b, want)
+    assert np.all(want[..., 3] == 255)
+    buf0 = io.BytesIO()
+    fig.savefig(buf0, format="png")
+    assert np.asarray(Image.open(p0)).shape[:2] == np.asarray(Image.open(buf0)).shape[:2]
 
 
 def test_trajectory_figure_builds_only_the_panels_it_draws():
