@@ -59,6 +59,7 @@ import tempfile
 import threading
 import warnings
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Generic, TypeVar, cast
 
@@ -156,19 +157,42 @@ def _library_name(tag: str, digest: str) -> str:
     return f"librobofish_{tag}_{key[:16]}.so"
 
 
+def _compile_jobs() -> int:
+    """Compiler processes run at once for the library: the CPUs this process may use, at most 8."""
+    try:
+        n = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):  # not on Linux
+        n = os.cpu_count() or 1
+    return max(1, min(n, 8))
+
+
 def _build(sources: tuple[str, ...], target: Path) -> None:
+    """Compile ``sources`` (one object each, ``_compile_jobs()`` compilers at once, the largest first) and link
+    them into the shared library ``target``; with ``CFLAGS`` alone if the compiler refuses ``CFLAGS_FAST``."""
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
     if not cc:
         raise BackendError("no C compiler found (set CC, or ROBOFISH_BACKEND=vm)")
     target.parent.mkdir(parents=True, exist_ok=True)
+    paths = [_HERE / "c" / s for s in sources]
+    include = [f"-I{_HERE / 'c' / d}" for d in C_INCLUDE_DIRS]
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         out = Path(tmp) / target.name
-        rest = [*[f"-I{_HERE / 'c' / d}" for d in C_INCLUDE_DIRS], "-o", str(out),
-                *[str(_HERE / "c" / s) for s in sources], "-lm"]
+        objects = [Path(tmp) / f"{k}_{p.stem}.o" for k, p in enumerate(paths)]
+        largest_first = sorted(range(len(paths)), key=lambda k: -paths[k].stat().st_size)
+
+        def run(cmd: list[str]) -> None:
+            subprocess.run(cmd, check=True, capture_output=True, text=True)
+
+        def build(flags: tuple[str, ...]) -> None:
+            cmds = [[cc, *flags, *include, "-c", str(paths[k]), "-o", str(objects[k])] for k in largest_first]
+            with ThreadPoolExecutor(_compile_jobs()) as pool:
+                list(pool.map(run, cmds))
+            run([cc, *flags, "-o", str(out), *map(str, objects), "-lm"])
+
         try:
-            subprocess.run([cc, *CFLAGS, *CFLAGS_FAST, *rest], check=True, capture_output=True, text=True)
+            build((*CFLAGS, *CFLAGS_FAST))
         except subprocess.CalledProcessError:
-            subprocess.run([cc, *CFLAGS, *rest], check=True, capture_output=True, text=True)
+            build(CFLAGS)
         os.replace(out, target)
 
 

@@ -1630,8 +1630,8 @@ C_SOURCES_F32 = (
     "sim/robofish_batch_f32.c",
 )
 # SHA-256 of the C sources above: the key of the compiled-library cache.
-SOURCE_SHA256 = "1a3e79689843b063c3792f1d30d0dd6fb84a8a493c0dfc6dceae2b8e60bb8eab"
-SOURCE_SHA256_F32 = "274a5b70ebfc29acddd65ecf4de89b01c1b1c504a2a60a4ec74c85ca178a5be8"
+SOURCE_SHA256 = "a920803857070cc3ad787a630294672fb3d9783b2a6b665c7803f9cdba83fd1f"
+SOURCE_SHA256_F32 = "517816dd6c4c799664a021209bca669fb2aeb4f12e3ec9107e5f44223b080ac9"
 C_INCLUDE_DIRS = ("kernels", "sim")
 
 # The C API's contract (derivation/codegen/api_tables.py, the tables robofish.h is rendered from):

@@ -138,3 +138,28 @@ def test_robofish_cache_comes_first(tmp_path, monkeypatch):
     assert _backend._cache_dirs()[0] == tmp_path / "mine"
     monkeypatch.setenv("ROBOFISH_CACHE", "")
     assert _backend._cache_dirs()[0] == _backend.user_cache_dir()
+
+
+def test_library_is_built_one_object_per_source_and_linked_in_source_order(private_cache, monkeypatch, tmp_path):
+    """Each source compiled on its own (``_compile_jobs()`` at once, so a 2-core machine builds about twice as
+    fast), the objects linked once, in the order of the sources (the same library whatever finishes first)."""
+    sources = (SOURCE, "kernels/robofish_tail_inverse.c", "kernels/robofish_tail_map_jacobian.c")
+    monkeypatch.setattr(_backend, "C_SOURCES", sources)
+    log = tmp_path / "cc.log"
+    wrapper = tmp_path / "cc_logging"
+    real = shutil.which("cc") or shutil.which("gcc")
+    wrapper.write_text(f'#!/bin/sh\necho "$*" >> {log}\nexec {real} "$@"\n')
+    wrapper.chmod(0o755)
+    monkeypatch.setenv("CC", str(wrapper))
+    assert _backend._compile_jobs() >= 1
+    f = _backend.GeneratedFunction("tail_inverse")
+    assert f.backend == "c"
+    np.testing.assert_array_equal(f.fast(np.array([0.3, 0.1]), G.DEFAULT_CFG)[0],
+                                  G.load("tail_inverse", backend="vm").fast(np.array([0.3, 0.1]), G.DEFAULT_CFG)[0])
+    calls = log.read_text().splitlines()
+    compiles = [c for c in calls if " -c " in c]
+    links = [c for c in calls if " -c " not in c]
+    assert sorted(c.split(" -c ")[1].split()[0].rsplit("/c/", 1)[1] for c in compiles) == sorted(sources)
+    assert len(links) == 1
+    objects = [a for a in links[0].split() if a.endswith(".o")]
+    assert [Path(o).name.split("_", 1)[1] for o in objects] == [Path(s).stem + ".o" for s in sources]

@@ -132,6 +132,34 @@ def test_lane_kernels_keep_c_semantics_on_special_values(name):
         _check(name, args, broadcast=False, threads=1)
 
 
+@pytest.mark.parametrize("name", LANE_FUNCTIONS)
+def test_lane_kernels_keep_signed_zeros_on_ties(name):
+    """A sixth of the inputs replaced by +0 or -0 (integrator states at 0, zero bands, still water): clamps by
+    fmax/fmin meet +0/-0 ties, whose result C99 leaves open; the generated helpers fix it (y), the kernels
+    follow, and each row equals its single call bit for bit, zeros' signs included."""
+    rng = np.random.default_rng(4)
+    args = _arguments(name, N, seed=9)
+    for a in args:
+        hit = rng.random(a.shape) < 1 / 6
+        a[hit] = np.where(rng.random(hit.sum()) < 0.5, 0.0, -0.0)
+    with np.errstate(all="ignore"):
+        _check(name, args, broadcast=False, threads=1)
+
+
+def test_integral_step_at_a_zero_integrator_and_band_keeps_the_sign_of_zero():
+    """The case a review found: xi_x = 0 with band_x = 0 clamps -0 against +0 in controller_step_integral;
+    before the helpers were written out, the batch returned +0 where single calls returned -0."""
+    name = "controller_step_integral"
+    args = _arguments(name, 64, seed=7)
+    names = [p[0] for p in G.FUNCTIONS[name]["inputs"]]
+    args[names.index("xi")][:, 0] = 0.0
+    args[names.index("ki")][:, 2] = 0.0
+    fn = getattr(G, name)
+    got = fn.batch(*_call_args(name, args, False))
+    want = _singles(fn, args, [True] * len(args), 64)
+    assert [_bits(g) for g in got] == want
+
+
 def test_batch_outputs_are_separate_contiguous_arrays():
     pts = random_points(9, seed=1)
     out = G.backstepping_law.batch(pts.x, pts.lam, pts.ref, G.DEFAULT_PARAMS, G.DEFAULT_GAINS)

@@ -3,6 +3,7 @@
 The float32 variant is really float32: casadi_real = float, every libm call mapped to its single-precision
 version (sinf, cosf, ...), every floating literal given an ``f`` suffix; it compiles with -Wdouble-promotion.
 Unused-parameter casts are added so the code compiles with -std=c99 -Wall -Wextra -Werror -pedantic.
+CasADi's fmax/fmin helpers are written out with a fixed choice between +0 and -0 (``_fixed_minmax``).
 Divisions by one value are shared (``_share_reciprocals``): CasADi folds x * (1/y) back into x / y, so the
 emitter, not the SX graph, turns the k >= 2 divisions by one temporary into one reciprocal and k products.
 """
@@ -111,6 +112,27 @@ def _share_reciprocals(src: str) -> str:
     return "\n".join(out)
 
 
+_MINMAX_RE = re.compile(
+    r"casadi_real casadi_(fmax|fmin)\(casadi_real x, casadi_real y\) \{\n"
+    r"/\* Pre-c99 compatibility \*/\n#if __STDC_VERSION__ < 199901L\n  return x[<>]y \? x : y;\n#else\n"
+    r"  return (?:fmax|fmin)\(x, y\);\n#endif\n\}"
+)
+
+
+def _fixed_minmax(src: str) -> str:
+    """CasADi's ``casadi_fmax``/``casadi_fmin`` helpers as C99 fmax/fmin written out: the larger (smaller) of two
+    ordered values, the other one where one is NaN, and ``y`` where x and y compare equal (+0 and -0). libm's
+    fmax returns its second operand for +0/-0, and the compiler swaps the operands of the builtin as it likes,
+    so which zero came out depended on the compilation (and a vector translation could not follow it)."""
+    def body(m: re.Match[str]) -> str:
+        op = ">" if m.group(1) == "fmax" else "<"
+        return (f"casadi_real casadi_{m.group(1)}(casadi_real x, casadi_real y) {{\n"
+                f"  /* C99 {m.group(1)}; y for equal values (+0, -0): robofish, derivation/codegen/emit_c.py */\n"
+                f"  return (x {op} y || y != y) ? x : y;\n}}")
+
+    return _MINMAX_RE.sub(body, src)
+
+
 def _silence_unused(src: str) -> str:
     src = _SIG_RE.sub(r"\1\n  (void)arg; (void)res; (void)iw; (void)w; (void)mem;", src)
     return _MEM_ONLY_RE.sub(r"\1\n  (void)mem;", src)
@@ -135,7 +157,9 @@ def emit(spec: FunctionSpec, precision: str, banner: jinja2.Template) -> Emitted
     if precision == "float32":
         fn = _rename(fn, fn.name() + "_f32")
     src, hdr = _casadi_codegen(fn, "double" if precision == "double" else "float")
-    src = _share_reciprocals(_silence_unused(src))
+    src = _share_reciprocals(_silence_unused(_fixed_minmax(src)))
+    if re.search(r"\breturn f(?:max|min)\(", src):
+        raise RuntimeError(f"{fn.name()}: CasADi's fmax/fmin helper changed; update emit_c._fixed_minmax")
     if precision == "float32":
         src, hdr = _to_float32(src), _to_float32(hdr)
     head = banner.render(

@@ -9,12 +9,13 @@ the same order, so each row is bit-identical to a single call:
 - + - * / and negation, sqrt (IEEE, correctly rounded), fabs (sign bit) and constants: vector operations;
 - ``c ? y : 0``, ``!c``, comparisons, ``&&``, ``||``, ``casadi_sign``: bit masks, with C's truth rules (NaN is
   true, -0 is false) and the 1.0 / +0.0 results of the scalar code;
-- ``casadi_fmax`` / ``casadi_fmin``: a select where every lane is ordered and unequal (the one answer C99 allows),
-  else libm lane by lane (equal values, signed zeros, NaN: whatever libm answers);
+- ``casadi_fmax`` / ``casadi_fmin``: the same compares and select as the helpers ``emit_c`` writes (C99 fmax /
+  fmin, ``y`` for +0 / -0);
 - sin, cos, atan, atan2 (and every other libm call): the scalar libm, lane by lane (vector libms round
   differently from the scalar one).
 
-A statement of any other form raises ``LaneError``: no kernel is emitted rather than a guessed one.
+A statement of any other form raises ``LaneError``, and ``make generate`` fails: a function of up to
+LANE_MAX_OPS instructions gets a translated kernel or none is written, never a guessed one.
 """
 
 from __future__ import annotations
@@ -218,7 +219,7 @@ def lane_kernel(c_name: str, source: str, n_in: int, n_out: int, shared: frozens
         *decls,
     ]
     if slot:
-        lines.append(f"  rf_v4 pre[{len(slot)}];")
+        lines.append(f"  rf_v4 pre[{len(slot)}] = {{{{0.}}}};  /* set for the first four rows (zeroed: no warning) */")
     cond = " && ".join(f"in_stride[{k}] == 0" for k in shared_used) or "1"
     lines += [f"  const int shared = {cond};", "  long i;"]
     lines.append("  for (i = begin; i < end; i += 4) {")

@@ -59,33 +59,22 @@ RF_LANES static inline rf_v4 rf_blend(rf_m4 m, rf_v4 x, rf_v4 y)
     return (rf_v4)((m & (rf_m4)x) | (~m & (rf_m4)y));
 }
 
-/* every lane of the mask set */
-RF_LANES static inline int rf_all(rf_m4 m)
-{
-    return _mm256_movemask_pd((__m256d)m) == 15;
-}
-
 /* casadi_sign: x < 0 ? -1 : x > 0 ? 1 : x (zeros and NaN pass through) */
 RF_LANES static inline rf_v4 rf_sign(rf_v4 x)
 {
     return rf_blend((rf_m4)(x < RF_V(0.)), RF_V(-1.), rf_blend((rf_m4)(x > RF_V(0.)), RF_V(1.), x));
 }
 
-/* casadi_fmax = C99 fmax: where x, y are ordered and unequal the larger one (the only answer C99 allows);
- * otherwise (a NaN, equal values, signed zeros) libm's fmax lane by lane */
+/* casadi_fmax / casadi_fmin as emit_c writes them: (x > y || y != y) ? x : y, (x < y || y != y) ? x : y
+ * (the vector != is unordered: true for NaN, as in C) */
 RF_LANES static inline rf_v4 rf_fmax(rf_v4 x, rf_v4 y)
 {
-    rf_m4 gt = (rf_m4)(x > y);
-    if (rf_all(gt | (rf_m4)(x < y))) return rf_blend(gt, x, y);
-    return (rf_v4){fmax(x[0], y[0]), fmax(x[1], y[1]), fmax(x[2], y[2]), fmax(x[3], y[3])};
+    return rf_blend((rf_m4)(x > y) | (rf_m4)(y != y), x, y);
 }
 
-/* casadi_fmin = C99 fmin, as rf_fmax */
 RF_LANES static inline rf_v4 rf_fmin(rf_v4 x, rf_v4 y)
 {
-    rf_m4 lt = (rf_m4)(x < y);
-    if (rf_all(lt | (rf_m4)(x > y))) return rf_blend(lt, x, y);
-    return (rf_v4){fmin(x[0], y[0]), fmin(x[1], y[1]), fmin(x[2], y[2]), fmin(x[3], y[3])};
+    return rf_blend((rf_m4)(x < y) | (rf_m4)(y != y), x, y);
 }
 
 int robofish_batch_lanes_width(void)
@@ -107,7 +96,7 @@ RF_LANES int robofish_backstepping_law_x4(const double *const *in_base, const lo
   rf_v4 a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
   rf_v4 a72, a73, a74;
   rf_v4 r0, r1, r2, r3, r4, r5, r6;
-  rf_v4 pre[40];
+  rf_v4 pre[40] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[3] == 0 && in_stride[4] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -761,7 +750,7 @@ RF_LANES int robofish_aux_rhs_x4(const double *const *in_base, const long *in_st
   rf_v4 a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   rf_v4 a12, a13, a14, a15, a16, a17, a18, a19;
   rf_v4 r0, r1;
-  rf_v4 pre[18];
+  rf_v4 pre[18] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[5] == 0 && in_stride[6] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -954,7 +943,7 @@ RF_LANES int robofish_law_rates_x4(const double *const *in_base, const long *in_
   rf_v4 a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
   rf_v4 a84, a85;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7, r8;
-  rf_v4 pre[48];
+  rf_v4 pre[48] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[5] == 0 && in_stride[6] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -1881,7 +1870,7 @@ RF_LANES int robofish_tail_inverse_x4(const double *const *in_base, const long *
 {
   rf_v4 a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   rf_v4 a12, a13, a14, a15, a16;
-  rf_v4 pre[8];
+  rf_v4 pre[8] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[1] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -2108,7 +2097,7 @@ RF_LANES int robofish_controller_step_x4(const double *const *in_base, const lon
   rf_v4 a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11;
   rf_v4 r12, r13, r14;
-  rf_v4 pre[58];
+  rf_v4 pre[58] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[3] == 0 && in_stride[4] == 0 && in_stride[5] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -3308,7 +3297,7 @@ RF_LANES int robofish_averaged_dynamics_x4(const double *const *in_base, const l
   rf_v4 a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   rf_v4 a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   rf_v4 r0, r1, r2;
-  rf_v4 pre[19];
+  rf_v4 pre[19] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -3518,7 +3507,7 @@ RF_LANES int robofish_averaged_dynamics_jacobian_x4(const double *const *in_base
   rf_v4 a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   rf_v4 a24, a25, a26, a27, a28, a29, a30;
   rf_v4 r0, r1, r2, r3, r4, r5;
-  rf_v4 pre[19];
+  rf_v4 pre[19] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -3820,7 +3809,7 @@ RF_LANES int robofish_averaged_dynamics_printed_x4(const double *const *in_base,
   rf_v4 a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   rf_v4 a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   rf_v4 r0, r1;
-  rf_v4 pre[19];
+  rf_v4 pre[19] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -4030,7 +4019,7 @@ RF_LANES int robofish_averaged_rk4_x4(const double *const *in_base, const long *
   rf_v4 a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   rf_v4 a48, a49;
   rf_v4 r0, r1, r2;
-  rf_v4 pre[22];
+  rf_v4 pre[22] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0 && in_stride[3] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -4587,7 +4576,7 @@ RF_LANES int robofish_resolved_dynamics_x4(const double *const *in_base, const l
   rf_v4 a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   rf_v4 a48;
   rf_v4 r0, r1, r2;
-  rf_v4 pre[31];
+  rf_v4 pre[31] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -5107,7 +5096,7 @@ RF_LANES int robofish_resolved_rk4_x4(const double *const *in_base, const long *
   rf_v4 a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
   rf_v4 a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7, r8;
-  rf_v4 pre[35];
+  rf_v4 pre[35] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0 && in_stride[4] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -6613,7 +6602,7 @@ RF_LANES int robofish_resolved_dynamics_tip_x4(const double *const *in_base, con
   rf_v4 a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   rf_v4 a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   rf_v4 a24, a25;
-  rf_v4 pre[15];
+  rf_v4 pre[15] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -6817,7 +6806,7 @@ RF_LANES int robofish_resolved_rk4_tip_x4(const double *const *in_base, const lo
   rf_v4 a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
   rf_v4 a60, a61, a62, a63, a64, a65;
   rf_v4 r0, r1, r2;
-  rf_v4 pre[20];
+  rf_v4 pre[20] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0 && in_stride[4] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -7407,7 +7396,7 @@ RF_LANES int robofish_backstepping_law_integral_x4(const double *const *in_base,
   rf_v4 a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
   rf_v4 a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7, r8;
-  rf_v4 pre[48];
+  rf_v4 pre[48] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[4] == 0 && in_stride[5] == 0 && in_stride[6] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -8153,7 +8142,7 @@ RF_LANES int robofish_law_rates_integral_x4(const double *const *in_base, const 
   rf_v4 a84, a85, a86, a87, a88, a89, a90, a91, a92, a93, a94, a95;
   rf_v4 a96, a97, a98;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10;
-  rf_v4 pre[61];
+  rf_v4 pre[61] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[6] == 0 && in_stride[7] == 0 && in_stride[8] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -9126,7 +9115,7 @@ RF_LANES int robofish_controller_step_integral_x4(const double *const *in_base, 
   rf_v4 a60, a61, a62, a63, a64, a65, a66, a67;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11;
   rf_v4 r12, r13, r14, r15, r16;
-  rf_v4 pre[71];
+  rf_v4 pre[71] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[4] == 0 && in_stride[5] == 0 && in_stride[6] == 0 && in_stride[7] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -10428,7 +10417,7 @@ RF_LANES int robofish_reference_governor_x4(const double *const *in_base, const 
   rf_v4 a12, a13, a14, a15, a16, a17, a18, a19, a20;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11;
   rf_v4 r12, r13, r14;
-  rf_v4 pre[15];
+  rf_v4 pre[15] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0 && in_stride[3] == 0 && in_stride[4] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -10876,7 +10865,7 @@ RF_LANES int robofish_aux_update_x4(const double *const *in_base, const long *in
   rf_v4 a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
   rf_v4 a36, a37, a38, a39, a40, a41;
   rf_v4 r0, r1, r2, r3, r4, r5, r6, r7;
-  rf_v4 pre[10];
+  rf_v4 pre[10] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0 && in_stride[3] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -11332,7 +11321,7 @@ RF_LANES int robofish_ekf_update_x4(const double *const *in_base, const long *in
   rf_v4 a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
   rf_v4 a84, a85, a86, a87, a88, a89, a90, a91, a92, a93, a94;
   rf_v4 r0, r1;
-  rf_v4 pre[1];
+  rf_v4 pre[1] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = 1;
   long i;
   for (i = begin; i < end; i += 4) {
@@ -12352,7 +12341,7 @@ RF_LANES int robofish_resolved_dynamics_current_x4(const double *const *in_base,
   rf_v4 a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
   rf_v4 a48;
   rf_v4 r0, r1, r2;
-  rf_v4 pre[31];
+  rf_v4 pre[31] = {{0.}};  /* set for the first four rows (zeroed: no warning) */
   const int shared = in_stride[2] == 0;
   long i;
   for (i = begin; i < end; i += 4) {
