@@ -185,8 +185,12 @@ def _build(sources: tuple[str, ...], target: Path) -> None:
 
         def build(flags: tuple[str, ...]) -> None:
             cmds = [[cc, *flags, *include, "-c", str(paths[k]), "-o", str(objects[k])] for k in largest_first]
-            with ThreadPoolExecutor(_compile_jobs()) as pool:
-                list(pool.map(run, cmds))
+            try:
+                with ThreadPoolExecutor(_compile_jobs()) as pool:
+                    list(pool.map(run, cmds))
+            except RuntimeError:  # no new threads (interpreter shutdown, e.g. an atexit handler): one at a time
+                for cmd in cmds:
+                    run(cmd)
             run([cc, *flags, "-o", str(out), *map(str, objects), "-lm"])
 
         try:

@@ -100,7 +100,7 @@ def render_png(fig, dpi: float):
     import numpy as np
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    old_dpi = fig.dpi
+    old_dpi, old_canvas = fig.dpi, fig.canvas
     fig.set_dpi(dpi)
     try:
         canvas = FigureCanvasAgg(fig)
@@ -108,6 +108,7 @@ def render_png(fig, dpi: float):
         rgba = np.asarray(canvas.buffer_rgba())
         return np.ascontiguousarray(rgba[..., :3]) if np.all(rgba[..., 3] == 255) else rgba.copy()
     finally:
+        fig.set_canvas(old_canvas)  # a pyplot / GUI figure keeps its own canvas and manager
         fig.set_dpi(old_dpi)
 
 
@@ -142,15 +143,18 @@ def write_png(path: str | os.PathLike, pixels, compress_level: int = 1) -> Path:
 
 
 def save_figure(path: str | os.PathLike, fig, **kwargs) -> Path:
-    """Atomically save a matplotlib figure (format from the file suffix). A PNG with no option but ``dpi`` is
-    drawn and written like the study's figures (``render_png`` + ``write_png``: the pixels of ``savefig``,
-    filter 0, zlib level 1); any other option goes to ``savefig`` (PNG through Pillow at zlib level 1 unless
-    ``pil_kwargs`` say otherwise)."""
-    fmt = Path(path).suffix.lstrip(".") or "png"
-    if fmt == "png" and set(kwargs) <= {"dpi"}:
-        import matplotlib as mpl
+    """Atomically save a matplotlib figure (format from the file suffix). A PNG with no option but ``dpi``, and
+    matplotlib's default savefig.bbox / transparent / facecolor / edgecolor settings, is drawn and written like
+    the study's figures (``render_png`` + ``write_png``: the pixels of ``savefig``, filter 0, zlib level 1);
+    otherwise ``savefig`` writes it (PNG through Pillow at zlib level 1 unless ``pil_kwargs`` say otherwise)."""
+    import matplotlib as mpl
 
-        dpi = kwargs.get("dpi", mpl.rcParams["savefig.dpi"])
+    fmt = Path(path).suffix.lstrip(".") or "png"
+    rc = mpl.rcParams
+    plain_rc = (rc["savefig.bbox"] in (None, "standard") and not rc["savefig.transparent"]
+                and rc["savefig.facecolor"] == "auto" and rc["savefig.edgecolor"] == "auto")
+    if fmt == "png" and set(kwargs) <= {"dpi"} and plain_rc:
+        dpi = kwargs.get("dpi") or rc["savefig.dpi"]
         return write_png(path, render_png(fig, fig.dpi if dpi == "figure" else float(dpi)))
     if fmt == "png":
         kwargs.setdefault("pil_kwargs", {"compress_level": 1})

@@ -163,3 +163,19 @@ def test_library_is_built_one_object_per_source_and_linked_in_source_order(priva
     assert len(links) == 1
     objects = [a for a in links[0].split() if a.endswith(".o")]
     assert [Path(o).name.split("_", 1)[1] for o in objects] == [Path(s).stem + ".o" for s in sources]
+
+
+def test_library_builds_at_interpreter_shutdown(tmp_path):
+    """An atexit handler may be the first to need the library: no new threads then, so the compilers run one
+    at a time instead of failing."""
+    code = (
+        "import atexit, pathlib\n"
+        "from robofish.generated import _backend\n"
+        "def late():\n"
+        f"    t = pathlib.Path({str(tmp_path)!r}) / 'lib.so'\n"
+        f"    _backend._build(({SOURCE!r}, 'kernels/robofish_tail_inverse.c'), t)\n"
+        "    print('built', t.stat().st_size > 1000)\n"
+        "atexit.register(late)\n"
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0 and "built True" in p.stdout, p.stderr[-2000:]

@@ -136,3 +136,25 @@ print("ok", len(list(pkgutil.iter_modules(rt.__path__))))
 """
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path)
     assert r.returncode == 0 and r.stdout.startswith("ok"), r.stdout + r.stderr
+
+
+def test_fmax_fmin_helpers_are_written_out_or_generation_fails():
+    """emit_c._fixed_minmax: CasADi 3.8.2's helper becomes C99 fmax with y on a +0/-0 tie; any other helper text,
+    a direct fmax/fmin call or a builtin left in the source stops generation (the sign of a clamped zero would
+    depend on the compiler again)."""
+    import re
+
+    from robofish.derivation.codegen.emit_c import _fixed_minmax
+
+    helper = ("casadi_real casadi_fmax(casadi_real x, casadi_real y) {\n/* Pre-c99 compatibility */\n"
+              "#if __STDC_VERSION__ < 199901L\n  return x>y ? x : y;\n#else\n  return fmax(x, y);\n#endif\n}\n")
+    use = "  a0=casadi_fmax(a1,a2);\n"
+    out = _fixed_minmax(helper + use)
+    assert "return (x > y || y != y) ? x : y;" in out and use in out
+    assert not re.search(r"\bfmax\(", out)
+    for bad in (helper.replace("fmax(x, y)", "fmaxf(x, y)"),
+                "casadi_real casadi_fmax(casadi_real x, casadi_real y) { return x>y ? x : y; }\n",
+                helper + "  a0=fmax(a1,a2);\n",
+                helper.replace("fmax(x, y)", "__builtin_fmax(x, y)")):
+        with pytest.raises(RuntimeError, match="fmax/fmin"):
+            _fixed_minmax(bad + use)

@@ -159,3 +159,26 @@ def test_png_bytes_round_trip_through_pillow(shape):
     for bad in (a.astype(np.uint16), a[..., :2], a[0], np.zeros((0, 4, 3), np.uint8)):
         with pytest.raises(ValueError, match="PNG pixels"):
             atomic.png_bytes(bad)
+
+
+def test_save_figure_keeps_the_canvas_and_follows_savefig_settings(tmp_path):
+    """A pyplot figure keeps its canvas and manager; a user's savefig rcParams (here a tight bbox) send the PNG
+    through savefig, so the file is what savefig writes; dpi=None means savefig's default, as in savefig."""
+    import matplotlib as mpl
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(2, 1.5))
+    fig.add_subplot().plot([0, 1], [0, 1])
+    canvas, manager = fig.canvas, fig.canvas.manager
+    p = atomic.save_figure(tmp_path / "a.png", fig, dpi=50)
+    assert fig.canvas is canvas and fig.canvas.manager is manager
+    assert np.asarray(Image.open(p)).shape[:2] == (75, 100)
+    with mpl.rc_context({"savefig.bbox": "tight"}):
+        q = atomic.save_figure(tmp_path / "b.png", fig, dpi=50)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=50)
+    np.testing.assert_array_equal(np.asarray(Image.open(q)), np.asarray(Image.open(buf)))
+    assert np.asarray(Image.open(q)).shape[:2] != (75, 100)
+    r = atomic.save_figure(tmp_path / "c.png", fig, dpi=None)
+    assert Image.open(r).size == Image.open(atomic.save_figure(tmp_path / "d.png", fig)).size
+    plt.close(fig)

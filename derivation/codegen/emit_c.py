@@ -123,14 +123,20 @@ def _fixed_minmax(src: str) -> str:
     """CasADi's ``casadi_fmax``/``casadi_fmin`` helpers as C99 fmax/fmin written out: the larger (smaller) of two
     ordered values, the other one where one is NaN, and ``y`` where x and y compare equal (+0 and -0). libm's
     fmax returns its second operand for +0/-0, and the compiler swaps the operands of the builtin as it likes,
-    so which zero came out depended on the compilation (and a vector translation could not follow it)."""
+    so which zero came out depended on the compilation (and a vector translation could not follow it). Raises
+    RuntimeError if a helper definition is not of the known form or any fmax/fmin call is left."""
     def body(m: re.Match[str]) -> str:
         op = ">" if m.group(1) == "fmax" else "<"
         return (f"casadi_real casadi_{m.group(1)}(casadi_real x, casadi_real y) {{\n"
                 f"  /* C99 {m.group(1)}; y for equal values (+0, -0): robofish, derivation/codegen/emit_c.py */\n"
                 f"  return (x {op} y || y != y) ? x : y;\n}}")
 
-    return _MINMAX_RE.sub(body, src)
+    out, n = _MINMAX_RE.subn(body, src)
+    defined = len(re.findall(r"^casadi_real casadi_f(?:max|min)\(", src, re.M))
+    if n != defined or re.search(r"(?<![\w.])(?:__builtin_)?f(?:max|min)f?\s*\(", out):
+        raise RuntimeError(f"CasADi's fmax/fmin helpers or calls changed (rewrote {n} of {defined} helper "
+                           "definitions); update emit_c._fixed_minmax")
+    return out
 
 
 def _silence_unused(src: str) -> str:
@@ -158,8 +164,6 @@ def emit(spec: FunctionSpec, precision: str, banner: jinja2.Template) -> Emitted
         fn = _rename(fn, fn.name() + "_f32")
     src, hdr = _casadi_codegen(fn, "double" if precision == "double" else "float")
     src = _share_reciprocals(_silence_unused(_fixed_minmax(src)))
-    if re.search(r"\breturn f(?:max|min)\(", src):
-        raise RuntimeError(f"{fn.name()}: CasADi's fmax/fmin helper changed; update emit_c._fixed_minmax")
     if precision == "float32":
         src, hdr = _to_float32(src), _to_float32(hdr)
     head = banner.render(
