@@ -539,8 +539,9 @@ class GeneratedFunction(Generic[R]):
         return shaped
 
     def batch(self, *args: np.ndarray, threads: int = 1, lanes: bool = True) -> tuple[np.ndarray, ...]:
-        """Unchecked batch call (see the module docstring): outputs with a leading N, fresh arrays. ``lanes=False``
-        runs the rows one by one even where a lane kernel is available (same results)."""
+        """Unchecked batch call (see the module docstring): outputs with a leading N, new arrays (C-contiguous parts
+        of one new block). ``lanes=False`` runs the rows one by one even where a lane kernel is available (same
+        results)."""
         if self.backend != "c" or self._batch_fn is None:
             return self._batch_vm(list(args))
         n, rows, batched = self._batch_rows(list(args))

@@ -1,10 +1,12 @@
 """Four-lane batch kernels: the emitted double C of one function, statement by statement on 4 rows at once.
 
-``lane_kernel(c_name, source)`` reads the body of the CasADi function in ``source`` (the final double C that
-``emit_c.emit`` wrote, reciprocal sharing included) and returns a C function ``<c_name>_x4`` that evaluates rows
-i..i+3 of a batch with GCC vector types (``vector_size(32)``: AVX2 when the CPU has it, chosen at run time by
-``templates/c/robofish_batch_lanes.c.jinja``). Each statement becomes the same IEEE operation on every lane, in
-the same order, so each row is bit-identical to a single call:
+``lane_kernel(c_name, source, n_in, n_out, shared)`` reads the body of the CasADi function in ``source`` (the
+final double C that ``emit_c.emit`` wrote, reciprocal sharing and fmax/fmin helpers included) and returns a C
+function ``<c_name>_x4`` that evaluates rows begin..end-1 of a batch four at a time with GCC vector types
+(``vector_size(32)``: AVX2 when the CPU has it, chosen at run time by
+``templates/c/robofish_batch_lanes.c.jinja``), the statements that depend only on the ``shared`` inputs hoisted.
+Each statement becomes the same IEEE operation on every lane, in the same order, so each row is bit-identical
+to a single call:
 
 - + - * / and negation, sqrt (IEEE, correctly rounded), fabs (sign bit) and constants: vector operations;
 - ``c ? y : 0``, ``!c``, comparisons, ``&&``, ``||``, ``casadi_sign``: bit masks, with C's truth rules (NaN is
@@ -43,8 +45,6 @@ _BODY_RE = re.compile(
 )
 _V = r"[ar]\d+"  # a temporary of the CasADi body, or a shared reciprocal of emit_c._share_reciprocals
 _NUM = r"-?\d+\.\d*(?:e[-+]?\d+)?"
-_BINOPS = {"+", "-", "*", "/"}
-_COMPARE = {"<", "<=", "==", "!="}
 _VECTOR_LIBM = {"sqrt": "RF_SQRT"}
 _LANE_LIBM_1 = {"sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "exp", "expm1", "log",
                 "log1p", "floor", "ceil", "erf"}
