@@ -263,6 +263,26 @@ def part3(exe: Path) -> dict:
                   "validated_ns": t_val * 1e9,
                   "lambdify_cse_ns": t_lam * 1e9, "lambdify_cse_arrays_ns": t_lam_arr * 1e9,
                   "ratio_to_c_loop": t_b1 * 1e9 / c_loop_ns[n], "speedup_vs_lambdify": t_lam / t_b1}
+    # small batches (solve_ivp(vectorized=True) evaluates a few columns at a time): the batch's fixed cost per call
+    # against a loop over .fast and against lambdify, each timed in turn, best of 3 rounds
+    small = []
+    for n in (1, 4, 16, 64, 256):
+        pts = random_points(n, seed=5)
+        cols_s = [*pts.x.T, *pts.lam.T, *pts.ref.T, *map(float, DEFAULT_PARAMS), *map(float, DEFAULT_GAINS)]
+        p, k = np.asarray(DEFAULT_PARAMS), np.asarray(DEFAULT_GAINS)
+        timed = {
+            "batch": lambda: backstepping_law.batch(pts.x, pts.lam, pts.ref, p, k),  # noqa: B023
+            "fast_loop": lambda: [backstepping_law.fast(pts.x[i], pts.lam[i], pts.ref[i], p, k)  # noqa: B023
+                                  for i in range(n)],  # noqa: B023
+            "lambdify": lambda: lam_vec(*cols_s),  # noqa: B023
+        }
+        best = dict.fromkeys(timed, math.inf)
+        for _ in range(3):
+            for key, fn in timed.items():
+                best[key] = min(best[key], best_per_call(fn, 20, 3))
+        small.append(f"N = {n}: .batch {best['batch'] * 1e6:.1f} us, loop over .fast {best['fast_loop'] * 1e6:.1f} us, "
+                     f"lambdify(cse=True) {best['lambdify'] * 1e6:.1f} us")
+    print("  small batches (per call): " + "; ".join(small))
     worst_c = max(v["ratio_to_c_loop"] for v in out.values())
     worst_l = min(v["speedup_vs_lambdify"] for v in out.values())
     print(f"  -> targets: within 1.5x of the plain C loop: {'met' if worst_c <= 1.5 else 'NOT met'} "
