@@ -40,6 +40,20 @@ def best_per_call(fn, n: int, repeat: int = 5) -> float:
     return min(timeit.repeat(fn, number=n, repeat=repeat)) / n
 
 
+def best_in_turn(timed: dict, rounds: int = 3, repeat: int = 3, number: int = 1, reported: dict | None = None) -> dict:
+    """Best seconds per call of each callable in ``timed``, and best value of each callable in ``reported`` (which
+    measures itself and returns its result), all of them run in turn in each of ``rounds`` rounds (a change of
+    the shared machine's load hits every contender, not one)."""
+    reported = reported or {}
+    best = dict.fromkeys([*reported, *timed], math.inf)
+    for _ in range(rounds):
+        for key, measure in reported.items():
+            best[key] = min(best[key], measure())
+        for key, fn in timed.items():
+            best[key] = min(best[key], best_per_call(fn, number, repeat))
+    return best
+
+
 def _fmt_ratio(a: float, b: float) -> str:
     return f"{a / b:5.2f}x"
 
@@ -243,18 +257,14 @@ def part3(exe: Path) -> dict:
             "lambdify_arrays": lambda: lam_vec(*cols),  # noqa: B023
             "lambdify_scalars": lambda: lam_vec(*cols_s),  # noqa: B023
         }
-        best = dict.fromkeys([*timed, "c_loop"], math.inf)
-        repeat = 3 if n <= 100_000 else 2
-        for _ in range(3):
-            best["c_loop"] = min(best["c_loop"], plain_loop_ns(exe, states, n) * 1e-9)
-            for key, fn in timed.items():
-                best[key] = min(best[key], best_per_call(fn, 1, repeat) / n)
-        t_b1, t_rows, t_b2, t_val = best["batch"], best["rows"], best["threads2"], best["validated"]
-        t_lam_arr = best["lambdify_arrays"]
-        t_lam = min(t_lam_arr, best["lambdify_scalars"])
-        c_loop_ns = {n: best["c_loop"] * 1e9}
-        print(f"  N = {n:>9,}: .batch {t_b1 * 1e9:7.1f} ns ({t_b1 * 1e9 / c_loop_ns[n]:4.2f}x the plain C loop's "
-              f"{c_loop_ns[n]:.0f} ns; lane kernel {'on' if backstepping_law.lane_kernel else 'not available'}, "
+        best = best_in_turn(timed, repeat=3 if n <= 100_000 else 2,
+                            reported={"c_loop_ns": lambda: plain_loop_ns(exe, states, n)})  # noqa: B023
+        t_b1, t_rows, t_b2, t_val = (best[key] / n for key in ("batch", "rows", "threads2", "validated"))
+        t_lam_arr = best["lambdify_arrays"] / n
+        t_lam = min(t_lam_arr, best["lambdify_scalars"] / n)
+        c_loop_ns = best["c_loop_ns"]
+        print(f"  N = {n:>9,}: .batch {t_b1 * 1e9:7.1f} ns ({t_b1 * 1e9 / c_loop_ns:4.2f}x the plain C loop's "
+              f"{c_loop_ns:.0f} ns; lane kernel {'on' if backstepping_law.lane_kernel else 'not available'}, "
               f"rows one by one {t_rows * 1e9:.1f} ns), "
               f"2 threads {t_b2 * 1e9:7.1f} ns, validated batch {t_val * 1e9:7.1f} ns, "
               f"lambdify(cse=True) numpy {t_lam_arr * 1e9:7.1f} ns (all arrays), {t_lam * 1e9:7.1f} ns (the faster "
@@ -262,7 +272,7 @@ def part3(exe: Path) -> dict:
         out[n] = {"batch_ns": t_b1 * 1e9, "batch_rows_ns": t_rows * 1e9, "batch_2threads_ns": t_b2 * 1e9,
                   "validated_ns": t_val * 1e9,
                   "lambdify_cse_ns": t_lam * 1e9, "lambdify_cse_arrays_ns": t_lam_arr * 1e9,
-                  "ratio_to_c_loop": t_b1 * 1e9 / c_loop_ns[n], "speedup_vs_lambdify": t_lam / t_b1}
+                  "ratio_to_c_loop": t_b1 * 1e9 / c_loop_ns, "speedup_vs_lambdify": t_lam / t_b1}
     # small batches (solve_ivp(vectorized=True) evaluates a few columns at a time): the batch's fixed cost per call
     # against a loop over .fast and against lambdify, each timed in turn, best of 3 rounds
     small = []
@@ -276,10 +286,7 @@ def part3(exe: Path) -> dict:
                                   for i in range(n)],  # noqa: B023
             "lambdify": lambda: lam_vec(*cols_s),  # noqa: B023
         }
-        best = dict.fromkeys(timed, math.inf)
-        for _ in range(3):
-            for key, fn in timed.items():
-                best[key] = min(best[key], best_per_call(fn, 20, 3))
+        best = best_in_turn(timed, number=20)
         small.append(f"N = {n}: .batch {best['batch'] * 1e6:.1f} us, loop over .fast {best['fast_loop'] * 1e6:.1f} us, "
                      f"lambdify(cse=True) {best['lambdify'] * 1e6:.1f} us")
     print("  small batches (per call): " + "; ".join(small))

@@ -332,6 +332,8 @@ class GeneratedFunction(Generic[R]):
         self.output_names = tuple(p[0] for p in self._outputs)
         self._sizes_in = [p[1] * p[2] for p in self._inputs]
         self._sizes_out = [p[1] * p[2] for p in self._outputs]
+        self._at_out = [sum(self._sizes_out[:j]) for j in range(len(self._sizes_out))]  # offsets in a batch's row
+        self._size_out = sum(self._sizes_out)
         self._single_shapes = tuple((p[1],) if p[2] == 1 else None for p in self._inputs)  # matrix ports: parsed
         # per output: 0 float array, 1 float, 2 flag (bool), 3 flag vector (bool array)
         self._out_kinds = tuple(
@@ -493,12 +495,8 @@ class GeneratedFunction(Generic[R]):
         """Outputs (N, size) each, filled by the C batch loop (four rows per call with the lane kernel). The outputs
         are consecutive C-contiguous parts of one fresh block (one allocation, one address: the per-call cost of
         a batch is dominated by ctypes address look-ups otherwise)."""
-        sizes = self._sizes_out
-        block = np.empty(n * sum(sizes), dtype=self._dtype)
-        outs, at = [], 0
-        for size in sizes:
-            outs.append(block[at : at + n * size].reshape(n, size))
-            at += n * size
+        block = np.empty(n * self._size_out, dtype=self._dtype)
+        outs = [block[n * at : n * (at + size)].reshape(n, size) for at, size in zip(self._at_out, self._sizes_out)]
         if n == 0:
             return outs
         if self._batch_fn is None:
@@ -509,11 +507,8 @@ class GeneratedFunction(Generic[R]):
                 for o, v in zip(outs, self._out_views):
                     o[i] = np.asarray(v).reshape(-1, order="F")
             return outs
-        base, item, at = block.ctypes.data, block.itemsize, 0
-        out_base = []
-        for size in sizes:
-            out_base.append(base + item * at)
-            at += n * size
+        base, step = block.ctypes.data, block.itemsize * n
+        out_base = [base + step * at for at in self._at_out]
         in_base = self._in_base_t(*[r.ctypes.data for r in rows])
         in_stride = self._in_stride_t(*[r.shape[1] if b else 0 for r, b in zip(rows, batched)])
         threads = max(1, min(int(threads), 64, n))

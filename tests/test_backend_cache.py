@@ -32,6 +32,14 @@ def _foreign_library() -> bytes:
     pytest.skip("no libm found to play a foreign library")
 
 
+def _use_compiler_wrapper(monkeypatch, path: Path, before_exec: str) -> None:
+    """Set $CC to a shell script at ``path`` that runs ``before_exec`` and then the real compiler."""
+    real = shutil.which("cc") or shutil.which("gcc")
+    path.write_text(f'#!/bin/sh\n{before_exec}\nexec {real} "$@"\n')
+    path.chmod(0o755)
+    monkeypatch.setenv("CC", str(path))
+
+
 @pytest.fixture
 def private_cache(tmp_path, monkeypatch):
     """A cache holding only the tail_map library; no library loaded yet in this process for it."""
@@ -68,13 +76,8 @@ def test_unbuildable_library_falls_back_to_the_vm_with_a_warning(private_cache, 
 def test_a_compiler_refusing_the_fast_flags_gets_the_base_flags(private_cache, monkeypatch, tmp_path):
     """A compiler that rejects CFLAGS_FAST still builds the library (with CFLAGS alone), and the cache name
     changes with the flags (a library built with other flags is never loaded for these)."""
-    wrapper = tmp_path / "cc_no_fast"
-    real = shutil.which("cc") or shutil.which("gcc")
-    wrapper.write_text("#!/bin/sh\n"
-                       "for a in \"$@\"; do case $a in -fno-semantic-interposition) exit 1;; esac; done\n"
-                       f'exec {real} "$@"\n')
-    wrapper.chmod(0o755)
-    monkeypatch.setenv("CC", str(wrapper))
+    _use_compiler_wrapper(monkeypatch, tmp_path / "cc_no_fast",
+                          'for a in "$@"; do case $a in -fno-semantic-interposition) exit 1;; esac; done')
     f = _backend.GeneratedFunction("tail_map")
     assert f.backend == "c" and private_cache.exists()
     np.testing.assert_array_equal(f(TAIL).u, G.load("tail_map", backend="vm")(TAIL).u)
@@ -146,11 +149,7 @@ def test_library_is_built_one_object_per_source_and_linked_in_source_order(priva
     sources = (SOURCE, "kernels/robofish_tail_inverse.c", "kernels/robofish_tail_map_jacobian.c")
     monkeypatch.setattr(_backend, "C_SOURCES", sources)
     log = tmp_path / "cc.log"
-    wrapper = tmp_path / "cc_logging"
-    real = shutil.which("cc") or shutil.which("gcc")
-    wrapper.write_text(f'#!/bin/sh\necho "$*" >> {log}\nexec {real} "$@"\n')
-    wrapper.chmod(0o755)
-    monkeypatch.setenv("CC", str(wrapper))
+    _use_compiler_wrapper(monkeypatch, tmp_path / "cc_logging", f'echo "$*" >> {log}')
     assert _backend._compile_jobs() >= 1
     f = _backend.GeneratedFunction("tail_inverse")
     assert f.backend == "c"

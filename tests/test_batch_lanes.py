@@ -10,12 +10,12 @@ import pytest
 from sympy_reference import random_points
 
 from robofish import generated as G
+from robofish.derivation.codegen.emit_lanes import SHARED_PORTS as SHARED
 from robofish.derivation.codegen.emit_lanes import LaneError, lane_kernel
 from robofish.generated import _backend
 
 N = 203  # 50 groups of four rows and 3 rows for the scalar loop
 LANE_FUNCTIONS = sorted(name for name, spec in G.FUNCTIONS.items() if spec["lane_kernel"])
-SHARED = {"p", "k", "ki", "cfg", "gov", "h"}
 
 
 def _lanes_available() -> bool:

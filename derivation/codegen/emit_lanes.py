@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import re
 
+from .spec import FunctionSpec
+
 LANES = 4
 # Functions of up to this many CasADi instructions get a lane kernel: the laws, controller steps, governor,
 # dynamics, maps, single RK4 steps and the EKF update. The beats (34 000 to 530 000 instructions), the EKF
@@ -32,6 +34,16 @@ LANE_MAX_OPS = 1500
 # Inputs that a batch over states usually broadcasts (model parameters, gains, settings, step size): the
 # statements that depend on them and on constants only are hoisted out of the per-row work (``lane_kernel``).
 SHARED_PORTS = frozenset({"p", "k", "ki", "cfg", "gov", "h"})
+
+
+def has_lane_kernel(spec: FunctionSpec) -> bool:
+    """Whether ``spec`` gets a lane kernel: a double variant of at most LANE_MAX_OPS instructions."""
+    return "double" in spec.precisions and spec.op_count <= LANE_MAX_OPS
+
+
+def shared_inputs(names: list[str]) -> frozenset[int]:
+    """The indices of the inputs among ``names`` (a function's input names) that are SHARED_PORTS."""
+    return frozenset(k for k, name in enumerate(names) if name in SHARED_PORTS)
 
 
 class LaneError(ValueError):

@@ -29,7 +29,7 @@ from . import pyformat  # the Python templates' filters
 from .c_api import render_c_api
 from .domain import CFG_RULES, GOV_RULES, HOLD, checks_for, combination_rules
 from .emit_c import CASADI_VERSION, emit
-from .emit_lanes import LANE_MAX_OPS, LANES, SHARED_PORTS, lane_kernel
+from .emit_lanes import LANES, has_lane_kernel, lane_kernel, shared_inputs
 from .functions import build_functions
 from .guards import GUARDS, N_SUB_BEAT
 from .ports import CFG, INPUTS, Port
@@ -104,7 +104,7 @@ def _function_context(spec: FunctionSpec) -> dict:
         "n_instructions": spec.op_count,
         "sympy_size": spec.sympy_size,
         "has_f32": "float32" in spec.precisions,
-        "lane_kernel": "double" in spec.precisions and spec.op_count <= LANE_MAX_OPS,
+        "lane_kernel": has_lane_kernel(spec),
         "role": spec.role,  # its folder of generated/c (spec.KERNEL or spec.SIM)
         # of generated/casadi/<name>.casadi (the bytes `make generate` writes)
         "serialized_sha256": hashlib.sha256((f.serialize() + "\n").encode()).hexdigest(),
@@ -208,9 +208,9 @@ def generate(out: Path) -> list[Path]:
     for spec in build_functions():
         for prec in spec.precisions:
             e = emit(spec, prec, banner)
-            if prec == "double" and spec.op_count <= LANE_MAX_OPS:  # (as _function_context's lane_kernel)
+            if prec == "double" and has_lane_kernel(spec):
                 fn = spec.function
-                shared = frozenset(k for k, name in enumerate(fn.name_in()) if name in SHARED_PORTS)
+                shared = shared_inputs(fn.name_in())
                 lane_kernels.append((e.c_name, lane_kernel(e.c_name, e.source, fn.n_in(), fn.n_out(), shared)))
             written.append(_write(out / "c" / spec.role / f"{e.c_name}.c", e.source))
             written.append(_write(out / "c" / spec.role / f"{e.c_name}.h", e.header))
